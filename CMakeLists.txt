@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.22)
+project(vprbench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(VPRBENCH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(VPRBENCH_BUILD_TESTS "Build the test suite" ON)
+option(VPRBENCH_BUILD_BENCH "Build the benchmarks in bench/" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(VPRBENCH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs objdetect dnn)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(BLAS REQUIRED)
+
+# Every module under src/vprbench/ (except cli/) is compiled into one library. Tests live beside the
+# code they test as *_test.cc; fuzz targets in fuzz/; benchmarks in bench/.
+file(GLOB_RECURSE VPRBENCH_SOURCES CONFIGURE_DEPENDS src/vprbench/*.cc)
+list(FILTER VPRBENCH_SOURCES EXCLUDE REGEX "_test\\.cc$")
+list(FILTER VPRBENCH_SOURCES EXCLUDE REGEX "/cli/")
+
+configure_file(src/vprbench/core/version.h.in ${CMAKE_BINARY_DIR}/generated/vprbench/core/version.h)
+
+add_library(vprbench_lib STATIC ${VPRBENCH_SOURCES})
+target_include_directories(vprbench_lib PUBLIC src ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(vprbench_lib PUBLIC ${OpenCV_LIBS} nlohmann_json::nlohmann_json Threads::Threads ${BLAS_LIBRARIES})
+target_link_libraries(vprbench_lib PUBLIC vl)
+
+file(GLOB VPRBENCH_CLI_SOURCES CONFIGURE_DEPENDS src/vprbench/cli/*.cc)
+add_executable(vprbench ${VPRBENCH_CLI_SOURCES})
+target_link_libraries(vprbench PRIVATE vprbench_lib CLI11::CLI11)
+set_target_properties(vprbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(VPRBENCH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB_RECURSE VPRBENCH_TEST_SOURCES CONFIGURE_DEPENDS src/vprbench/*_test.cc)
+  add_executable(vprbench_tests ${VPRBENCH_TEST_SOURCES})
+  target_link_libraries(vprbench_tests PRIVATE vprbench_lib GTest::gtest GTest::gtest_main)
+  target_compile_definitions(vprbench_tests PRIVATE
+    VPRBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    VPRBENCH_BINARY="$<TARGET_FILE:vprbench>")
+  add_dependencies(vprbench_tests vprbench)
+  include(GoogleTest)
+  gtest_discover_tests(vprbench_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endif()
+
+if(VPRBENCH_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# libFuzzer targets need clang; see fuzz/README.md.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_subdirectory(fuzz)
+endif()

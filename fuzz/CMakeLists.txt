@@ -1,0 +1,12 @@
+# Built only with clang:  CXX=clang++-14 cmake -S . -B build-fuzz -DVPRBENCH_FUZZ=ON
+option(VPRBENCH_FUZZ "Build libFuzzer targets" OFF)
+if(VPRBENCH_FUZZ)
+  file(GLOB VPRBENCH_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cc)
+  foreach(src ${VPRBENCH_FUZZ_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(${name} PRIVATE vprbench_lib)
+  endforeach()
+endif()

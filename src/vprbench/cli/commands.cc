@@ -1,0 +1,23 @@
+#include "vprbench/cli/commands.h"
+
+namespace vprbench::cli {
+
+namespace {
+std::vector<std::pair<CLI::App*, Action>>& actions() {
+  static std::vector<std::pair<CLI::App*, Action>> list;
+  return list;
+}
+}  // namespace
+
+void register_commands(CLI::App& app) {
+  add_techniques_command(app, actions());
+}
+
+int run_selected(CLI::App& app) {
+  for (auto& [sub, action] : actions())
+    if (sub->parsed()) return action();
+  (void)app;
+  return 1;
+}
+
+}  // namespace vprbench::cli

@@ -1,0 +1,16 @@
+#pragma once
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace vprbench::cli {
+
+// Each subcommand lives in its own file and adds itself here: add_<name>_command(app) returns the action
+// to run when that subcommand was chosen.
+using Action = std::function<int()>;
+void register_commands(CLI::App& app);
+int run_selected(CLI::App& app);
+
+void add_techniques_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
+
+}  // namespace vprbench::cli

@@ -1,0 +1,42 @@
+#pragma once
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "vprbench/dataset/ground_truth.h"
+
+namespace vprbench {
+
+// A dataset in the VPR-Bench template: DIR/query/<int>.<ext>, DIR/ref/<int>.<ext>, and a ground-truth
+// file. Images are ordered by the integer in their name. A folder with ground truth and no images is
+// valid (every technique must then be precomputed); its sizes come from the ground truth and, for the
+// reference count, from the first technique's data (see `has_images`).
+struct Dataset {
+  std::string name;                     // the folder's name
+  std::filesystem::path root;
+  std::vector<std::filesystem::path> query_images;  // ordered by integer name
+  std::vector<std::filesystem::path> ref_images;
+  GroundTruth ground_truth;
+  GroundTruthLoadReport ground_truth_report;
+  std::size_t num_queries = 0;
+  std::size_t num_refs = 0;  // 0 when there are no ref images and no other source of the size yet
+
+  bool has_images() const { return !query_images.empty() && !ref_images.empty(); }
+};
+
+struct DatasetLoadOptions {
+  // When the folder has no ref images, the number of refs must come from elsewhere (the matching data of
+  // a precomputed technique). 0 = unknown: out-of-range checks of the ground truth are then deferred.
+  std::size_t num_refs_hint = 0;
+};
+
+// Loads a dataset folder. Throws vprbench::Error (one line naming the file and the problem) when the
+// folder, a ground-truth file or an image name is wrong.
+Dataset load_dataset(const std::filesystem::path& dir, const DatasetLoadOptions& options = {});
+
+// Lists the images of one folder ordered by their integer names; throws on a non-integer name or two
+// files with the same integer. Accepts jpg/jpeg/png/bmp in any case; other files are ignored.
+std::vector<std::filesystem::path> list_images_by_index(const std::filesystem::path& folder);
+
+}  // namespace vprbench

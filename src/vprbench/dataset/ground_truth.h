@@ -1,0 +1,37 @@
+#pragma once
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace vprbench {
+
+// Per query, the set of reference indices that show the same place. An empty set is a true negative
+// (a new place with no match in the map). Rows are matched to queries by position, as in VPR-Bench.
+struct GroundTruth {
+  std::vector<std::vector<int>> refs;  // refs[q] sorted, unique, each in 0..num_refs-1
+
+  std::size_t num_queries() const { return refs.size(); }
+  bool is_true_negative(std::size_t q) const { return refs[q].empty(); }
+  bool contains(std::size_t q, int ref) const;
+  std::size_t num_true_negatives() const;
+};
+
+// What the loader did to the file's contents, so the caller can say it once.
+struct GroundTruthLoadReport {
+  std::filesystem::path file;
+  std::size_t dropped_out_of_range = 0;  // ref indices outside 0..R-1, removed
+  std::size_t reordered_lists = 0;       // lists that were unsorted or had duplicates
+};
+
+// Reads `ground_truth_new.npy` (VPR-Bench object array, or a plain integer array) or `ground_truth.csv`.
+// Lists `[-1]` or empty mean a true negative. Indices outside 0..num_refs-1 are dropped and counted in
+// the report. Throws vprbench::Error naming the file on anything malformed.
+GroundTruth load_ground_truth_file(const std::filesystem::path& file, std::size_t num_refs,
+                                   GroundTruthLoadReport* report = nullptr);
+
+// Finds the ground-truth file of a dataset folder: ground_truth_new.npy first, then ground_truth.csv.
+// Throws vprbench::Error when neither exists.
+std::filesystem::path find_ground_truth_file(const std::filesystem::path& dataset_dir);
+
+}  // namespace vprbench

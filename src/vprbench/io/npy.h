@@ -1,0 +1,48 @@
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace vprbench {
+
+struct PyValue;  // io/pickle.h
+
+// A numpy array read from a .npy file (v1, v2, v3) or rebuilt from a pickle.
+struct NpyArray {
+  enum class Kind { kBool, kInt, kUInt, kFloat, kComplex, kString, kObject };
+  Kind kind = Kind::kFloat;
+  std::size_t item_size = 8;          // bytes per element (numeric kinds)
+  std::vector<std::size_t> shape;     // empty = a scalar
+  bool fortran_order = false;
+  std::string descr;                  // the dtype as numpy writes it, e.g. "<f8", "|O"
+  // Numeric payload, converted to host byte order and C order (fortran arrays are transposed on read).
+  std::vector<std::uint8_t> data;
+  // Object payload (kind == kObject), C order.
+  std::vector<std::shared_ptr<PyValue>> objects;
+
+  std::size_t size() const;  // number of elements (product of shape; 1 for a scalar)
+  bool is_numeric() const { return kind != Kind::kObject && kind != Kind::kString && kind != Kind::kComplex; }
+  // Element i as a double / int64 (numeric kinds only; throws vprbench::Error otherwise). Integers given
+  // as floats (VPR-Bench's float64 index arrays) convert exactly; as_int64 throws on a non-integral float.
+  double as_double(std::size_t i) const;
+  std::int64_t as_int64(std::size_t i) const;
+  std::vector<double> to_doubles() const;
+  std::vector<float> to_floats() const;
+};
+
+// Reads a .npy file. `allow_objects` permits object arrays, decoded by the restricted unpickler (never
+// executes anything). Throws vprbench::Error "<file>: <problem>" on a malformed header, truncated data,
+// an unsupported dtype, or a refused pickle global.
+NpyArray read_npy(const std::filesystem::path& file, bool allow_objects = true);
+// The same from bytes already in memory; `name` is used in error messages.
+NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& name, bool allow_objects = true);
+
+// Writes a float32 / float64 C-order array as NPY v1.0, atomically (temporary name, then rename).
+void write_npy(const std::filesystem::path& file, const float* data, const std::vector<std::size_t>& shape);
+void write_npy(const std::filesystem::path& file, const double* data, const std::vector<std::size_t>& shape);
+
+}  // namespace vprbench

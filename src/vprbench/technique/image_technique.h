@@ -1,0 +1,40 @@
+#pragma once
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "vprbench/technique/technique.h"
+
+namespace vprbench {
+
+// One image's descriptor. Most techniques fill `values` with a single row (1 x D, CV_32F or CV_64F).
+// Structured techniques use several rows (CoHOG: one row per block) and per-row `weights` (1 x N).
+struct Descriptor {
+  cv::Mat values;
+  cv::Mat weights;  // optional
+};
+
+// Base of every technique that turns images into descriptors: the paper's three-function template
+// (compute_map_features = encode over the refs, compute_query_desc = encode, perform_VPR = match_one).
+// `evaluate` decodes every image, encodes on all threads, matches, and times it the paper's way:
+//   t_e = mean single-thread encode time of one query image (decode excluded, reported apart);
+//   t_m = mean over queries of (time of match_one against the whole map) / R.
+class ImageTechnique : public Technique {
+ public:
+  // Encodes one 8-bit BGR image. Called from several threads at once: must not mutate shared state.
+  virtual Descriptor encode(const cv::Mat& bgr) const = 0;
+  // Scores one query against every ref into out_row[0..R-1] (higher = more similar).
+  virtual void match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row) const = 0;
+  // Scores all queries against all refs. Default: match_one per query on all threads. Override to batch.
+  virtual void match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
+                         ScoreMatrix& out, int threads) const;
+  // Size of one descriptor, for the descriptor-size analysis.
+  virtual DescriptorInfo describe(const Descriptor& descriptor) const;
+  // A float64 copy of a descriptor for the paper's float64 t_m row; return an empty Descriptor (the
+  // default) when the technique has no float64 variant.
+  virtual Descriptor to_float64(const Descriptor& descriptor) const;
+
+  TechniqueOutput evaluate(const Dataset& dataset, const RunContext& context) override;
+};
+
+}  // namespace vprbench
