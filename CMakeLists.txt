@@ -37,6 +37,11 @@ add_library(vprbench_lib STATIC ${VPRBENCH_SOURCES})
 target_include_directories(vprbench_lib PUBLIC src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(vprbench_lib PUBLIC ${OpenCV_LIBS} nlohmann_json::nlohmann_json Threads::Threads ${BLAS_LIBRARIES})
 target_link_libraries(vprbench_lib PUBLIC vl)
+# Plots for the report (issue 4). PLplot's CMake package config is broken on Debian (it names files the
+# package does not ship), so go through pkg-config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+target_link_libraries(vprbench_lib PUBLIC PkgConfig::PLPLOT)
 
 file(GLOB VPRBENCH_CLI_SOURCES CONFIGURE_DEPENDS src/vprbench/cli/*.cc)
 add_executable(vprbench ${VPRBENCH_CLI_SOURCES})
