@@ -10,6 +10,7 @@ std::vector<std::pair<CLI::App*, Action>>& actions() {
 }  // namespace
 
 void register_commands(CLI::App& app) {
+  add_eval_command(app, actions());
   add_techniques_command(app, actions());
 }
 

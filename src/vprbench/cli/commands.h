@@ -12,5 +12,6 @@ void register_commands(CLI::App& app);
 int run_selected(CLI::App& app);
 
 void add_techniques_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
+void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 
 }  // namespace vprbench::cli

@@ -1,12 +1,228 @@
+#include "vprbench/technique/precomputed.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include <cblas.h>
+
 #include "vprbench/core/error.h"
+#include "vprbench/io/npy.h"
+#include "vprbench/io/pickle.h"
 #include "vprbench/technique/entries.h"
 
 namespace vprbench {
 
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kVprBenchFile = "precomputed_data_corrected.npy";
+
+std::string resolve(const std::string& path, const std::string& dataset_name) {
+  std::string out = path;
+  for (auto pos = out.find("{dataset}"); pos != std::string::npos; pos = out.find("{dataset}"))
+    out.replace(pos, 9, dataset_name);
+  return out;
+}
+
+// Form (a): VPR-Bench's pickled 6-item object array.
+TechniqueOutput load_vprbench_array(const NpyArray& array, const fs::path& file) {
+  if (array.kind != NpyArray::Kind::kObject || array.objects.size() != 6)
+    throw Error(file.string() + ": expected VPR-Bench matching data (object array of 6 items), got dtype '" +
+                array.descr + "' with " + std::to_string(array.size()) + " items");
+  const auto& scores_value = array.objects[3];
+  if (!scores_value || scores_value->type != PyValue::Type::kArray || !scores_value->array ||
+      scores_value->array->shape.size() != 2 || !scores_value->array->is_numeric())
+    throw Error(file.string() + ": item 3 (all scores) is not a 2-d numeric array");
+  const NpyArray& all = *scores_value->array;
+  TechniqueOutput output;
+  output.scores = ScoreMatrix(all.shape[0], all.shape[1]);
+  output.scores.values = all.to_doubles();
+
+  const auto& query_indices = array.objects[0];
+  if (query_indices && query_indices->type == PyValue::Type::kArray && query_indices->array &&
+      query_indices->array->size() != all.shape[0])
+    throw Error(file.string() + ": item 0 lists " + std::to_string(query_indices->array->size()) +
+                " queries but the score matrix has " + std::to_string(all.shape[0]) + " rows");
+  try {
+    output.timing.encode_s_per_image = array.objects[4]->to_double();
+    output.timing.match_s_per_pair = array.objects[5]->to_double();
+  } catch (const Error&) {
+    throw Error(file.string() + ": items 4 and 5 (mean encoding and matching time) are not numbers");
+  }
+  output.timing.source = "precomputed file (the original's timers)";
+  // DenseVLAD and AP-GeM files carry the same made-up figures: say so rather than present them as measured.
+  if (output.timing.encode_s_per_image == 1.33 && output.timing.match_s_per_pair == 7e-05)
+    output.timing.source = "precomputed file: placeholder times (1.33 s, 7e-05 s), not measurements";
+  return output;
+}
+
+// Form (b): a plain similarity (or distance) matrix.
+TechniqueOutput load_matrix_array(const NpyArray& array, const fs::path& file, bool distance) {
+  if (array.shape.size() != 2 || !array.is_numeric())
+    throw Error(file.string() + ": expected a 2-d numeric (Q, R) score matrix, got dtype '" + array.descr +
+                "' with " + std::to_string(array.shape.size()) + " dimensions");
+  TechniqueOutput output;
+  output.scores = ScoreMatrix(array.shape[0], array.shape[1]);
+  output.scores.values = array.to_doubles();
+  if (distance)
+    for (double& v : output.scores.values) v = -v;
+  output.timing.source = "unknown (plain score matrix)";
+  return output;
+}
+
+// Reads an (N, D) float descriptor matrix into row-normalised doubles; zero rows stay zero (their
+// cosine is undefined and scored NaN).
+std::vector<double> read_descriptors(const fs::path& file, std::size_t& rows, std::size_t& dims,
+                                     std::vector<bool>& zero_row, std::size_t& item_size) {
+  const NpyArray array = read_npy(file, /*allow_objects=*/false);
+  item_size = array.item_size;
+  if (array.shape.size() != 2 || array.kind != NpyArray::Kind::kFloat)
+    throw Error(file.string() + ": expected a 2-d float32/float64 (N, D) descriptor matrix, got dtype '" +
+                array.descr + "' with " + std::to_string(array.shape.size()) + " dimensions");
+  rows = array.shape[0];
+  dims = array.shape[1];
+  std::vector<double> values = array.to_doubles();
+  zero_row.assign(rows, false);
+  for (std::size_t i = 0; i < rows; ++i) {
+    double* row = values.data() + i * dims;
+    double norm = 0;
+    for (std::size_t d = 0; d < dims; ++d) norm += row[d] * row[d];
+    if (!std::isfinite(norm)) throw Error(file.string() + ": row " + std::to_string(i) + " holds NaN or infinity");
+    if (norm == 0) {
+      zero_row[i] = true;
+      continue;
+    }
+    const double inv = 1.0 / std::sqrt(norm);
+    for (std::size_t d = 0; d < dims; ++d) row[d] *= inv;
+  }
+  return values;
+}
+
+fs::path find_descriptor_file(const fs::path& dir, const std::vector<std::string>& names) {
+  for (const auto& name : names)
+    if (fs::exists(dir / name)) return dir / name;
+  return {};
+}
+
+// Form (c): descriptors matched by cosine similarity.
+TechniqueOutput load_descriptor_pair(const fs::path& query_file, const fs::path& ref_file) {
+  std::size_t q = 0, r = 0, dq = 0, dr = 0;
+  std::size_t item_size = 4, ref_item_size = 4;
+  std::vector<bool> zero_q, zero_r;
+  const auto queries = read_descriptors(query_file, q, dq, zero_q, item_size);
+  const auto refs = read_descriptors(ref_file, r, dr, zero_r, ref_item_size);
+  if (dq != dr)
+    throw Error(query_file.string() + ": descriptors have " + std::to_string(dq) + " dims but " + ref_file.string() +
+                " has " + std::to_string(dr));
+  TechniqueOutput output;
+  output.scores = ScoreMatrix(q, r);
+  const auto start = std::chrono::steady_clock::now();
+  cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, static_cast<int>(q), static_cast<int>(r), static_cast<int>(dq),
+              1.0, queries.data(), static_cast<int>(dq), refs.data(), static_cast<int>(dq), 0.0,
+              output.scores.values.data(), static_cast<int>(r));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (std::size_t i = 0; i < q; ++i)
+    for (std::size_t j = 0; j < r; ++j)
+      if (zero_q[i] || zero_r[j]) output.scores.at(i, j) = std::nan("");
+  output.timing.match_s_per_pair = q * r ? seconds / static_cast<double>(q * r) : 0.0;
+  output.timing.match_wall_s = seconds;
+  output.timing.source = "matching measured here (cosine, float64 BLAS, all pairs at once); encoding unknown";
+  output.descriptor = DescriptorInfo{dq, dq * item_size, item_size == 8 ? "float64" : "float32",
+                                     "loaded from " + query_file.filename().string()};
+  return output;
+}
+
+}  // namespace
+
+TechniqueOutput load_precomputed(const PrecomputedOptions& options, const std::string& dataset_name) {
+  const fs::path path = resolve(options.path, dataset_name);
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw Error(path.string() + ": precomputed data not found");
+  if (fs::is_directory(path, ec)) {
+    if (fs::exists(path / kVprBenchFile)) return load_vprbench_array(read_npy(path / kVprBenchFile), path / kVprBenchFile);
+    const auto query = find_descriptor_file(path, {"query.npy", "queries.npy", "queries_descriptors.npy"});
+    const auto ref = find_descriptor_file(path, {"ref.npy", "database.npy", "database_descriptors.npy"});
+    if (!query.empty() && !ref.empty()) return load_descriptor_pair(query, ref);
+    if (fs::exists(path / "similarity.npy"))
+      return load_matrix_array(read_npy(path / "similarity.npy", false), path / "similarity.npy", options.distance);
+    throw Error(path.string() + ": folder holds none of " + kVprBenchFile +
+                ", query.npy + ref.npy (descriptors), similarity.npy (score matrix)");
+  }
+  // A single file: VPR-Bench's object array or a plain matrix, told apart by its dtype.
+  const NpyArray array = read_npy(path, /*allow_objects=*/true);
+  if (array.kind == NpyArray::Kind::kObject) return load_vprbench_array(array, path);
+  return load_matrix_array(array, path, options.distance);
+}
+
+PrecomputedTechnique::PrecomputedTechnique(PrecomputedOptions options) : options_(std::move(options)) {}
+
+std::string PrecomputedTechnique::name() const {
+  if (!options_.name.empty()) return options_.name;
+  fs::path path(options_.path);
+  if (path.filename().empty()) path = path.parent_path();  // "dir/" -> "dir"
+  const std::string file = path.filename().string();
+  if (file == kVprBenchFile || file == "similarity.npy") return path.parent_path().filename().string();
+  return path.has_extension() ? path.stem().string() : file;
+}
+
+std::string PrecomputedTechnique::spec() const {
+  std::string spec = "precomputed:" + options_.path;
+  if (options_.distance) spec += ",distance=true";
+  if (!options_.name.empty()) spec += ",name=" + options_.name;
+  return spec;
+}
+
+TechniqueOutput PrecomputedTechnique::evaluate(const Dataset& dataset, const RunContext&) {
+  TechniqueOutput output = load_precomputed(options_, dataset.name);
+  const auto resolved = resolve(options_.path, dataset.name);
+  if (output.scores.rows != dataset.num_queries || (dataset.num_refs != 0 && output.scores.cols != dataset.num_refs))
+    throw Error(resolved + ": scores are " + std::to_string(output.scores.rows) + " x " +
+                std::to_string(output.scores.cols) + " (queries x refs) but dataset '" + dataset.name + "' has " +
+                std::to_string(dataset.num_queries) + " queries x " +
+                (dataset.num_refs ? std::to_string(dataset.num_refs) : std::string("?")) + " refs");
+  return output;
+}
+
+namespace {
+
+// `precomputed:PATH[,distance=true][,name=NAME]`: the path runs to the first ",key=" of a known key.
+PrecomputedOptions parse_precomputed_argument(const std::string& spec_text, const std::string& argument) {
+  PrecomputedOptions options;
+  std::string rest = argument;
+  for (const std::string key : {",distance=", ",name="}) {
+    const auto pos = rest.find(key);
+    if (pos == std::string::npos) continue;
+    std::string value = rest.substr(pos + key.size());
+    value = value.substr(0, value.find(','));
+    if (key == ",distance=") {
+      if (value != "true" && value != "false")
+        throw Error("technique spec '" + spec_text + "': distance must be true or false");
+      options.distance = value == "true";
+    } else {
+      options.name = value;
+    }
+  }
+  const auto first_key = std::min(rest.find(",distance="), rest.find(",name="));
+  options.path = rest.substr(0, first_key);
+  if (options.path.empty())
+    throw Error("technique spec '" + spec_text + "': precomputed needs a path (precomputed:PATH)");
+  return options;
+}
+
+}  // namespace
+
 TechniqueEntry precomputed_entry() {
-  return {"precomputed", "scores computed elsewhere (work in progress)",
-          [](const TechniqueSpec& spec, SpecParams&) -> std::unique_ptr<Technique> {
-            throw Error(spec.text + ": not implemented yet");
+  return {"precomputed",
+          "scores made elsewhere: precomputed:PATH (VPR-Bench precomputed_data_corrected.npy or its folder; a (Q,R) "
+          "similarity .npy, add ,distance=true for lower-is-better; or a folder with query.npy + ref.npy descriptors "
+          "matched by cosine; {dataset} in PATH becomes the dataset name; ,name=NAME renames)",
+          [](const TechniqueSpec& spec, SpecParams& params) -> std::unique_ptr<Technique> {
+            params.get_string("path", "", "file or folder (the text after 'precomputed:')");
+            params.get_bool("distance", false, "the matrix holds distances (lower = more similar)");
+            params.get_string("name", "", "technique name in tables (default: the folder's name)");
+            return std::make_unique<PrecomputedTechnique>(parse_precomputed_argument(spec.text, spec.argument));
           }};
 }
 

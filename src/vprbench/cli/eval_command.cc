@@ -1,0 +1,68 @@
+#include <cstdio>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "vprbench/analysis/place_matching.h"
+#include "vprbench/cli/commands.h"
+#include "vprbench/core/error.h"
+
+namespace vprbench::cli {
+
+namespace {
+
+std::vector<int> parse_recall_list(const std::string& text) {
+  std::vector<int> values;
+  std::stringstream list(text);
+  for (std::string item; std::getline(list, item, ',');) {
+    try {
+      std::size_t used = 0;
+      const int n = std::stoi(item, &used);
+      if (used != item.size() || n < 1) throw std::invalid_argument(item);
+      values.push_back(n);
+    } catch (const std::exception&) {
+      throw Error("--recall-at: expected positive integers separated by commas, got '" + text + "'");
+    }
+  }
+  return values;
+}
+
+}  // namespace
+
+void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions) {
+  auto* sub = app.add_subcommand("eval", "Evaluate techniques on datasets: every metric, results.json, CSVs, report");
+  struct Args {
+    std::vector<std::string> datasets, techniques;
+    std::string protocol = "standard", recall_at, out;
+    bool save_scores = false, no_report = false;
+    int threads = 0;
+  };
+  auto args = std::make_shared<Args>();
+  sub->add_option("--dataset", args->datasets, "dataset folder in the VPR-Bench template (repeatable)")->required();
+  sub->add_option("--technique", args->techniques, "technique spec, e.g. hog, cohog:et=0.4, precomputed:PATH (repeatable)")
+      ->required();
+  sub->add_option("--protocol", args->protocol, "metric definitions: standard (corrected) or vprbench (the original's)")
+      ->capture_default_str();
+  sub->add_option("--recall-at", args->recall_at, "RecallRate@N values, e.g. 1,5,10,20 (default: protocol's range)");
+  sub->add_flag("--save-scores", args->save_scores, "also write scores/<dataset>/<technique>.npy (Q x R float32)");
+  sub->add_flag("--no-report", args->no_report, "do not write report.html");
+  sub->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
+  sub->add_option("--out", args->out, "output folder")->required();
+  actions.emplace_back(sub, [args] {
+    EvalOptions options;
+    for (const auto& d : args->datasets) options.datasets.emplace_back(d);
+    options.techniques = args->techniques;
+    options.metrics.protocol = parse_protocol(args->protocol);
+    if (!args->recall_at.empty()) options.metrics.recall_at = parse_recall_list(args->recall_at);
+    options.save_scores = args->save_scores;
+    options.write_report = !args->no_report;
+    options.threads = args->threads;
+    options.out = args->out;
+    options.show_progress = isatty(fileno(stderr));
+    const EvalSummary summary = run_place_matching(options);
+    std::printf("%zu runs; results in %s\n", summary.runs, summary.results_json.c_str());
+    return 0;
+  });
+}
+
+}  // namespace vprbench::cli
