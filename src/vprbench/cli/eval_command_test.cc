@@ -1,0 +1,173 @@
+// Bad input through the real CLI: each case must end with one clear error line naming the file and the
+// problem (exit status 1), never a crash, and must not leave a complete-looking result behind.
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "vprbench/core/test_support.h"
+#include "vprbench/io/npy.h"
+
+namespace vprbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliResult {
+  int status;
+  std::string err;
+};
+
+CliResult run_cli(const std::string& args, const fs::path& scratch) {
+  const fs::path err = scratch / "stderr.txt";
+  const std::string command = testing::vprbench_binary() + " " + args + " 2> " + err.string() + " > /dev/null";
+  const int raw = std::system(command.c_str());
+  std::ifstream in(err);
+  std::stringstream text;
+  text << in.rdbuf();
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text.str()};
+}
+
+void write_text(const fs::path& file, const std::string& text) {
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << text;
+}
+
+// A tiny dataset of n queries and n refs (plain grey images), ground truth q -> q.
+fs::path make_dataset(const fs::path& root, int n, bool with_images = true) {
+  fs::create_directories(root);
+  std::string gt = "query,refs\n";
+  for (int i = 0; i < n; ++i) gt += std::to_string(i) + "," + std::to_string(i) + "\n";
+  write_text(root / "ground_truth.csv", gt);
+  if (with_images) {
+    fs::create_directories(root / "query");
+    fs::create_directories(root / "ref");
+    for (int i = 0; i < n; ++i) {
+      cv::Mat image(8, 8, CV_8UC3, cv::Scalar(10 * i, 20, 30));
+      cv::imwrite((root / "query" / (std::to_string(i) + ".png")).string(), image);
+      cv::imwrite((root / "ref" / (std::to_string(i) + ".png")).string(), image);
+    }
+  }
+  return root;
+}
+
+fs::path write_scores(const fs::path& file, std::size_t q, std::size_t r, double nan_at = -1) {
+  std::vector<double> values(q * r);
+  for (std::size_t i = 0; i < q; ++i)
+    for (std::size_t j = 0; j < r; ++j) values[i * r + j] = i == j ? 1.0 : 0.1 * static_cast<double>((i + j) % 5);
+  if (nan_at >= 0) values[static_cast<std::size_t>(nan_at)] = std::nan("");
+  write_npy(file, values.data(), {q, r});
+  return file;
+}
+
+void expect_one_line_error(const CliResult& result, const std::string& must_contain) {
+  EXPECT_EQ(result.status, 1) << result.err;
+  EXPECT_NE(result.err.find("vprbench: error: "), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find(must_contain), std::string::npos) << result.err;
+  EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
+}
+
+class EvalBadInput : public ::testing::Test {
+ protected:
+  testing::TempDir dir;
+  std::string eval(const fs::path& dataset, const std::string& technique) {
+    return "eval --no-report --dataset " + dataset.string() + " --technique " + technique + " --out " +
+           (dir.path() / "out").string();
+  }
+};
+
+TEST_F(EvalBadInput, MissingGroundTruth) {
+  const auto dataset = make_dataset(dir.path() / "ds", 3);
+  fs::remove(dataset / "ground_truth.csv");
+  const auto scores = write_scores(dir.path() / "s.npy", 3, 3);
+  expect_one_line_error(run_cli(eval(dataset, "precomputed:" + scores.string()), dir.path()), (dataset).string());
+  EXPECT_FALSE(fs::exists(dir.path() / "out" / "results.json"));
+}
+
+TEST_F(EvalBadInput, MalformedNpyHeader) {
+  const auto dataset = make_dataset(dir.path() / "ds", 3);
+  const fs::path scores = dir.path() / "bad.npy";
+  write_text(scores, std::string("\x93NUMPY\x01\x00\x10\x00{'descr': <f8 }\n", 26) + std::string(72, '\0'));
+  expect_one_line_error(run_cli(eval(dataset, "precomputed:" + scores.string()), dir.path()), scores.string());
+}
+
+TEST_F(EvalBadInput, TruncatedFile) {
+  const auto dataset = make_dataset(dir.path() / "ds", 3);
+  const auto scores = write_scores(dir.path() / "s.npy", 3, 3);
+  fs::resize_file(scores, fs::file_size(scores) - 20);
+  const auto result = run_cli(eval(dataset, "precomputed:" + scores.string()), dir.path());
+  expect_one_line_error(result, scores.string());
+  EXPECT_NE(result.err.find("truncated"), std::string::npos) << result.err;
+}
+
+TEST_F(EvalBadInput, SizeMismatchNamesBothSizes) {
+  const auto dataset = make_dataset(dir.path() / "ds", 3);
+  const auto scores = write_scores(dir.path() / "s.npy", 3, 4);
+  const auto result = run_cli(eval(dataset, "precomputed:" + scores.string()), dir.path());
+  expect_one_line_error(result, "3 x 4");
+  EXPECT_NE(result.err.find("3 refs"), std::string::npos) << result.err;
+}
+
+TEST_F(EvalBadInput, NonIntegerImageName) {
+  const auto dataset = make_dataset(dir.path() / "ds", 3);
+  cv::imwrite((dataset / "query" / "frame_a.png").string(), cv::Mat(8, 8, CV_8UC3, cv::Scalar(1, 2, 3)));
+  const auto scores = write_scores(dir.path() / "s.npy", 3, 3);
+  expect_one_line_error(run_cli(eval(dataset, "precomputed:" + scores.string()), dir.path()), "frame_a.png");
+}
+
+TEST_F(EvalBadInput, EmptyQueryFolder) {
+  const auto dataset = make_dataset(dir.path() / "ds", 3);
+  for (const auto& entry : fs::directory_iterator(dataset / "query")) fs::remove(entry.path());
+  const auto scores = write_scores(dir.path() / "s.npy", 3, 3);
+  expect_one_line_error(run_cli(eval(dataset, "precomputed:" + scores.string()), dir.path()), "query");
+}
+
+TEST_F(EvalBadInput, MissingImageInTheSequence) {
+  const auto dataset = make_dataset(dir.path() / "ds", 4);
+  fs::remove(dataset / "query" / "2.png");
+  const auto scores = write_scores(dir.path() / "s.npy", 4, 4);
+  expect_one_line_error(run_cli(eval(dataset, "precomputed:" + scores.string()), dir.path()), "2.png");
+}
+
+TEST_F(EvalBadInput, UnknownTechnique) {
+  const auto dataset = make_dataset(dir.path() / "ds", 3);
+  expect_one_line_error(run_cli(eval(dataset, "nosuch:x=1"), dir.path()), "unknown technique 'nosuch'");
+}
+
+TEST_F(EvalBadInput, NanScoresAreReportedNotRanked) {
+  const auto dataset = make_dataset(dir.path() / "ds", 4, /*with_images=*/false);
+  const auto scores = write_scores(dir.path() / "s.npy", 4, 4, /*nan_at=*/5);  // query 1, ref 1
+  const auto result = run_cli(eval(dataset, "precomputed:" + scores.string()), dir.path());
+  EXPECT_EQ(result.status, 0) << result.err;
+  EXPECT_NE(result.err.find("NaN"), std::string::npos) << result.err;
+  std::ifstream in(dir.path() / "out" / "results.json");
+  const auto results = nlohmann::json::parse(in);
+  const auto& run = results["runs"][0];
+  EXPECT_FALSE(run["notes"].empty());
+  // Query 1's only true match is the NaN: it must not count as correct.
+  std::ifstream csv(dir.path() / "out" / "per_query" / "ds" / "s.csv");
+  std::string line;
+  std::getline(csv, line);
+  std::getline(csv, line);
+  std::getline(csv, line);
+  EXPECT_EQ(line.rfind("1,", 0), 0u) << line;
+  EXPECT_EQ(line.find(",1,1"), std::string::npos) << line;
+}
+
+TEST_F(EvalBadInput, GroundTruthOnlyDatasetRunsPrecomputed) {
+  const auto dataset = make_dataset(dir.path() / "ds", 3, /*with_images=*/false);
+  const auto scores = write_scores(dir.path() / "s.npy", 3, 3);
+  const auto result = run_cli(eval(dataset, "precomputed:" + scores.string()), dir.path());
+  EXPECT_EQ(result.status, 0) << result.err;
+  std::ifstream in(dir.path() / "out" / "results.json");
+  const auto results = nlohmann::json::parse(in);
+  EXPECT_EQ(results["runs"][0]["dataset"]["refs"].get<int>(), 3);
+  EXPECT_DOUBLE_EQ(results["runs"][0]["metrics"]["accuracy"].get<double>(), 1.0);
+}
+
+}  // namespace
+}  // namespace vprbench
