@@ -5,4 +5,8 @@
 // registry.cc.
 namespace vprbench {
 TechniqueEntry precomputed_entry();
+TechniqueEntry hog_entry();
+TechniqueEntry cohog_entry();
+TechniqueEntry densevlad_entry();
+TechniqueEntry cnn_entry();
 }  // namespace vprbench

@@ -8,6 +8,10 @@ namespace vprbench {
 const std::vector<TechniqueEntry>& technique_registry() {
   static const std::vector<TechniqueEntry> entries = {
       precomputed_entry(),
+      hog_entry(),
+      cohog_entry(),
+      densevlad_entry(),
+      cnn_entry(),
   };
   return entries;
 }

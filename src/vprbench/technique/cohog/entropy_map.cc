@@ -1,0 +1,105 @@
+#include "vprbench/technique/cohog/entropy_map.h"
+
+#include <cmath>
+#include <cstdint>
+
+#include "vprbench/core/error.h"
+
+namespace vprbench::cohog {
+
+RankEntropy::RankEntropy(int radius) : radius_(radius) {
+  if (radius < 0 || radius > 50) throw Error("cohog: entropy disk radius must be between 0 and 50, got " + std::to_string(radius));
+  for (int dy = -radius; dy <= radius; ++dy)
+    for (int dx = -radius; dx <= radius; ++dx)
+      if (dx * dx + dy * dy <= radius * radius) offsets_.emplace_back(dx, dy);
+  population_max_ = static_cast<int>(offsets_.size());
+  const int stride = population_max_ + 1;
+  term_.assign(static_cast<std::size_t>(stride * stride), 0.0);
+  for (int pop = 1; pop <= population_max_; ++pop)
+    for (int count = 1; count <= pop; ++count) {
+      const double p = static_cast<double>(count) / static_cast<double>(pop);
+      term_[static_cast<std::size_t>(count * stride + pop)] = p * std::log(p) / 0.6931471805599453;
+    }
+}
+
+cv::Mat RankEntropy::apply(const cv::Mat& gray_u8) const {
+  if (gray_u8.type() != CV_8UC1) throw Error("cohog: the entropy filter needs an 8-bit single-channel image");
+  const int rows = gray_u8.rows, cols = gray_u8.cols;
+  cv::Mat out(rows, cols, CV_64F);
+  const int stride = population_max_ + 1;
+  int counts[256] = {};
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      std::uint64_t present[4] = {0, 0, 0, 0};  // which grey levels occur, to visit them in ascending order
+      int pop = 0;
+      for (const auto& o : offsets_) {
+        const int rr = r + o.y, cc = c + o.x;
+        if (rr < 0 || rr >= rows || cc < 0 || cc >= cols) continue;
+        const int v = gray_u8.at<std::uint8_t>(rr, cc);
+        ++counts[v];
+        present[v >> 6] |= std::uint64_t{1} << (v & 63);
+        ++pop;
+      }
+      double e = 0.;
+      for (int w = 0; w < 4; ++w)
+        for (std::uint64_t bits = present[w]; bits; bits &= bits - 1) {
+          const int v = w * 64 + __builtin_ctzll(bits);
+          e -= term_[static_cast<std::size_t>(counts[v] * stride + pop)];
+          counts[v] = 0;
+        }
+      out.at<double>(r, c) = pop ? e : 0.0;
+    }
+  }
+  return out;
+}
+
+namespace {
+
+// numpy's pairwise_sum for float64 (numpy/core/src/umath/loops_utils.h): plain loop below 8 values, 8
+// interleaved partial sums up to 128, recursive halves above.
+double numpy_pairwise_sum(const double* a, int n) {
+  if (n < 8) {
+    double res = 0.;
+    for (int i = 0; i < n; ++i) res += a[i];
+    return res;
+  }
+  if (n <= 128) {
+    double r[8];
+    for (int k = 0; k < 8; ++k) r[k] = a[k];
+    int i = 8;
+    for (; i < n - (n % 8); i += 8)
+      for (int k = 0; k < 8; ++k) r[k] += a[i + k];
+    double res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
+    for (; i < n; ++i) res += a[i];
+    return res;
+  }
+  int n2 = n / 2;
+  n2 -= n2 % 8;
+  return numpy_pairwise_sum(a, n2) + numpy_pairwise_sum(a + n2, n - n2);
+}
+
+}  // namespace
+
+double numpy_window_sum(const cv::Mat& image_f64, int row, int col, int height, int width) {
+  double total = 0.;
+  for (int r = row; r < row + height; ++r) total += numpy_pairwise_sum(image_f64.ptr<double>(r) + col, width);
+  return total;
+}
+
+cv::Mat region_goodness(const cv::Mat& entropy_full, int cell, int blocks_per_side, double threshold) {
+  cv::Mat goodness(1, blocks_per_side * blocks_per_side, CV_32F);
+  // The original divides by 8 * (cell * 4 * cell): 8 bits, times the 2x2-cell window's pixel count.
+  const double denominator = 8.0 * (cell * 4 * cell);
+  for (int a = 0; a < blocks_per_side; ++a)
+    for (int b = 0; b < blocks_per_side; ++b) {
+      // numpy slicing clips a window that runs past the image; only possible if size is not a
+      // multiple of cell, where the last window is cut.
+      const int h = std::min(2 * cell, entropy_full.rows - a * cell);
+      const int w = std::min(2 * cell, entropy_full.cols - b * cell);
+      const double local = numpy_window_sum(entropy_full, a * cell, b * cell, h, w) / denominator;
+      goodness.at<float>(0, a * blocks_per_side + b) = local >= threshold ? 1.0f : 0.0f;
+    }
+  return goodness;
+}
+
+}  // namespace vprbench::cohog

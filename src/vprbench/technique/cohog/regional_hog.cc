@@ -1,0 +1,88 @@
+#include "vprbench/technique/cohog/regional_hog.h"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <opencv2/imgproc.hpp>
+
+#include "vprbench/core/error.h"
+
+namespace vprbench::cohog {
+
+cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins) {
+  if (gray_u8.type() != CV_8UC1) throw Error("cohog: regional HOG needs an 8-bit single-channel image");
+  const int cells_y = gray_u8.rows / cell, cells_x = gray_u8.cols / cell;
+  if (cells_y < 2 || cells_x < 2) throw Error("cohog: image too small for 2x2-cell blocks");
+  const int blocks_y = cells_y - 1, blocks_x = cells_x - 1;
+  const int depth = 4 * bins;
+  cv::Mat out(blocks_y * blocks_x, depth, CV_32F);
+
+  double max_value = 0;
+  cv::minMaxLoc(gray_u8, nullptr, &max_value);
+  if (max_value == 0) {
+    out.setTo(std::numeric_limits<float>::quiet_NaN());
+    return out;
+  }
+  // Only 256 grey levels: a table gives exactly numpy's sqrt(img / float(max)) * 255.
+  double gamma[256];
+  for (int v = 0; v < 256; ++v) gamma[v] = std::sqrt(static_cast<double>(v) / max_value) * 255;
+  cv::Mat img(gray_u8.size(), CV_64F);
+  for (int r = 0; r < gray_u8.rows; ++r) {
+    const auto* src = gray_u8.ptr<std::uint8_t>(r);
+    auto* dst = img.ptr<double>(r);
+    for (int c = 0; c < gray_u8.cols; ++c) dst[c] = gamma[src[c]];
+  }
+  cv::Mat gx, gy, weighted, angle;
+  cv::Sobel(img, gx, CV_64F, 1, 0, 5);
+  cv::Sobel(img, gy, CV_64F, 0, 1, 5);
+  cv::addWeighted(gx, 0.5, gy, 0.5, 0, weighted);  // the original's "magnitude" (before abs)
+  cv::phase(gx, gy, angle, true);
+
+  // The original's integer `angle_unit = 360 / bin_size` and its typed C: `cdef float` magnitude,
+  // angle and remainder; `(1.0 - mod / unit)` is double, `(mod / unit)` float.
+  const int unit = 360 / bins;
+  const auto unit_f = static_cast<float>(unit);
+  std::vector<double> cells(static_cast<std::size_t>(cells_y * cells_x * bins), 0.0);
+  for (int i = 0; i < cells_y; ++i)
+    for (int j = 0; j < cells_x; ++j) {
+      double* hist = &cells[static_cast<std::size_t>((i * cells_x + j) * bins)];
+      for (int y = i * cell; y < (i + 1) * cell; ++y) {
+        const double* wr = weighted.ptr<double>(y);
+        const double* ar = angle.ptr<double>(y);
+        for (int x = j * cell; x < (j + 1) * cell; ++x) {
+          const auto strength = static_cast<float>(std::fabs(wr[x]));
+          const auto a = static_cast<float>(ar[x]);
+          const int idx = static_cast<int>(a / unit_f);
+          float mod = std::fmod(a, unit_f);
+          if (mod != 0 && ((mod < 0) != (unit_f < 0))) mod += unit_f;  // Python's sign rule for %
+          int lo = idx, hi = (idx + 1) % bins;
+          if (idx == bins) {
+            lo = idx - 1;
+            hi = idx % bins;
+          }
+          hist[lo] += static_cast<double>(strength) * (1.0 - static_cast<double>(mod / unit_f));
+          hist[hi] += static_cast<double>(strength * (mod / unit_f));
+        }
+      }
+    }
+
+  for (int i = 0; i < blocks_y; ++i)
+    for (int j = 0; j < blocks_x; ++j) {
+      double block[256];
+      const int corners[4][2] = {{i, j}, {i, j + 1}, {i + 1, j}, {i + 1, j + 1}};
+      for (int k = 0; k < 4; ++k) {
+        const double* h = &cells[static_cast<std::size_t>((corners[k][0] * cells_x + corners[k][1]) * bins)];
+        for (int b = 0; b < bins; ++b) block[k * bins + b] = h[b];
+      }
+      double sum = 0;  // math.sqrt(sum(i ** 2 ...)), summed in order, stored in a float
+      for (int k = 0; k < depth; ++k) sum += block[k] * block[k];
+      const auto magnitude = static_cast<float>(std::sqrt(sum));
+      float* row = out.ptr<float>(i * blocks_x + j);
+      for (int k = 0; k < depth; ++k)
+        row[k] = static_cast<float>(magnitude != 0 ? block[k] / static_cast<double>(magnitude) : block[k]);
+    }
+  return out;
+}
+
+}  // namespace vprbench::cohog

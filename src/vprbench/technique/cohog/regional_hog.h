@@ -1,0 +1,18 @@
+#pragma once
+#include <opencv2/core.hpp>
+
+namespace vprbench::cohog {
+
+// CoHOG's regional HOG (the original's Hog_feature/hog.pyx), step by step:
+//   img = sqrt(gray / max(gray)) * 255 in float64;
+//   gx, gy = Sobel ksize 5 (float64); magnitude = |0.5 gx + 0.5 gy| (not Euclidean); angle = cv::phase
+//   in degrees;
+//   per cell x cell cell, each pixel votes m (1 - r/u) to bin floor(a/u) and m r/u to the next bin
+//   (mod bins), with u = 360 / bins (integer), r = a mod u, magnitude and angle in float32 and the
+//   arithmetic of the original's C (first vote in float64, second in float32, summed in float64);
+//   blocks of 2 x 2 cells at a stride of one cell, each L2-normalised by a float32 norm (zero blocks stay
+//   zero). Returns (n-1)^2 x 4*bins CV_32F, n = gray.rows / cell, blocks in row-major order.
+// A blank image (max 0) gives NaN everywhere, as the original's 0/0 does.
+cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins);
+
+}  // namespace vprbench::cohog

@@ -1,0 +1,233 @@
+#include "vprbench/technique/image_technique.h"
+
+#include <cblas.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <numeric>
+#include <thread>
+
+#include <opencv2/core/utility.hpp>
+
+#include "vprbench/core/error.h"
+#include "vprbench/io/image_io.h"
+
+namespace vprbench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Images are decoded and encoded in chunks so that only one chunk of decoded pixels is in memory at a
+// time (a 10k-image map of 640x480 would otherwise hold 9 GB of pixels before the first encode).
+constexpr std::size_t kChunk = 256;
+
+// t_m is measured the original's way: one query against the whole map, one thread, divided by R. Timing
+// every query costs as much as a single-threaded run of the whole matching, so queries are timed in an
+// evenly spread order (0, Q/2, Q/4, 3Q/4, ...) until the budget is spent, with a minimum count.
+constexpr double kMatchTimingBudgetS = 0.4;
+constexpr std::size_t kMatchTimingMinQueries = 3;
+constexpr double kMatchTimingBudgetFloat64S = 0.2;
+constexpr std::size_t kMatchTimingMinQueriesFloat64 = 2;
+
+// 0, Q/2, Q/4, 3Q/4, ...: a van der Corput order, so that any prefix samples the whole sequence.
+std::vector<std::size_t> spread_order(std::size_t n) {
+  std::vector<std::size_t> order;
+  std::vector<bool> seen(n, false);
+  for (std::size_t k = 0; order.size() < n; ++k) {
+    double v = 0, base = 0.5;
+    for (std::size_t bits = k; bits; bits >>= 1, base *= 0.5)
+      if (bits & 1) v += base;
+    const auto i = std::min(n - 1, static_cast<std::size_t>(v * static_cast<double>(n)));
+    if (!seen[i]) {
+      seen[i] = true;
+      order.push_back(i);
+    }
+    if (k > 64 * n) break;  // cannot happen (every index is reached), but never loop forever
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (!seen[i]) order.push_back(i);
+  return order;
+}
+
+// Mean over the timed queries of (time of match_one against the whole map) / R, on the calling thread.
+double time_match_one(const ImageTechnique& technique, const std::vector<Descriptor>& queries,
+                      const std::vector<Descriptor>& refs, double budget_s, std::size_t min_queries,
+                      const std::function<Descriptor(std::size_t)>& query_at) {
+  std::vector<double> row(refs.size());
+  double sum_per_pair = 0;
+  std::size_t timed = 0;
+  const auto start = Clock::now();
+  for (const std::size_t q : spread_order(queries.size())) {
+    const Descriptor query = query_at(q);
+    const auto t0 = Clock::now();
+    technique.match_one(query, refs, row.data());
+    sum_per_pair += seconds_since(t0) / static_cast<double>(refs.size());
+    ++timed;
+    if (timed >= min_queries && seconds_since(start) > budget_s) break;
+  }
+  return sum_per_pair / static_cast<double>(timed);
+}
+
+std::string depth_name(int depth) {
+  switch (depth) {
+    case CV_8U: return "uint8";
+    case CV_32F: return "float32";
+    case CV_64F: return "float64";
+    default: return "cv-depth-" + std::to_string(depth);
+  }
+}
+
+}  // namespace
+
+int resolve_threads(int threads) {
+  if (threads > 0) return threads;
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+void parallel_for_index(std::size_t n, int threads, const std::function<void(std::size_t)>& fn) {
+  const auto workers = static_cast<std::size_t>(std::max(1, threads));
+  if (workers == 1 || n <= 1) {
+    for (std::size_t i = 0; i < n; ++i) fn(i);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr first_error;
+  std::mutex error_mutex;
+  auto work = [&] {
+    for (std::size_t i = next++; i < n && !failed; i = next++) {
+      try {
+        fn(i);
+      } catch (...) {
+        std::lock_guard lock(error_mutex);
+        if (!first_error) first_error = std::current_exception();
+        failed = true;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < std::min(workers, n); ++t) pool.emplace_back(work);
+  work();
+  for (auto& thread : pool) thread.join();
+  if (first_error) std::rethrow_exception(first_error);
+}
+
+ScopedLibraryThreads::ScopedLibraryThreads(int opencv_threads, int blas_threads)
+    : saved_opencv_(cv::getNumThreads()), saved_blas_(openblas_get_num_threads()) {
+  cv::setNumThreads(opencv_threads);
+  openblas_set_num_threads(blas_threads);
+}
+
+ScopedLibraryThreads::~ScopedLibraryThreads() {
+  cv::setNumThreads(saved_opencv_);
+  openblas_set_num_threads(saved_blas_);
+}
+
+void ImageTechnique::match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
+                               ScoreMatrix& out, int threads) const {
+  ScopedLibraryThreads single(1, 1);  // the queries are already spread over our threads
+  parallel_for_index(queries.size(), threads, [&](std::size_t q) { match_one(queries[q], refs, out.row(q)); });
+}
+
+DescriptorInfo ImageTechnique::describe(const Descriptor& descriptor) const {
+  DescriptorInfo info;
+  info.dims = descriptor.values.total() * static_cast<std::size_t>(descriptor.values.channels());
+  info.bytes = descriptor.values.total() * descriptor.values.elemSize();
+  info.dtype = depth_name(descriptor.values.depth());
+  if (!descriptor.weights.empty()) {
+    info.bytes += descriptor.weights.total() * descriptor.weights.elemSize();
+    info.note = std::to_string(descriptor.values.rows) + " x " + std::to_string(descriptor.values.cols) + " + " +
+                std::to_string(descriptor.weights.total()) + " weights";
+  }
+  return info;
+}
+
+Descriptor ImageTechnique::to_float64(const Descriptor&) const { return {}; }
+
+TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContext& context) {
+  if (!dataset.has_images())
+    throw Error(dataset.root.string() + ": technique '" + name() + "' needs the query/ and ref/ images, found none");
+  const int threads = resolve_threads(context.threads);
+  const std::size_t num_queries = dataset.query_images.size();
+  const std::size_t num_refs = dataset.ref_images.size();
+  const std::size_t total = num_queries + num_refs;
+  auto path_of = [&](std::size_t i) -> const std::filesystem::path& {
+    return i < num_queries ? dataset.query_images[i] : dataset.ref_images[i - num_queries];
+  };
+
+  // Decode and encode, chunk by chunk, each image on one thread with the libraries single-threaded, so
+  // that the per-image encode timer is the paper's single-thread t_e.
+  std::vector<Descriptor> descriptors(total);
+  std::vector<double> decode_s(total), encode_s(total);
+  double encode_wall_s = 0;
+  {
+    ScopedLibraryThreads single(1, 1);
+    std::vector<cv::Mat> images;
+    for (std::size_t begin = 0; begin < total; begin += kChunk) {
+      const std::size_t count = std::min(kChunk, total - begin);
+      images.assign(count, cv::Mat());
+      parallel_for_index(count, threads, [&](std::size_t k) {
+        const auto t0 = Clock::now();
+        images[k] = read_image_bgr(path_of(begin + k));
+        decode_s[begin + k] = seconds_since(t0);
+      });
+      const auto wall0 = Clock::now();
+      parallel_for_index(count, threads, [&](std::size_t k) {
+        const auto t0 = Clock::now();
+        descriptors[begin + k] = encode(images[k]);
+        encode_s[begin + k] = seconds_since(t0);
+        images[k].release();
+      });
+      encode_wall_s += seconds_since(wall0);
+      if (context.show_progress)
+        std::fprintf(stderr, "%s: encoded %zu/%zu images\n", name().c_str(), begin + count, total);
+    }
+  }
+  std::vector<Descriptor> queries(std::make_move_iterator(descriptors.begin()),
+                                  std::make_move_iterator(descriptors.begin() + static_cast<long>(num_queries)));
+  std::vector<Descriptor> refs(std::make_move_iterator(descriptors.begin() + static_cast<long>(num_queries)),
+                               std::make_move_iterator(descriptors.end()));
+  descriptors.clear();
+
+  TechniqueOutput output;
+  output.scores = ScoreMatrix(num_queries, num_refs);
+  const auto match0 = Clock::now();
+  match_all(queries, refs, output.scores, threads);
+  output.timing.match_wall_s = seconds_since(match0);
+  if (context.show_progress)
+    std::fprintf(stderr, "%s: matched %zu x %zu in %.3f s\n", name().c_str(), num_queries, num_refs,
+                 *output.timing.match_wall_s);
+
+  {
+    ScopedLibraryThreads single(1, 1);
+    output.timing.match_s_per_pair =
+        time_match_one(*this, queries, refs, kMatchTimingBudgetS, kMatchTimingMinQueries,
+                       [&](std::size_t q) { return queries[q]; });
+    if (!to_float64(queries.front()).values.empty()) {
+      std::vector<Descriptor> refs64;
+      refs64.reserve(refs.size());
+      for (const auto& ref : refs) refs64.push_back(to_float64(ref));
+      output.timing.match_s_per_pair_float64 =
+          time_match_one(*this, queries, refs64, kMatchTimingBudgetFloat64S, kMatchTimingMinQueriesFloat64,
+                         [&](std::size_t q) { return to_float64(queries[q]); });
+    }
+  }
+
+  const double query_encode_sum = std::accumulate(encode_s.begin(), encode_s.begin() + static_cast<long>(num_queries), 0.0);
+  output.timing.encode_s_per_image = query_encode_sum / static_cast<double>(num_queries);
+  output.timing.decode_s_per_image = std::accumulate(decode_s.begin(), decode_s.end(), 0.0) / static_cast<double>(total);
+  output.timing.encode_wall_s = encode_wall_s;
+  output.timing.source = "measured";
+  output.descriptor = describe(queries.front());
+  return output;
+}
+
+}  // namespace vprbench
