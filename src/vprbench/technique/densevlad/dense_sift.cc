@@ -1,0 +1,147 @@
+#include "vprbench/technique/densevlad/dense_sift.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include <opencv2/imgproc.hpp>
+
+extern "C" {
+#include <vl/dsift.h>
+}
+
+#include "vprbench/core/error.h"
+
+namespace vprbench::densevlad {
+
+void DenseSiftOptions::check(const std::string& context) const {
+  if (bin_sizes.empty()) throw Error(context + ": at least one SIFT bin size is needed");
+  for (const int size : bin_sizes)
+    if (size < 1 || size > 64) throw Error(context + ": SIFT bin size " + std::to_string(size) + " is outside 1..64");
+  if (step < 1 || step > 64) throw Error(context + ": grid step " + std::to_string(step) + " is outside 1..64");
+  if (image_width < 16 || image_height < 16 || image_width > 8192 || image_height > 8192)
+    throw Error(context + ": image size " + std::to_string(image_width) + "x" + std::to_string(image_height) +
+                " is outside 16..8192");
+  const int largest = *std::max_element(bin_sizes.begin(), bin_sizes.end());
+  // The largest descriptor (4 bins) plus the vl_phow offset of the smallest scale must fit in the image.
+  const int smallest = *std::min_element(bin_sizes.begin(), bin_sizes.end());
+  const int offset = static_cast<int>(std::floor(1.5 * (largest - smallest)));
+  if (offset + 3 * smallest + 1 > std::min(image_width, image_height) || 3 * largest + 1 > std::min(image_width, image_height))
+    throw Error(context + ": SIFT bin size " + std::to_string(largest) + " does not fit a " +
+                std::to_string(image_width) + "x" + std::to_string(image_height) + " image");
+}
+
+std::vector<int> parse_bin_sizes(const std::string& text, const std::string& context) {
+  std::vector<int> sizes;
+  std::stringstream parts(text);
+  std::string part;
+  while (std::getline(parts, part, '/')) {
+    int value = 0;
+    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
+    if (part.empty() || ec != std::errc() || end != part.data() + part.size())
+      throw Error(context + ": SIFT bin sizes must look like 4/6/8/10, got '" + text + "'");
+    sizes.push_back(value);
+  }
+  if (sizes.empty()) throw Error(context + ": SIFT bin sizes must look like 4/6/8/10, got '" + text + "'");
+  return sizes;
+}
+
+std::string format_bin_sizes(const std::vector<int>& sizes) {
+  std::string out;
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    if (i > 0) out += '/';
+    out += std::to_string(sizes[i]);
+  }
+  return out;
+}
+
+cv::Mat prepare_grey_image(const cv::Mat& image, const DenseSiftOptions& options) {
+  if (image.empty() || image.depth() != CV_8U) throw Error("densevlad: expected a non-empty 8-bit image");
+  cv::Mat grey;
+  if (image.channels() == 3) {
+    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  } else if (image.channels() == 1) {
+    grey = image;
+  } else {
+    throw Error("densevlad: expected a grey or BGR image, got " + std::to_string(image.channels()) + " channels");
+  }
+  cv::Mat resized;
+  cv::resize(grey, resized, cv::Size(options.image_width, options.image_height), 0, 0, cv::INTER_LINEAR);
+  cv::Mat out;
+  resized.convertTo(out, CV_32F, 1.0 / 255.0);
+  return out;
+}
+
+namespace {
+
+struct DsiftDeleter {
+  void operator()(VlDsiftFilter* filter) const { vl_dsift_delete(filter); }
+};
+
+// RootSIFT: L1-normalise, then take square roots, so that the dot product of two descriptors is their
+// Hellinger kernel. SIFT values are non-negative, so no sign is needed.
+void root_sift_in_place(float* descriptor, int size) {
+  double l1 = 0;
+  for (int i = 0; i < size; ++i) l1 += descriptor[i];
+  if (l1 <= 0) return;
+  for (int i = 0; i < size; ++i) descriptor[i] = static_cast<float>(std::sqrt(descriptor[i] / l1));
+}
+
+}  // namespace
+
+cv::Mat dense_sift_one_scale(const cv::Mat& grey, int bin_size, int max_bin_size, const DenseSiftOptions& options) {
+  CV_Assert(grey.type() == CV_32F && grey.isContinuous());
+  // vl_phow smooths each scale so that the sampling matches the bin size.
+  const double sigma = std::sqrt(std::max(0.0, std::pow(bin_size / options.magnif, 2) - 0.25));
+  cv::Mat smoothed;
+  if (sigma > 0) {
+    cv::GaussianBlur(grey, smoothed, cv::Size(0, 0), sigma, sigma, cv::BORDER_REPLICATE);
+  } else {
+    smoothed = grey;
+  }
+  if (!smoothed.isContinuous()) smoothed = smoothed.clone();
+
+  std::unique_ptr<VlDsiftFilter, DsiftDeleter> filter(vl_dsift_new(grey.cols, grey.rows));
+  if (!filter) throw Error("densevlad: out of memory creating the dense SIFT filter");
+  VlDsiftDescriptorGeometry geometry;
+  geometry.numBinT = 8;
+  geometry.numBinX = 4;
+  geometry.numBinY = 4;
+  geometry.binSizeX = bin_size;
+  geometry.binSizeY = bin_size;
+  vl_dsift_set_geometry(filter.get(), &geometry);
+  vl_dsift_set_steps(filter.get(), options.step, options.step);
+  // vl_phow's offset (0-based): centres of every scale coincide with those of the largest one.
+  const int offset = static_cast<int>(std::floor(1.5 * (max_bin_size - bin_size)));
+  vl_dsift_set_bounds(filter.get(), offset, offset, grey.cols - 1, grey.rows - 1);
+  vl_dsift_set_flat_window(filter.get(), true);
+  vl_dsift_set_window_size(filter.get(), options.window_size);
+
+  vl_dsift_process(filter.get(), smoothed.ptr<float>());
+  const int count = vl_dsift_get_keypoint_num(filter.get());
+  const int size = vl_dsift_get_descriptor_size(filter.get());
+  const VlDsiftKeypoint* keypoints = vl_dsift_get_keypoints(filter.get());
+  const float* descriptors = vl_dsift_get_descriptors(filter.get());
+
+  cv::Mat out(count, size, CV_32F);
+  int kept = 0;
+  for (int i = 0; i < count; ++i) {
+    // Flat patches have no meaningful orientation histogram; vl_phow zeroes them, we drop them so that
+    // they do not add -c_k residuals to the VLAD vector.
+    if (keypoints[i].norm < options.contrast_threshold) continue;
+    float* row = out.ptr<float>(kept++);
+    std::copy(descriptors + static_cast<std::size_t>(i) * size, descriptors + static_cast<std::size_t>(i + 1) * size, row);
+    if (options.root_sift) root_sift_in_place(row, size);
+  }
+  return out.rowRange(0, kept).clone();
+}
+
+void for_each_dense_sift_scale(const cv::Mat& grey, const DenseSiftOptions& options,
+                               const std::function<void(const cv::Mat& descriptors)>& sink) {
+  const int largest = *std::max_element(options.bin_sizes.begin(), options.bin_sizes.end());
+  for (const int size : options.bin_sizes) sink(dense_sift_one_scale(grey, size, largest, options));
+}
+
+}  // namespace vprbench::densevlad

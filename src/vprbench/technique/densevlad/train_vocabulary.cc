@@ -1,0 +1,196 @@
+#include "vprbench/technique/densevlad/train_vocabulary.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <numeric>
+#include <random>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+extern "C" {
+#include <vl/generic.h>
+#include <vl/kmeans.h>
+#include <vl/random.h>
+}
+
+#include "vprbench/core/error.h"
+#include "vprbench/core/version.h"
+#include "vprbench/dataset/dataset.h"
+#include "vprbench/io/image_io.h"
+#include "vprbench/technique/densevlad/densevlad.h"
+
+namespace vprbench::densevlad {
+
+void TrainVocabularyOptions::check() const {
+  if (datasets.empty()) throw Error("train-vocabulary: give at least one --dataset");
+  if (words < 2 || words > 65536) throw Error("train-vocabulary: --words must be in 2..65536, got " + std::to_string(words));
+  if (dims < 0) throw Error("train-vocabulary: --dims must be >= 0 (0 = no whitening), got " + std::to_string(dims));
+  if (max_descriptors < words)
+    throw Error("train-vocabulary: --max-descriptors (" + std::to_string(max_descriptors) +
+                ") must be at least --words (" + std::to_string(words) + ")");
+  if (kmeans_iterations < 1) throw Error("train-vocabulary: k-means needs at least one iteration");
+  sift.check("train-vocabulary");
+}
+
+std::vector<std::filesystem::path> training_images(const std::vector<std::filesystem::path>& datasets) {
+  std::vector<std::filesystem::path> images;
+  for (const auto& dir : datasets) {
+    if (!std::filesystem::is_directory(dir)) throw Error(dir.string() + ": not a folder");
+    std::size_t found = 0;
+    for (const char* part : {"query", "ref"}) {
+      const auto folder = dir / part;
+      if (!std::filesystem::is_directory(folder)) continue;
+      const auto listed = list_images_by_index(folder);
+      images.insert(images.end(), listed.begin(), listed.end());
+      found += listed.size();
+    }
+    if (found == 0) throw Error(dir.string() + ": no images in query/ or ref/ to train a vocabulary on");
+  }
+  return images;
+}
+
+namespace {
+
+// Runs work(i) for i in [0, n) on `threads` threads; the first exception is rethrown after all stop.
+template <typename Work>
+void parallel_for(std::size_t n, int threads, Work work) {
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t count = std::min<std::size_t>(n, threads > 0 ? static_cast<unsigned>(threads) : hw);
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto worker = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < n;) {
+      try {
+        work(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next = n;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < count; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& thread : pool) thread.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+void progress(bool show, const char* stage, std::size_t done, std::size_t total) {
+  if (show && (done == total || done % 20 == 0)) std::fprintf(stderr, "\r%s: %zu/%zu images", stage, done, total);
+  if (show && done == total) std::fprintf(stderr, "\n");
+}
+
+// Up to `count` rows of `descriptors`, chosen without replacement by `rng`.
+cv::Mat sample_rows(const cv::Mat& descriptors, std::size_t count, std::mt19937& rng) {
+  if (static_cast<std::size_t>(descriptors.rows) <= count) return descriptors.clone();
+  std::vector<int> order(descriptors.rows);
+  std::iota(order.begin(), order.end(), 0);
+  // Partial Fisher-Yates with our own index arithmetic, so the pick does not depend on the standard
+  // library's shuffle.
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t j = i + rng() % (order.size() - i);
+    std::swap(order[i], order[j]);
+  }
+  cv::Mat out(static_cast<int>(count), descriptors.cols, CV_32F);
+  for (std::size_t i = 0; i < count; ++i) descriptors.row(order[i]).copyTo(out.row(static_cast<int>(i)));
+  return out;
+}
+
+struct KMeansDeleter {
+  void operator()(VlKMeans* k) const { vl_kmeans_delete(k); }
+};
+
+cv::Mat run_kmeans(const cv::Mat& data, int words, int iterations, std::uint32_t seed, double* energy) {
+  std::unique_ptr<VlKMeans, KMeansDeleter> kmeans(vl_kmeans_new(VL_TYPE_FLOAT, VlDistanceL2));
+  vl_kmeans_set_algorithm(kmeans.get(), VlKMeansElkan);
+  vl_kmeans_set_initialization(kmeans.get(), VlKMeansPlusPlus);
+  vl_kmeans_set_max_num_iterations(kmeans.get(), iterations);
+  vl_kmeans_set_num_repetitions(kmeans.get(), 1);
+  vl_kmeans_set_verbosity(kmeans.get(), 0);
+  // k-means++ draws from vlfeat's per-thread generator: seed it here, in the thread that clusters.
+  vl_rand_seed(vl_get_rand(), seed);
+  *energy = vl_kmeans_cluster(kmeans.get(), data.ptr<float>(), static_cast<vl_size>(data.cols),
+                              static_cast<vl_size>(data.rows), static_cast<vl_size>(words));
+  const float* centers = static_cast<const float*>(vl_kmeans_get_centers(kmeans.get()));
+  return cv::Mat(words, data.cols, CV_32F, const_cast<float*>(centers)).clone();
+}
+
+}  // namespace
+
+TrainVocabularyResult train_vocabulary(const TrainVocabularyOptions& options) {
+  options.check();
+  const auto images = training_images(options.datasets);
+  const std::size_t n = images.size();
+  TrainVocabularyResult result;
+  result.images = n;
+
+  // 1. Sample dense SIFT evenly: the same share from every image and from every scale of it.
+  const std::size_t per_scale =
+      std::max<std::size_t>(1, static_cast<std::size_t>(options.max_descriptors) / (n * options.sift.bin_sizes.size()));
+  std::vector<cv::Mat> samples(n);
+  std::atomic<std::size_t> done{0};
+  parallel_for(n, options.threads, [&](std::size_t i) {
+    const cv::Mat grey = prepare_grey_image(read_image_bgr(images[i]), options.sift);
+    std::mt19937 rng(options.seed * 1000003u + static_cast<std::uint32_t>(i));
+    std::vector<cv::Mat> parts;
+    for_each_dense_sift_scale(grey, options.sift, [&](const cv::Mat& d) { parts.push_back(sample_rows(d, per_scale, rng)); });
+    cv::vconcat(parts, samples[i]);
+    progress(options.show_progress, "train-vocabulary: sampling dense SIFT", ++done, n);
+  });
+  cv::Mat all;
+  cv::vconcat(samples, all);
+  samples.clear();
+  if (all.rows < options.words)
+    throw Error("train-vocabulary: only " + std::to_string(all.rows) + " dense SIFT descriptors in the images, fewer than --words " +
+                std::to_string(options.words));
+  result.descriptors_sampled = static_cast<std::size_t>(all.rows);
+
+  // 2. The visual words.
+  if (options.show_progress)
+    std::fprintf(stderr, "train-vocabulary: k-means, %d words on %d descriptors\n", options.words, all.rows);
+  DenseVladModel& model = result.model;
+  model.sift = options.sift;
+  model.centroids = run_kmeans(all, options.words, options.kmeans_iterations, options.seed, &result.kmeans_energy);
+  all.release();
+
+  // 3. PCA-whitening of the training images' VLAD vectors.
+  int kept_dims = 0;
+  if (options.dims > 0) {
+    cv::Mat vlads(static_cast<int>(n), model.vlad_dims(), CV_32F);
+    done = 0;
+    parallel_for(n, options.threads, [&](std::size_t i) {
+      image_vlad(read_image_bgr(images[i]), model, model.sift).copyTo(vlads.row(static_cast<int>(i)));
+      progress(options.show_progress, "train-vocabulary: VLAD for the whitening", ++done, n);
+    });
+    if (n < 2) throw Error("train-vocabulary: PCA-whitening needs at least 2 images, got " + std::to_string(n) +
+                           " (use --dims 0 to skip it)");
+    PcaFitResult fit = fit_pca_whitening(vlads, options.dims);
+    model.whitening = std::move(fit.whitening);
+    kept_dims = model.whitening.output_dims();
+    if (!fit.note.empty()) result.notes.push_back("PCA-whitening " + fit.note);
+  }
+
+  nlohmann::json provenance = {
+      {"tool", std::string("vprbench ") + kVersion},
+      {"datasets", nlohmann::json::array()},
+      {"images", n},
+      {"descriptors_sampled", result.descriptors_sampled},
+      {"words", options.words},
+      {"dims_asked", options.dims},
+      {"dims_kept", kept_dims},
+      {"seed", options.seed},
+      {"kmeans", "vlfeat Elkan, k-means++ init, " + std::to_string(options.kmeans_iterations) + " iterations max"},
+      {"kmeans_energy", result.kmeans_energy},
+  };
+  for (const auto& d : options.datasets) provenance["datasets"].push_back(d.string());
+  model.provenance = provenance.dump();
+  return result;
+}
+
+}  // namespace vprbench::densevlad
