@@ -9,13 +9,28 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# ccache, when installed, shares object files between build folders (its base_dir makes paths relative).
+find_program(VPRBENCH_CCACHE ccache)
+if(VPRBENCH_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${VPRBENCH_CCACHE})
+endif()
+
 option(VPRBENCH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(VPRBENCH_BUILD_TESTS "Build the test suite" ON)
 option(VPRBENCH_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(VPRBENCH_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; instruments everything)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(VPRBENCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(VPRBENCH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "VPRBENCH_FUZZ=ON needs clang: CXX=clang++-14 cmake ... (see fuzz/README.md)")
+  endif()
+  # Coverage feedback for libFuzzer reaches into the library; sanitizer reports abort so they count as crashes.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
