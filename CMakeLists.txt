@@ -59,6 +59,7 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 target_link_libraries(vprbench_lib PUBLIC PkgConfig::PLPLOT)
 
 file(GLOB VPRBENCH_CLI_SOURCES CONFIGURE_DEPENDS src/vprbench/cli/*.cc)
+list(FILTER VPRBENCH_CLI_SOURCES EXCLUDE REGEX "_test\\.cc$")
 add_executable(vprbench ${VPRBENCH_CLI_SOURCES})
 target_link_libraries(vprbench PRIVATE vprbench_lib CLI11::CLI11)
 set_target_properties(vprbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
