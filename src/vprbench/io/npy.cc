@@ -5,8 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <numeric>
-#include <sstream>
+#include <limits>
 
 #include "vprbench/core/error.h"
 #include "vprbench/io/atomic_file.h"
@@ -18,102 +17,158 @@ namespace {
 
 [[noreturn]] void fail(const std::string& name, const std::string& problem) { throw Error(name + ": " + problem); }
 
-// The header is a Python dict literal: {'descr': '<f8', 'fortran_order': False, 'shape': (3, 4), }
+// Keeps error messages on one line whatever bytes a hostile header holds.
+std::string printable(std::string_view text, std::size_t max_len = 60) {
+  std::string out;
+  for (const char c : text.substr(0, max_len)) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u < 0x7f) {
+      out.push_back(c);
+    } else {
+      static const char* kHex = "0123456789abcdef";
+      out += "\\x";
+      out.push_back(kHex[u >> 4]);
+      out.push_back(kHex[u & 15]);
+    }
+  }
+  if (text.size() > max_len) out += "...";
+  return out;
+}
+
+// The header is a Python dict literal, e.g. {'descr': '<f8', 'fortran_order': False, 'shape': (3, 4), }.
+// numpy reads it with ast.literal_eval; this is a strict parser of the subset numpy writes (Python 2 numpy
+// wrote shape entries as longs, "3L").
 struct Header {
   std::string descr;
   bool fortran_order = false;
   std::vector<std::size_t> shape;
 };
 
-std::string dict_value(const std::string& header, const std::string& key, const std::string& name) {
-  const std::string quoted1 = "'" + key + "'", quoted2 = "\"" + key + "\"";
-  auto pos = header.find(quoted1);
-  if (pos == std::string::npos) pos = header.find(quoted2);
-  if (pos == std::string::npos) fail(name, "malformed npy header: no '" + key + "' entry");
-  pos = header.find(':', pos);
-  if (pos == std::string::npos) fail(name, "malformed npy header: no value for '" + key + "'");
-  ++pos;
-  while (pos < header.size() && header[pos] == ' ') ++pos;
-  if (pos >= header.size()) fail(name, "malformed npy header: no value for '" + key + "'");
-  const char open = header[pos];
-  if (open == '\'' || open == '"') {
-    const auto close = header.find(open, pos + 1);
-    if (close == std::string::npos) fail(name, "malformed npy header: unterminated string for '" + key + "'");
-    return header.substr(pos + 1, close - pos - 1);
-  }
-  if (open == '(') {
-    const auto close = header.find(')', pos);
-    if (close == std::string::npos) fail(name, "malformed npy header: unterminated shape tuple");
-    return header.substr(pos + 1, close - pos - 1);
-  }
-  auto end = header.find_first_of(",}", pos);
-  if (end == std::string::npos) fail(name, "malformed npy header: unterminated value for '" + key + "'");
-  std::string value = header.substr(pos, end - pos);
-  while (!value.empty() && value.back() == ' ') value.pop_back();
-  return value;
-}
+class HeaderParser {
+ public:
+  HeaderParser(std::string_view text, const std::string& name) : text_(text), name_(name) {}
 
-Header parse_header(const std::string& text, const std::string& name) {
-  Header header;
-  header.descr = dict_value(text, "descr", name);
-  const std::string fortran = dict_value(text, "fortran_order", name);
-  if (fortran == "True") header.fortran_order = true;
-  else if (fortran != "False") fail(name, "malformed npy header: fortran_order is '" + fortran + "'");
-  std::stringstream dims(dict_value(text, "shape", name));
-  std::string dim;
-  while (std::getline(dims, dim, ',')) {
-    const auto first = dim.find_first_not_of(' ');
-    if (first == std::string::npos) continue;
-    dim = dim.substr(first, dim.find_last_not_of(' ') - first + 1);
-    if (dim.empty() || dim.find_first_not_of("0123456789") != std::string::npos || dim.size() > 15)
-      fail(name, "malformed npy header: bad shape entry '" + dim + "'");
-    header.shape.push_back(std::stoull(dim));
+  Header parse() {
+    Header header;
+    bool seen_descr = false, seen_fortran = false, seen_shape = false;
+    expect('{');
+    while (true) {
+      skip_space();
+      if (peek() == '}') break;
+      const std::string key = string_literal();
+      expect(':');
+      skip_space();
+      if (key == "descr") {
+        if (peek() != '\'' && peek() != '"')
+          bad("'descr' is not a string (structured dtypes are not supported)");
+        header.descr = string_literal();
+        seen_descr = true;
+      } else if (key == "fortran_order") {
+        header.fortran_order = boolean();
+        seen_fortran = true;
+      } else if (key == "shape") {
+        header.shape = shape();
+        seen_shape = true;
+      } else {
+        bad("unexpected key '" + printable(key) + "'");
+      }
+      skip_space();
+      if (peek() == ',') {
+        ++pos_;
+        continue;
+      }
+      if (peek() != '}') bad("expected ',' or '}'");
+    }
+    ++pos_;
+    skip_space();
+    if (pos_ != text_.size()) bad("text after the closing '}'");
+    if (!seen_descr || !seen_fortran || !seen_shape)
+      bad(std::string("missing '") + (!seen_descr ? "descr" : !seen_fortran ? "fortran_order" : "shape") + "'");
+    return header;
   }
-  return header;
-}
 
-void set_dtype(NpyArray& array, const std::string& descr, const std::string& name) {
-  if (descr.size() < 2) fail(name, "unsupported dtype '" + descr + "'");
-  const char order = descr[0];
-  const char code = descr[1];
-  const std::string size_text = descr.substr(2);
-  array.descr = descr;
-  if (code == 'O') {
-    array.kind = NpyArray::Kind::kObject;
-    array.item_size = 8;
-    return;
+ private:
+  [[noreturn]] void bad(const std::string& problem) const {
+    fail(name_, "malformed npy header: " + problem + " (header: " + printable(text_) + ")");
   }
-  if (size_text.empty() || size_text.find_first_not_of("0123456789") != std::string::npos || size_text.size() > 3)
-    fail(name, "unsupported dtype '" + descr + "'");
-  array.item_size = std::stoul(size_text);
-  switch (code) {
-    case 'b': array.kind = NpyArray::Kind::kBool; break;
-    case 'i': array.kind = NpyArray::Kind::kInt; break;
-    case 'u': array.kind = NpyArray::Kind::kUInt; break;
-    case 'f': array.kind = NpyArray::Kind::kFloat; break;
-    default: fail(name, "unsupported dtype '" + descr + "' (only bool, integer, float and object arrays)");
+  char peek() const { return pos_ < text_.size() ? text_[pos_] : '\0'; }
+  void skip_space() {
+    while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\n' || text_[pos_] == '\t' || text_[pos_] == '\r'))
+      ++pos_;
   }
-  const bool valid_size = array.kind == NpyArray::Kind::kFloat
-                              ? (array.item_size == 4 || array.item_size == 8)
-                              : (array.item_size == 1 || array.item_size == 2 || array.item_size == 4 ||
-                                 array.item_size == 8);
-  if (!valid_size || (array.kind == NpyArray::Kind::kBool && array.item_size != 1))
-    fail(name, "unsupported dtype '" + descr + "'");
-  const bool big_endian = order == '>';
-  if (order != '<' && order != '>' && order != '|' && order != '=')
-    fail(name, "unsupported dtype '" + descr + "' (unknown byte order)");
-  if (big_endian != (std::endian::native == std::endian::big) && array.item_size > 1) array.descr[0] = '!';
-}
+  void expect(char c) {
+    skip_space();
+    if (peek() != c) bad(std::string("expected '") + c + "'");
+    ++pos_;
+  }
+  std::string string_literal() {
+    skip_space();
+    const char quote = peek();
+    if (quote != '\'' && quote != '"') bad("expected a quoted string");
+    const auto close = text_.find(quote, pos_ + 1);
+    if (close == std::string_view::npos) bad("unterminated string");
+    std::string value(text_.substr(pos_ + 1, close - pos_ - 1));
+    if (value.find('\\') != std::string::npos) bad("escapes in strings are not supported");
+    pos_ = close + 1;
+    return value;
+  }
+  bool boolean() {
+    if (text_.substr(pos_, 4) == "True") {
+      pos_ += 4;
+      return true;
+    }
+    if (text_.substr(pos_, 5) == "False") {
+      pos_ += 5;
+      return false;
+    }
+    bad("fortran_order is neither True nor False");
+  }
+  std::vector<std::size_t> shape() {
+    if (peek() != '(') bad("shape is not a tuple");
+    ++pos_;
+    std::vector<std::size_t> dims;
+    bool trailing_comma = false;
+    while (true) {
+      skip_space();
+      if (peek() == ')') break;
+      std::size_t value = 0;
+      const std::size_t start = pos_;
+      while (pos_ < text_.size() && text_[pos_] >= '0' && text_[pos_] <= '9') {
+        if (value > (std::numeric_limits<std::size_t>::max() - 9) / 10) bad("shape entry is too large");
+        value = value * 10 + static_cast<std::size_t>(text_[pos_] - '0');
+        ++pos_;
+      }
+      if (pos_ == start) bad("shape entry is not a non-negative integer");
+      if (peek() == 'L') ++pos_;
+      dims.push_back(value);
+      skip_space();
+      trailing_comma = peek() == ',';
+      if (trailing_comma) {
+        ++pos_;
+        continue;
+      }
+      if (peek() != ')') bad("expected ',' or ')' in shape");
+    }
+    ++pos_;
+    // "(3)" is not a tuple in Python; numpy always writes "(3,)".
+    if (dims.size() == 1 && !trailing_comma) bad("shape '(n)' is not a tuple");
+    return dims;
+  }
 
-void swap_bytes(std::vector<std::uint8_t>& data, std::size_t item_size) {
-  for (std::size_t i = 0; i + item_size <= data.size(); i += item_size)
-    std::reverse(data.begin() + static_cast<std::ptrdiff_t>(i), data.begin() + static_cast<std::ptrdiff_t>(i + item_size));
+  std::string_view text_;
+  const std::string& name_;
+  std::size_t pos_ = 0;
+};
+
+void swap_bytes(std::vector<std::uint8_t>& data, std::size_t unit) {
+  for (std::size_t i = 0; i + unit <= data.size(); i += unit)
+    std::reverse(data.begin() + static_cast<std::ptrdiff_t>(i), data.begin() + static_cast<std::ptrdiff_t>(i + unit));
 }
 
 // Fortran order -> C order, for any number of dimensions.
 std::vector<std::uint8_t> to_c_order(const std::vector<std::uint8_t>& data, const std::vector<std::size_t>& shape,
                                      std::size_t item_size) {
-  const std::size_t n = data.size() / item_size;
+  const std::size_t n = item_size == 0 ? 0 : data.size() / item_size;
   std::vector<std::uint8_t> out(data.size());
   std::vector<std::size_t> index(shape.size(), 0);
   for (std::size_t c = 0; c < n; ++c) {
@@ -132,7 +187,112 @@ std::vector<std::uint8_t> to_c_order(const std::vector<std::uint8_t>& data, cons
   return out;
 }
 
+// Number of elements, refusing shapes whose byte size would overflow.
+std::size_t checked_count(const std::vector<std::size_t>& shape, std::size_t item_size, const std::string& name) {
+  std::size_t count = 1;
+  for (auto d : shape) {
+    if (d != 0 && count > std::numeric_limits<std::size_t>::max() / 16 / d) fail(name, "npy shape is too large");
+    count *= d;
+  }
+  if (item_size != 0 && count > std::numeric_limits<std::size_t>::max() / 16 / item_size)
+    fail(name, "npy shape is too large");
+  return count;
+}
+
+std::size_t parse_size(std::string_view text) {
+  if (text.empty() || text.size() > 6 || text.find_first_not_of("0123456789") != std::string_view::npos) return 0;
+  std::size_t v = 0;
+  for (char c : text) v = v * 10 + static_cast<std::size_t>(c - '0');
+  return v;
+}
+
 }  // namespace
+
+NpyArray npy_array_of_dtype(const std::string& descr, const std::string& name) {
+  NpyArray array;
+  const auto unsupported = [&](const std::string& why) {
+    fail(name, "unsupported dtype '" + printable(descr) + "'" + (why.empty() ? "" : " (" + why + ")"));
+  };
+  if (descr.size() < 2) unsupported("");
+  const char order = descr[0];
+  if (order != '<' && order != '>' && order != '|' && order != '=') unsupported("unknown byte order");
+  const char code = descr[1];
+  const std::string_view size_text = std::string_view(descr).substr(2);
+  array.descr = descr;
+  if (code == 'O') {
+    if (!size_text.empty() && size_text != "8" && size_text != "4") unsupported("");  // O4: 32-bit Python 2
+    array.kind = NpyArray::Kind::kObject;
+    array.item_size = 8;
+    array.descr = "|O";
+    return array;
+  }
+  const std::size_t size = parse_size(size_text);
+  std::size_t swap_unit = size;  // the unit whose bytes a foreign byte order reverses
+  switch (code) {
+    case 'b':
+      array.kind = NpyArray::Kind::kBool;
+      if (size != 1) unsupported("");
+      break;
+    case 'i':
+    case 'u':
+      array.kind = code == 'i' ? NpyArray::Kind::kInt : NpyArray::Kind::kUInt;
+      if (size != 1 && size != 2 && size != 4 && size != 8) unsupported("");
+      break;
+    case 'f':
+      array.kind = NpyArray::Kind::kFloat;
+      if (size != 4 && size != 8) unsupported("only float32 and float64");
+      break;
+    case 'c':
+      array.kind = NpyArray::Kind::kComplex;
+      if (size != 8 && size != 16) unsupported("only complex64 and complex128");
+      swap_unit = size / 2;
+      break;
+    case 'S':
+      array.kind = NpyArray::Kind::kString;
+      if (size == 0) unsupported("");
+      swap_unit = 1;
+      break;
+    case 'U':
+      // numpy counts characters (UCS-4) in the descr, bytes in the item size.
+      array.kind = NpyArray::Kind::kString;
+      if (size == 0) unsupported("");
+      array.item_size = size * 4;
+      swap_unit = 4;
+      break;
+    default:
+      unsupported("only bool, integer, float, complex, string and object arrays");
+  }
+  if (code != 'U') array.item_size = size;
+  // Normalise the byte order to what set_npy_payload leaves in memory (host order).
+  const char host = std::endian::native == std::endian::little ? '<' : '>';
+  if (swap_unit == 1) array.descr[0] = '|';
+  else if (order == '|') unsupported("byte order '|' on a multi-byte type");
+  else if (order == '=') array.descr[0] = host;
+  // A foreign order is remembered by the caller through descr until set_npy_payload swaps.
+  return array;
+}
+
+void set_npy_payload(NpyArray& array, std::vector<std::size_t> shape, bool fortran_order,
+                     std::vector<std::uint8_t> raw, const std::string& name) {
+  if (array.kind == NpyArray::Kind::kObject) fail(name, "object array given raw bytes");
+  const std::size_t count = checked_count(shape, array.item_size, name);
+  const std::size_t needed = count * array.item_size;
+  if (raw.size() < needed)
+    fail(name, "truncated npy data: " + std::to_string(raw.size()) + " bytes, shape needs " + std::to_string(needed));
+  raw.resize(needed);
+  const char host = std::endian::native == std::endian::little ? '<' : '>';
+  if ((array.descr[0] == '<' || array.descr[0] == '>') && array.descr[0] != host) {
+    const std::size_t unit = array.kind == NpyArray::Kind::kComplex ? array.item_size / 2
+                             : array.kind == NpyArray::Kind::kString ? 4
+                                                                      : array.item_size;
+    swap_bytes(raw, unit);
+    array.descr[0] = host;
+  }
+  if (fortran_order && shape.size() > 1) raw = to_c_order(raw, shape, array.item_size);
+  array.shape = std::move(shape);
+  array.fortran_order = false;  // `data` is always C order
+  array.data = std::move(raw);
+}
 
 std::size_t NpyArray::size() const {
   std::size_t n = 1;
@@ -142,6 +302,8 @@ std::size_t NpyArray::size() const {
 
 double NpyArray::as_double(std::size_t i) const {
   if (!is_numeric()) throw Error("array of dtype '" + descr + "' is not numeric");
+  if (i >= size() || (i + 1) * item_size > data.size())
+    throw Error("array index " + std::to_string(i) + " is out of range (" + std::to_string(size()) + " elements)");
   const std::uint8_t* p = data.data() + i * item_size;
   switch (kind) {
     case Kind::kBool: return *p ? 1.0 : 0.0;
@@ -168,18 +330,22 @@ double NpyArray::as_double(std::size_t i) const {
 }
 
 std::int64_t NpyArray::as_int64(std::size_t i) const {
-  if (kind == Kind::kInt && item_size == 8) {
-    std::int64_t v;
-    std::memcpy(&v, data.data() + i * 8, 8);
-    return v;
-  }
-  if (kind == Kind::kUInt && item_size == 8) {
+  if ((kind == Kind::kInt || kind == Kind::kUInt) && item_size == 8) {
+    if (i >= size() || (i + 1) * 8 > data.size())
+      throw Error("array index " + std::to_string(i) + " is out of range (" + std::to_string(size()) + " elements)");
+    if (kind == Kind::kInt) {
+      std::int64_t v;
+      std::memcpy(&v, data.data() + i * 8, 8);
+      return v;
+    }
     std::uint64_t v;
     std::memcpy(&v, data.data() + i * 8, 8);
-    if (v > static_cast<std::uint64_t>(INT64_MAX)) throw Error("integer value too large");
+    if (v > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
+      throw Error("integer value " + std::to_string(v) + " is too large");
     return static_cast<std::int64_t>(v);
   }
   const double v = as_double(i);
+  // Exact only up to 2^53: VPR-Bench's float64 index arrays are far below that.
   if (!std::isfinite(v) || v != std::floor(v) || std::fabs(v) > 9.007199254740992e15)
     throw Error("array value " + std::to_string(v) + " is not an integer");
   return static_cast<std::int64_t>(v);
@@ -199,11 +365,12 @@ std::vector<float> NpyArray::to_floats() const {
 
 NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& name, bool allow_objects) {
   static const std::uint8_t kMagic[6] = {0x93, 'N', 'U', 'M', 'P', 'Y'};
-  if (bytes.size() < 10 || std::memcmp(bytes.data(), kMagic, 6) != 0) fail(name, "not an npy file (bad magic)");
+  if (bytes.size() < 6 || std::memcmp(bytes.data(), kMagic, 6) != 0) fail(name, "not an npy file (bad magic)");
+  if (bytes.size() < 10) fail(name, "truncated npy header");
   const int major = bytes[6];
   std::size_t header_len = 0, offset = 0;
   if (major == 1) {
-    header_len = bytes[8] | (bytes[9] << 8);
+    header_len = static_cast<std::size_t>(bytes[8]) | (static_cast<std::size_t>(bytes[9]) << 8);
     offset = 10;
   } else if (major == 2 || major == 3) {
     if (bytes.size() < 12) fail(name, "truncated npy header");
@@ -211,74 +378,52 @@ NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& name,
                  (static_cast<std::size_t>(bytes[10]) << 16) | (static_cast<std::size_t>(bytes[11]) << 24);
     offset = 12;
   } else {
-    fail(name, "unsupported npy version " + std::to_string(major));
+    fail(name, "unsupported npy format version " + std::to_string(major) + "." + std::to_string(bytes[7]));
   }
-  if (bytes.size() - offset < header_len) fail(name, "truncated npy header");
-  const std::string header_text(reinterpret_cast<const char*>(bytes.data() + offset), header_len);
-  const Header header = parse_header(header_text, name);
+  if (bytes.size() - offset < header_len)
+    fail(name, "truncated npy header: it claims " + std::to_string(header_len) + " bytes, the file has " +
+                   std::to_string(bytes.size() - offset));
+  const std::string_view header_text(reinterpret_cast<const char*>(bytes.data() + offset), header_len);
+  const Header header = HeaderParser(header_text, name).parse();
   offset += header_len;
 
-  NpyArray array;
-  set_dtype(array, header.descr, name);
-  array.shape = header.shape;
-  array.fortran_order = header.fortran_order;
+  NpyArray array = npy_array_of_dtype(header.descr, name);
   const auto payload = bytes.subspan(offset);
 
   if (array.kind == NpyArray::Kind::kObject) {
     if (!allow_objects) fail(name, "object array (pickled) where a plain numeric array was expected");
+    // numpy pickles the whole ndarray (numpy.core.multiarray._reconstruct + BUILD); its state lists the
+    // elements in C order whatever the memory layout, so the header's fortran_order changes nothing here.
     const auto value = unpickle(payload, name);
-    // numpy pickles an object array's elements as one list in C order (or Fortran order when flagged).
-    if (!value || value->type != PyValue::Type::kList) fail(name, "object array payload is not a list");
-    if (value->items.size() != array.size())
-      fail(name, "object array holds " + std::to_string(value->items.size()) + " items, shape says " +
-                     std::to_string(array.size()));
-    array.objects = value->items;
-    if (array.fortran_order && array.shape.size() > 1) {
-      std::vector<std::shared_ptr<PyValue>> c_order(array.objects.size());
-      std::vector<std::size_t> index(array.shape.size(), 0);
-      for (std::size_t c = 0; c < c_order.size(); ++c) {
-        std::size_t f = 0, stride = 1;
-        for (std::size_t d = 0; d < array.shape.size(); ++d) {
-          f += index[d] * stride;
-          stride *= array.shape[d];
-        }
-        c_order[c] = array.objects[f];
-        for (std::size_t d = array.shape.size(); d-- > 0;) {
-          if (++index[d] < array.shape[d]) break;
-          index[d] = 0;
-        }
-      }
-      array.objects = std::move(c_order);
-    }
+    if (!value || value->type != PyValue::Type::kArray || !value->array)
+      fail(name, "object array payload does not unpickle to a numpy array");
+    if (value->array->kind != NpyArray::Kind::kObject)
+      fail(name, "header says dtype object but the pickled array has dtype '" + value->array->descr + "'");
+    if (value->array->shape != header.shape)
+      fail(name, "pickled array's shape differs from the header's");
+    array.shape = header.shape;
+    array.objects = value->array->objects;
     return array;
   }
 
-  // Guard the multiplication against absurd shapes in a hostile header.
-  std::size_t count = 1;
-  for (auto d : array.shape) {
-    if (d != 0 && count > (SIZE_MAX / 16) / d) fail(name, "npy shape is too large");
-    count *= d;
-  }
+  const std::size_t count = checked_count(header.shape, array.item_size, name);
   const std::size_t needed = count * array.item_size;
   if (payload.size() < needed)
     fail(name, "truncated npy data: " + std::to_string(payload.size()) + " bytes, shape needs " +
                    std::to_string(needed));
-  array.data.assign(payload.begin(), payload.begin() + static_cast<std::ptrdiff_t>(needed));
-  if (array.descr[0] == '!') {
-    swap_bytes(array.data, array.item_size);
-    array.descr[0] = std::endian::native == std::endian::little ? '<' : '>';
-  }
-  if (array.fortran_order && array.shape.size() > 1) {
-    array.data = to_c_order(array.data, array.shape, array.item_size);
-    array.fortran_order = false;
-  }
+  set_npy_payload(array, header.shape, header.fortran_order,
+                  std::vector<std::uint8_t>(payload.begin(), payload.begin() + static_cast<std::ptrdiff_t>(needed)), name);
   return array;
 }
 
 NpyArray read_npy(const std::filesystem::path& file, bool allow_objects) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) fail(file.string(), "file does not exist");
+  if (std::filesystem::is_directory(file, ec)) fail(file.string(), "is a folder, not an npy file");
   std::ifstream in(file, std::ios::binary);
-  if (!in) fail(file.string(), std::filesystem::exists(file) ? "cannot open file" : "file does not exist");
+  if (!in) fail(file.string(), "cannot open file");
   std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) fail(file.string(), "read error");
   return parse_npy(bytes, file.string(), allow_objects);
 }
 
@@ -294,15 +439,19 @@ void write_npy_impl(const std::filesystem::path& file, const T* data, const std:
     count *= d;
   }
   if (shape.size() > 1) shape_text.resize(shape_text.size() - 2);  // (3,) keeps its comma for 1-d
+  else if (shape.size() == 1) shape_text.resize(shape_text.size() - 1);
   std::string header = std::string("{'descr': '") + descr + "', 'fortran_order': False, 'shape': (" + shape_text + "), }";
   // Pad so that magic + version + length + header is a multiple of 64, ending in '\n'.
   const std::size_t total = 10 + header.size() + 1;
   header.append((64 - total % 64) % 64, ' ');
   header.push_back('\n');
+  if (header.size() > 0xffff) throw Error(file.string() + ": npy header too long for format 1.0");
   std::string bytes("\x93NUMPY\x01\x00", 8);
   bytes.push_back(static_cast<char>(header.size() & 0xff));
   bytes.push_back(static_cast<char>(header.size() >> 8));
   bytes += header;
+  // NPY stores little-endian data here ('<' in descr).
+  static_assert(std::endian::native == std::endian::little, "write_npy assumes a little-endian host");
   bytes.append(reinterpret_cast<const char*>(data), count * sizeof(T));
   write_file_atomically(file, bytes);
 }

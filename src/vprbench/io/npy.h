@@ -41,6 +41,15 @@ NpyArray read_npy(const std::filesystem::path& file, bool allow_objects = true);
 // The same from bytes already in memory; `name` is used in error messages.
 NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& name, bool allow_objects = true);
 
+// Shared by read_npy and the unpickler (io/pickle.cc), which rebuilds arrays from numpy's pickled state.
+// An empty array of the numpy dtype `descr` ("<f8", ">u2", "|b1", "|O", "|S5", "<U3", "<c16"); throws
+// vprbench::Error "<name>: unsupported dtype ..." for anything else (structured, datetime, f2, f16).
+NpyArray npy_array_of_dtype(const std::string& descr, const std::string& name);
+// Sets `array.shape` and fills `array.data` from `raw` (exactly size() * item_size bytes, Fortran order when
+// `fortran_order`), converted to host byte order and C order. Not for object arrays. Throws on a size mismatch.
+void set_npy_payload(NpyArray& array, std::vector<std::size_t> shape, bool fortran_order,
+                     std::vector<std::uint8_t> raw, const std::string& name);
+
 // Writes a float32 / float64 C-order array as NPY v1.0, atomically (temporary name, then rename).
 void write_npy(const std::filesystem::path& file, const float* data, const std::vector<std::size_t>& shape);
 void write_npy(const std::filesystem::path& file, const double* data, const std::vector<std::size_t>& shape);
