@@ -1,5 +1,5 @@
-# Built only with clang:  CXX=clang++-14 cmake -S . -B build-fuzz -DVPRBENCH_FUZZ=ON
-option(VPRBENCH_FUZZ "Build libFuzzer targets" OFF)
+# libFuzzer targets (clang only). VPRBENCH_FUZZ is declared at the top level, which also instruments
+# vprbench_lib with -fsanitize=fuzzer-no-link,address,undefined. See fuzz/README.md.
 if(VPRBENCH_FUZZ)
   file(GLOB VPRBENCH_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cc)
   foreach(src ${VPRBENCH_FUZZ_SOURCES})
@@ -8,5 +8,6 @@ if(VPRBENCH_FUZZ)
     target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
     target_link_libraries(${name} PRIVATE vprbench_lib)
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
   endforeach()
 endif()

@@ -420,10 +420,13 @@ NpyArray read_npy(const std::filesystem::path& file, bool allow_objects) {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) fail(file.string(), "file does not exist");
   if (std::filesystem::is_directory(file, ec)) fail(file.string(), "is a folder, not an npy file");
-  std::ifstream in(file, std::ios::binary);
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
   if (!in) fail(file.string(), "cannot open file");
-  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) fail(file.string(), "read error");
+  const std::streamoff size = in.tellg();
+  if (size < 0) fail(file.string(), "cannot determine the file size");
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+  in.seekg(0);
+  if (!in.read(reinterpret_cast<char*>(bytes.data()), size)) fail(file.string(), "read error");
   return parse_npy(bytes, file.string(), allow_objects);
 }
 
