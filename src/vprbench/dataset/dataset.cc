@@ -77,7 +77,7 @@ Dataset load_dataset(const std::filesystem::path& dir, const DatasetLoadOptions&
                 (has_query_dir ? "ref/" : "query/") + " folder");
 
   dataset.num_refs = dataset.has_images() ? dataset.ref_images.size() : options.num_refs_hint;
-  const auto gt_file = find_ground_truth_file(dir);
+  const auto gt_file = find_ground_truth_file(dataset.root);
   dataset.ground_truth = load_ground_truth_file(gt_file, dataset.num_refs, &dataset.ground_truth_report);
   dataset.num_queries = dataset.ground_truth.num_queries();
   if (dataset.has_images() && dataset.query_images.size() != dataset.num_queries)
