@@ -1,6 +1,6 @@
 // scikit-learn as an independent oracle: random cases (several seeds, with ties and true negatives) are
 // written to a file, /usr/bin/python3 computes the reference figures with sklearn/numpy, and ours must
-// agree to 1e-12. Skips visibly when /usr/bin/python3 with scikit-learn is not installed.
+// agree to 1e-12 (and the vprbench PR / ROC curves point by point). Skips visibly when /usr/bin/python3 with scikit-learn is not installed.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -26,7 +26,7 @@ constexpr const char* kPython = "/usr/bin/python3";
 constexpr const char* kOracle = R"PY(
 import sys
 import numpy as np
-from sklearn.metrics import precision_recall_curve, auc, roc_auc_score, average_precision_score
+from sklearn.metrics import precision_recall_curve, roc_curve, auc, roc_auc_score, average_precision_score
 
 cases = {}
 for line in open(sys.argv[1]):
@@ -36,16 +36,19 @@ out = open(sys.argv[2], "w")
 for c, rows in sorted(cases.items()):
     s = np.array([r[0] for r in rows]); m = np.array([r[1] for r in rows]); h = np.array([r[2] for r in rows])
     def put(name, value):
-        out.write("%d\t%s\t%r\n" % (c, name, float(value)))
+        out.write("%d\t%s\t%s\n" % (c, name, " ".join(repr(float(v)) for v in np.atleast_1d(value))))
     put("numpy_sum", np.add.reduce(s))
     if m.sum() > 0:
-        p, r, _ = precision_recall_curve(m, s)
+        p, r, t = precision_recall_curve(m, s)
         put("vprbench_auc_pr", auc(r, p))
+        put("vprbench_pr_recall", r); put("vprbench_pr_precision", p); put("vprbench_pr_thresholds", t)
         p0 = p[-2]
         put("vprbench_ep", (p0 + (0 if p0 < 1 else r[min(np.argwhere(p == 1))][0])) / 2)
         put("standard_auc_pr", average_precision_score(m, s) * m.sum() / h.sum())
     if 0 < m.sum() < len(m):
         put("vprbench_auc_roc", roc_auc_score(m, s))
+        fpr, tpr, t = roc_curve(m, s)
+        put("vprbench_roc_fpr", fpr); put("vprbench_roc_tpr", tpr); put("vprbench_roc_thresholds", t)
     if 0 < h.sum() < len(h):
         # Standard ROC: positives = queries with a match, negatives = true negatives; a wrong top-1 on a
         # query with a match is never detected correctly, i.e. it scores below everything.
@@ -121,13 +124,28 @@ TEST(MetricsSklearn, AgreesWithScikitLearnOnRandomCases) {
     std::stringstream ss(line);
     unsigned seed;
     std::string name;
-    double expected;
-    ss >> seed >> name >> expected;
+    ss >> seed >> name;
+    std::vector<double> values;
+    for (double v; ss >> v;) values.push_back(v);
+    ASSERT_FALSE(values.empty()) << line;
+    const double expected = values.front();
     ASSERT_LT(seed, kSeeds) << line;
     const auto got = [&](const MetricValue& v) {
       EXPECT_TRUE(v.value.has_value()) << "seed " << seed << " " << name << ": " << v.undefined_reason;
       return v.value.value_or(std::numeric_limits<double>::quiet_NaN());
     };
+    const auto expect_curve = [&](const std::vector<double>& ours_curve) {
+      ASSERT_EQ(ours_curve.size(), values.size()) << "seed " << seed << " " << name;
+      for (std::size_t i = 0; i < values.size(); ++i)
+        EXPECT_NEAR(ours_curve[i], values[i], 1e-12) << "seed " << seed << " " << name << " [" << i << "]";
+      ++compared;
+    };
+    if (name == "vprbench_pr_recall") { expect_curve(vprbench[seed].pr.x); continue; }
+    if (name == "vprbench_pr_precision") { expect_curve(vprbench[seed].pr.y); continue; }
+    if (name == "vprbench_pr_thresholds") { expect_curve(vprbench[seed].pr.thresholds); continue; }
+    if (name == "vprbench_roc_fpr") { expect_curve(vprbench[seed].roc.x); continue; }
+    if (name == "vprbench_roc_tpr") { expect_curve(vprbench[seed].roc.y); continue; }
+    if (name == "vprbench_roc_thresholds") { expect_curve(vprbench[seed].roc.thresholds); continue; }
     double ours = 0;
     if (name == "numpy_sum") {
       std::vector<double> scores;
@@ -147,7 +165,7 @@ TEST(MetricsSklearn, AgreesWithScikitLearnOnRandomCases) {
   }
   // Every seed gives a numpy sum and (random p_correct > 0.2 with q >= 2 is not guaranteed) most give
   // the rest; a silent oracle must not pass.
-  EXPECT_GT(compared, kSeeds * 4);
+  EXPECT_GT(compared, kSeeds * 8);
   EXPECT_GT(roc_standard, kSeeds / 2);
 }
 
