@@ -12,6 +12,8 @@ std::vector<std::pair<CLI::App*, Action>>& actions() {
 void register_commands(CLI::App& app) {
   add_eval_command(app, actions());
   add_techniques_command(app, actions());
+  add_train_vocabulary_command(app, actions());
+  add_report_command(app, actions());
 }
 
 int run_selected(CLI::App& app) {

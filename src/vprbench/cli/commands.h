@@ -12,6 +12,9 @@ void register_commands(CLI::App& app);
 int run_selected(CLI::App& app);
 
 void add_techniques_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
+void add_report_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
+void add_train_vocabulary_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
+void add_demo_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 
 }  // namespace vprbench::cli

@@ -5,7 +5,8 @@
 // Safety by construction, against hostile files:
 // - every length is checked against the bytes left before anything is allocated;
 // - node count, stack, memo, marks and nesting depth are bounded;
-// - an object fetched a second time (GET, DUP) is frozen: a later APPEND/SETITEM/BUILD on it is refused.
+// - an object fetched a second time (GET, DUP, or an object scalar's value) is frozen: a later
+//   APPEND/SETITEM/BUILD on it is refused.
 //   numpy's pickles never mutate a shared object (the pickler writes an object whole before referring to
 //   it again), and the rule makes reference cycles impossible, so the result is a finite DAG.
 #include "vprbench/io/pickle.h"
@@ -25,7 +26,7 @@ constexpr std::size_t kMaxDepth = 64;           // nesting of containers and arr
 constexpr std::size_t kMaxNodes = 1u << 23;     // objects created (about 1 GB at worst)
 constexpr std::size_t kMaxStack = 1u << 22;     // stack entries
 constexpr std::size_t kMaxMarks = 4096;         // open MARKs
-constexpr std::size_t kMaxMemo = 1u << 23;      // memo entries
+constexpr std::size_t kMaxMemo = 1u << 22;      // memo entries
 
 std::string printable(std::string_view text, std::size_t max_len = 60) {
   std::string out;
@@ -769,6 +770,9 @@ class Unpickler {
         NpyArray arr = array_of_dtype(a[0]);
         if (arr.kind == NpyArray::Kind::kObject) {
           if (a.size() != 2) bad("object scalar without a value");
+          // The value stays reachable through the argument tuple (which may be memoized): freezing it keeps
+          // "a mutable object on the stack has no other holder", the rule that rules out cycles.
+          a[1]->frozen = true;
           return a[1];
         }
         std::vector<std::uint8_t> raw = a.size() == 2 ? bytes_of(a[1], "scalar data") : std::vector<std::uint8_t>();

@@ -285,6 +285,12 @@ TEST(PickleHostile, CyclesAreRefused) {
   EXPECT_NE(error_of("]2a.").find("already referred to"), std::string::npos);
   // d = {}; d['k'] = d
   EXPECT_NE(error_of("}q\x00K\x01h\x00s."s).find("already referred to"), std::string::npos);
+  // l = scalar(dtype('O'), l_list) keeps l reachable through the memoized argument tuple t; then l.append(t).
+  const std::string object_dtype =
+      "cnumpy\ndtype\nU\x02O8K\x00K\x01\x87R(K\x03U\x01|NNNJ\xff\xff\xff\xffJ\xff\xff\xff\xffK?tb"s;
+  const std::string through_scalar =
+      "\x80\x02" "cnumpy.core.multiarray\nscalar\n" + object_dtype + "]\x86q\x07Rh\x07" "a.";
+  EXPECT_NE(error_of(through_scalar).find("already referred to"), std::string::npos) << error_of(through_scalar);
 }
 
 TEST(PickleHostile, ArrayStateMismatches) {

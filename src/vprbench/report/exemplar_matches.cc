@@ -1,0 +1,227 @@
+#include "vprbench/report/exemplar_matches.h"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "vprbench/core/error.h"
+#include "vprbench/io/atomic_file.h"
+
+namespace vprbench::report {
+
+namespace {
+
+struct QueryOutcome {
+  int top1_ref = -1;
+  bool correct = false;
+  std::vector<int> ground_truth;  // empty = a true negative (no match in the map)
+};
+
+bool parse_int(const std::string& text, int& out) {
+  if (text.empty()) return false;
+  std::size_t used = 0;
+  try {
+    out = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    return false;
+  }
+  return used == text.size();
+}
+
+// OUTDIR/per_query/<dataset>/<technique>.csv: query,top1_ref,score,correct,ground_truth (docs/results-format.md).
+std::map<int, QueryOutcome> read_per_query_csv(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw Error(file.string() + ": cannot open");
+  std::map<int, QueryOutcome> out;
+  std::string line;
+  std::size_t line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line_no == 1 || line.empty()) continue;  // header
+    std::vector<std::string> fields;
+    std::stringstream ss(line);
+    for (std::string f; std::getline(ss, f, ',');) fields.push_back(f);
+    if (line.back() == ',') fields.emplace_back();
+    const auto bad = [&](const std::string& what) {
+      return Error(file.string() + ": line " + std::to_string(line_no) + ": " + what);
+    };
+    if (fields.size() < 4) throw bad("expected query,top1_ref,score,correct,ground_truth");
+    int query = 0;
+    QueryOutcome o;
+    if (!parse_int(fields[0], query) || query < 0) throw bad("query \"" + fields[0] + "\" is not an index");
+    if (!parse_int(fields[1], o.top1_ref)) throw bad("top1_ref \"" + fields[1] + "\" is not an index");
+    std::string c = fields[3];
+    std::transform(c.begin(), c.end(), c.begin(), [](unsigned char ch) { return std::tolower(ch); });
+    if (c == "1" || c == "true")
+      o.correct = true;
+    else if (c != "0" && c != "false")
+      throw bad("correct \"" + fields[3] + "\" is not 0/1");
+    if (fields.size() > 4) {
+      std::stringstream refs(fields[4]);
+      for (std::string r; refs >> r;) {
+        int ref = 0;
+        if (!parse_int(r, ref)) throw bad("ground_truth entry \"" + r + "\" is not an index");
+        if (ref >= 0) o.ground_truth.push_back(ref);
+      }
+    }
+    out[query] = std::move(o);
+  }
+  return out;
+}
+
+// Images of a dataset folder by their integer name (0.jpg, 0000012.png, ...).
+std::map<int, std::filesystem::path> index_images(const std::filesystem::path& folder) {
+  std::map<int, std::filesystem::path> out;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec)) return out;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+    if (!entry.is_regular_file()) continue;
+    int index = 0;
+    if (parse_int(entry.path().stem().string(), index) && index >= 0) out.emplace(index, entry.path());
+  }
+  return out;
+}
+
+const cv::Scalar kWhite(255, 255, 255), kInk(40, 40, 40), kGreen(40, 170, 40), kRed(40, 40, 220),
+    kNeutral(150, 150, 150);
+constexpr int kPad = 8, kFrame = 5, kHeader = 30, kCaption = 22;
+constexpr double kFontScale = 0.5;
+
+// An image fitted to the tile, or a grey tile saying why there is none. cv::imread rather than
+// read_image_bgr: a missing or broken image should cost one tile of the figure, not the report.
+cv::Mat tile_for(const std::map<int, std::filesystem::path>& images, int index, cv::Size size) {
+  cv::Mat tile;
+  if (const auto it = images.find(index); it != images.end()) {
+    const cv::Mat img = cv::imread(it->second.string(), cv::IMREAD_COLOR);
+    if (!img.empty()) cv::resize(img, tile, size, 0, 0, cv::INTER_AREA);
+  }
+  if (tile.empty()) {
+    tile = cv::Mat(size, CV_8UC3, cv::Scalar(225, 225, 225));
+    cv::putText(tile, index < 0 ? "no match" : "missing", {6, size.height / 2}, cv::FONT_HERSHEY_SIMPLEX, kFontScale, kInk,
+                1, cv::LINE_AA);
+  }
+  return tile;
+}
+
+void put_centred(cv::Mat& canvas, std::string text, int cx, int baseline_y, int max_width) {
+  int base = 0;
+  cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, kFontScale, 1, &base);
+  while (size.width > max_width && text.size() > 2) {
+    text.pop_back();
+    size = cv::getTextSize(text + ".", cv::FONT_HERSHEY_SIMPLEX, kFontScale, 1, &base);
+    if (size.width <= max_width) text += ".";
+  }
+  cv::putText(canvas, text, {cx - size.width / 2, baseline_y}, cv::FONT_HERSHEY_SIMPLEX, kFontScale, kInk, 1,
+              cv::LINE_AA);
+}
+
+}  // namespace
+
+ExemplarResult write_exemplar_grid(const ReportData& data, const std::string& dataset,
+                                   const std::filesystem::path& outdir, const std::filesystem::path& png,
+                                   const ExemplarOptions& options) {
+  ExemplarResult result;
+  const auto runs = data.runs_of(dataset);
+  if (runs.empty()) {
+    result.note = "no runs of this dataset";
+    return result;
+  }
+  // Per technique: its per-query outcomes (when its CSV exists).
+  std::vector<std::pair<const RunData*, std::map<int, QueryOutcome>>> columns;
+  for (const RunData* run : runs) {
+    if (run->per_query_csv.empty()) continue;
+    const auto file = outdir / run->per_query_csv;
+    if (!std::filesystem::exists(file)) continue;
+    columns.emplace_back(run, read_per_query_csv(file));
+  }
+  if (columns.empty()) {
+    result.note = "per-query CSVs not found";
+    return result;
+  }
+  const std::filesystem::path root = runs.front()->dataset_path;
+  const auto query_images = index_images(root / "query");
+  const auto ref_images = index_images(root / "ref");
+  if (query_images.empty() || ref_images.empty()) {
+    result.note = "dataset images not found under " + (root.empty() ? std::string("(no path)") : root.string());
+    return result;
+  }
+
+  std::size_t num_queries = runs.front()->queries;
+  if (num_queries == 0) num_queries = columns.front().second.empty() ? 0 : columns.front().second.rbegin()->first + 1;
+  if (options.queries.empty()) {
+    const int count = std::max(1, std::min<int>(options.count, static_cast<int>(num_queries)));
+    for (int i = 0; i < count; ++i)
+      result.queries.push_back(static_cast<int>((i + 0.5) * static_cast<double>(num_queries) / count));
+  } else {
+    for (const int q : options.queries) {
+      if (q >= 0 && static_cast<std::size_t>(q) < num_queries)
+        result.queries.push_back(q);
+      else
+        result.note += (result.note.empty() ? "" : "; ") + std::string("query ") + std::to_string(q) +
+                       " is out of range (dataset has " + std::to_string(num_queries) + ")";
+    }
+  }
+  if (result.queries.empty()) return result;
+
+  // Tile size from the first query image's aspect ratio, bounded so odd images do not wreck the layout.
+  const int th = std::max(16, options.tile_height);
+  int tw = th * 4 / 3;
+  if (const cv::Mat first = cv::imread(query_images.begin()->second.string(), cv::IMREAD_COLOR); !first.empty())
+    tw = std::clamp(th * first.cols / std::max(1, first.rows), th / 2, th * 3);
+  const cv::Size tile(tw, th);
+  const int cell_w = tw + 2 * kFrame + kPad, cell_h = th + 2 * kFrame + kCaption + kPad;
+  const int ncols = static_cast<int>(columns.size()) + 2;
+  const int nrows = static_cast<int>(result.queries.size());
+  cv::Mat canvas(kHeader + nrows * cell_h + kPad, ncols * cell_w + kPad, CV_8UC3, kWhite);
+
+  std::vector<std::string> headers{"Query"};
+  for (const auto& [run, outcomes] : columns) headers.push_back(run->technique);
+  headers.push_back("Ground truth");
+  for (int c = 0; c < ncols; ++c)
+    put_centred(canvas, headers[static_cast<std::size_t>(c)], kPad + c * cell_w + (cell_w - kPad) / 2, kHeader - 10,
+                cell_w - kPad);
+
+  const auto place = [&](int row, int col, const cv::Mat& img, const cv::Scalar& frame, const std::string& caption) {
+    const int x = kPad + col * cell_w, y = kHeader + row * cell_h;
+    cv::rectangle(canvas, cv::Rect(x, y, tw + 2 * kFrame, th + 2 * kFrame), frame, cv::FILLED);
+    img.copyTo(canvas(cv::Rect(x + kFrame, y + kFrame, tw, th)));
+    put_centred(canvas, caption, x + (tw + 2 * kFrame) / 2, y + th + 2 * kFrame + kCaption - 6, tw + 2 * kFrame);
+  };
+  for (int r = 0; r < nrows; ++r) {
+    const int q = result.queries[static_cast<std::size_t>(r)];
+    place(r, 0, tile_for(query_images, q, tile), kWhite, "query " + std::to_string(q));
+    std::vector<int> gt;
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const auto& outcomes = columns[c].second;
+      const auto it = outcomes.find(q);
+      if (it == outcomes.end()) {
+        place(r, static_cast<int>(c) + 1, tile_for(ref_images, -1, tile), kNeutral, "not in CSV");
+        continue;
+      }
+      if (gt.empty()) gt = it->second.ground_truth;
+      place(r, static_cast<int>(c) + 1, tile_for(ref_images, it->second.top1_ref, tile),
+            it->second.correct ? kGreen : kRed,
+            "ref " + std::to_string(it->second.top1_ref) + (it->second.correct ? " correct" : " wrong"));
+    }
+    // The ground-truth reference closest to the query's own index (the usual ±k-frame truth is centred there).
+    if (gt.empty()) {
+      place(r, ncols - 1, tile_for(ref_images, -1, tile), kWhite, "new place");
+    } else {
+      const int g = *std::min_element(gt.begin(), gt.end(), [q](int a, int b) { return std::abs(a - q) < std::abs(b - q); });
+      place(r, ncols - 1, tile_for(ref_images, g, tile), kWhite, "ref " + std::to_string(g));
+    }
+  }
+  std::vector<unsigned char> bytes;
+  if (!cv::imencode(".png", canvas, bytes)) throw Error(png.string() + ": cannot encode the exemplar grid as PNG");
+  write_file_atomically(png, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  result.png = png;
+  return result;
+}
+
+}  // namespace vprbench::report

@@ -1,0 +1,225 @@
+#include "vprbench/report/html_report.h"
+
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <sstream>
+
+#include "vprbench/core/error.h"
+#include "vprbench/core/version.h"
+#include "vprbench/io/atomic_file.h"
+#include "vprbench/report/exemplar_matches.h"
+#include "vprbench/report/html_text.h"
+#include "vprbench/report/leaderboard.h"
+#include "vprbench/report/plots/curve_figures.h"
+#include "vprbench/report/plots/platform_speed_figure.h"
+#include "vprbench/report/report_data.h"
+
+namespace vprbench {
+
+using report::html_escape;
+
+namespace {
+
+constexpr const char* kStyle = R"(
+body { font-family: "DejaVu Sans", Helvetica, Arial, sans-serif; margin: 24px auto; max-width: 1260px; color: #222;
+       line-height: 1.4; padding: 0 16px; }
+h1 { font-size: 26px; margin-bottom: 4px; }
+h2 { font-size: 21px; border-bottom: 2px solid #ddd; padding-bottom: 4px; margin-top: 36px; }
+h3 { font-size: 18px; margin-top: 28px; }
+.meta { color: #555; margin-top: 0; }
+nav a { margin-right: 14px; }
+table { border-collapse: collapse; margin: 10px 0 22px; font-size: 14px; }
+caption { text-align: left; font-weight: bold; font-size: 15px; padding: 4px 0; }
+caption .note { font-weight: normal; color: #666; font-size: 13px; margin-left: 8px; }
+th, td { border: 1px solid #ccc; padding: 4px 8px; }
+thead th { background: #f0f0f0; }
+tbody th { text-align: left; background: #fafafa; font-weight: normal; }
+table.leaderboard td { text-align: right; font-variant-numeric: tabular-nums; min-width: 52px; }
+td.best { background: #e3f2e3; }
+td.missing { color: #999; text-align: center; cursor: help; }
+table.info td { vertical-align: top; }
+td.mono, span.mono { font-family: "DejaVu Sans Mono", monospace; font-size: 12px; word-break: break-all; }
+figure { margin: 12px 0 26px; }
+figure img { max-width: 100%; height: auto; border: 1px solid #e4e4e4; }
+figcaption { color: #444; font-size: 14px; margin-top: 4px; }
+.notes { color: #7a4b00; }
+)";
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// A file-name-safe, unique stem for each dataset's figures.
+std::string slug_for(const std::string& name, std::set<std::string>& used) {
+  std::string s;
+  for (const char c : name) s += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';
+  if (s.empty()) s = "dataset";
+  std::string unique = s;
+  for (int i = 2; used.count(unique); ++i) unique = s + "_" + std::to_string(i);
+  used.insert(unique);
+  return unique;
+}
+
+std::string read_binary(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error(file.string() + ": cannot read back the figure just written");
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string figure_html(const std::filesystem::path& png, const std::string& alt, const std::string& caption) {
+  return "<figure><img alt=\"" + html_escape(alt) + "\" src=\"data:image/png;base64," +
+         report::base64_encode(read_binary(png)) + "\"><figcaption>" + caption + "</figcaption></figure>\n";
+}
+
+std::string info_row(const std::string& key, const std::string& value_html) {
+  return "<tr><th>" + html_escape(key) + "</th><td>" + value_html + "</td></tr>\n";
+}
+
+std::string provenance_html(const report::ReportData& data) {
+  std::string h = "<h2 id=\"provenance\">How these results were made</h2>\n<table class=\"info\">\n";
+  h += info_row("vprbench version (results)", html_escape(data.version.empty() ? "unknown" : data.version));
+  h += info_row("vprbench version (report)", html_escape(kVersion));
+  h += info_row("Created (UTC)", html_escape(data.created_utc.empty() ? "unknown" : data.created_utc));
+  h += info_row("Protocol", html_escape(data.protocol.empty() ? "unknown" : data.protocol));
+  h += info_row("Command", "<span class=\"mono\">" + html_escape(data.command) + "</span>");
+  std::string machine;
+  for (const auto& [key, value] : data.machine.items())
+    machine += html_escape(key) + ": " + html_escape(value.is_string() ? value.get<std::string>() : value.dump()) + "<br>";
+  h += info_row("Machine", machine.empty() ? "unknown" : machine);
+  h += "</table>\n";
+
+  h += "<table class=\"info\"><caption>Datasets</caption>\n<thead><tr><th>Dataset</th><th>Path</th><th>Queries</th>"
+       "<th>References</th><th>True negatives</th><th>Ground truth</th><th>GT refs dropped</th></tr></thead>\n<tbody>\n";
+  for (const auto& name : data.datasets()) {
+    const report::RunData& r = *data.runs_of(name).front();
+    h += "<tr><th>" + html_escape(name) + "</th><td class=\"mono\">" + html_escape(r.dataset_path) + "</td><td>" +
+         std::to_string(r.queries) + "</td><td>" + std::to_string(r.refs) + "</td><td>" +
+         std::to_string(r.true_negatives) + "</td><td class=\"mono\">" + html_escape(r.ground_truth_file) + "</td><td>" +
+         std::to_string(r.ground_truth_dropped_refs) + "</td></tr>\n";
+  }
+  h += "</tbody></table>\n";
+
+  h += "<table class=\"info\"><caption>Runs</caption>\n<thead><tr><th>Dataset</th><th>Technique</th><th>Spec</th>"
+       "<th>Protocol</th><th>Timing source</th><th>Descriptor</th><th>Notes</th></tr></thead>\n<tbody>\n";
+  for (const auto& r : data.runs) {
+    std::string descriptor = "unknown";
+    if (r.descriptor_dims)
+      descriptor = number_text(*r.descriptor_dims) + " × " + (r.descriptor_dtype.empty() ? "?" : r.descriptor_dtype);
+    std::string notes;
+    for (const auto& n : r.notes) notes += html_escape(n) + "<br>";
+    h += "<tr><td>" + html_escape(r.dataset) + "</td><td>" + html_escape(r.technique) + "</td><td class=\"mono\">" +
+         html_escape(r.spec) + "</td><td>" + html_escape(r.protocol) + "</td><td>" +
+         html_escape(r.timing_source.empty() ? "—" : r.timing_source) + "</td><td>" + html_escape(descriptor) +
+         "</td><td>" + notes + "</td></tr>\n";
+  }
+  h += "</tbody></table>\n";
+  return h;
+}
+
+}  // namespace
+
+void ReportOptions::check() const {
+  report::plots::PlatformSpeedOptions{frames_per_metre, map_sizes, max_speed_mps}.check();
+  if (exemplar_count < 0) throw Error("report option exemplar count: must be >= 0, got " + std::to_string(exemplar_count));
+}
+
+ReportOutput write_report_files(const std::filesystem::path& outdir, const ReportOptions& options) {
+  options.check();
+  const report::ReportData data = report::load_report_data(outdir / "results.json");
+  ReportOutput out;
+  out.html = outdir / "report.html";
+  const std::filesystem::path figures = outdir / "figures";
+  const report::plots::PlatformSpeedOptions speed{options.frames_per_metre, options.map_sizes, options.max_speed_mps};
+
+  const auto datasets = data.datasets();
+  const auto techniques = data.techniques();
+  std::string body;
+  body += "<h1>VPR evaluation report</h1>\n<p class=\"meta\">" + std::to_string(datasets.size()) + " dataset(s) × " +
+          std::to_string(techniques.size()) + " technique(s), protocol <b>" + html_escape(data.protocol) +
+          "</b>, created " + html_escape(data.created_utc) + " by vprbench " + html_escape(data.version) + "</p>\n";
+  body += "<nav><a href=\"#leaderboards\">Leaderboards</a>";
+  for (const auto& d : datasets) body += "<a href=\"#ds-" + html_escape(d) + "\">Figures: " + html_escape(d) + "</a>";
+  body += "<a href=\"#provenance\">How these results were made</a></nav>\n";
+
+  body += "<h2 id=\"leaderboards\">Leaderboards</h2>\n<p>Datasets as rows, techniques as columns; the best value of "
+          "each row is <b>bold</b> (highest score; lowest time and size; ties all bold). “—” marks a value that "
+          "is undefined or was not measured; hover over it for the reason.</p>\n";
+  for (const auto& metric : report::leaderboard_metrics())
+    body += report::leaderboard_html(report::build_leaderboard(data, metric));
+
+  std::set<std::string> used_slugs;
+  body += "<h2 id=\"figures\">Figures</h2>\n";
+  for (const auto& dataset : datasets) {
+    const std::string slug = slug_for(dataset, used_slugs);
+    body += "<h3 id=\"ds-" + html_escape(dataset) + "\">" + html_escape(dataset) + "</h3>\n";
+    const auto emit = [&](const report::plots::Figure& fig, const std::string& name, const std::string& caption) {
+      const auto stem = figures / (slug + "_" + name);
+      report::plots::render_figure(fig, stem);
+      out.figures.push_back(stem.string() + ".png");
+      out.figures.push_back(stem.string() + ".svg");
+      body += figure_html(stem.string() + ".png", fig.title, caption + " (SVG: figures/" +
+                                                                 html_escape(stem.filename().string()) + ".svg)");
+    };
+    const auto skipped = [&](const std::string& what, const std::string& why) {
+      out.notes.push_back(dataset + ": " + what + " not drawn: " + why);
+      body += "<p class=\"notes\">" + html_escape(what) + " not drawn: " + html_escape(why) + ".</p>\n";
+    };
+    emit(report::plots::pr_figure(data, dataset), "pr",
+         "Precision-recall curves; the legend gives each technique's AUC-PR.");
+    emit(report::plots::recall_at_n_figure(data, dataset), "recall_at_n",
+         "RecallRate@N: the fraction of queries with a correct match among the N best-scoring references.");
+    if (const auto roc = report::plots::roc_figure(data, dataset))
+      emit(*roc, "roc", "ROC curves; the legend gives each technique's AUC-ROC.");
+    else
+      skipped("ROC curves", "no run has a ROC curve (no true negatives to rank against)");
+    if (const auto tp = report::plots::tp_gap_figure(data, dataset))
+      emit(*tp, "tp_gaps",
+           "True-positive trajectory distribution: how many correct queries follow the previous correct query "
+           "after a given number of frames (ideally all at distance 1).");
+    else
+      skipped("True-positive trajectory distribution", "no run has a true-positive gap histogram");
+    if (const auto fps = report::plots::platform_speed_figure(data, dataset, speed))
+      emit(*fps, "platform_speed",
+           "Retrieval rate FPS_VPR = 1 / (t_e + t_m Z) of each technique (solid lines) for map sizes Z, against "
+           "the rate FPS_req = K V a platform moving at V m/s needs (dashed), K = " +
+               html_escape(number_text(options.frames_per_metre)) +
+               " frames per metre. A technique keeps up at the speeds where its line is above the dashed one.");
+    else
+      skipped("Retrieval rate vs platform speed", "no run has both t_e and t_m");
+    if (options.exemplars && (options.exemplar_count > 0 || !options.exemplar_queries.empty())) {
+      const auto png = figures / (slug + "_exemplars.png");
+      const auto ex = report::write_exemplar_grid(
+          data, dataset, outdir, png,
+          report::ExemplarOptions{options.exemplar_queries, options.exemplar_count, 120});
+      if (ex.png) {
+        out.figures.push_back(*ex.png);
+        body += figure_html(*ex.png, dataset + ": exemplar matches",
+                            "Exemplar matches: each row is a query, then the reference each technique retrieved "
+                            "(<span style=\"color:#28aa28\"><b>green</b></span> = correct, "
+                            "<span style=\"color:#dc2828\"><b>red</b></span> = wrong), then a ground-truth reference.");
+        if (!ex.note.empty()) body += "<p class=\"notes\">" + html_escape(ex.note) + "</p>\n";
+      } else {
+        skipped("Exemplar matches", ex.note);
+      }
+    }
+  }
+  body += provenance_html(data);
+
+  const std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>vprbench "
+                           "report: " +
+                           html_escape(data.protocol) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n" +
+                           body + "</body>\n</html>\n";
+  write_file_atomically(out.html, html);
+  return out;
+}
+
+void write_report(const std::filesystem::path& outdir, const ReportOptions& options) {
+  (void)write_report_files(outdir, options);
+}
+
+}  // namespace vprbench

@@ -1,0 +1,39 @@
+#pragma once
+// The HTML report of an evaluation: OUTDIR/report.html, one self-contained file (figures inline as base64
+// PNG, no network, no JavaScript) with the leaderboards, the figures and how the results were made, built from
+// OUTDIR/results.json alone (plus the per-query CSVs and dataset images it names, for exemplar matches, when
+// they exist). The figures are also written as OUTDIR/figures/<dataset>_<figure>.png and .svg.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace vprbench {
+
+struct ReportOptions {
+  // Retrieval rate vs platform speed: FPS_req = K V against FPS_VPR = 1 / (t_e + t_m Z), V in 0..max_speed.
+  double frames_per_metre = 0.5;                               // K
+  std::vector<double> map_sizes{1, 10, 100, 500, 1000, 5000};  // Z
+  double max_speed_mps = 95;
+  // Exemplar matches: these query indices, or `exemplar_count` spread over each dataset when empty.
+  std::vector<int> exemplar_queries;
+  int exemplar_count = 4;
+  bool exemplars = true;  // false: skip the image grid even when images exist
+
+  void check() const;  // throws vprbench::Error naming the bad option
+};
+
+// What write_report produced (for the CLI's message and for tests).
+struct ReportOutput {
+  std::filesystem::path html;
+  std::vector<std::filesystem::path> figures;  // every PNG and SVG written
+  std::vector<std::string> notes;              // figures skipped and why
+};
+
+// Reads OUTDIR/results.json and writes OUTDIR/report.html (atomically) and OUTDIR/figures/.
+// Throws vprbench::Error (naming the file and the problem) on a missing or malformed results.json.
+ReportOutput write_report_files(const std::filesystem::path& outdir, const ReportOptions& options = {});
+
+// The entry point `vprbench eval` calls: write_report_files without the summary.
+void write_report(const std::filesystem::path& outdir, const ReportOptions& options = {});
+
+}  // namespace vprbench

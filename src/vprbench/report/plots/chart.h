@@ -1,0 +1,48 @@
+#pragma once
+// A small description of a line chart (one or more panels sharing one legend) and its rendering with PLplot's
+// cairo devices to PNG and SVG. The figures of the report are built as data here and drawn by one renderer,
+// so every figure gets the same fonts, palette and layout.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vprbench::report::plots {
+
+enum class LineStyle { kSolid, kDashed, kDotted };
+
+struct Series {
+  std::string label;            // legend text; empty = not in the legend
+  std::vector<double> x, y;     // non-finite points are dropped (and on a log axis, points <= 0)
+  int colour = 0;               // palette index (plots/palette.h); kBlack/kGrey for reference lines
+  LineStyle style = LineStyle::kSolid;
+  bool markers = false;         // a dot at every point (sparse data: RecallRate@N, histograms)
+  bool line = true;
+};
+
+struct Axis {
+  std::string label;  // with units, e.g. "Recall" or "Platform speed V (m/s)"
+  std::optional<double> min, max;  // empty = from the data
+  bool log = false;                // base-10 axis
+};
+
+struct Panel {
+  std::string title;
+  Axis x, y;
+  std::vector<Series> series;
+};
+
+struct Figure {
+  std::string title;
+  std::vector<Panel> panels;
+  int columns = 1;                 // panels are laid out row by row
+  int width_px = 1200, height_px = 720;
+  // The legend lists the series of the first panel (a multi-panel figure shows the same series in each).
+  bool legend = true;
+};
+
+// Writes `<stem>.png` and `<stem>.svg` (each through a temporary name, then renamed into place).
+// Throws vprbench::Error when the cairo devices are missing or a file cannot be written.
+void render_figure(const Figure& figure, const std::filesystem::path& stem);
+
+}  // namespace vprbench::report::plots

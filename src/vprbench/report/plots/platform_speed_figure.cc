@@ -1,0 +1,96 @@
+#include "vprbench/report/plots/platform_speed_figure.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "vprbench/core/error.h"
+#include "vprbench/report/plots/palette.h"
+
+namespace vprbench::report::plots {
+
+namespace {
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+}  // namespace
+
+void PlatformSpeedOptions::check() const {
+  if (!std::isfinite(frames_per_metre) || frames_per_metre <= 0)
+    throw Error("report option K (frames per metre): must be a positive number, got " + number_text(frames_per_metre));
+  if (map_sizes.empty()) throw Error("report option Z (map sizes): give at least one map size");
+  for (const double z : map_sizes)
+    if (!std::isfinite(z) || z < 1) throw Error("report option Z (map sizes): each must be >= 1, got " + number_text(z));
+  if (!std::isfinite(max_speed_mps) || max_speed_mps <= 0)
+    throw Error("report option max speed: must be a positive number of m/s, got " + number_text(max_speed_mps));
+}
+
+double retrieval_fps(double encode_s, double match_s_per_pair, double map_size) {
+  return 1.0 / (encode_s + match_s_per_pair * map_size);
+}
+
+double max_supported_speed(double fps, double frames_per_metre) { return fps / frames_per_metre; }
+
+std::optional<Figure> platform_speed_figure(const ReportData& data, const std::string& dataset,
+                                            const PlatformSpeedOptions& options) {
+  options.check();
+  const auto runs = data.runs_of(dataset);
+  const auto timed = [](const RunData* r) {
+    return r->encode_s.value && r->match_s.value && *r->encode_s.value + *r->match_s.value > 0;
+  };
+  if (std::none_of(runs.begin(), runs.end(), timed)) return std::nullopt;
+  const auto all = data.techniques();
+
+  Figure fig;
+  fig.title = dataset + ": retrieval rate vs platform speed (K = " + number_text(options.frames_per_metre) +
+              " frames/m)";
+  fig.columns = options.map_sizes.size() == 1 ? 1 : options.map_sizes.size() <= 4 ? 2 : 3;
+  const int rows = static_cast<int>((options.map_sizes.size() + fig.columns - 1) / fig.columns);
+  fig.width_px = fig.columns == 1 ? 1200 : 1500;
+  fig.height_px = 120 + rows * 400;
+
+  // FPS_req = K V: a straight line from the origin; sampled densely because the y axis is logarithmic.
+  Series required{"FPS_req = K V (required)", {}, {}, kBlack, LineStyle::kDashed};
+  for (int i = 1; i <= 200; ++i) {
+    const double v = options.max_speed_mps * i / 200.0;
+    required.x.push_back(v);
+    required.y.push_back(options.frames_per_metre * v);
+  }
+  for (const double z : options.map_sizes) {
+    Panel panel;
+    panel.title = "Map size Z = " + number_text(z) + (z == 1 ? " image" : " images");
+    panel.x = {"Platform speed V (m/s)", 0.0, options.max_speed_mps, false};
+    panel.y = {"Frames per second", std::nullopt, std::nullopt, true};
+    for (const RunData* run : runs) {
+      const int colour = static_cast<int>(std::find(all.begin(), all.end(), run->technique) - all.begin());
+      if (!timed(run)) {
+        panel.series.push_back({run->technique + " (no timing)", {}, {}, colour});
+        continue;
+      }
+      const double fps = retrieval_fps(*run->encode_s.value, *run->match_s.value, z);
+      panel.series.push_back({run->technique, {0.0, options.max_speed_mps}, {fps, fps}, colour});
+    }
+    panel.series.push_back(required);
+    fig.panels.push_back(std::move(panel));
+  }
+  // One y range for all panels, so the panels compare at a glance as Z grows.
+  double lo = options.frames_per_metre * options.max_speed_mps, hi = lo;
+  for (const auto& panel : fig.panels)
+    for (const auto& s : panel.series)
+      for (const double y : s.y)
+        if (y > 0) {
+          lo = std::min(lo, y);
+          hi = std::max(hi, y);
+        }
+  for (auto& panel : fig.panels) {
+    panel.y.min = lo / 1.5;
+    panel.y.max = hi * 1.5;
+  }
+  return fig;
+}
+
+}  // namespace vprbench::report::plots

@@ -1,0 +1,30 @@
+#pragma once
+// Retrieval rate vs platform speed (VPR-Bench paper, "Retrieval Time vs Platform Speed"): a technique that
+// encodes a query in t_e seconds and matches one pair in t_m seconds retrieves at FPS_VPR = 1 / (t_e + t_m Z)
+// frames per second on a map of Z images; a platform moving at V m/s that needs K frames per metre needs
+// FPS_req = K V. The technique keeps up at the speeds where FPS_VPR >= FPS_req.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vprbench/report/plots/chart.h"
+#include "vprbench/report/report_data.h"
+
+namespace vprbench::report::plots {
+
+struct PlatformSpeedOptions {
+  double frames_per_metre = 0.5;                                  // K
+  std::vector<double> map_sizes{1, 10, 100, 500, 1000, 5000};     // Z, one panel each
+  double max_speed_mps = 95;                                      // V runs over 0..max
+  void check() const;  // throws vprbench::Error naming the bad option
+};
+
+double retrieval_fps(double encode_s, double match_s_per_pair, double map_size);
+// The highest speed (m/s) at which FPS_VPR >= K V, i.e. FPS_VPR / K.
+double max_supported_speed(double retrieval_fps, double frames_per_metre);
+
+// One panel per map size; empty when no run of the dataset has both timings.
+std::optional<Figure> platform_speed_figure(const ReportData& data, const std::string& dataset,
+                                            const PlatformSpeedOptions& options);
+
+}  // namespace vprbench::report::plots
