@@ -9,4 +9,11 @@ TechniqueEntry hog_entry();
 TechniqueEntry cohog_entry();
 TechniqueEntry densevlad_entry();
 TechniqueEntry cnn_entry();
+TechniqueEntry alexnet_entry();
+TechniqueEntry amosnet_entry();
+TechniqueEntry hybridnet_entry();
+TechniqueEntry calc_entry();
+TechniqueEntry netvlad_entry();
+TechniqueEntry regionvlad_entry();
+TechniqueEntry apgem_entry();
 }  // namespace vprbench

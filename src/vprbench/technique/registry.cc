@@ -12,6 +12,13 @@ const std::vector<TechniqueEntry>& technique_registry() {
       cohog_entry(),
       densevlad_entry(),
       cnn_entry(),
+      alexnet_entry(),
+      amosnet_entry(),
+      hybridnet_entry(),
+      calc_entry(),
+      netvlad_entry(),
+      regionvlad_entry(),
+      apgem_entry(),
   };
   return entries;
 }

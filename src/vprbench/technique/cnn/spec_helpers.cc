@@ -1,0 +1,71 @@
+#include "vprbench/technique/cnn/spec_helpers.h"
+
+#include "vprbench/core/error.h"
+#include "vprbench/io/npy.h"
+
+namespace vprbench::cnn {
+
+namespace {
+double parse_number(const std::string& text) {
+  std::size_t used = 0;
+  const double value = std::stod(text, &used);
+  if (used != text.size()) throw std::invalid_argument(text);
+  return value;
+}
+
+cv::Mat read_matrix(const std::string& file, const std::string& what) {
+  const NpyArray array = read_npy(file, false);
+  if (!array.is_numeric() || array.shape.size() != 2 || array.shape[0] == 0 || array.shape[1] == 0)
+    throw Error(file + ": " + what + " must be a 2-d numeric array");
+  const auto values = array.to_floats();
+  return cv::Mat(static_cast<int>(array.shape[0]), static_cast<int>(array.shape[1]), CV_32F,
+                 const_cast<float*>(values.data()))
+      .clone();
+}
+}  // namespace
+
+cv::Size parse_size(const std::string& text, const std::string& key, const std::string& technique) {
+  const auto x = text.find('x');
+  try {
+    if (x != std::string::npos) {
+      const int w = static_cast<int>(parse_number(text.substr(0, x)));
+      const int h = static_cast<int>(parse_number(text.substr(x + 1)));
+      if (w > 0 && h > 0) return {w, h};
+    }
+  } catch (const std::exception&) {
+  }
+  throw Error(technique + ": parameter '" + key + "' must be WIDTHxHEIGHT (e.g. 224x224), got '" + text + "'");
+}
+
+double parse_fraction(const std::string& text, const std::string& key, const std::string& technique) {
+  try {
+    const auto slash = text.find('/');
+    if (slash == std::string::npos) return parse_number(text);
+    const double den = parse_number(text.substr(slash + 1));
+    if (den != 0) return parse_number(text.substr(0, slash)) / den;
+  } catch (const std::exception&) {
+  }
+  throw Error(technique + ": parameter '" + key + "' must be a number or a fraction such as 1/255, got '" + text + "'");
+}
+
+void read_netvlad_clusters(const std::string& centroids_file, const std::string& assign_file, double alpha,
+                           cv::Mat& centroids, cv::Mat& weights, cv::Mat& bias) {
+  centroids = read_matrix(centroids_file, "NetVLAD centroids (K, C)");
+  const int k = centroids.rows, c = centroids.cols;
+  if (!assign_file.empty()) {
+    const cv::Mat assign = read_matrix(assign_file, "NetVLAD assignment (K, C + 1)");
+    if (assign.rows != k || assign.cols != c + 1)
+      throw Error(assign_file + ": NetVLAD assignment must have shape (" + std::to_string(k) + ", " +
+                  std::to_string(c + 1) + ") for " + centroids_file);
+    weights = assign.colRange(0, c).clone();
+    bias = assign.col(c).t();
+    bias = bias.clone();
+    return;
+  }
+  // NetVLAD's initialisation: w_k = 2 alpha c_k, b_k = -alpha |c_k|^2 (softmax of -alpha |x - c_k|^2).
+  weights = centroids * (2.0 * alpha);
+  bias = cv::Mat(1, k, CV_32F);
+  for (int i = 0; i < k; ++i) bias.at<float>(0, i) = static_cast<float>(-alpha * centroids.row(i).dot(centroids.row(i)));
+}
+
+}  // namespace vprbench::cnn
