@@ -1,6 +1,7 @@
 #include "vprbench/technique/cohog/entropy_map.h"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdint>
 
 #include "vprbench/core/error.h"
@@ -81,8 +82,20 @@ double numpy_pairwise_sum(const double* a, int n) {
 }  // namespace
 
 double numpy_window_sum(const cv::Mat& image_f64, int row, int col, int height, int width) {
+  // numpy's reduction iterator copies a non-contiguous window into its buffer (8192 items) and runs the
+  // pairwise sum over each buffer-full of the flattened window, adding the pieces in order.
+  constexpr std::size_t kNumpyBufferSize = 8192;
+  std::vector<double> flat;
+  flat.reserve(static_cast<std::size_t>(height) * static_cast<std::size_t>(width));
+  for (int r = row; r < row + height; ++r) {
+    const double* p = image_f64.ptr<double>(r) + col;
+    flat.insert(flat.end(), p, p + width);
+  }
   double total = 0.;
-  for (int r = row; r < row + height; ++r) total += numpy_pairwise_sum(image_f64.ptr<double>(r) + col, width);
+  for (std::size_t begin = 0; begin < flat.size(); begin += kNumpyBufferSize) {
+    const std::size_t n = std::min(kNumpyBufferSize, flat.size() - begin);
+    total += numpy_pairwise_sum(flat.data() + begin, static_cast<int>(n));
+  }
   return total;
 }
 

@@ -1,0 +1,143 @@
+#include "vprbench/technique/image_technique.h"
+
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <set>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "vprbench/core/error.h"
+#include "vprbench/core/test_support.h"
+
+namespace vprbench {
+namespace {
+
+// A toy technique: the descriptor is the image's mean blue value; score = -|difference|.
+class MeanBlue : public ImageTechnique {
+ public:
+  std::string name() const override { return "meanblue"; }
+  std::string spec() const override { return "meanblue"; }
+  Descriptor encode(const cv::Mat& bgr) const override {
+    ++encodes;
+    Descriptor d;
+    d.values = (cv::Mat_<float>(1, 1) << static_cast<float>(cv::mean(bgr)[0]));
+    return d;
+  }
+  void match_one(const Descriptor& q, const std::vector<Descriptor>& refs, double* out) const override {
+    ++match_ones;
+    for (std::size_t r = 0; r < refs.size(); ++r)
+      out[r] = -std::fabs(static_cast<double>(q.values.at<float>(0, 0)) - refs[r].values.at<float>(0, 0));
+  }
+  Descriptor to_float64(const Descriptor& d) const override {
+    Descriptor out;
+    d.values.convertTo(out.values, CV_64F);
+    return out;
+  }
+  mutable std::atomic<int> encodes{0}, match_ones{0};
+};
+
+// Handles float64 descriptors too (the float64 t_m run).
+class MeanBlue64 : public MeanBlue {
+  void match_one(const Descriptor& q, const std::vector<Descriptor>& refs, double* out) const override {
+    ++match_ones;
+    auto value = [](const Descriptor& d) {
+      return d.values.depth() == CV_64F ? d.values.at<double>(0, 0) : static_cast<double>(d.values.at<float>(0, 0));
+    };
+    for (std::size_t r = 0; r < refs.size(); ++r) out[r] = -std::fabs(value(q) - value(refs[r]));
+  }
+};
+
+Dataset write_dataset(const testing::TempDir& dir, const std::vector<int>& query_blue, const std::vector<int>& ref_blue) {
+  Dataset d;
+  d.root = dir.path();
+  std::filesystem::create_directories(dir.path() / "query");
+  std::filesystem::create_directories(dir.path() / "ref");
+  for (std::size_t i = 0; i < query_blue.size(); ++i) {
+    const auto p = dir.path() / "query" / (std::to_string(i) + ".png");
+    cv::imwrite(p.string(), cv::Mat(8, 8, CV_8UC3, cv::Scalar(query_blue[i], 0, 0)));
+    d.query_images.push_back(p);
+  }
+  for (std::size_t i = 0; i < ref_blue.size(); ++i) {
+    const auto p = dir.path() / "ref" / (std::to_string(i) + ".png");
+    cv::imwrite(p.string(), cv::Mat(8, 8, CV_8UC3, cv::Scalar(ref_blue[i], 0, 0)));
+    d.ref_images.push_back(p);
+  }
+  d.num_queries = query_blue.size();
+  d.num_refs = ref_blue.size();
+  return d;
+}
+
+TEST(ImageTechnique, EvaluateScoresEveryPairAndTimesThePaperWay) {
+  testing::TempDir dir;
+  const Dataset dataset = write_dataset(dir, {10, 50, 90}, {0, 50, 100, 90});
+  MeanBlue64 technique;
+  RunContext context;
+  context.threads = 2;
+  const TechniqueOutput out = technique.evaluate(dataset, context);
+  ASSERT_EQ(out.scores.rows, 3u);
+  ASSERT_EQ(out.scores.cols, 4u);
+  EXPECT_EQ(out.scores.at(0, 0), -10.0);
+  EXPECT_EQ(out.scores.at(1, 1), 0.0);
+  EXPECT_EQ(out.scores.at(2, 2), -10.0);
+  EXPECT_EQ(out.scores.at(2, 3), 0.0);
+  EXPECT_EQ(technique.encodes.load(), 7);  // every query and ref, once
+  // 3 match_one for the matrix (default match_all), 3 for t_m, and at least 2 for the float64 t_m.
+  EXPECT_GE(technique.match_ones.load(), 8);
+  ASSERT_TRUE(out.timing.encode_s_per_image && out.timing.match_s_per_pair && out.timing.decode_s_per_image &&
+              out.timing.encode_wall_s && out.timing.match_wall_s && out.timing.match_s_per_pair_float64);
+  EXPECT_GT(*out.timing.encode_s_per_image, 0.0);
+  EXPECT_EQ(out.timing.source, "measured");
+  ASSERT_TRUE(out.descriptor);
+  EXPECT_EQ(out.descriptor->dims, 1u);
+  EXPECT_EQ(out.descriptor->bytes, 4u);
+  EXPECT_EQ(out.descriptor->dtype, "float32");
+}
+
+TEST(ImageTechnique, NoFloat64VariantLeavesThatTimingEmpty) {
+  testing::TempDir dir;
+  const Dataset dataset = write_dataset(dir, {10}, {20});
+  class NoFloat64 : public MeanBlue {
+    Descriptor to_float64(const Descriptor&) const override { return {}; }
+  } technique;
+  const TechniqueOutput out = technique.evaluate(dataset, RunContext{});
+  EXPECT_FALSE(out.timing.match_s_per_pair_float64);
+  EXPECT_TRUE(out.timing.match_s_per_pair);
+}
+
+TEST(ImageTechnique, UnreadableImageIsOneErrorNamingTheFile) {
+  testing::TempDir dir;
+  Dataset dataset = write_dataset(dir, {10, 20}, {30});
+  std::ofstream(dataset.query_images[1]) << "not a png";
+  MeanBlue technique;
+  try {
+    technique.evaluate(dataset, RunContext{});
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("1.png"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ImageTechnique, DatasetWithoutImagesIsAnError) {
+  Dataset empty;
+  empty.root = "/nowhere";
+  MeanBlue technique;
+  EXPECT_THROW(technique.evaluate(empty, RunContext{}), Error);
+}
+
+TEST(ParallelForIndex, VisitsEveryIndexOnceAndRethrows) {
+  std::vector<std::atomic<int>> seen(1000);
+  parallel_for_index(seen.size(), 3, [&](std::size_t i) { ++seen[i]; });
+  for (const auto& s : seen) EXPECT_EQ(s.load(), 1);
+  EXPECT_THROW(parallel_for_index(50, 2,
+                                  [](std::size_t i) {
+                                    if (i == 17) throw Error("boom");
+                                  }),
+               Error);
+  EXPECT_EQ(resolve_threads(3), 3);
+  EXPECT_GE(resolve_threads(0), 1);
+}
+
+}  // namespace
+}  // namespace vprbench
