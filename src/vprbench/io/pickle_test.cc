@@ -463,3 +463,31 @@ TEST(PicklePrecomputed, AllTenCorridorFilesMatchTheirPlainRenderings) {
 
 }  // namespace
 }  // namespace vprbench
+
+namespace vprbench {
+namespace {
+
+TEST(PicklePrecomputed, TruncatedCopiesFailWithOneLineErrors) {
+  VPRBENCH_REQUIRE_SHARED(file, "reference_outputs/vprbench_precomputed/corridor/HOG/precomputed_data_corrected.npy");
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  TempDir dir;
+  // Cut inside the header, inside the pickle's opening, inside the score matrix's raw bytes, before STOP.
+  for (const std::size_t cut : {std::size_t{40}, std::size_t{200}, bytes.size() / 2, bytes.size() - 1}) {
+    SCOPED_TRACE(cut);
+    const fs::path copy = dir.path() / "cut.npy";
+    std::ofstream(copy, std::ios::binary | std::ios::trunc) << bytes.substr(0, cut);
+    try {
+      read_npy(copy);
+      ADD_FAILURE() << "expected an error";
+    } catch (const Error& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind(copy.string() + ": ", 0), 0u) << msg;
+      EXPECT_NE(msg.find("truncated"), std::string::npos) << msg;
+      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace vprbench
