@@ -22,6 +22,7 @@ void read_backend_params(SpecParams& params, NetworkOptions& options) {
 CnnTechnique::CnnTechnique(CnnPipeline pipeline) : pipeline_(std::move(pipeline)) {
   const auto start = std::chrono::steady_clock::now();
   network_ = std::make_unique<Network>(pipeline_.network, pipeline_.source);
+  network_->require_layer(pipeline_.output, pipeline_.name);
   const auto& mean = pipeline_.preprocess.mean_image;
   if (!mean.empty() && mean.size[0] != pipeline_.preprocess.channels())
     throw Error(pipeline_.name + ": the mean image has " + std::to_string(mean.size[0]) + " channels, the input " +

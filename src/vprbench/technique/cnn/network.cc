@@ -192,7 +192,16 @@ Network::Network(const NetworkOptions& options, const ModelSource& source)
   }
   // Build one net now so that a malformed file fails here, with its name, not inside the timed encode.
   try {
-    release(build());
+    auto net = build();
+    // OpenCV names the layer of an intermediate ONNX value "onnx_node_output_0!<value>": accept the value's
+    // own name (what Netron and the exporter show) too.
+    if (framework_ == "onnx")
+      for (const auto& layer : net->getLayerNames()) {
+        const auto bang = layer.find('!');
+        if (bang != std::string::npos && net->getLayerId(layer.substr(bang + 1)) < 0)
+          blob_layer_.emplace(layer.substr(bang + 1), layer);
+      }
+    release(std::move(net));
   } catch (const cv::Exception& e) {
     std::string what = e.what();
     std::replace(what.begin(), what.end(), '\n', ' ');
@@ -255,6 +264,20 @@ std::vector<cv::Mat> Network::forward(const cv::Mat& input, const std::vector<st
 
 cv::Mat Network::forward(const cv::Mat& input, const std::string& output) const {
   return forward(input, std::vector<std::string>{output}).front();
+}
+
+void Network::require_layer(const std::string& name, const std::string& technique) const {
+  if (name.empty()) return;
+  auto net = acquire();
+  const int id = net->getLayerId(layer_for(name));
+  release(std::move(net));
+  if (id >= 0) return;
+  const auto names = layer_names();
+  std::string some;
+  for (std::size_t i = names.size() > 8 ? names.size() - 8 : 0; i < names.size(); ++i)
+    some += (some.empty() ? "" : ", ") + names[i];
+  throw Error(model_name_ + ": no layer '" + name + "' for " + technique + " (" + std::to_string(names.size()) +
+              " layers; the last: " + some + ")");
 }
 
 void Network::warm_up(const cv::Mat& input, const std::vector<std::string>& outputs, int count) const {

@@ -55,6 +55,8 @@ class Network {
   // pay neither construction nor first-run allocation.
   void warm_up(const cv::Mat& input, const std::vector<std::string>& outputs, int count) const;
 
+  // Throws vprbench::Error naming the model and some of its layers when `name` is not one of them.
+  void require_layer(const std::string& name, const std::string& technique) const;
   // For Caffe, the layer to ask for when the caller names a blob (the last layer writing it); else `name`.
   std::string layer_for(const std::string& name) const;
   std::vector<std::string> layer_names() const;
@@ -70,7 +72,8 @@ class Network {
   std::string model_name_;
   std::vector<std::uint8_t> model_bytes_;
   std::vector<std::uint8_t> config_bytes_;
-  std::map<std::string, std::string> blob_layer_;  // Caffe: blob -> last layer writing it
+  // Caffe: blob -> last layer writing it; ONNX: value name -> OpenCV's layer name for it.
+  std::map<std::string, std::string> blob_layer_;
   int backend_ = 0;
   int target_ = 0;
   mutable std::mutex mutex_;
