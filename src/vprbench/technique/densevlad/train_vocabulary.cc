@@ -3,11 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
-#include <exception>
-#include <mutex>
 #include <numeric>
 #include <random>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -22,6 +19,7 @@ extern "C" {
 #include "vprbench/dataset/dataset.h"
 #include "vprbench/io/image_io.h"
 #include "vprbench/technique/densevlad/densevlad.h"
+#include "vprbench/technique/image_technique.h"
 
 namespace vprbench::densevlad {
 
@@ -54,32 +52,6 @@ std::vector<std::filesystem::path> training_images(const std::vector<std::filesy
 }
 
 namespace {
-
-// Runs work(i) for i in [0, n) on `threads` threads; the first exception is rethrown after all stop.
-template <typename Work>
-void parallel_for(std::size_t n, int threads, Work work) {
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t count = std::min<std::size_t>(n, threads > 0 ? static_cast<unsigned>(threads) : hw);
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  auto worker = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < n;) {
-      try {
-        work(i);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        next = n;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < count; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& thread : pool) thread.join();
-  if (failure) std::rethrow_exception(failure);
-}
 
 void progress(bool show, const char* stage, std::size_t done, std::size_t total) {
   if (show && (done == total || done % 20 == 0)) std::fprintf(stderr, "\r%s: %zu/%zu images", stage, done, total);
@@ -135,14 +107,18 @@ TrainVocabularyResult train_vocabulary(const TrainVocabularyOptions& options) {
       std::max<std::size_t>(1, static_cast<std::size_t>(options.max_descriptors) / (n * options.sift.bin_sizes.size()));
   std::vector<cv::Mat> samples(n);
   std::atomic<std::size_t> done{0};
-  parallel_for(n, options.threads, [&](std::size_t i) {
-    const cv::Mat grey = prepare_grey_image(read_image_bgr(images[i]), options.sift);
-    std::mt19937 rng(options.seed * 1000003u + static_cast<std::uint32_t>(i));
-    std::vector<cv::Mat> parts;
-    for_each_dense_sift_scale(grey, options.sift, [&](const cv::Mat& d) { parts.push_back(sample_rows(d, per_scale, rng)); });
-    cv::vconcat(parts, samples[i]);
-    progress(options.show_progress, "train-vocabulary: sampling dense SIFT", ++done, n);
-  });
+  {
+    // The images are spread over our threads already: one BLAS / OpenCV thread inside each.
+    ScopedLibraryThreads single(1, 1);
+    parallel_for_index(n, resolve_threads(options.threads), [&](std::size_t i) {
+      const cv::Mat grey = prepare_grey_image(read_image_bgr(images[i]), options.sift);
+      std::mt19937 rng(options.seed * 1000003u + static_cast<std::uint32_t>(i));
+      std::vector<cv::Mat> parts;
+      for_each_dense_sift_scale(grey, options.sift, [&](const cv::Mat& d) { parts.push_back(sample_rows(d, per_scale, rng)); });
+      cv::vconcat(parts, samples[i]);
+      progress(options.show_progress, "train-vocabulary: sampling dense SIFT", ++done, n);
+    });
+  }
   cv::Mat all;
   cv::vconcat(samples, all);
   samples.clear();
@@ -164,10 +140,13 @@ TrainVocabularyResult train_vocabulary(const TrainVocabularyOptions& options) {
   if (options.dims > 0) {
     cv::Mat vlads(static_cast<int>(n), model.vlad_dims(), CV_32F);
     done = 0;
-    parallel_for(n, options.threads, [&](std::size_t i) {
-      image_vlad(read_image_bgr(images[i]), model, model.sift).copyTo(vlads.row(static_cast<int>(i)));
-      progress(options.show_progress, "train-vocabulary: VLAD for the whitening", ++done, n);
-    });
+    {
+      ScopedLibraryThreads single(1, 1);
+      parallel_for_index(n, resolve_threads(options.threads), [&](std::size_t i) {
+        image_vlad(read_image_bgr(images[i]), model, model.sift).copyTo(vlads.row(static_cast<int>(i)));
+        progress(options.show_progress, "train-vocabulary: VLAD for the whitening", ++done, n);
+      });
+    }
     if (n < 2) throw Error("train-vocabulary: PCA-whitening needs at least 2 images, got " + std::to_string(n) +
                            " (use --dims 0 to skip it)");
     PcaFitResult fit = fit_pca_whitening(vlads, options.dims);
