@@ -90,8 +90,9 @@ std::map<int, std::filesystem::path> index_images(const std::filesystem::path& f
 
 const cv::Scalar kWhite(255, 255, 255), kInk(40, 40, 40), kGreen(40, 170, 40), kRed(40, 40, 220),
     kNeutral(150, 150, 150);
-constexpr int kPad = 8, kFrame = 5, kHeader = 30, kCaption = 22;
-constexpr double kFontScale = 0.5;
+// Text is sized for the grid being shown shrunk to the report's width (12 columns of ~180 px in ~1200 px).
+constexpr int kPad = 8, kFrame = 5, kHeader = 34, kCaption = 26;
+constexpr double kFontScale = 0.62;
 
 // An image fitted to the tile, or a grey tile saying why there is none. cv::imread rather than
 // read_image_bgr: a missing or broken image should cost one tile of the figure, not the report.
@@ -184,14 +185,14 @@ ExemplarResult write_exemplar_grid(const ReportData& data, const std::string& da
   for (const auto& [run, outcomes] : columns) headers.push_back(run->technique);
   headers.push_back("Ground truth");
   for (int c = 0; c < ncols; ++c)
-    put_centred(canvas, headers[static_cast<std::size_t>(c)], kPad + c * cell_w + (cell_w - kPad) / 2, kHeader - 10,
+    put_centred(canvas, headers[static_cast<std::size_t>(c)], kPad + c * cell_w + (cell_w - kPad) / 2, kHeader - 11,
                 cell_w - kPad);
 
   const auto place = [&](int row, int col, const cv::Mat& img, const cv::Scalar& frame, const std::string& caption) {
     const int x = kPad + col * cell_w, y = kHeader + row * cell_h;
     cv::rectangle(canvas, cv::Rect(x, y, tw + 2 * kFrame, th + 2 * kFrame), frame, cv::FILLED);
     img.copyTo(canvas(cv::Rect(x + kFrame, y + kFrame, tw, th)));
-    put_centred(canvas, caption, x + (tw + 2 * kFrame) / 2, y + th + 2 * kFrame + kCaption - 6, tw + 2 * kFrame);
+    put_centred(canvas, caption, x + (tw + 2 * kFrame) / 2, y + th + 2 * kFrame + kCaption - 7, tw + 2 * kFrame);
   };
   for (int r = 0; r < nrows; ++r) {
     const int q = result.queries[static_cast<std::size_t>(r)];

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <set>
@@ -33,7 +34,8 @@ h3 { font-size: 18px; margin-top: 28px; }
 nav a { margin-right: 14px; }
 table { border-collapse: collapse; margin: 10px 0 22px; font-size: 14px; }
 caption { text-align: left; font-weight: bold; font-size: 15px; padding: 4px 0; }
-caption .note { font-weight: normal; color: #666; font-size: 13px; margin-left: 8px; }
+p.tabletitle { font-weight: bold; font-size: 15px; margin-bottom: 0; }
+caption .note, p.tabletitle .note { font-weight: normal; color: #666; font-size: 13px; margin-left: 8px; }
 th, td { border: 1px solid #ccc; padding: 4px 8px; }
 thead th { background: #f0f0f0; }
 tbody th { text-align: left; background: #fafafa; font-weight: normal; }
@@ -86,7 +88,7 @@ std::string provenance_html(const report::ReportData& data) {
   h += info_row("vprbench version (report)", html_escape(kVersion));
   h += info_row("Created (UTC)", html_escape(data.created_utc.empty() ? "unknown" : data.created_utc));
   h += info_row("Protocol", html_escape(data.protocol.empty() ? "unknown" : data.protocol));
-  h += info_row("Command", "<span class=\"mono\">" + html_escape(data.command) + "</span>");
+  h += info_row("Command", data.command.empty() ? "—" : "<span class=\"mono\">" + html_escape(data.command) + "</span>");
   std::string machine;
   for (const auto& [key, value] : data.machine.items())
     machine += html_escape(key) + ": " + html_escape(value.is_string() ? value.get<std::string>() : value.dump()) + "<br>";
@@ -119,6 +121,35 @@ std::string provenance_html(const report::ReportData& data) {
   }
   h += "</tbody></table>\n";
   return h;
+}
+
+// Beside the platform-speed figure: the speed up to which each technique keeps up, FPS_VPR / K, per map size
+// (lines of techniques with equal timings overlap in the figure; the numbers do not).
+std::string max_speed_table_html(const report::ReportData& data, const std::string& dataset,
+                                 const ReportOptions& options) {
+  std::string h = "<p class=\"tabletitle\">Highest platform speed each technique keeps up with (m/s): FPS_VPR / K "
+                  "<span class=\"note\">K = " +
+                  html_escape(number_text(options.frames_per_metre)) +
+                  " frames per metre; speeds beyond the figure's range are listed too.</span></p>\n"
+                  "<table class=\"leaderboard speeds\">\n<thead><tr><th>Technique</th>";
+  for (const double z : options.map_sizes) h += "<th>Z = " + html_escape(number_text(z)) + "</th>";
+  h += "</tr></thead>\n<tbody>\n";
+  for (const report::RunData* run : data.runs_of(dataset)) {
+    h += "<tr><th>" + html_escape(run->technique) + "</th>";
+    for (const double z : options.map_sizes) {
+      if (!run->encode_s.value || !run->match_s.value) {
+        h += "<td class=\"missing\" title=\"" + html_escape(run->encode_s.value ? run->match_s.reason : run->encode_s.reason) +
+             "\">—</td>";
+        continue;
+      }
+      const double fps = report::plots::retrieval_fps(*run->encode_s.value, *run->match_s.value, z);
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.3g", report::plots::max_supported_speed(fps, options.frames_per_metre));
+      h += std::string("<td>") + buf + "</td>";
+    }
+    h += "</tr>\n";
+  }
+  return h + "</tbody></table>\n";
 }
 
 }  // namespace
@@ -183,14 +214,16 @@ ReportOutput write_report_files(const std::filesystem::path& outdir, const Repor
            "after a given number of frames (ideally all at distance 1).");
     else
       skipped("True-positive trajectory distribution", "no run has a true-positive gap histogram");
-    if (const auto fps = report::plots::platform_speed_figure(data, dataset, speed))
+    if (const auto fps = report::plots::platform_speed_figure(data, dataset, speed)) {
       emit(*fps, "platform_speed",
            "Retrieval rate FPS_VPR = 1 / (t_e + t_m Z) of each technique (solid lines) for map sizes Z, against "
            "the rate FPS_req = K V a platform moving at V m/s needs (dashed), K = " +
                html_escape(number_text(options.frames_per_metre)) +
                " frames per metre. A technique keeps up at the speeds where its line is above the dashed one.");
-    else
+      body += max_speed_table_html(data, dataset, options);
+    } else {
       skipped("Retrieval rate vs platform speed", "no run has both t_e and t_m");
+    }
     if (options.exemplars && (options.exemplar_count > 0 || !options.exemplar_queries.empty())) {
       const auto png = figures / (slug + "_exemplars.png");
       const auto ex = report::write_exemplar_grid(

@@ -226,15 +226,15 @@ TEST_F(HtmlReport, IsSelfContained) {
   EXPECT_NE(html.find("hostname: synthetic"), std::string::npos);
 }
 
-// Exemplar grid: layout 8 px margins, 120 px high tiles (160 wide for 160x120 images) in 5 px frames, a 30 px
-// header and 22 px captions; columns query, 10 techniques, ground truth. Frame colours follow the CSV.
+// Exemplar grid: layout 8 px margins, 120 px high tiles (160 wide for 160x120 images) in 5 px frames, a 34 px
+// header and 26 px captions; columns query, 10 techniques, ground truth. Frame colours follow the CSV.
 TEST_F(HtmlReport, ExemplarFramesAreGreenWhenCorrectAndRedWhenWrong) {
   for (const auto& ds : kDatasets) {
     const cv::Mat grid = cv::imread((out() / "figures" / (ds + "_exemplars.png")).string(), cv::IMREAD_COLOR);
     ASSERT_FALSE(grid.empty());
-    const int cell_w = 160 + 10 + 8, cell_h = 120 + 10 + 22 + 8;
+    const int cell_w = 160 + 10 + 8, cell_h = 120 + 10 + 26 + 8;
     ASSERT_EQ(grid.cols, 8 + 12 * cell_w);
-    ASSERT_EQ(grid.rows, 30 + 4 * cell_h + 8);
+    ASSERT_EQ(grid.rows, 34 + 4 * cell_h + 8);
     const int queries = ds == "synthetic_corridor" ? 111 : 200;
     const auto names = report::synthetic_technique_names(10);
     int green = 0, red = 0;
@@ -251,7 +251,7 @@ TEST_F(HtmlReport, ExemplarFramesAreGreenWhenCorrectAndRedWhenWrong) {
         std::getline(fields, score, ',');
         std::getline(fields, correct, ',');
         ASSERT_EQ(std::stoi(query), q);
-        const cv::Vec3b px = grid.at<cv::Vec3b>(30 + row * cell_h + 2, 8 + (t + 1) * cell_w + 2);  // BGR
+        const cv::Vec3b px = grid.at<cv::Vec3b>(34 + row * cell_h + 2, 8 + (t + 1) * cell_w + 2);  // BGR
         if (correct == "1") {
           EXPECT_GT(px[1], 150) << ds << " q" << q << " t" << t;
           EXPECT_LT(px[2], 100) << ds << " q" << q << " t" << t;

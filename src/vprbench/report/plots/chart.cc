@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <mutex>
@@ -113,6 +114,11 @@ Range axis_range(const Axis& axis, const Range& data) {
   return r;
 }
 
+// Log-axis tick labels as plain numbers (0.1, 1, 10, 1000) rather than PLplot's 10^k: easier to read off.
+void plain_log_label(PLINT /*axis*/, PLFLT value, char* label, PLINT length, PLPointer /*data*/) {
+  std::snprintf(label, static_cast<std::size_t>(length), "%g", std::pow(10.0, value));
+}
+
 void draw_panel(const Panel& panel, double vx0, double vx1, double vy0, double vy1) {
   Range xr, yr;
   std::vector<PLFLT> xs, ys;
@@ -150,8 +156,9 @@ void draw_panel(const Panel& panel, double vx0, double vx1, double vy0, double v
   plwidth(1.2);
   plcol0(kInkSlot);
   std::string xopt = "bcnst", yopt = "bcnstv";
-  if (panel.x.log) xopt += "l";
-  if (panel.y.log) yopt += "l";
+  if (panel.x.log) xopt += "lo";
+  if (panel.y.log) yopt += "lo";
+  plslabelfunc(plain_log_label, nullptr);
   plbox(xopt.c_str(), 0, 0, yopt.c_str(), 0, 0);
   plmtex("b", 3.0, 0.5, 0.5, plot_text(panel.x.label).c_str());
   plmtex("l", 4.2, 0.5, 0.5, plot_text(panel.y.label).c_str());

@@ -93,8 +93,9 @@ std::optional<Figure> tp_gap_figure(const ReportData& data, const std::string& d
   Figure fig;
   fig.title = title_for(*runs.front(), "true-positive trajectory distribution");
   Panel panel;
+  // Most gaps are 1-3 frames, with a long tail of single counts: a log count axis keeps both visible.
   panel.x = {"Distance between consecutive true positives (frames; 1 frame = 1 m assumed)", 0.0, std::nullopt, false};
-  panel.y = {"Number of true positives", 0.0, std::nullopt, false};
+  panel.y = {"Number of true positives (log scale)", 0.8, std::nullopt, true};
   for (const RunData* run : runs) {
     Series s{run->technique, {}, {}, colour_of(data, run->technique)};
     s.markers = true;
