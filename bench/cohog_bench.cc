@@ -43,8 +43,12 @@ void BM_CohogEncode(benchmark::State& state) {
 BENCHMARK(BM_CohogEncode)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // t_m the original's way: match_one of one query against all R refs on one thread; time / R per pair.
+// Arg kernel: 0 = the default (fused AVX-512 kernel where available), 1 = sgemm + row max.
+void select_kernel(std::int64_t arg) { cohog::set_match_kernel(arg == 0 ? cohog::MatchKernel::kAuto : cohog::MatchKernel::kSgemm); }
+
 void BM_CohogMatchOnePerPair(benchmark::State& state) {
   const auto& set = corridor();
+  select_kernel(state.range(0));
   std::vector<double> row(set.refs.size());
   ScopedLibraryThreads single(1, 1);
   std::size_t q = 0;
@@ -57,19 +61,20 @@ void BM_CohogMatchOnePerPair(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * set.refs.size()));  // pairs
   state.counters["GFLOPs"] = benchmark::Counter(flops * 1e-9, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_CohogMatchOnePerPair)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CohogMatchOnePerPair)->ArgName("sgemm")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The whole Q x R matrix, batched, on `threads` threads: the matcher's effective GFLOP/s.
 void BM_CohogMatchAll(benchmark::State& state) {
   const auto& set = corridor();
   const int threads = static_cast<int>(state.range(0));
+  select_kernel(state.range(1));
   ScoreMatrix out(set.queries.size(), set.refs.size());
   for (auto _ : state) technique().match_all(set.queries, set.refs, out, threads);
   const double flops = cohog::match_flops(set.queries, set.refs);
   state.counters["GFLOPs"] = benchmark::Counter(flops * 1e-9 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["kept_blocks_per_query"] = static_cast<double>(stacked_kept_blocks().size() / 32) / static_cast<double>(set.queries.size());
 }
-BENCHMARK(BM_CohogMatchAll)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CohogMatchAll)->ArgNames({"threads", "sgemm"})->Args({1, 0})->Args({2, 0})->Args({2, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Reference: sgemm alone on exactly the blocks the matcher multiplies (every kept query block against
 // every ref's 961 blocks, in the matcher's row tiles), on `threads` threads, no row max.

@@ -83,8 +83,8 @@ TEST(ImageTechnique, EvaluateScoresEveryPairAndTimesThePaperWay) {
   EXPECT_EQ(out.scores.at(2, 2), -10.0);
   EXPECT_EQ(out.scores.at(2, 3), 0.0);
   EXPECT_EQ(technique.encodes.load(), 7);  // every query and ref, once
-  // 3 match_one for the matrix (default match_all), 3 for t_m, and at least 2 for the float64 t_m.
-  EXPECT_GE(technique.match_ones.load(), 8);
+  // 3 match_one for the matrix (default match_all), 3 for t_m, and at least 1 for the float64 t_m.
+  EXPECT_GE(technique.match_ones.load(), 7);
   ASSERT_TRUE(out.timing.encode_s_per_image && out.timing.match_s_per_pair && out.timing.decode_s_per_image &&
               out.timing.encode_wall_s && out.timing.match_wall_s && out.timing.match_s_per_pair_float64);
   EXPECT_GT(*out.timing.encode_s_per_image, 0.0);

@@ -4,13 +4,18 @@
 #include <immintrin.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "vprbench/core/error.h"
+#include "vprbench/technique/cohog/max_dot_kernel.h"
 
 namespace vprbench::cohog {
 namespace {
+
+std::atomic<MatchKernel> g_kernel{MatchKernel::kAuto};
 
 bool is_blank(const Descriptor& d) {
   if (d.values.empty()) return true;
@@ -101,9 +106,39 @@ void match_range_typed(const std::vector<Descriptor>& queries, std::size_t q_beg
     max_ref_blocks = std::max(max_ref_blocks, refs[r].values.rows);
   }
 
+  // Weighted mean per (query, ref), rounded to float32 as the original's confusion_vector; NaN cases.
+  auto finish = [&](const std::vector<double>& sums) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t q = 0; q < num_q; ++q)
+      for (std::size_t r = 0; r < num_r; ++r) {
+        double& cell = out[q * out_stride + r];
+        if (query_blank[q] || ref_blank[r] || weight_sum[q] == 0) {
+          cell = nan;
+          continue;
+        }
+        cell = static_cast<double>(static_cast<float>(sums[q * num_r + r] / static_cast<double>(weight_sum[q])));
+      }
+  };
+
   std::vector<double> sums(num_q * num_r, 0.0);
-  std::vector<T> tile(static_cast<std::size_t>(kTileRows) * static_cast<std::size_t>(max_ref_blocks));
   const std::size_t total_rows = row_weight.size();
+  if constexpr (std::is_same_v<T, float>) {
+    if (g_kernel.load() == MatchKernel::kAuto && max_dot_kernel_available() && total_rows > 0) {
+      // Fused kernel: the batch's rows transposed once, then one pass per ref.
+      const std::size_t padded = (total_rows + kRowsPerGroup - 1) / kRowsPerGroup * kRowsPerGroup;
+      std::vector<float> at(padded * static_cast<std::size_t>(depth), 0.0f);
+      for (std::size_t i = 0; i < total_rows; ++i)
+        for (int k = 0; k < depth; ++k) at[static_cast<std::size_t>(k) * padded + i] = rows[i * static_cast<std::size_t>(depth) + static_cast<std::size_t>(k)];
+      std::vector<float> best(padded);
+      for (std::size_t r = 0; r < num_r; ++r) {
+        if (ref_blank[r]) continue;
+        max_dots(at.data(), static_cast<int>(padded), depth, refs[r].values.ptr<float>(), refs[r].values.rows, best.data());
+        for (std::size_t i = 0; i < total_rows; ++i) sums[row_query[i] * num_r + r] += row_weight[i] * best[i];
+      }
+      return finish(sums);
+    }
+  }
+  std::vector<T> tile(static_cast<std::size_t>(kTileRows) * static_cast<std::size_t>(max_ref_blocks));
   for (std::size_t t0 = 0; t0 < total_rows; t0 += kTileRows) {
     const int m = static_cast<int>(std::min<std::size_t>(kTileRows, total_rows - t0));
     const T* a = rows.data() + t0 * static_cast<std::size_t>(depth);
@@ -117,17 +152,7 @@ void match_range_typed(const std::vector<Descriptor>& queries, std::size_t q_beg
       }
     }
   }
-
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  for (std::size_t q = 0; q < num_q; ++q)
-    for (std::size_t r = 0; r < num_r; ++r) {
-      double& cell = out[q * out_stride + r];
-      if (query_blank[q] || ref_blank[r] || weight_sum[q] == 0) {
-        cell = nan;
-        continue;
-      }
-      cell = static_cast<double>(static_cast<float>(sums[q * num_r + r] / static_cast<double>(weight_sum[q])));
-    }
+  finish(sums);
 }
 
 std::size_t kept_blocks(const Descriptor& d) {
@@ -137,6 +162,10 @@ std::size_t kept_blocks(const Descriptor& d) {
 }
 
 }  // namespace
+
+void set_match_kernel(MatchKernel kernel) { g_kernel = kernel; }
+
+bool fused_kernel_in_use() { return g_kernel.load() == MatchKernel::kAuto && max_dot_kernel_available(); }
 
 void match_range(const std::vector<Descriptor>& queries, std::size_t q_begin, std::size_t q_end,
                  const std::vector<Descriptor>& refs, double* out, std::size_t out_stride) {

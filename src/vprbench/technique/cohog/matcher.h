@@ -13,7 +13,7 @@ namespace vprbench::cohog {
 // over the query's blocks (i) and all the ref's blocks (j), rounded to float32 as the original's
 // confusion_vector is; NaN when the query keeps no block or either image is blank (NaN values).
 //
-// The products are GEMMs: the kept blocks (g != 0) of a batch of queries are stacked into one matrix and
+// The products are GEMMs (see MatchKernel below for the fused float32 kernel): the kept blocks (g != 0) of a batch of queries are stacked into one matrix and
 // multiplied, one row tile at a time, by each ref's block matrix (sgemm, or dgemm for float64
 // descriptors); the row max and the weighted sum are taken on the tile while it is still in cache.
 
@@ -30,6 +30,13 @@ void match_all_threads(const std::vector<Descriptor>& queries, const std::vector
 // Floating-point operations the GEMMs of a full match perform (2 x kept query blocks x ref blocks x
 // depth, blank images excluded): the matcher's work, for its GFLOP/s.
 double match_flops(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs);
+
+// Which float32 kernel matches: kAuto = the fused AVX-512 GEMM + row max (max_dot_kernel.h) where the
+// CPU has AVX-512, else sgemm + row max; kSgemm forces sgemm (tests and benchmarks compare the two).
+// float64 descriptors always use dgemm.
+enum class MatchKernel { kAuto, kSgemm };
+void set_match_kernel(MatchKernel kernel);
+bool fused_kernel_in_use();
 
 // Rows of A stacked per GEMM tile and the target number of kept blocks per parallel task.
 inline constexpr int kTileRows = 256;

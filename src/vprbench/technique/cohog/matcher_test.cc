@@ -85,8 +85,15 @@ double naive_score(const Descriptor& q, const Descriptor& r) {
   return static_cast<float>(num / den);
 }
 
-TEST(CohogMatcher, BatchedThreadsMatchTheNaiveFormula) {
-  // Enough kept blocks for several batches and partial GEMM tiles.
+class CohogMatcherKernels : public ::testing::TestWithParam<MatchKernel> {
+ protected:
+  void SetUp() override { set_match_kernel(GetParam()); }
+  void TearDown() override { set_match_kernel(MatchKernel::kAuto); }
+};
+
+TEST_P(CohogMatcherKernels, BatchedThreadsMatchTheNaiveFormula) {
+  if (GetParam() == MatchKernel::kAuto && !fused_kernel_in_use()) GTEST_SKIP() << "no AVX-512: fused kernel not used";
+  // Enough kept blocks for several batches, partial row groups and partial ref tiles (270 = 22 x 12 + 6).
   const auto queries = random_set(13, 300, 32, 7, true);
   const auto refs = random_set(5, 270, 32, 8, false);
   std::vector<double> all(13 * 5), one(5);
@@ -109,6 +116,18 @@ TEST(CohogMatcher, BatchedThreadsMatchTheNaiveFormula) {
   }
   match_range(q64, 0, 1, r64, one.data(), 5);
   for (std::size_t r = 0; r < refs.size(); ++r) EXPECT_NEAR(one[r], naive_score(queries[0], refs[r]), 1e-7);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothKernels, CohogMatcherKernels, ::testing::Values(MatchKernel::kAuto, MatchKernel::kSgemm));
+
+TEST(CohogMatcher, OddDepthsAndTinyRefsWork) {
+  // Depth 3, refs of 1 and 13 blocks: the fused kernel's tails.
+  const auto queries = random_set(3, 37, 3, 11, true);
+  const auto refs = std::vector<Descriptor>{random_set(1, 1, 3, 12, false)[0], random_set(1, 13, 3, 13, false)[0]};
+  std::vector<double> out(3 * 2);
+  match_all_threads(queries, refs, out.data(), 2);
+  for (std::size_t q = 0; q < 3; ++q)
+    for (std::size_t r = 0; r < 2; ++r) EXPECT_NEAR(out[q * 2 + r], naive_score(queries[q], refs[r]), 1e-6);
 }
 
 }  // namespace

@@ -1,0 +1,19 @@
+#pragma once
+#include <cstddef>
+
+namespace vprbench::cohog {
+
+// A fused "GEMM + row max" kernel for CoHOG's regional matching: best[i] = max_j <a_i, b_j>, without
+// writing the m x n product anywhere. Why not sgemm + max: with depth 32 the product is as large as
+// the work, and the Debian OpenBLAS (0.3.21) does not know this CPU (an AMD EPYC with AVX-512) and runs
+// its AVX2 (Haswell) kernels; this AVX-512 kernel keeps the dot products in registers and takes the max
+// there (see bench/README.md for the rates).
+//
+// `at` holds the m query rows transposed: at[k * m_padded + i], m_padded a multiple of kRowsPerGroup
+// (padding columns are ignored). `b` holds the n ref rows row-major (n x depth). best has m_padded slots.
+inline constexpr int kRowsPerGroup = 32;
+
+bool max_dot_kernel_available();  // AVX-512F at run time
+void max_dots(const float* at, int m_padded, int depth, const float* b, int n, float* best);
+
+}  // namespace vprbench::cohog
