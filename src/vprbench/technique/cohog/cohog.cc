@@ -37,14 +37,13 @@ CohogTechnique::CohogTechnique(CohogParams params, std::string spec)
     : params_(params), spec_(std::move(spec)), entropy_(params.entropy_radius) {}
 
 Descriptor CohogTechnique::encode(const cv::Mat& bgr) const {
-  cv::Mat gray, resized;
+  thread_local cv::Mat gray, resized, small, entropy_full;  // reused: see regional_hog.cc
   cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
   cv::resize(gray, resized, cv::Size(params_.size, params_.size), 0, 0, cv::INTER_LINEAR);
   Descriptor d;
   d.values = cohog::regional_hog(resized, params_.cell, params_.bins);
   // Entropy map: on the 8-bit image shrunk to entropy_size (bilinear, 8-bit rounding), in bits, then
   // stretched back to the HOG image's size (bilinear, float64).
-  cv::Mat small, entropy_full;
   cv::resize(resized, small, cv::Size(params_.entropy_size, params_.entropy_size), 0, 0, cv::INTER_LINEAR);
   cv::resize(entropy_.apply(small), entropy_full, cv::Size(params_.size, params_.size), 0, 0, cv::INTER_LINEAR);
   d.weights = cohog::region_goodness(entropy_full, params_.cell, params_.blocks_per_side(), params_.threshold);

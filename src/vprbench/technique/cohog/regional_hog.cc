@@ -9,6 +9,19 @@
 #include "vprbench/core/error.h"
 
 namespace vprbench::cohog {
+namespace {
+
+// Exactly fmodf(a, unit) for 0 <= a <= 360 (with Python's sign rule, moot for a >= 0), without the libm
+// call: a - q * unit is exact in float64 and the true remainder is representable as a float.
+inline float float_mod(float a, int unit) {
+  const int q = static_cast<int>(static_cast<double>(a) / unit);
+  double r = static_cast<double>(a) - static_cast<double>(q) * unit;
+  if (r < 0) r += unit;
+  if (r >= unit) r -= unit;
+  return static_cast<float>(r);
+}
+
+}  // namespace
 
 cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins) {
   if (gray_u8.type() != CV_8UC1) throw Error("cohog: regional HOG needs an 8-bit single-channel image");
@@ -27,13 +40,16 @@ cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins) {
   // Only 256 grey levels: a table gives exactly numpy's sqrt(img / float(max)) * 255.
   double gamma[256];
   for (int v = 0; v < 256; ++v) gamma[v] = std::sqrt(static_cast<double>(v) / max_value) * 255;
-  cv::Mat img(gray_u8.size(), CV_64F);
+  // Per-thread work images: a fresh 2 MB float64 image per step and per image costs page faults (glibc
+  // maps large blocks anew each time), more than some of the steps themselves.
+  thread_local cv::Mat img, gx, gy, weighted, angle;
+  thread_local std::vector<double> cells;
+  img.create(gray_u8.size(), CV_64F);
   for (int r = 0; r < gray_u8.rows; ++r) {
     const auto* src = gray_u8.ptr<std::uint8_t>(r);
     auto* dst = img.ptr<double>(r);
     for (int c = 0; c < gray_u8.cols; ++c) dst[c] = gamma[src[c]];
   }
-  cv::Mat gx, gy, weighted, angle;
   cv::Sobel(img, gx, CV_64F, 1, 0, 5);
   cv::Sobel(img, gy, CV_64F, 0, 1, 5);
   cv::addWeighted(gx, 0.5, gy, 0.5, 0, weighted);  // the original's "magnitude" (before abs)
@@ -43,7 +59,7 @@ cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins) {
   // angle and remainder; `(1.0 - mod / unit)` is double, `(mod / unit)` float.
   const int unit = 360 / bins;
   const auto unit_f = static_cast<float>(unit);
-  std::vector<double> cells(static_cast<std::size_t>(cells_y * cells_x * bins), 0.0);
+  cells.assign(static_cast<std::size_t>(cells_y * cells_x * bins), 0.0);
   for (int i = 0; i < cells_y; ++i)
     for (int j = 0; j < cells_x; ++j) {
       double* hist = &cells[static_cast<std::size_t>((i * cells_x + j) * bins)];
@@ -54,8 +70,7 @@ cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins) {
           const auto strength = static_cast<float>(std::fabs(wr[x]));
           const auto a = static_cast<float>(ar[x]);
           const int idx = static_cast<int>(a / unit_f);
-          float mod = std::fmod(a, unit_f);
-          if (mod != 0 && ((mod < 0) != (unit_f < 0))) mod += unit_f;  // Python's sign rule for %
+          const float mod = float_mod(a, unit);
           int lo = idx, hi = (idx + 1) % bins;
           if (idx == bins) {
             lo = idx - 1;
