@@ -32,7 +32,7 @@ constexpr std::size_t kChunk = 256;
 // t_m is measured the original's way: one query against the whole map, one thread, divided by R. Timing
 // every query costs as much as a single-threaded run of the whole matching, so queries are timed in an
 // evenly spread order (0, Q/2, Q/4, 3Q/4, ...) until the budget is spent, with a minimum count.
-constexpr double kMatchTimingBudgetS = 0.3;
+constexpr double kMatchTimingBudgetS = 0.2;
 constexpr std::size_t kMatchTimingMinQueries = 3;
 constexpr double kMatchTimingBudgetFloat64S = 0.15;
 constexpr std::size_t kMatchTimingMinQueriesFloat64 = 1;

@@ -7,7 +7,6 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 
 #include "vprbench/core/error.h"
 #include "vprbench/technique/cohog/max_dot_kernel.h"
@@ -122,17 +121,17 @@ void match_range_typed(const std::vector<Descriptor>& queries, std::size_t q_beg
 
   std::vector<double> sums(num_q * num_r, 0.0);
   const std::size_t total_rows = row_weight.size();
-  if constexpr (std::is_same_v<T, float>) {
+  {
     if (g_kernel.load() == MatchKernel::kAuto && max_dot_kernel_available() && total_rows > 0) {
       // Fused kernel: the batch's rows transposed once, then one pass per ref.
       const std::size_t padded = (total_rows + kRowsPerGroup - 1) / kRowsPerGroup * kRowsPerGroup;
-      std::vector<float> at(padded * static_cast<std::size_t>(depth), 0.0f);
+      std::vector<T> at(padded * static_cast<std::size_t>(depth), T(0));
       for (std::size_t i = 0; i < total_rows; ++i)
         for (int k = 0; k < depth; ++k) at[static_cast<std::size_t>(k) * padded + i] = rows[i * static_cast<std::size_t>(depth) + static_cast<std::size_t>(k)];
-      std::vector<float> best(padded);
+      std::vector<T> best(padded);
       for (std::size_t r = 0; r < num_r; ++r) {
         if (ref_blank[r]) continue;
-        max_dots(at.data(), static_cast<int>(padded), depth, refs[r].values.ptr<float>(), refs[r].values.rows, best.data());
+        max_dots(at.data(), static_cast<int>(padded), depth, refs[r].values.ptr<T>(), refs[r].values.rows, best.data());
         for (std::size_t i = 0; i < total_rows; ++i) sums[row_query[i] * num_r + r] += row_weight[i] * best[i];
       }
       return finish(sums);

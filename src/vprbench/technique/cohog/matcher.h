@@ -33,7 +33,7 @@ double match_flops(const std::vector<Descriptor>& queries, const std::vector<Des
 
 // Which float32 kernel matches: kAuto = the fused AVX-512 GEMM + row max (max_dot_kernel.h) where the
 // CPU has AVX-512, else sgemm + row max; kSgemm forces sgemm (tests and benchmarks compare the two).
-// float64 descriptors always use dgemm.
+// The same choice applies to float64 descriptors (fused kernel in float64, or dgemm).
 enum class MatchKernel { kAuto, kSgemm };
 void set_match_kernel(MatchKernel kernel);
 bool fused_kernel_in_use();

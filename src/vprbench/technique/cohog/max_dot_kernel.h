@@ -15,5 +15,7 @@ inline constexpr int kRowsPerGroup = 32;
 
 bool max_dot_kernel_available();  // AVX-512F at run time
 void max_dots(const float* at, int m_padded, int depth, const float* b, int n, float* best);
+// float64 (the paper's float64 t_m row): m_padded a multiple of 16 suffices, kRowsPerGroup works too.
+void max_dots(const double* at, int m_padded, int depth, const double* b, int n, double* best);
 
 }  // namespace vprbench::cohog
