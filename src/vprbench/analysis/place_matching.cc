@@ -16,6 +16,7 @@
 #include "vprbench/io/atomic_file.h"
 #include "vprbench/io/npy.h"
 #include "vprbench/metrics/metrics_json.h"
+#include "vprbench/report/html_report.h"
 #include "vprbench/report/per_query_csv.h"
 #include "vprbench/report/results_json.h"
 #include "vprbench/search/query_ranking.h"
@@ -205,6 +206,8 @@ EvalSummary run_place_matching(const EvalOptions& options) {
   results["complete"] = true;
   write_file_atomically(results_file, results.dump(1));
   write_summary_csv(options.out / "summary.csv", dataset_names, technique_names, runs);
+  // The report is drawn from results.json alone, so it is made last and a failure there loses no result.
+  if (options.write_report) write_report(options.out);
   return {results_file, runs.size()};
 }
 

@@ -14,7 +14,7 @@ struct EvalOptions {
   std::vector<std::string> techniques;  // spec strings
   MetricsOptions metrics;
   bool save_scores = false;
-  bool write_report = true;  // report.html (issue 4), when the report module is built
+  bool write_report = true;  // OUTDIR/report.html and OUTDIR/figures/ (report/html_report.h)
   std::filesystem::path out;
   int threads = 0;           // 0 = all cores
   bool show_progress = false;

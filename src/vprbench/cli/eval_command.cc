@@ -61,6 +61,7 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
     options.show_progress = isatty(fileno(stderr));
     const EvalSummary summary = run_place_matching(options);
     std::printf("%zu runs; results in %s\n", summary.runs, summary.results_json.c_str());
+    if (options.write_report) std::printf("report: %s\n", (options.out / "report.html").c_str());
     return 0;
   });
 }
