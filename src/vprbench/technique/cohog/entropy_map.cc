@@ -1,7 +1,7 @@
 #include "vprbench/technique/cohog/entropy_map.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "vprbench/core/error.h"
@@ -28,25 +28,45 @@ cv::Mat RankEntropy::apply(const cv::Mat& gray_u8) const {
   const int rows = gray_u8.rows, cols = gray_u8.cols;
   cv::Mat out(rows, cols, CV_64F);
   const int stride = population_max_ + 1;
-  int counts[256] = {};
+  // Half-widths of the disk per row offset: moving one column right removes the left end of each
+  // footprint row and adds the right end (a sliding histogram, as skimage's own core does).
+  std::vector<int> half_width(static_cast<std::size_t>(2 * radius_ + 1), -1);
+  for (const auto& o : offsets_) {
+    int& w = half_width[static_cast<std::size_t>(o.y + radius_)];
+    w = std::max(w, o.x);
+  }
+  int counts[256];
+  std::uint64_t present[4];  // which grey levels occur, to visit them in ascending order
+  int pop = 0;
+  auto add = [&](int rr, int cc) {
+    if (rr < 0 || rr >= rows || cc < 0 || cc >= cols) return;
+    const int v = gray_u8.at<std::uint8_t>(rr, cc);
+    if (counts[v]++ == 0) present[v >> 6] |= std::uint64_t{1} << (v & 63);
+    ++pop;
+  };
+  auto remove = [&](int rr, int cc) {
+    if (rr < 0 || rr >= rows || cc < 0 || cc >= cols) return;
+    const int v = gray_u8.at<std::uint8_t>(rr, cc);
+    if (--counts[v] == 0) present[v >> 6] &= ~(std::uint64_t{1} << (v & 63));
+    --pop;
+  };
   for (int r = 0; r < rows; ++r) {
+    std::fill(std::begin(counts), std::end(counts), 0);
+    std::fill(std::begin(present), std::end(present), 0);
+    pop = 0;
+    for (const auto& o : offsets_) add(r + o.y, o.x);
     for (int c = 0; c < cols; ++c) {
-      std::uint64_t present[4] = {0, 0, 0, 0};  // which grey levels occur, to visit them in ascending order
-      int pop = 0;
-      for (const auto& o : offsets_) {
-        const int rr = r + o.y, cc = c + o.x;
-        if (rr < 0 || rr >= rows || cc < 0 || cc >= cols) continue;
-        const int v = gray_u8.at<std::uint8_t>(rr, cc);
-        ++counts[v];
-        present[v >> 6] |= std::uint64_t{1} << (v & 63);
-        ++pop;
-      }
+      if (c > 0)
+        for (int dy = -radius_; dy <= radius_; ++dy) {
+          const int w = half_width[static_cast<std::size_t>(dy + radius_)];
+          remove(r + dy, c - 1 - w);
+          add(r + dy, c + w);
+        }
       double e = 0.;
-      for (int w = 0; w < 4; ++w)
-        for (std::uint64_t bits = present[w]; bits; bits &= bits - 1) {
-          const int v = w * 64 + __builtin_ctzll(bits);
+      for (int word = 0; word < 4; ++word)
+        for (std::uint64_t bits = present[word]; bits; bits &= bits - 1) {
+          const int v = word * 64 + __builtin_ctzll(bits);
           e -= term_[static_cast<std::size_t>(counts[v] * stride + pop)];
-          counts[v] = 0;
         }
       out.at<double>(r, c) = pop ? e : 0.0;
     }
