@@ -174,6 +174,20 @@ TEST(MetricsMap, MeanOverQueriesWithAMatch) {
   EXPECT_NEAR(value(m.map), (3 + 1.0 / 3) / 4, kEps);
 }
 
+TEST(MetricsMap, SeveralGroundTruthRefsFromScoreRows) {
+  // Row 0: ground truth {0, 2} at ranks 0 and 2: AP = (1/1 + 2/3) / 2 = 5/6.
+  // Row 1: ground truth {1, 3} at ranks 1 and 3: AP = (1/2 + 2/4) / 2 = 1/2.
+  // Row 2: a new place, left out. mAP = (5/6 + 1/2) / 2 = 2/3.
+  ScoreMatrix scores(3, 4);
+  scores.values = {0.9, 0.8, 0.5, 0.3, 0.4, 0.3, 0.2, 0.1, 0.1, 0.2, 0.3, 0.4};
+  GroundTruth gt;
+  gt.refs = {{0, 2}, {1, 3}, {}};
+  MetricsOptions options;
+  const Metrics m = compute_metrics(rank_queries(scores, gt, 4), gt, 4, {}, options);
+  EXPECT_NEAR(value(m.map), 2.0 / 3, kEps);
+  EXPECT_EQ(m.correct, (std::vector<bool>{true, false, false}));
+}
+
 TEST(MetricsDegenerate, AllCorrect) {
   const Case all({{0.9, Kind::kCorrect}, {0.7, Kind::kCorrect}, {0.4, Kind::kCorrect}});
   const Metrics vprbench = all.run(Protocol::kVprBench);
