@@ -73,7 +73,7 @@ bool SpecParams::get_bool(const std::string& key, bool fallback, const std::stri
 
 void SpecParams::reject_unknown() const {
   for (const auto& [key, value] : given_) {
-    const bool asked = std::any_of(known_.begin(), known_.end(), [&](const Known& k) { return k.key == key; });
+    const bool asked = std::any_of(known_.begin(), known_.end(), [&name = key](const Known& k) { return k.key == name; });
     if (asked) continue;
     std::string names;
     for (const auto& k : known_) names += (names.empty() ? "" : ", ") + k.key;
