@@ -174,7 +174,12 @@ ReportOutput write_report_files(const std::filesystem::path& outdir, const Repor
           std::to_string(techniques.size()) + " technique(s), protocol <b>" + html_escape(data.protocol) +
           "</b>, created " + html_escape(data.created_utc) + " by vprbench " + html_escape(data.version) + "</p>\n";
   body += "<nav><a href=\"#leaderboards\">Leaderboards</a>";
-  for (const auto& d : datasets) body += "<a href=\"#ds-" + html_escape(d) + "\">Figures: " + html_escape(d) + "</a>";
+  // File-name-safe stems double as anchor ids (a dataset name may hold spaces).
+  std::set<std::string> used_slugs;
+  std::vector<std::string> slugs;
+  for (const auto& d : datasets) slugs.push_back(slug_for(d, used_slugs));
+  for (std::size_t i = 0; i < datasets.size(); ++i)
+    body += "<a href=\"#ds-" + slugs[i] + "\">Figures: " + html_escape(datasets[i]) + "</a>";
   body += "<a href=\"#provenance\">How these results were made</a></nav>\n";
 
   body += "<h2 id=\"leaderboards\">Leaderboards</h2>\n<p>Datasets as rows, techniques as columns; the best value of "
@@ -183,11 +188,11 @@ ReportOutput write_report_files(const std::filesystem::path& outdir, const Repor
   for (const auto& metric : report::leaderboard_metrics())
     body += report::leaderboard_html(report::build_leaderboard(data, metric));
 
-  std::set<std::string> used_slugs;
   body += "<h2 id=\"figures\">Figures</h2>\n";
-  for (const auto& dataset : datasets) {
-    const std::string slug = slug_for(dataset, used_slugs);
-    body += "<h3 id=\"ds-" + html_escape(dataset) + "\">" + html_escape(dataset) + "</h3>\n";
+  for (std::size_t di = 0; di < datasets.size(); ++di) {
+    const std::string& dataset = datasets[di];
+    const std::string& slug = slugs[di];
+    body += "<h3 id=\"ds-" + slug + "\">" + html_escape(dataset) + "</h3>\n";
     const auto emit = [&](const report::plots::Figure& fig, const std::string& name, const std::string& caption) {
       const auto stem = figures / (slug + "_" + name);
       report::plots::render_figure(fig, stem);

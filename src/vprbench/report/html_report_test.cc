@@ -322,5 +322,47 @@ TEST(ReportCli, RebuildsFromResultsJsonAndFailsWithOneLine) {
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
 }
 
+// The real thing: the ten precomputed corridor techniques through `vprbench eval --protocol vprbench`, then the
+// report. The bold AUC-PR / AUC-ROC / RecallRate@1 cells must be the techniques that expected_metrics.csv
+// (scikit-learn, computed independently) ranks first.
+TEST(ReportOnCorridor, BoldCellsMatchTheScikitLearnReference) {
+  VPRBENCH_REQUIRE_SHARED(pre, "reference_outputs/vprbench_precomputed/corridor");
+  const fs::path dataset = pre_root->string() + "/datasets/corridor";
+  const fs::path expected = pre.parent_path() / "expected_metrics.csv";
+  testing::TempDir dir;
+  std::string cmd = testing::vprbench_binary() + " eval --protocol vprbench --no-report --dataset " + dataset.string();
+  for (const char* t : {"HOG", "CoHOG", "AlexNet_VPR", "AMOSNet", "HybridNet", "CALC", "NetVLAD", "RegionVLAD",
+                        "ap-gem-r101", "denseVLAD"})
+    cmd += " --technique precomputed:" + (pre / t).string();
+  cmd += " --out " + dir.path().string() + " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  write_report(dir.path());
+
+  // expected_metrics.csv: dataset,method,Q,R,auc_pr,auc_roc,accuracy_top1,recall_at_1,...
+  std::ifstream csv(expected);
+  std::string line;
+  std::getline(csv, line);
+  std::map<std::string, std::pair<std::string, double>> best;  // column -> (method, value)
+  const std::map<std::string, int> columns{{"auc_pr", 4}, {"auc_roc", 5}, {"recall_at_1", 7}};
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    for (const auto& [name, col] : columns) {
+      const double v = std::stod(f[static_cast<std::size_t>(col)]);
+      if (!best.count(name) || v > best[name].second) best[name] = {f[1], v};
+    }
+  }
+  ASSERT_EQ(best.size(), 3u);
+  const std::string html = slurp(dir.path() / "report.html");
+  for (const auto& [metric, winner] : best) {
+    const std::string cell = "<td class=\"best\" data-dataset=\"corridor\" data-technique=\"" + winner.first +
+                             "\" data-metric=\"" + metric + "\">";
+    EXPECT_NE(html.find(cell), std::string::npos) << metric << " best should be " << winner.first;
+  }
+  EXPECT_TRUE(fs::exists(dir.path() / "figures" / "corridor_exemplars.png"));
+  EXPECT_TRUE(fs::exists(dir.path() / "figures" / "corridor_roc.svg"));
+}
+
 }  // namespace
 }  // namespace vprbench
