@@ -126,7 +126,7 @@ TechniqueOutput load_descriptor_pair(const fs::path& query_file, const fs::path&
   for (std::size_t i = 0; i < q; ++i)
     for (std::size_t j = 0; j < r; ++j)
       if (zero_q[i] || zero_r[j]) output.scores.at(i, j) = std::nan("");
-  output.timing.match_s_per_pair = q * r ? seconds / static_cast<double>(q * r) : 0.0;
+  output.timing.match_s_per_pair = q * r != 0 ? seconds / static_cast<double>(q * r) : 0.0;
   output.timing.match_wall_s = seconds;
   output.timing.source = "matching measured here (cosine, float64 BLAS, all pairs at once); encoding unknown";
   output.descriptor = DescriptorInfo{dq, dq * item_size, item_size == 8 ? "float64" : "float32",
