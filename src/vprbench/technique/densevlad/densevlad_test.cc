@@ -129,12 +129,17 @@ TEST_F(TinyModel, SpecOverridesAndBadValues) {
 
 // Acceptance on real data: a vocabulary trained on corridor (query + ref), evaluated on corridor. The
 // authors' DenseVLAD (their own vocabulary) has accuracy 0.70 there; ours must be far above chance (1/111).
+// A lighter grid than the default (320 x 240, step 4: 16 times fewer descriptors) keeps the test near a
+// minute; the full setting is measured in docs/densevlad.md.
 TEST(DenseVladCorridor, TrainAndEvaluate) {
   VPRBENCH_REQUIRE_SHARED(corridor, "datasets/corridor");
   testing::TempDir dir;
   TrainVocabularyOptions o;
   o.datasets = {corridor};
-  o.max_descriptors = 50000;  // the default 200000 gives the same order of accuracy, 4 times slower
+  o.max_descriptors = 50000;
+  o.sift.image_width = 320;
+  o.sift.image_height = 240;
+  o.sift.step = 4;
   const TrainVocabularyResult trained = train_vocabulary(o);
   EXPECT_EQ(trained.images, 222u);
   EXPECT_EQ(trained.model.output_dims(), 221);  // 222 images span 221 whitened dims

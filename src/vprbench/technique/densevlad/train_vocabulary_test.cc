@@ -1,0 +1,104 @@
+#include "vprbench/technique/densevlad/train_vocabulary.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <gtest/gtest.h>
+
+#include "vprbench/core/error.h"
+#include "vprbench/core/test_support.h"
+#include "vprbench/technique/densevlad/densevlad.h"
+
+namespace vprbench::densevlad {
+namespace {
+
+// A small dataset folder of textured images (random blobs, one seed per image).
+void write_textured_dataset(const std::filesystem::path& dir, int per_folder) {
+  for (const char* part : {"query", "ref"}) {
+    std::filesystem::create_directories(dir / part);
+    for (int i = 0; i < per_folder; ++i) {
+      cv::Mat img(48, 64, CV_8UC3, cv::Scalar(90, 90, 90));
+      cv::RNG rng(static_cast<uint64_t>(i * 2 + (part[0] == 'r')) + 1);
+      for (int k = 0; k < 25; ++k)
+        cv::circle(img, {rng.uniform(0, 64), rng.uniform(0, 48)}, rng.uniform(2, 9),
+                   cv::Scalar(rng.uniform(0, 255), rng.uniform(0, 255), rng.uniform(0, 255)), cv::FILLED);
+      cv::imwrite((dir / part / (std::to_string(i) + ".png")).string(), img);
+    }
+  }
+}
+
+TrainVocabularyOptions small_options(const std::filesystem::path& dataset) {
+  TrainVocabularyOptions o;
+  o.datasets = {dataset};
+  o.words = 8;
+  o.dims = 64;
+  o.max_descriptors = 4000;
+  o.seed = 3;
+  o.sift.image_width = 64;
+  o.sift.image_height = 48;
+  o.sift.bin_sizes = {3, 4};
+  o.sift.step = 3;
+  o.threads = 2;
+  return o;
+}
+
+std::string slurp(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(TrainVocabulary, SmallDatasetDeterministicAndReadable) {
+  testing::TempDir dir;
+  write_textured_dataset(dir.path() / "ds", 6);
+  const auto options = small_options(dir.path() / "ds");
+  const TrainVocabularyResult a = train_vocabulary(options);
+  EXPECT_EQ(a.images, 12u);
+  EXPECT_LE(a.descriptors_sampled, 4000u);
+  EXPECT_GE(a.descriptors_sampled, 8u);
+  EXPECT_EQ(a.model.words(), 8);
+  // 12 images give at most 11 whitened dims, and the notes say so.
+  EXPECT_EQ(a.model.output_dims(), 11);
+  ASSERT_EQ(a.notes.size(), 1u);
+  EXPECT_NE(a.notes[0].find("kept 11 of the 64"), std::string::npos) << a.notes[0];
+
+  write_vocabulary(dir.path() / "a.dvlad", a.model);
+  const TrainVocabularyResult b = train_vocabulary(options);
+  write_vocabulary(dir.path() / "b.dvlad", b.model);
+  EXPECT_EQ(slurp(dir.path() / "a.dvlad"), slurp(dir.path() / "b.dvlad")) << "same seed, different bytes";
+
+  auto other = options;
+  other.seed = 4;
+  write_vocabulary(dir.path() / "c.dvlad", train_vocabulary(other).model);
+  EXPECT_NE(slurp(dir.path() / "a.dvlad"), slurp(dir.path() / "c.dvlad"));
+
+  const DenseVladModel read = read_vocabulary(dir.path() / "a.dvlad");
+  EXPECT_EQ(read.sift.bin_sizes, (std::vector<int>{3, 4}));
+  EXPECT_NE(read.provenance.find("\"seed\":3"), std::string::npos) << read.provenance;
+}
+
+TEST(TrainVocabulary, BadInputIsOneLine) {
+  testing::TempDir dir;
+  auto o = small_options(dir.path() / "missing");
+  EXPECT_THROW(train_vocabulary(o), Error);
+  std::filesystem::create_directories(dir.path() / "empty" / "query");
+  o = small_options(dir.path() / "empty");
+  try {
+    train_vocabulary(o);
+    FAIL() << "no error for a dataset without images";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no images"), std::string::npos) << e.what();
+  }
+  o.datasets.clear();
+  EXPECT_THROW(train_vocabulary(o), Error);
+  o = small_options(dir.path());
+  o.words = 1;
+  EXPECT_THROW(train_vocabulary(o), Error);
+}
+
+}  // namespace
+}  // namespace vprbench::densevlad
