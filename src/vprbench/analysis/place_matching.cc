@@ -123,6 +123,7 @@ EvalSummary run_place_matching(const EvalOptions& options) {
 
   nlohmann::json results = {{"vprbench_version", kVersion},
                             {"created_utc", utc_timestamp()},
+                            {"command", options.command_line},
                             {"machine", machine_to_json()},
                             {"protocol", protocol_name(options.metrics.protocol)},
                             {"complete", false},

@@ -18,6 +18,7 @@ struct EvalOptions {
   std::filesystem::path out;
   int threads = 0;           // 0 = all cores
   bool show_progress = false;
+  std::string command_line;  // recorded in results.json as "command"
 };
 
 struct EvalSummary {

@@ -17,6 +17,11 @@ void register_commands(CLI::App& app) {
   add_report_command(app, actions());
 }
 
+std::string& invoked_command_line() {
+  static std::string line;
+  return line;
+}
+
 int run_selected(CLI::App& app) {
   for (auto& [sub, action] : actions())
     if (sub->parsed()) return action();

@@ -10,6 +10,8 @@ namespace vprbench::cli {
 using Action = std::function<int()>;
 void register_commands(CLI::App& app);
 int run_selected(CLI::App& app);
+// The command line as typed, for results that say how they were made (set by main).
+std::string& invoked_command_line();
 
 void add_techniques_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_report_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);

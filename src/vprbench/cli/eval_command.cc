@@ -58,6 +58,7 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
     options.write_report = !args->no_report;
     options.threads = args->threads;
     options.out = args->out;
+    options.command_line = invoked_command_line();
     options.show_progress = isatty(fileno(stderr));
     const EvalSummary summary = run_place_matching(options);
     std::printf("%zu runs; results in %s\n", summary.runs, summary.results_json.c_str());

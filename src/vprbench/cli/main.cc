@@ -1,5 +1,6 @@
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -12,6 +13,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", vprbench::kVersion);
   app.require_subcommand(1);
   vprbench::cli::register_commands(app);
+  for (int i = 0; i < argc; ++i)
+    vprbench::cli::invoked_command_line() += (i ? " " : "") + std::string(i == 0 ? "vprbench" : argv[i]);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
