@@ -114,6 +114,53 @@ cv::Mat regionvlad_vlad(const cv::Mat& rois, const cv::Mat& centers) {
   return out;
 }
 
+RegionVladSetup regionvlad_setup(SpecParams& params) {
+  RegionVladSetup setup;
+  CnnPipeline& p = setup.pipeline;
+  p.name = "regionvlad";
+  p.source = {"regionvlad", "Places365: http://places2.csail.mit.edu/models_places365/alexnet_places365.caffemodel"};
+  p.network.model = params.get_string("model", "models/regionvlad/alexnet_places365.caffemodel", "Caffe weights");
+  p.network.config = params.get_string("config", "models/regionvlad/deploy_alexnet_places365.prototxt", "Caffe prototxt");
+  const std::string mean_file = params.get_string("mean", "models/regionvlad/places365CNN_mean.binaryproto", "Caffe mean BlobProto");
+  setup.vocabulary_file = params.get_string("vocabulary", "models/regionvlad/vocabulary_400_256_conv3.npy", "words .npy (256, 384)");
+  p.output = params.get_string("layer", "conv3", "blob to read (after its in-place ReLU)");
+  setup.regions = params.get_int("regions", 400, "number of regions kept");
+  read_backend_params(params, p.network);
+  params.reject_unknown();
+  p.spec = params.canonical_spec();
+  p.network.truncate_after_blob = p.output;
+  if (setup.regions < 1) throw Error("regionvlad: parameter 'regions' must be at least 1");
+  // caffe.io.Transformer as the original sets it up: bilinear resize of the float image to 227,
+  // channel swap of the BGR image (the network sees RGB), x255 of /255, minus the mean file's
+  // per-channel averages in the file's (BGR) order.
+  p.preprocess.size = {227, 227};
+  p.preprocess.interpolation = 1;
+  p.preprocess.resize_float = true;
+  p.preprocess.rgb = true;
+  p.preprocess.scale = 1.0;
+  if (!std::filesystem::is_regular_file(mean_file))
+    throw Error(mean_file + ": mean file not found for regionvlad (the Places365 release ships it; see docs/models.md)");
+  const cv::Mat mean = read_mean_file(mean_file);
+  for (int c = 0; c < 3 && c < mean.size[0]; ++c) {
+    const cv::Mat plane(mean.size[1], mean.size[2], CV_32F, const_cast<float*>(mean.ptr<float>(c)));
+    p.preprocess.mean[c] = cv::mean(plane)[0];
+  }
+  return setup;
+}
+
+cv::Mat read_regionvlad_vocabulary(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  if (!std::filesystem::is_regular_file(file))
+    throw Error(name + ": vocabulary not found for regionvlad (convert the original's pickle or "
+                "train one with `vprbench train-regionvlad-vocabulary`; see docs/models.md)");
+  const NpyArray words = read_npy(file, false);
+  if (!words.is_numeric() || words.shape.size() != 2 || words.shape[0] == 0)
+    throw Error(name + ": a vocabulary must be a 2-d numeric array (words, dims)");
+  const auto values = words.to_floats();
+  return cv::Mat(static_cast<int>(words.shape[0]), static_cast<int>(words.shape[1]), CV_32F,
+                 const_cast<float*>(values.data())).clone();
+}
+
 namespace {
 class RegionVlad : public CnnTechnique {
  public:
@@ -142,46 +189,9 @@ namespace vprbench {
 TechniqueEntry regionvlad_entry() {
   return {"regionvlad", "AlexNet-Places365 conv3 regions (top 400) + VLAD over 256 words, signed sqrt, L2, dot",
           [](const TechniqueSpec&, SpecParams& params) -> std::unique_ptr<Technique> {
-            using namespace cnn;
-            CnnPipeline p;
-            p.name = "regionvlad";
-            p.source = {"regionvlad", "Places365: http://places2.csail.mit.edu/models_places365/alexnet_places365.caffemodel"};
-            p.network.model = params.get_string("model", "models/regionvlad/alexnet_places365.caffemodel", "Caffe weights");
-            p.network.config = params.get_string("config", "models/regionvlad/deploy_alexnet_places365.prototxt", "Caffe prototxt");
-            const std::string mean_file = params.get_string("mean", "models/regionvlad/places365CNN_mean.binaryproto", "Caffe mean BlobProto");
-            const std::string vocabulary_file = params.get_string("vocabulary", "models/regionvlad/vocabulary_400_256_conv3.npy", "words .npy (256, 384)");
-            p.output = params.get_string("layer", "conv3", "blob to read (after its in-place ReLU)");
-            const int regions = params.get_int("regions", 400, "number of regions kept");
-            read_backend_params(params, p.network);
-            params.reject_unknown();
-            p.spec = params.canonical_spec();
-            p.network.truncate_after_blob = p.output;
-            if (regions < 1) throw Error("regionvlad: parameter 'regions' must be at least 1");
-            // caffe.io.Transformer as the original sets it up: bilinear resize of the float image to 227,
-            // channel swap of the BGR image (the network sees RGB), x255 of /255, minus the mean file's
-            // per-channel averages in the file's (BGR) order.
-            p.preprocess.size = {227, 227};
-            p.preprocess.interpolation = 1;
-            p.preprocess.resize_float = true;
-            p.preprocess.rgb = true;
-            p.preprocess.scale = 1.0;
-            if (!std::filesystem::is_regular_file(mean_file))
-              throw Error(mean_file + ": mean file not found for regionvlad (the Places365 release ships it; see docs/models.md)");
-            const cv::Mat mean = read_mean_file(mean_file);
-            for (int c = 0; c < 3 && c < mean.size[0]; ++c) {
-              const cv::Mat plane(mean.size[1], mean.size[2], CV_32F, const_cast<float*>(mean.ptr<float>(c)));
-              p.preprocess.mean[c] = cv::mean(plane)[0];
-            }
-            if (!std::filesystem::is_regular_file(vocabulary_file))
-              throw Error(vocabulary_file + ": vocabulary not found for regionvlad (convert the original's pickle or "
-                          "train one with `vprbench train-regionvlad-vocabulary`; see docs/models.md)");
-            const NpyArray words = read_npy(vocabulary_file, false);
-            if (!words.is_numeric() || words.shape.size() != 2 || words.shape[0] == 0)
-              throw Error(vocabulary_file + ": a vocabulary must be a 2-d numeric array (words, dims)");
-            const auto values = words.to_floats();
-            cv::Mat vocabulary = cv::Mat(static_cast<int>(words.shape[0]), static_cast<int>(words.shape[1]), CV_32F,
-                                         const_cast<float*>(values.data())).clone();
-            return std::make_unique<RegionVlad>(std::move(p), std::move(vocabulary), regions);
+            cnn::RegionVladSetup setup = cnn::regionvlad_setup(params);
+            cv::Mat vocabulary = cnn::read_regionvlad_vocabulary(setup.vocabulary_file);
+            return std::make_unique<cnn::RegionVlad>(std::move(setup.pipeline), std::move(vocabulary), setup.regions);
           }};
 }
 

@@ -1,5 +1,11 @@
 #pragma once
+#include <filesystem>
+#include <string>
+
 #include <opencv2/core.hpp>
+
+#include "vprbench/technique/cnn/cnn_technique.h"
+#include "vprbench/technique/spec.h"
 
 namespace vprbench::cnn {
 
@@ -14,5 +20,18 @@ cv::Mat regionvlad_rois(const cv::Mat& features, int count);
 // VLAD of the ROIs over a vocabulary (K x C centers): each ROI goes to its nearest center (Euclidean), the
 // residuals are summed per center, then signed square root and L2 over the whole K x C. Returns 1 x (K C).
 cv::Mat regionvlad_vlad(const cv::Mat& rois, const cv::Mat& centers);
+
+// The regionvlad spec read into its parts without reading the vocabulary: what the technique and its
+// vocabulary trainer (regionvlad_vocabulary.h) share. Reads every parameter, rejects unknown ones, and
+// throws vprbench::Error when the mean file is missing; the vocabulary file is only named.
+struct RegionVladSetup {
+  CnnPipeline pipeline;
+  std::string vocabulary_file;
+  int regions = 400;
+};
+RegionVladSetup regionvlad_setup(SpecParams& params);
+
+// Reads a vocabulary file as the technique does: a 2-d numeric .npy, returned as words x dims float32.
+cv::Mat read_regionvlad_vocabulary(const std::filesystem::path& file);
 
 }  // namespace vprbench::cnn
