@@ -3,7 +3,12 @@
 // mean of the regions nearest to it.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -193,6 +198,28 @@ TEST(RegionVladVocabulary, ClearErrors) {
   int iterations = 0;
   bool converged = false;
   EXPECT_THROW(kmeans_lloyd(same, 2, 0, 10, &iterations, &converged), Error);
+}
+
+// The subcommand writes what the library trains; a missing model is one error line and a failing status.
+TEST(RegionVladVocabulary, CommandLine) {
+  Fixture f;
+  const fs::path out = f.tmp.path() / "cli.npy", err = f.tmp.path() / "stderr.txt";
+  auto run = [&](const std::string& technique) {
+    const std::string command = testing::vprbench_binary() + " train-regionvlad-vocabulary --dataset " +
+                                f.dataset.string() + " --out " + out.string() + " --words 4 --seed 7 --max-regions 0 --technique " +
+                                technique + " 2> " + err.string() + " > /dev/null";
+    const int raw = std::system(command.c_str());
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  };
+  ASSERT_EQ(run(f.spec), 0) << file_bytes(err);
+  const fs::path expected = f.tmp.path() / "lib.npy";
+  write_regionvlad_vocabulary(expected, train_regionvlad_vocabulary(f.options(4)).centers);
+  EXPECT_EQ(file_bytes(out), file_bytes(expected));
+  EXPECT_NE(run("regionvlad:model=" + (f.tmp.path() / "absent.caffemodel").string() + ",mean=" +
+                (f.tmp.path() / "mean.npy").string()), 0);
+  const std::string message = file_bytes(err);
+  EXPECT_NE(message.find("absent.caffemodel: model file not found"), std::string::npos) << message;
+  EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
 }
 
 }  // namespace
