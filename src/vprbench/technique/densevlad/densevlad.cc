@@ -1,6 +1,7 @@
 #include "vprbench/technique/densevlad/densevlad.h"
 
 #include <cstdio>
+#include <sstream>
 
 #include <cblas.h>
 
@@ -101,12 +102,17 @@ TechniqueEntry densevlad_entry() {
                 "sizes", "trained", "SIFT bin sizes in px, '/'-separated, e.g. 4/6/8/10 (trained = as in the file)");
             const std::string step =
                 params.get_string("step", "trained", "dense grid step in px, e.g. 2 (trained = as in the file)");
+            const double shrink = params.get_double(
+                "shrink", 1.0, "whitening shrinkage: each variance += shrink x their mean before whitening (0 = plain)");
             params.reject_unknown();
             if (vocabulary.empty())
               throw Error(
                   "densevlad: needs a vocabulary file, as densevlad:vocabulary=FILE; make one with `vprbench "
                   "train-vocabulary --dataset DIR --out FILE`");
-            auto model = std::make_shared<const DenseVladModel>(read_vocabulary(vocabulary));
+            if (!(shrink >= 0)) throw Error("densevlad: parameter 'shrink' must be >= 0");
+            DenseVladModel loaded = read_vocabulary(vocabulary);
+            shrink_whitening(loaded.whitening, shrink);
+            auto model = std::make_shared<const DenseVladModel>(std::move(loaded));
             DenseSiftOptions sift = model->sift;
             if (sizes != "trained") sift.bin_sizes = parse_bin_sizes(sizes, "densevlad: parameter 'sizes'");
             if (step != "trained") {
@@ -125,8 +131,10 @@ TechniqueEntry densevlad_entry() {
                            format_bin_sizes(sift.bin_sizes).c_str(), sift.step, vocabulary.c_str(),
                            format_bin_sizes(model->sift.bin_sizes).c_str(), model->sift.step);
             // The spec records the values actually used, not "trained".
+            std::ostringstream shrink_text;
+            shrink_text << shrink;
             const std::string spec = "densevlad:vocabulary=" + vocabulary + ",sizes=" + format_bin_sizes(sift.bin_sizes) +
-                                     ",step=" + std::to_string(sift.step);
+                                     ",step=" + std::to_string(sift.step) + ",shrink=" + shrink_text.str();
             return std::make_unique<DenseVladTechnique>(std::move(model), std::move(sift), spec);
           }};
 }

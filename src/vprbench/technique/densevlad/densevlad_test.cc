@@ -1,6 +1,7 @@
 #include "vprbench/technique/densevlad/densevlad.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -38,7 +39,7 @@ TEST(DenseVladTechnique, ListsItsParameters) {
     if (entry.name != "densevlad") continue;
     std::vector<std::string> keys;
     for (const auto& p : technique_parameters(entry)) keys.push_back(p.key);
-    EXPECT_EQ(keys, (std::vector<std::string>{"vocabulary", "sizes", "step"}));
+    EXPECT_EQ(keys, (std::vector<std::string>{"vocabulary", "sizes", "step", "shrink"}));
     return;
   }
   FAIL() << "densevlad is not registered";
@@ -81,7 +82,7 @@ testing::TempDir* TinyModel::dir_ = nullptr;
 TEST_F(TinyModel, EncodeIsDeterministicUnitAndSized) {
   const auto technique = create_technique("densevlad:vocabulary=" + vocabulary());
   const auto& dv = dynamic_cast<const DenseVladTechnique&>(*technique);
-  EXPECT_EQ(dv.spec(), "densevlad:vocabulary=" + vocabulary() + ",sizes=3/4,step=2");
+  EXPECT_EQ(dv.spec(), "densevlad:vocabulary=" + vocabulary() + ",sizes=3/4,step=2,shrink=1");
   const Descriptor a = dv.encode(blobs(100)), b = dv.encode(blobs(100));
   ASSERT_EQ(a.values.cols, 5);
   EXPECT_EQ(cv::norm(a.values, b.values, cv::NORM_INF), 0);
@@ -121,7 +122,7 @@ TEST_F(TinyModel, MatchAllAgreesWithMatchOneAndSelfScoresOne) {
 
 TEST_F(TinyModel, SpecOverridesAndBadValues) {
   const auto technique = create_technique("densevlad:vocabulary=" + vocabulary() + ",sizes=3,step=3");
-  EXPECT_EQ(technique->spec(), "densevlad:vocabulary=" + vocabulary() + ",sizes=3,step=3");
+  EXPECT_EQ(technique->spec(), "densevlad:vocabulary=" + vocabulary() + ",sizes=3,step=3,shrink=1");
   EXPECT_NE(error_of("densevlad:vocabulary=" + vocabulary() + ",step=two").find("'step' must be an integer"),
             std::string::npos);
   EXPECT_NE(error_of("densevlad:vocabulary=" + vocabulary() + ",sizes=3-4").find("4/6/8/10"), std::string::npos);
@@ -163,7 +164,8 @@ TEST(DenseVladCorridor, TrainAndEvaluate) {
   }
   const double accuracy = static_cast<double>(correct) / 111;
   RecordProperty("accuracy", std::to_string(accuracy));
-  EXPECT_GT(accuracy, 0.4) << "DenseVLAD top-1 accuracy on corridor";
+  std::printf("densevlad on corridor (vocabulary from corridor, light grid): top-1 accuracy %.4f\n", accuracy);
+  EXPECT_GT(accuracy, 0.6) << "DenseVLAD top-1 accuracy on corridor";  // 0.86 measured; 0.09 without shrinkage
 }
 
 }  // namespace

@@ -76,4 +76,12 @@ PcaFitResult fit_pca_whitening(const cv::Mat& samples, int max_dims) {
   return result;
 }
 
+void shrink_whitening(PcaWhitening& whitening, double shrink) {
+  if (whitening.empty() || shrink == 0) return;
+  double mean = 0;
+  for (const float e : whitening.eigenvalues) mean += e;
+  mean /= static_cast<double>(whitening.eigenvalues.size());
+  for (float& e : whitening.eigenvalues) e = static_cast<float>(e + shrink * mean);
+}
+
 }  // namespace vprbench::densevlad

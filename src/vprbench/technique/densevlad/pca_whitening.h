@@ -32,4 +32,10 @@ struct PcaFitResult {
 // result does not depend on the eigen-solver's choice.
 PcaFitResult fit_pca_whitening(const cv::Mat& samples, int max_dims);
 
+// Regularises a whitening: every variance grows by `shrink` x the mean variance, so that directions of
+// little variance are no longer blown up to unit variance. Needed when the whitening was fitted on few
+// vectors: N vectors fully whitened in their N - 1 directions become equidistant from each other, so
+// plain whitening of a small training set erases what told its images apart. 0 leaves it unchanged.
+void shrink_whitening(PcaWhitening& whitening, double shrink);
+
 }  // namespace vprbench::densevlad

@@ -91,6 +91,18 @@ TEST(PcaWhitening, FewerSamplesThanDimsKeepsNMinusOne) {
   EXPECT_LT(cv::norm(gram - cv::Mat::eye(9, 9, CV_64F), cv::NORM_INF), 1e-4);
 }
 
+// Shrinkage adds shrink x mean variance to each variance: (8/3, 2/3) has mean 5/3.
+TEST(PcaWhitening, ShrinkageAddsTheMeanVariance) {
+  const float data[] = {2, 0, -2, 0, 0, 1, 0, -1};
+  PcaWhitening w = fit_pca_whitening(cv::Mat(4, 2, CV_32F, const_cast<float*>(data)), 2).whitening;
+  shrink_whitening(w, 0.5);
+  EXPECT_NEAR(w.eigenvalues[0], 8.0 / 3 + 5.0 / 6, 1e-5);
+  EXPECT_NEAR(w.eigenvalues[1], 2.0 / 3 + 5.0 / 6, 1e-5);
+  PcaWhitening same = w;
+  shrink_whitening(same, 0);
+  EXPECT_EQ(same.eigenvalues, w.eigenvalues);
+}
+
 TEST(PcaWhitening, RejectsDegenerateInput) {
   EXPECT_THROW(fit_pca_whitening(cv::Mat::ones(1, 4, CV_32F), 2), Error);
   EXPECT_THROW(fit_pca_whitening(cv::Mat::ones(5, 4, CV_32F), 2), Error);  // all identical
