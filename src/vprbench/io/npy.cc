@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "vprbench/core/error.h"
+#include "vprbench/io/printable_text.h"
 #include "vprbench/io/atomic_file.h"
 #include "vprbench/io/pickle.h"
 
@@ -16,24 +17,6 @@ namespace vprbench {
 namespace {
 
 [[noreturn]] void fail(const std::string& name, const std::string& problem) { throw Error(name + ": " + problem); }
-
-// Keeps error messages on one line whatever bytes a hostile header holds.
-std::string printable(std::string_view text, std::size_t max_len = 60) {
-  std::string out;
-  for (const char c : text.substr(0, max_len)) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u >= 0x20 && u < 0x7f) {
-      out.push_back(c);
-    } else {
-      static const char* kHex = "0123456789abcdef";
-      out += "\\x";
-      out.push_back(kHex[u >> 4]);
-      out.push_back(kHex[u & 15]);
-    }
-  }
-  if (text.size() > max_len) out += "...";
-  return out;
-}
 
 // The header is a Python dict literal, e.g. {'descr': '<f8', 'fortran_order': False, 'shape': (3, 4), }.
 // numpy reads it with ast.literal_eval; this is a strict parser of the subset numpy writes (Python 2 numpy
@@ -70,7 +53,7 @@ class HeaderParser {
         header.shape = shape();
         seen_shape = true;
       } else {
-        bad("unexpected key '" + printable(key) + "'");
+        bad("unexpected key '" + printable_text(key) + "'");
       }
       skip_space();
       if (peek() == ',') {
@@ -89,7 +72,7 @@ class HeaderParser {
 
  private:
   [[noreturn]] void bad(const std::string& problem) const {
-    fail(name_, "malformed npy header: " + problem + " (header: " + printable(text_) + ")");
+    fail(name_, "malformed npy header: " + problem + " (header: " + printable_text(text_) + ")");
   }
   char peek() const { return pos_ < text_.size() ? text_[pos_] : '\0'; }
   void skip_space() {
@@ -211,7 +194,7 @@ std::size_t parse_size(std::string_view text) {
 NpyArray npy_array_of_dtype(const std::string& descr, const std::string& name) {
   NpyArray array;
   const auto unsupported = [&](const std::string& why) {
-    fail(name, "unsupported dtype '" + printable(descr) + "'" + (why.empty() ? "" : " (" + why + ")"));
+    fail(name, "unsupported dtype '" + printable_text(descr) + "'" + (why.empty() ? "" : " (" + why + ")"));
   };
   if (descr.size() < 2) unsupported("");
   const char order = descr[0];

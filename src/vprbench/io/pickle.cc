@@ -17,6 +17,7 @@
 #include <unordered_map>
 
 #include "vprbench/core/error.h"
+#include "vprbench/io/printable_text.h"
 
 namespace vprbench {
 
@@ -27,23 +28,6 @@ constexpr std::size_t kMaxNodes = 1u << 23;     // objects created (about 1 GB a
 constexpr std::size_t kMaxStack = 1u << 22;     // stack entries
 constexpr std::size_t kMaxMarks = 4096;         // open MARKs
 constexpr std::size_t kMaxMemo = 1u << 22;      // memo entries
-
-std::string printable(std::string_view text, std::size_t max_len = 60) {
-  std::string out;
-  for (const char c : text.substr(0, max_len)) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u >= 0x20 && u < 0x7f) {
-      out.push_back(c);
-    } else {
-      static const char* kHex = "0123456789abcdef";
-      out += "\\x";
-      out.push_back(kHex[u >> 4]);
-      out.push_back(kHex[u & 15]);
-    }
-  }
-  if (text.size() > max_len) out += "...";
-  return out;
-}
 
 // The callables a numpy pickle may name.
 enum class Global { kReconstruct, kNdarray, kDtype, kScalar, kFrombuffer, kCodecsEncode, kBytes };
@@ -310,8 +294,8 @@ class Unpickler {
     std::int64_t v = 0;
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
     if (s.empty() || ec == std::errc::result_out_of_range)
-      bad(std::string(what) + " '" + printable(s) + "' is not an integer vprbench can hold (int64)");
-    if (ec != std::errc() || end != s.data() + s.size()) bad(std::string(what) + " '" + printable(s) + "' is not an integer");
+      bad(std::string(what) + " '" + printable_text(s) + "' is not an integer vprbench can hold (int64)");
+    if (ec != std::errc() || end != s.data() + s.size()) bad(std::string(what) + " '" + printable_text(s) + "' is not an integer");
     return v;
   }
   std::uint64_t parse_index(std::string_view s) {
@@ -436,7 +420,7 @@ class Unpickler {
   void push_global(const std::string& module, const std::string& name) {
     Global g;
     if (!lookup_global(module, name, g))
-      throw Error(name_ + ": pickle refers to " + printable(module, 100) + "." + printable(name, 100) +
+      throw Error(name_ + ": pickle refers to " + printable_text(module, 100) + "." + printable_text(name, 100) +
                   ", which vprbench refuses to load (only numpy arrays, dtypes and plain containers are allowed)");
     auto n = make(Node::Kind::kGlobal);
     n->global = g;
@@ -503,7 +487,7 @@ class Unpickler {
         double v = 0;
         const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
         if (s.empty() || ec != std::errc() || end != s.data() + s.size())
-          bad("FLOAT argument '" + printable(s) + "' is not a number");
+          bad("FLOAT argument '" + printable_text(s) + "' is not a number");
         auto n = make(Node::Kind::kFloat);
         n->number = v;
         push(n);
@@ -644,7 +628,7 @@ class Unpickler {
         const std::string name(line());
         Global g;
         if (!lookup_global(module, name, g))
-          throw Error(name_ + ": pickle refers to " + printable(module, 100) + "." + printable(name, 100) +
+          throw Error(name_ + ": pickle refers to " + printable_text(module, 100) + "." + printable_text(name, 100) +
                       ", which vprbench refuses to load (only numpy arrays, dtypes and plain containers are allowed)");
         bad("INST opcode (class instantiation) is not supported");
       }
@@ -761,7 +745,7 @@ class Unpickler {
         require_args(!a.empty() && a.size() <= 3, "numpy.dtype", "type string, align, copy", *this);
         auto n = make(Node::Kind::kDtype);
         n->text = text_of(a[0], "dtype type string");
-        if (n->text.size() > 16) bad("dtype type string '" + printable(n->text) + "' is not supported");
+        if (n->text.size() > 16) bad("dtype type string '" + printable_text(n->text) + "' is not supported");
         return n;
       }
       case Global::kScalar: {
@@ -787,7 +771,7 @@ class Unpickler {
         if (arr.kind == NpyArray::Kind::kObject) bad("_frombuffer with an object dtype");
         const auto shape = shape_of(a[2]);
         const std::string order = text_of(a[3], "_frombuffer order");
-        if (order != "C" && order != "F") bad("_frombuffer order '" + printable(order) + "' is not C or F");
+        if (order != "C" && order != "F") bad("_frombuffer order '" + printable_text(order) + "' is not C or F");
         auto raw = bytes_of(a[0], "_frombuffer buffer");
         const std::size_t needed = element_count(shape) * arr.item_size;
         if (raw.size() != needed) bad("array data has " + std::to_string(raw.size()) + " bytes, shape needs " + std::to_string(needed));
@@ -799,7 +783,7 @@ class Unpickler {
         require_args(a.size() == 2, "_codecs.encode", "text, 'latin1'", *this);
         const std::string encoding = text_of(a[1], "encoding");
         if (encoding != "latin1" && encoding != "latin-1")
-          bad("_codecs.encode with encoding '" + printable(encoding) + "' (only latin1 is supported)");
+          bad("_codecs.encode with encoding '" + printable_text(encoding) + "' (only latin1 is supported)");
         auto n = make(Node::Kind::kBytes);
         if (a[0]->kind == Node::Kind::kStr) n->raw = latin1(a[0]->text, "encoded text");
         else n->raw = bytes_of(a[0], "encoded text");
@@ -835,7 +819,7 @@ class Unpickler {
       if (s.size() < 2 || s.size() > 9) bad("numpy.dtype state has " + std::to_string(s.size()) + " items");
       const std::string endian = text_of(s[1], "dtype byte order");
       if (endian.size() != 1 || std::string_view("<>|=").find(endian[0]) == std::string_view::npos)
-        bad("dtype byte order '" + printable(endian) + "' is not one of < > | =");
+        bad("dtype byte order '" + printable_text(endian) + "' is not one of < > | =");
       // Versions 3 and 4 hold subarray, names, fields at 2..4; older ones subarray, fields at 2..3.
       const bool v3 = s[0]->kind == Node::Kind::kInt && s[0]->integer >= 3;
       for (std::size_t i = 2; i <= (v3 ? 4u : 3u) && i < s.size(); ++i)
