@@ -12,6 +12,7 @@
 #include "vprbench/io/npy.h"
 #include "vprbench/metrics/metrics.h"
 #include "vprbench/search/query_ranking.h"
+#include "vprbench/technique/fidelity_test_support.h"
 #include "vprbench/technique/registry.h"
 
 namespace vprbench {
@@ -136,18 +137,7 @@ TEST(HogFidelity, CorridorMatchesTheOriginalRunToday) {
   const TechniqueOutput out = hog->evaluate(dataset, context);
   const NpyArray expected = read_npy(reference);
   ASSERT_EQ(expected.shape, (std::vector<std::size_t>{out.scores.rows, out.scores.cols}));
-  const std::vector<double> e = expected.to_doubles();
-  double max_diff = 0;
-  std::size_t top1_equal = 0;
-  for (std::size_t q = 0; q < out.scores.rows; ++q) {
-    std::size_t ours = 0, theirs = 0;
-    for (std::size_t r = 0; r < out.scores.cols; ++r) {
-      max_diff = std::max(max_diff, std::fabs(out.scores.at(q, r) - e[q * out.scores.cols + r]));
-      if (out.scores.at(q, r) > out.scores.at(q, ours)) ours = r;
-      if (e[q * out.scores.cols + r] > e[q * out.scores.cols + theirs]) theirs = r;
-    }
-    top1_equal += ours == theirs;
-  }
+  const auto [max_diff, top1_equal] = testing::compare_scores(out.scores, expected.to_doubles());
   std::printf("[ hog ] corridor vs original today: max |diff| %.3g, top-1 equal %zu/%zu\n", max_diff, top1_equal,
               out.scores.rows);
   EXPECT_LT(max_diff, 1e-5);
@@ -158,23 +148,14 @@ TEST(HogFidelity, CorridorMatchesTheOriginalRunToday) {
               *out.timing.match_s_per_pair_float64 * 1e6, *out.timing.encode_wall_s, *out.timing.match_wall_s);
 
   // AUC-PR under the vprbench protocol: 0.6547 for the original's matrix today.
-  MetricsOptions options;
-  options.protocol = Protocol::kVprBench;
-  const auto rankings = rank_queries(out.scores, dataset.ground_truth, 20);
-  const Metrics metrics = compute_metrics(rankings, dataset.ground_truth, out.scores.cols, out.timing, options);
-  ASSERT_TRUE(metrics.auc_pr.value) << metrics.auc_pr.undefined_reason;
-  std::printf("[ hog ] AUC-PR (vprbench protocol) %.4f\n", *metrics.auc_pr.value);
-  EXPECT_NEAR(*metrics.auc_pr.value, 0.6547, 0.002);
+  const MetricValue auc_pr = testing::vprbench_auc_pr(out, dataset);
+  ASSERT_TRUE(auc_pr.value) << auc_pr.undefined_reason;
+  std::printf("[ hog ] AUC-PR (vprbench protocol) %.4f\n", *auc_pr.value);
+  EXPECT_NEAR(*auc_pr.value, 0.6547, 0.002);
 
   // Reported, not asserted: the distance to the authors' own (older) matrix.
-  const auto authors_path = *dataset_dir_root / "reference_outputs/vprbench_precomputed/corridor/HOG/similarity.npy";
-  if (std::filesystem::exists(authors_path)) {
-    const std::vector<double> a = read_npy(authors_path).to_doubles();
-    double authors_diff = 0;
-    for (std::size_t i = 0; i < a.size() && i < out.scores.values.size(); ++i)
-      authors_diff = std::max(authors_diff, std::fabs(out.scores.values[i] - a[i]));
-    std::printf("[ hog ] corridor vs the authors' precomputed matrix: max |diff| %.3g\n", authors_diff);
-  }
+  testing::report_distance("hog", out.scores,
+                           *dataset_dir_root / "reference_outputs/vprbench_precomputed/corridor/HOG/similarity.npy");
 }
 
 }  // namespace
