@@ -132,7 +132,7 @@ EvalSummary run_place_matching(const EvalOptions& options) {
   RunContext context;
   context.threads = options.threads;
   context.show_progress = options.show_progress;
-  context.protocol = protocol_name(options.metrics.protocol);
+  context.protocol = options.metrics.protocol;
 
   std::vector<Run> runs;
   const std::size_t total = datasets.size() * techniques.size();

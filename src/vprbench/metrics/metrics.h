@@ -5,16 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "vprbench/core/protocol.h"
+#include "vprbench/core/timing.h"
 #include "vprbench/dataset/ground_truth.h"
 #include "vprbench/search/query_ranking.h"
-#include "vprbench/technique/technique.h"
 
 namespace vprbench {
-
-// Which metric definitions: the original code's, quirks included, or the corrected ones (docs/metrics.md).
-enum class Protocol { kStandard, kVprBench };
-Protocol parse_protocol(const std::string& text);  // "standard" | "vprbench"; throws vprbench::Error
-std::string protocol_name(Protocol protocol);
 
 // A metric that may be undefined for the data at hand (all queries right, no true negatives, R < N, ...).
 struct MetricValue {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "vprbench/metrics/metrics.h"
-#include "vprbench/technique/technique.h"
+#include "vprbench/core/timing.h"
 
 namespace vprbench::metrics_detail {
 

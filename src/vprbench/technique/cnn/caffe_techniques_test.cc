@@ -205,9 +205,9 @@ void check_chen(const std::string& name, const std::string& mean_name) {
   const Descriptor r = cnn->encode(read_image_bgr(img1));
   double l1 = 0;
   for (int i = 0; i < 7680; ++i) l1 += std::abs(double(d.values.ptr<float>()[i]) - r.values.ptr<float>()[i]);
-  EXPECT_NEAR(cnn->score(d.values, r.values, "vprbench"), 1.0 - l1 / 65536.0, 1e-9);
-  EXPECT_NEAR(cnn->score(d.values, r.values, "standard"), 1.0 / (1.0 + l1 / 7680.0), 1e-12);
-  EXPECT_DOUBLE_EQ(cnn->score(d.values, d.values, "standard"), 1.0);
+  EXPECT_NEAR(cnn->score(d.values, r.values, Protocol::kVprBench), 1.0 - l1 / 65536.0, 1e-9);
+  EXPECT_NEAR(cnn->score(d.values, r.values, Protocol::kStandard), 1.0 / (1.0 + l1 / 7680.0), 1e-12);
+  EXPECT_DOUBLE_EQ(cnn->score(d.values, d.values, Protocol::kStandard), 1.0);
 }
 
 TEST(AmosNet, OriginalPrototxtAndMeanWithRandomWeightsEndToEnd) { check_chen("amosnet", "amosnet_mean.npy"); }

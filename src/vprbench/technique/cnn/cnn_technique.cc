@@ -66,7 +66,7 @@ Descriptor CnnTechnique::encode(const cv::Mat& bgr) const {
   return d;
 }
 
-double CnnTechnique::score(const cv::Mat& query, const cv::Mat& ref, const std::string& protocol) const {
+double CnnTechnique::score(const cv::Mat& query, const cv::Mat& ref, Protocol protocol) const {
   const std::size_t n = query.total();
   if (ref.total() != n || query.depth() != ref.depth())
     throw Error(pipeline_.name + ": descriptors of different sizes cannot be compared");
@@ -78,7 +78,7 @@ double CnnTechnique::score(const cv::Mat& query, const cv::Mat& ref, const std::
     }
     for (std::size_t i = 0; i < n; ++i) acc += std::abs(static_cast<double>(q[i]) - static_cast<double>(r[i]));
     // The original divides by 256 * 256 whatever the size (AMOSNet's 256 x 30 descriptor).
-    if (protocol == "vprbench") return 1.0 - acc / 65536.0;
+    if (protocol == Protocol::kVprBench) return 1.0 - acc / 65536.0;
     return 1.0 / (1.0 + acc / static_cast<double>(n));
   };
   if (query.depth() == CV_64F) return run(query.ptr<double>(), ref.ptr<double>());

@@ -59,8 +59,8 @@ class CnnTechnique : public ImageTechnique {
   const CnnPipeline& pipeline() const { return pipeline_; }
   const Network& network() const { return *network_; }
   double model_load_seconds() const { return load_s_; }
-  // Scores the way match_one does, for a given protocol ("vprbench" or "standard").
-  double score(const cv::Mat& query, const cv::Mat& ref, const std::string& protocol) const;
+  // Scores the way match_one does, under a given protocol.
+  double score(const cv::Mat& query, const cv::Mat& ref, Protocol protocol) const;
 
  protected:
   // For subclasses that need the layer's shape before finishing their own set-up.
@@ -72,7 +72,7 @@ class CnnTechnique : public ImageTechnique {
   LinearMap pca_, projection_;
   cv::Mat sample_output_;
   double load_s_ = 0;
-  std::string protocol_ = "standard";
+  Protocol protocol_ = Protocol::kStandard;
 };
 
 // Common spec parameters of the network techniques: backend=, target=.

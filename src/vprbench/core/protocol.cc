@@ -1,5 +1,5 @@
 #include "vprbench/core/error.h"
-#include "vprbench/metrics/metrics.h"
+#include "vprbench/core/protocol.h"
 
 namespace vprbench {
 
