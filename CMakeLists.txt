@@ -40,42 +40,87 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(BLAS REQUIRED)
 
-# Every module under src/vprbench/ (except cli/) is compiled into one library. Tests live beside the
-# code they test as *_test.cc; fuzz targets in fuzz/; benchmarks in bench/.
-file(GLOB_RECURSE VPRBENCH_SOURCES CONFIGURE_DEPENDS src/vprbench/*.cc)
-list(FILTER VPRBENCH_SOURCES EXCLUDE REGEX "_test\\.cc$")
-list(FILTER VPRBENCH_SOURCES EXCLUDE REGEX "/cli/")
-
 configure_file(src/vprbench/core/version.h.in ${CMAKE_BINARY_DIR}/generated/vprbench/core/version.h)
 
-add_library(vprbench_lib STATIC ${VPRBENCH_SOURCES})
-target_include_directories(vprbench_lib PUBLIC src ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(vprbench_lib PUBLIC ${OpenCV_LIBS} nlohmann_json::nlohmann_json Threads::Threads ${BLAS_LIBRARIES})
-target_link_libraries(vprbench_lib PUBLIC vl)
-# Plots for the report (issue 4). PLplot's CMake package config is broken on Debian (it names files the
-# package does not ship), so go through pkg-config.
+# One static library per module of src/vprbench/, each linking only the modules cmake/modules.cmake allows it
+# to use; the layering check fails the configure step on an include that breaks them. Tests live beside
+# the code they test as *_test.cc; fuzz targets in fuzz/; benchmarks in bench/.
+include(cmake/modules.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/check_layering.cmake
+                RESULT_VARIABLE VPRBENCH_LAYERING_RESULT)
+if(NOT VPRBENCH_LAYERING_RESULT EQUAL 0)
+  message(FATAL_ERROR "fix the includes above (or, if the new dependency is right, cmake/modules.cmake)")
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS cmake/modules.cmake)
+
+# PLplot's CMake package config is broken on Debian (it names files the package does not ship), so go through
+# pkg-config.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
-target_link_libraries(vprbench_lib PUBLIC PkgConfig::PLPLOT)
+
+# vprbench_module(NAME [LIBS external...]): the module's sources (tests excluded) as vprbench_NAME, linked to
+# the modules it may use. A module without sources yet (analysis/) is an interface target.
+function(vprbench_module name)
+  cmake_parse_arguments(MODULE "" "" "LIBS" ${ARGN})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS src/vprbench/${name}/*.cc)
+  list(FILTER sources EXCLUDE REGEX "_test\\.cc$")
+  if(sources)
+    add_library(vprbench_${name} STATIC ${sources})
+    set(scope PUBLIC)
+  else()
+    add_library(vprbench_${name} INTERFACE)
+    set(scope INTERFACE)
+  endif()
+  target_include_directories(vprbench_${name} ${scope} src ${CMAKE_BINARY_DIR}/generated)
+  foreach(dep ${VPRBENCH_ALLOWED_${name}})
+    target_link_libraries(vprbench_${name} ${scope} vprbench_${dep})
+  endforeach()
+  target_link_libraries(vprbench_${name} ${scope} ${MODULE_LIBS})
+endfunction()
+
+vprbench_module(core LIBS ${OpenCV_LIBS} Threads::Threads ${BLAS_LIBRARIES})
+vprbench_module(io LIBS ${OpenCV_LIBS})
+vprbench_module(dataset)
+vprbench_module(search)
+vprbench_module(metrics)
+vprbench_module(technique LIBS ${OpenCV_LIBS} vl ${BLAS_LIBRARIES})
+vprbench_module(results LIBS nlohmann_json::nlohmann_json)
+vprbench_module(report LIBS PkgConfig::PLPLOT ${OpenCV_LIBS})
+vprbench_module(analysis)
+vprbench_module(pipeline)
+
+# Everything but the CLI, for benchmarks and fuzz targets.
+add_library(vprbench_lib INTERFACE)
+target_link_libraries(vprbench_lib INTERFACE vprbench_pipeline)
 
 file(GLOB VPRBENCH_CLI_SOURCES CONFIGURE_DEPENDS src/vprbench/cli/*.cc)
 list(FILTER VPRBENCH_CLI_SOURCES EXCLUDE REGEX "_test\\.cc$")
 add_executable(vprbench ${VPRBENCH_CLI_SOURCES})
-target_link_libraries(vprbench PRIVATE vprbench_lib CLI11::CLI11)
+target_link_libraries(vprbench PRIVATE vprbench_pipeline CLI11::CLI11)
 set_target_properties(vprbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Test-only helpers (synthetic results, model writer, fidelity helpers): linked by tests and benchmarks only.
+file(GLOB VPRBENCH_TESTING_SOURCES CONFIGURE_DEPENDS src/vprbench/testing/*.cc)
+add_library(vprbench_testing STATIC ${VPRBENCH_TESTING_SOURCES})
+target_link_libraries(vprbench_testing PUBLIC vprbench_lib)
 
 if(VPRBENCH_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB_RECURSE VPRBENCH_TEST_SOURCES CONFIGURE_DEPENDS src/vprbench/*_test.cc)
   add_executable(vprbench_tests ${VPRBENCH_TEST_SOURCES})
-  target_link_libraries(vprbench_tests PRIVATE vprbench_lib GTest::gtest GTest::gtest_main)
+  target_link_libraries(vprbench_tests PRIVATE vprbench_testing GTest::gtest GTest::gtest_main)
   target_compile_definitions(vprbench_tests PRIVATE
     VPRBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     VPRBENCH_BINARY="$<TARGET_FILE:vprbench>")
   add_dependencies(vprbench_tests vprbench)
   include(GoogleTest)
   gtest_discover_tests(vprbench_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  # The layering check passes on this tree, and fails, naming the file and the rule, on a backward include.
+  add_test(NAME ModuleLayering.TreeFollowsTheRules
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/check_layering.cmake)
+  add_test(NAME ModuleLayering.BackwardIncludeFails
+           COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/test_layering_check.cmake)
 endif()
 
 if(VPRBENCH_BUILD_BENCH)

@@ -6,28 +6,28 @@
 #include <benchmark/benchmark.h>
 
 #include "vprbench/report/html_report.h"
-#include "vprbench/report/synthetic_results.h"
+#include "vprbench/testing/synthetic_results.h"
 
 namespace {
 
 const std::filesystem::path& outdir() {
   static const std::filesystem::path dir = [] {
     auto d = std::filesystem::temp_directory_path() / ("vprbench_report_bench_" + std::to_string(std::random_device{}()));
-    vprbench::report::write_synthetic_outdir(d);  // 10 techniques x {111, 200 queries}, with images
+    vprbench::testing::write_synthetic_outdir(d);  // 10 techniques x {111, 200 queries}, with images
     return d;
   }();
   return dir;
 }
 
 void BM_WriteReport10x2(benchmark::State& state) {
-  for (auto _ : state) vprbench::write_report(outdir());
+  for (auto _ : state) (void)vprbench::write_report_files(outdir());
 }
 BENCHMARK(BM_WriteReport10x2)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 void BM_WriteReport10x2NoExemplars(benchmark::State& state) {
   vprbench::ReportOptions options;
   options.exemplars = false;
-  for (auto _ : state) vprbench::write_report(outdir(), options);
+  for (auto _ : state) (void)vprbench::write_report_files(outdir(), options);
 }
 BENCHMARK(BM_WriteReport10x2NoExemplars)->Unit(benchmark::kMillisecond)->Iterations(5);
 

@@ -23,10 +23,9 @@ std::string& invoked_command_line() {
   return line;
 }
 
-int run_selected(CLI::App& app) {
+int run_selected() {
   for (auto& [sub, action] : actions())
     if (sub->parsed()) return action();
-  (void)app;
   return 1;
 }
 

@@ -9,7 +9,7 @@ namespace vprbench::cli {
 // to run when that subcommand was chosen.
 using Action = std::function<int()>;
 void register_commands(CLI::App& app);
-int run_selected(CLI::App& app);
+int run_selected();
 // The command line as typed, for results that say how they were made (set by main).
 std::string& invoked_command_line();
 

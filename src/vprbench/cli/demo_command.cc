@@ -6,7 +6,7 @@
 
 #include <unistd.h>
 
-#include "vprbench/analysis/place_matching.h"
+#include "vprbench/pipeline/evaluate.h"
 #include "vprbench/analysis/synthetic_dataset.h"
 #include "vprbench/cli/commands.h"
 #include "vprbench/core/error.h"
@@ -59,14 +59,14 @@ void add_demo_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
     std::printf("dataset: %s (%d query + %d ref images, %dx%d, ground truth +-%d frame)\n", dataset_dir.c_str(),
                 dataset.frames, dataset.frames, dataset.width, dataset.height, dataset.tolerance);
 
-    EvalOptions options;
+    EvaluateOptions options;
     options.datasets = {dataset_dir};
     options.techniques = {"hog", "cohog"};
     options.metrics.protocol = parse_protocol(args->protocol);
     options.threads = args->threads;
     options.out = root / "results";
     options.show_progress = isatty(fileno(stderr));
-    const EvalSummary summary = run_place_matching(options);
+    const EvaluateSummary summary = evaluate(options);
 
     std::printf("results: %s\n", summary.results_json.c_str());
     std::printf("summary: %s\n", (options.out / "summary.csv").c_str());

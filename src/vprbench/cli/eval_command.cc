@@ -3,7 +3,7 @@
 
 #include <unistd.h>
 
-#include "vprbench/analysis/place_matching.h"
+#include "vprbench/pipeline/evaluate.h"
 #include "vprbench/cli/commands.h"
 #include "vprbench/core/error.h"
 
@@ -49,7 +49,7 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
   sub->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
   sub->add_option("--out", args->out, "output folder")->required();
   actions.emplace_back(sub, [args] {
-    EvalOptions options;
+    EvaluateOptions options;
     for (const auto& d : args->datasets) options.datasets.emplace_back(d);
     options.techniques = args->techniques;
     options.metrics.protocol = parse_protocol(args->protocol);
@@ -60,7 +60,7 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
     options.out = args->out;
     options.command_line = invoked_command_line();
     options.show_progress = isatty(fileno(stderr));
-    const EvalSummary summary = run_place_matching(options);
+    const EvaluateSummary summary = evaluate(options);
     std::printf("%zu runs; results in %s\n", summary.runs, summary.results_json.c_str());
     if (options.write_report) std::printf("report: %s\n", (options.out / "report.html").c_str());
     return 0;

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   try {
-    return vprbench::cli::run_selected(app);
+    return vprbench::cli::run_selected();
   } catch (const vprbench::Error& e) {
     std::fprintf(stderr, "vprbench: error: %s\n", e.what());
     return 1;

@@ -11,16 +11,11 @@
 
 #include "vprbench/core/error.h"
 #include "vprbench/io/atomic_file.h"
+#include "vprbench/results/per_query_csv.h"
 
 namespace vprbench::report {
 
 namespace {
-
-struct QueryOutcome {
-  int top1_ref = -1;
-  bool correct = false;
-  std::vector<int> ground_truth;  // empty = a true negative (no match in the map)
-};
 
 bool parse_int(const std::string& text, int& out) {
   if (text.empty()) return false;
@@ -33,45 +28,10 @@ bool parse_int(const std::string& text, int& out) {
   return used == text.size();
 }
 
-// OUTDIR/per_query/<dataset>/<technique>.csv: query,top1_ref,score,correct,ground_truth (docs/results-format.md).
-std::map<int, QueryOutcome> read_per_query_csv(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw Error(file.string() + ": cannot open");
-  std::map<int, QueryOutcome> out;
-  std::string line;
-  std::size_t line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line_no == 1 || line.empty()) continue;  // header
-    std::vector<std::string> fields;
-    std::stringstream ss(line);
-    for (std::string f; std::getline(ss, f, ',');) fields.push_back(f);
-    if (line.back() == ',') fields.emplace_back();
-    const auto bad = [&](const std::string& what) {
-      return Error(file.string() + ": line " + std::to_string(line_no) + ": " + what);
-    };
-    if (fields.size() < 4) throw bad("expected query,top1_ref,score,correct,ground_truth");
-    int query = 0;
-    QueryOutcome o;
-    if (!parse_int(fields[0], query) || query < 0) throw bad("query \"" + fields[0] + "\" is not an index");
-    if (!parse_int(fields[1], o.top1_ref)) throw bad("top1_ref \"" + fields[1] + "\" is not an index");
-    std::string c = fields[3];
-    std::transform(c.begin(), c.end(), c.begin(), [](unsigned char ch) { return std::tolower(ch); });
-    if (c == "1" || c == "true")
-      o.correct = true;
-    else if (c != "0" && c != "false")
-      throw bad("correct \"" + fields[3] + "\" is not 0/1");
-    if (fields.size() > 4) {
-      std::stringstream refs(fields[4]);
-      for (std::string r; refs >> r;) {
-        int ref = 0;
-        if (!parse_int(r, ref)) throw bad("ground_truth entry \"" + r + "\" is not an index");
-        if (ref >= 0) o.ground_truth.push_back(ref);
-      }
-    }
-    out[query] = std::move(o);
-  }
+// A run's per-query outcomes by query index.
+std::map<int, results::PerQueryRow> outcomes_by_query(const std::filesystem::path& file) {
+  std::map<int, results::PerQueryRow> out;
+  for (auto& row : results::read_per_query_csv(file)) out[static_cast<int>(row.query)] = std::move(row);
   return out;
 }
 
@@ -124,7 +84,7 @@ void put_centred(cv::Mat& canvas, std::string text, int cx, int baseline_y, int 
 
 }  // namespace
 
-ExemplarResult write_exemplar_grid(const ReportData& data, const std::string& dataset,
+ExemplarResult write_exemplar_grid(const results::ResultsDocument& data, const std::string& dataset,
                                    const std::filesystem::path& outdir, const std::filesystem::path& png,
                                    const ExemplarOptions& options) {
   ExemplarResult result;
@@ -134,18 +94,18 @@ ExemplarResult write_exemplar_grid(const ReportData& data, const std::string& da
     return result;
   }
   // Per technique: its per-query outcomes (when its CSV exists).
-  std::vector<std::pair<const RunData*, std::map<int, QueryOutcome>>> columns;
-  for (const RunData* run : runs) {
+  std::vector<std::pair<const results::RunRecord*, std::map<int, results::PerQueryRow>>> columns;
+  for (const results::RunRecord* run : runs) {
     if (run->per_query_csv.empty()) continue;
     const auto file = outdir / run->per_query_csv;
     if (!std::filesystem::exists(file)) continue;
-    columns.emplace_back(run, read_per_query_csv(file));
+    columns.emplace_back(run, outcomes_by_query(file));
   }
   if (columns.empty()) {
     result.note = "per-query CSVs not found";
     return result;
   }
-  const std::filesystem::path root = runs.front()->dataset_path;
+  const std::filesystem::path root = runs.front()->dataset.path;
   const auto query_images = index_images(root / "query");
   const auto ref_images = index_images(root / "ref");
   if (query_images.empty() || ref_images.empty()) {
@@ -153,7 +113,7 @@ ExemplarResult write_exemplar_grid(const ReportData& data, const std::string& da
     return result;
   }
 
-  std::size_t num_queries = runs.front()->queries;
+  std::size_t num_queries = runs.front()->dataset.queries;
   if (num_queries == 0) num_queries = columns.front().second.empty() ? 0 : columns.front().second.rbegin()->first + 1;
   if (options.queries.empty()) {
     const int count = std::max(1, std::min<int>(options.count, static_cast<int>(num_queries)));
@@ -182,7 +142,7 @@ ExemplarResult write_exemplar_grid(const ReportData& data, const std::string& da
   cv::Mat canvas(kHeader + nrows * cell_h + kPad, ncols * cell_w + kPad, CV_8UC3, kWhite);
 
   std::vector<std::string> headers{"Query"};
-  for (const auto& [run, outcomes] : columns) headers.push_back(run->technique);
+  for (const auto& [run, outcomes] : columns) headers.push_back(run->technique.name);
   headers.push_back("Ground truth");
   for (int c = 0; c < ncols; ++c)
     put_centred(canvas, headers[static_cast<std::size_t>(c)], kPad + c * cell_w + (cell_w - kPad) / 2, kHeader - 11,

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "vprbench/report/report_data.h"
+#include "vprbench/results/run_record.h"
 
 namespace vprbench::report {
 
@@ -27,7 +27,7 @@ struct ExemplarResult {
 // Reads OUTDIR/<per_query_csv> of each run of `dataset` and the images under the dataset's path, and writes
 // the grid to `png` (atomically). Missing CSVs or images are not errors: the result says what was missing.
 // A per-query CSV that exists but is malformed throws vprbench::Error naming it.
-ExemplarResult write_exemplar_grid(const ReportData& data, const std::string& dataset,
+ExemplarResult write_exemplar_grid(const results::ResultsDocument& data, const std::string& dataset,
                                    const std::filesystem::path& outdir, const std::filesystem::path& png,
                                    const ExemplarOptions& options);
 

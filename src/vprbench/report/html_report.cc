@@ -1,14 +1,12 @@
 #include "vprbench/report/html_report.h"
 
-#include <cctype>
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
-#include <set>
-#include <sstream>
 
 #include "vprbench/core/error.h"
+#include "vprbench/core/file_names.h"
+#include "vprbench/core/number_text.h"
 #include "vprbench/core/version.h"
 #include "vprbench/io/atomic_file.h"
 #include "vprbench/report/exemplar_matches.h"
@@ -16,7 +14,8 @@
 #include "vprbench/report/leaderboard.h"
 #include "vprbench/report/plots/curve_figures.h"
 #include "vprbench/report/plots/platform_speed_figure.h"
-#include "vprbench/report/report_data.h"
+#include "vprbench/results/metric_table.h"
+#include "vprbench/results/results_json.h"
 
 namespace vprbench {
 
@@ -50,23 +49,6 @@ figcaption { color: #444; font-size: 14px; margin-top: 4px; }
 .notes { color: #7a4b00; }
 )";
 
-std::string number_text(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-// A file-name-safe, unique stem for each dataset's figures.
-std::string slug_for(const std::string& name, std::set<std::string>& used) {
-  std::string s;
-  for (const char c : name) s += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';
-  if (s.empty()) s = "dataset";
-  std::string unique = s;
-  for (int i = 2; used.count(unique); ++i) unique = s + "_" + std::to_string(i);
-  used.insert(unique);
-  return unique;
-}
-
 std::string read_binary(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw Error(file.string() + ": cannot read back the figure just written");
@@ -82,9 +64,9 @@ std::string info_row(const std::string& key, const std::string& value_html) {
   return "<tr><th>" + html_escape(key) + "</th><td>" + value_html + "</td></tr>\n";
 }
 
-std::string provenance_html(const report::ReportData& data) {
+std::string provenance_html(const results::ResultsDocument& data) {
   std::string h = "<h2 id=\"provenance\">How these results were made</h2>\n<table class=\"info\">\n";
-  h += info_row("vprbench version (results)", html_escape(data.version.empty() ? "unknown" : data.version));
+  h += info_row("vprbench version (results)", html_escape(data.vprbench_version.empty() ? "unknown" : data.vprbench_version));
   h += info_row("vprbench version (report)", html_escape(kVersion));
   h += info_row("Created (UTC)", html_escape(data.created_utc.empty() ? "unknown" : data.created_utc));
   h += info_row("Protocol", html_escape(data.protocol.empty() ? "unknown" : data.protocol));
@@ -98,11 +80,11 @@ std::string provenance_html(const report::ReportData& data) {
   h += "<table class=\"info\"><caption>Datasets</caption>\n<thead><tr><th>Dataset</th><th>Path</th><th>Queries</th>"
        "<th>References</th><th>True negatives</th><th>Ground truth</th><th>GT refs dropped</th></tr></thead>\n<tbody>\n";
   for (const auto& name : data.datasets()) {
-    const report::RunData& r = *data.runs_of(name).front();
-    h += "<tr><th>" + html_escape(name) + "</th><td class=\"mono\">" + html_escape(r.dataset_path) + "</td><td>" +
-         std::to_string(r.queries) + "</td><td>" + std::to_string(r.refs) + "</td><td>" +
-         std::to_string(r.true_negatives) + "</td><td class=\"mono\">" + html_escape(r.ground_truth_file) + "</td><td>" +
-         std::to_string(r.ground_truth_dropped_refs) + "</td></tr>\n";
+    const results::DatasetFacts& d = data.runs_of(name).front()->dataset;
+    h += "<tr><th>" + html_escape(name) + "</th><td class=\"mono\">" + html_escape(d.path) + "</td><td>" +
+         std::to_string(d.queries) + "</td><td>" + std::to_string(d.refs) + "</td><td>" +
+         std::to_string(d.true_negatives) + "</td><td class=\"mono\">" + html_escape(d.ground_truth_file) + "</td><td>" +
+         std::to_string(d.ground_truth_dropped_refs) + "</td></tr>\n";
   }
   h += "</tbody></table>\n";
 
@@ -110,13 +92,14 @@ std::string provenance_html(const report::ReportData& data) {
        "<th>Protocol</th><th>Timing source</th><th>Descriptor</th><th>Notes</th></tr></thead>\n<tbody>\n";
   for (const auto& r : data.runs) {
     std::string descriptor = "unknown";
-    if (r.descriptor_dims)
-      descriptor = number_text(*r.descriptor_dims) + " × " + (r.descriptor_dtype.empty() ? "?" : r.descriptor_dtype);
+    if (r.descriptor && r.descriptor->dims)
+      descriptor = number_text(static_cast<double>(r.descriptor->dims)) + " × " +
+                   (r.descriptor->dtype.empty() ? "?" : r.descriptor->dtype);
     std::string notes;
     for (const auto& n : r.notes) notes += html_escape(n) + "<br>";
-    h += "<tr><td>" + html_escape(r.dataset) + "</td><td>" + html_escape(r.technique) + "</td><td class=\"mono\">" +
-         html_escape(r.spec) + "</td><td>" + html_escape(r.protocol) + "</td><td>" +
-         html_escape(r.timing_source.empty() ? "—" : r.timing_source) + "</td><td>" + html_escape(descriptor) +
+    h += "<tr><td>" + html_escape(r.dataset.name) + "</td><td>" + html_escape(r.technique.name) +
+         "</td><td class=\"mono\">" + html_escape(r.technique.spec) + "</td><td>" + html_escape(r.protocol) + "</td><td>" +
+         html_escape(r.timing.source.empty() ? "—" : r.timing.source) + "</td><td>" + html_escape(descriptor) +
          "</td><td>" + notes + "</td></tr>\n";
   }
   h += "</tbody></table>\n";
@@ -125,7 +108,7 @@ std::string provenance_html(const report::ReportData& data) {
 
 // Beside the platform-speed figure: the speed up to which each technique keeps up, FPS_VPR / K, per map size
 // (lines of techniques with equal timings overlap in the figure; the numbers do not).
-std::string max_speed_table_html(const report::ReportData& data, const std::string& dataset,
+std::string max_speed_table_html(const results::ResultsDocument& data, const std::string& dataset,
                                  const ReportOptions& options) {
   std::string h = "<p class=\"tabletitle\">Highest platform speed each technique keeps up with (m/s): FPS_VPR / K "
                   "<span class=\"note\">K = " +
@@ -134,15 +117,17 @@ std::string max_speed_table_html(const report::ReportData& data, const std::stri
                   "<table class=\"leaderboard speeds\">\n<thead><tr><th>Technique</th>";
   for (const double z : options.map_sizes) h += "<th>Z = " + html_escape(number_text(z)) + "</th>";
   h += "</tr></thead>\n<tbody>\n";
-  for (const report::RunData* run : data.runs_of(dataset)) {
-    h += "<tr><th>" + html_escape(run->technique) + "</th>";
+  for (const results::RunRecord* run : data.runs_of(dataset)) {
+    h += "<tr><th>" + html_escape(run->technique.name) + "</th>";
+    const MetricValue encode = results::metric_column(results::MetricId::kEncodeTime).get(*run);
+    const MetricValue match = results::metric_column(results::MetricId::kMatchTime).get(*run);
     for (const double z : options.map_sizes) {
-      if (!run->encode_s.value || !run->match_s.value) {
-        h += "<td class=\"missing\" title=\"" + html_escape(run->encode_s.value ? run->match_s.reason : run->encode_s.reason) +
-             "\">—</td>";
+      if (!encode.value || !match.value) {
+        h += "<td class=\"missing\" title=\"" +
+             html_escape(encode.value ? match.undefined_reason : encode.undefined_reason) + "\">—</td>";
         continue;
       }
-      const double fps = report::plots::retrieval_fps(*run->encode_s.value, *run->match_s.value, z);
+      const double fps = report::plots::retrieval_fps(*encode.value, *match.value, z);
       char buf[32];
       std::snprintf(buf, sizeof buf, "%.3g", report::plots::max_supported_speed(fps, options.frames_per_metre));
       h += std::string("<td>") + buf + "</td>";
@@ -161,7 +146,7 @@ void ReportOptions::check() const {
 
 ReportOutput write_report_files(const std::filesystem::path& outdir, const ReportOptions& options) {
   options.check();
-  const report::ReportData data = report::load_report_data(outdir / "results.json");
+  const results::ResultsDocument data = results::read_results_json(outdir / "results.json");
   ReportOutput out;
   out.html = outdir / "report.html";
   const std::filesystem::path figures = outdir / "figures";
@@ -172,12 +157,12 @@ ReportOutput write_report_files(const std::filesystem::path& outdir, const Repor
   std::string body;
   body += "<h1>VPR evaluation report</h1>\n<p class=\"meta\">" + std::to_string(datasets.size()) + " dataset(s) × " +
           std::to_string(techniques.size()) + " technique(s), protocol <b>" + html_escape(data.protocol) +
-          "</b>, created " + html_escape(data.created_utc) + " by vprbench " + html_escape(data.version) + "</p>\n";
+          "</b>, created " + html_escape(data.created_utc) + " by vprbench " + html_escape(data.vprbench_version) + "</p>\n";
   body += "<nav><a href=\"#leaderboards\">Leaderboards</a>";
   // File-name-safe stems double as anchor ids (a dataset name may hold spaces).
-  std::set<std::string> used_slugs;
+  UniqueFileNames used_slugs;
   std::vector<std::string> slugs;
-  for (const auto& d : datasets) slugs.push_back(slug_for(d, used_slugs));
+  for (const auto& d : datasets) slugs.push_back(used_slugs.claim(d));
   for (std::size_t i = 0; i < datasets.size(); ++i)
     body += "<a href=\"#ds-" + slugs[i] + "\">Figures: " + html_escape(datasets[i]) + "</a>";
   body += "<a href=\"#provenance\">How these results were made</a></nav>\n";
@@ -185,7 +170,7 @@ ReportOutput write_report_files(const std::filesystem::path& outdir, const Repor
   body += "<h2 id=\"leaderboards\">Leaderboards</h2>\n<p>Datasets as rows, techniques as columns; the best value of "
           "each row is <b>bold</b> (highest score; lowest time and size; ties all bold). “—” marks a value that "
           "is undefined or was not measured; hover over it for the reason.</p>\n";
-  for (const auto& metric : report::leaderboard_metrics())
+  for (const auto& metric : results::leaderboard_columns())
     body += report::leaderboard_html(report::build_leaderboard(data, metric));
 
   body += "<h2 id=\"figures\">Figures</h2>\n";
@@ -254,10 +239,6 @@ ReportOutput write_report_files(const std::filesystem::path& outdir, const Repor
                            body + "</body>\n</html>\n";
   write_file_atomically(out.html, html);
   return out;
-}
-
-void write_report(const std::filesystem::path& outdir, const ReportOptions& options) {
-  (void)write_report_files(outdir, options);
 }
 
 }  // namespace vprbench

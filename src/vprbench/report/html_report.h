@@ -33,7 +33,4 @@ struct ReportOutput {
 // Throws vprbench::Error (naming the file and the problem) on a missing or malformed results.json.
 ReportOutput write_report_files(const std::filesystem::path& outdir, const ReportOptions& options = {});
 
-// The entry point `vprbench eval` calls: write_report_files without the summary.
-void write_report(const std::filesystem::path& outdir, const ReportOptions& options = {});
-
 }  // namespace vprbench

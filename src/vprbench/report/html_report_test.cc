@@ -16,7 +16,7 @@
 
 #include "vprbench/core/error.h"
 #include "vprbench/core/test_support.h"
-#include "vprbench/report/synthetic_results.h"
+#include "vprbench/testing/synthetic_results.h"
 
 namespace vprbench {
 namespace {
@@ -57,8 +57,8 @@ class HtmlReport : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new testing::TempDir();
-    report::write_synthetic_outdir(dir_->path());
-    write_report(dir_->path());
+    testing::write_synthetic_outdir(dir_->path());
+    (void)write_report_files(dir_->path());
   }
   static void TearDownTestSuite() {
     delete dir_;
@@ -236,7 +236,7 @@ TEST_F(HtmlReport, ExemplarFramesAreGreenWhenCorrectAndRedWhenWrong) {
     ASSERT_EQ(grid.cols, 8 + 12 * cell_w);
     ASSERT_EQ(grid.rows, 34 + 4 * cell_h + 8);
     const int queries = ds == "synthetic_corridor" ? 111 : 200;
-    const auto names = report::synthetic_technique_names(10);
+    const auto names = testing::synthetic_technique_names(10);
     int green = 0, red = 0;
     for (int row = 0; row < 4; ++row) {
       const int q = static_cast<int>((row + 0.5) * queries / 4);  // evenly spread queries
@@ -271,7 +271,7 @@ TEST_F(HtmlReport, ExemplarFramesAreGreenWhenCorrectAndRedWhenWrong) {
 TEST(HtmlReportErrors, MissingResultsJsonNamesTheFileAndWritesNothing) {
   testing::TempDir dir;
   try {
-    write_report(dir.path());
+    (void)write_report_files(dir.path());
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find((dir.path() / "results.json").string()), std::string::npos);
@@ -281,19 +281,19 @@ TEST(HtmlReportErrors, MissingResultsJsonNamesTheFileAndWritesNothing) {
 
 TEST(HtmlReportErrors, BadOptionsAreRejectedBeforeWriting) {
   testing::TempDir dir;
-  report::write_synthetic_outdir(dir.path(), {}, false);
+  testing::write_synthetic_outdir(dir.path(), {}, false);
   ReportOptions options;
   options.frames_per_metre = 0;
-  EXPECT_THROW(write_report(dir.path(), options), Error);
+  EXPECT_THROW((void)write_report_files(dir.path(), options), Error);
   options = {};
   options.map_sizes = {100, -1};
-  EXPECT_THROW(write_report(dir.path(), options), Error);
+  EXPECT_THROW((void)write_report_files(dir.path(), options), Error);
   EXPECT_FALSE(fs::exists(dir.path() / "report.html"));
 }
 
 TEST(HtmlReportErrors, MissingImagesSkipTheExemplarsOnly) {
   testing::TempDir dir;
-  report::write_synthetic_outdir(dir.path(), {}, false);
+  testing::write_synthetic_outdir(dir.path(), {}, false);
   const ReportOutput out = write_report_files(dir.path());
   EXPECT_TRUE(fs::exists(out.html));
   EXPECT_FALSE(fs::exists(dir.path() / "figures" / "synthetic_tn_exemplars.png"));
@@ -303,7 +303,7 @@ TEST(HtmlReportErrors, MissingImagesSkipTheExemplarsOnly) {
 
 TEST(ReportCli, RebuildsFromResultsJsonAndFailsWithOneLine) {
   testing::TempDir dir;
-  report::write_synthetic_outdir(dir.path(), {{2}, {{"tiny", 30, 5}}, 3}, false);
+  testing::write_synthetic_outdir(dir.path(), {{2}, {{"tiny", 30, 5}}, 3}, false);
   const std::string bin = testing::vprbench_binary();
   const std::string ok = bin + " report " + dir.path().string() + " -K 1 -Z 10,100 --no-exemplars > " +
                          (dir.path() / "stdout.txt").string() + " 2>&1";
@@ -336,7 +336,7 @@ TEST(ReportOnCorridor, BoldCellsMatchTheScikitLearnReference) {
     cmd += " --technique precomputed:" + (pre / t).string();
   cmd += " --out " + dir.path().string() + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  write_report(dir.path());
+  (void)write_report_files(dir.path());
 
   // expected_metrics.csv: dataset,method,Q,R,auc_pr,auc_roc,accuracy_top1,recall_at_1,...
   std::ifstream csv(expected);

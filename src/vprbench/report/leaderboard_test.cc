@@ -5,24 +5,27 @@
 namespace vprbench::report {
 namespace {
 
-RunData run(const std::string& dataset, const std::string& technique, std::optional<double> auc, std::optional<double> te) {
-  RunData r;
-  r.dataset = dataset;
-  r.technique = technique;
-  r.metrics["auc_pr"] = {auc, auc ? "" : "undefined: all queries wrong"};
-  r.encode_s = {te, te ? "" : "not measured"};
+using results::ResultsDocument;
+using results::RunRecord;
+
+RunRecord run(const std::string& dataset, const std::string& technique, std::optional<double> auc, std::optional<double> te) {
+  RunRecord r;
+  r.dataset.name = dataset;
+  r.technique.name = technique;
+  r.metrics.auc_pr = auc ? MetricValue::of(*auc) : MetricValue::undefined("undefined: all queries wrong");
+  r.timing.encode_s_per_image = te;
   return r;
 }
 
-const LeaderboardMetric& metric(const std::string& id) {
-  for (const auto& m : leaderboard_metrics())
-    if (m.id == id) return m;
+const results::MetricColumn& metric(const std::string& id) {
+  for (const auto& m : results::leaderboard_columns())
+    if (m.key == id) return m;
   throw std::runtime_error("no metric " + id);
 }
 
 // Hand-worked: dataset a has a tie at the top and a missing value; dataset b lacks technique Z entirely.
-ReportData example() {
-  ReportData d;
+ResultsDocument example() {
+  ResultsDocument d;
   d.runs = {run("a", "X", 0.8, 0.020), run("a", "Y", 0.9, 0.010), run("a", "Z", 0.9, std::nullopt),
             run("b", "X", std::nullopt, 0.5), run("b", "Y", 0.1, 0.5)};
   return d;
@@ -38,8 +41,8 @@ TEST(Leaderboard, HighestIsBestAndTiesAreAllBest) {
   EXPECT_FALSE(b.cells[1][0].best);  // missing is never best
   EXPECT_TRUE(b.cells[1][1].best);   // the only value is the best
   EXPECT_FALSE(b.cells[1][2].best);
-  EXPECT_EQ(b.cells[1][2].value.reason, "not run on this dataset");
-  EXPECT_EQ(b.cells[1][0].value.reason, "undefined: all queries wrong");
+  EXPECT_EQ(b.cells[1][2].value.undefined_reason, "not run on this dataset");
+  EXPECT_EQ(b.cells[1][0].value.undefined_reason, "undefined: all queries wrong");
 }
 
 TEST(Leaderboard, LowestIsBestForTimes) {
@@ -69,7 +72,7 @@ TEST(Leaderboard, TimesShowInMilliseconds) {
 
 TEST(Leaderboard, HasTheMetricsTheIssueAsksFor) {
   std::vector<std::string> ids;
-  for (const auto& m : leaderboard_metrics()) ids.push_back(m.id);
+  for (const auto& m : results::leaderboard_columns()) ids.push_back(m.key);
   EXPECT_EQ(ids, (std::vector<std::string>{"auc_pr", "recall_at_1", "recall_at_5", "recall_at_10", "extended_precision",
                                            "auc_roc", "encode_s", "match_s", "descriptor_bytes"}));
 }

@@ -26,9 +26,4 @@ inline constexpr std::array<Rgb, 10> kSeriesColours{{{31, 119, 180},
 inline constexpr int kBlack = -1;
 inline constexpr int kGrey = -2;
 
-// The colour of series `index`, cycling past ten.
-inline constexpr Rgb series_colour(int index) {
-  return kSeriesColours[static_cast<std::size_t>(((index % 10) + 10) % 10)];
-}
-
 }  // namespace vprbench::report::plots

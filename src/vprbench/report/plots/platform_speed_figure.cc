@@ -2,22 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-
 #include "vprbench/core/error.h"
+#include "vprbench/core/number_text.h"
 #include "vprbench/report/plots/palette.h"
 
 namespace vprbench::report::plots {
-
-namespace {
-
-std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-}  // namespace
 
 void PlatformSpeedOptions::check() const {
   if (!std::isfinite(frames_per_metre) || frames_per_metre <= 0)
@@ -35,12 +24,13 @@ double retrieval_fps(double encode_s, double match_s_per_pair, double map_size) 
 
 double max_supported_speed(double fps, double frames_per_metre) { return fps / frames_per_metre; }
 
-std::optional<Figure> platform_speed_figure(const ReportData& data, const std::string& dataset,
+std::optional<Figure> platform_speed_figure(const results::ResultsDocument& data, const std::string& dataset,
                                             const PlatformSpeedOptions& options) {
   options.check();
   const auto runs = data.runs_of(dataset);
-  const auto timed = [](const RunData* r) {
-    return r->encode_s.value && r->match_s.value && *r->encode_s.value + *r->match_s.value > 0;
+  const auto timed = [](const results::RunRecord* r) {
+    return r->timing.encode_s_per_image && r->timing.match_s_per_pair &&
+           *r->timing.encode_s_per_image + *r->timing.match_s_per_pair > 0;
   };
   if (std::none_of(runs.begin(), runs.end(), timed)) return std::nullopt;
   const auto all = data.techniques();
@@ -65,14 +55,14 @@ std::optional<Figure> platform_speed_figure(const ReportData& data, const std::s
     panel.title = "Map size Z = " + number_text(z) + (z == 1 ? " image" : " images");
     panel.x = {"Platform speed V (m/s)", 0.0, options.max_speed_mps, false};
     panel.y = {"Frames per second", std::nullopt, std::nullopt, true};
-    for (const RunData* run : runs) {
-      const int colour = static_cast<int>(std::find(all.begin(), all.end(), run->technique) - all.begin());
+    for (const results::RunRecord* run : runs) {
+      const int colour = static_cast<int>(std::find(all.begin(), all.end(), run->technique.name) - all.begin());
       if (!timed(run)) {
-        panel.series.push_back({run->technique + " (no timing)", {}, {}, colour});
+        panel.series.push_back({run->technique.name + " (no timing)", {}, {}, colour});
         continue;
       }
-      const double fps = retrieval_fps(*run->encode_s.value, *run->match_s.value, z);
-      panel.series.push_back({run->technique, {0.0, options.max_speed_mps}, {fps, fps}, colour});
+      const double fps = retrieval_fps(*run->timing.encode_s_per_image, *run->timing.match_s_per_pair, z);
+      panel.series.push_back({run->technique.name, {0.0, options.max_speed_mps}, {fps, fps}, colour});
     }
     panel.series.push_back(required);
     fig.panels.push_back(std::move(panel));

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "vprbench/report/plots/chart.h"
-#include "vprbench/report/report_data.h"
+#include "vprbench/results/run_record.h"
 
 namespace vprbench::report::plots {
 
@@ -24,7 +24,7 @@ double retrieval_fps(double encode_s, double match_s_per_pair, double map_size);
 double max_supported_speed(double retrieval_fps, double frames_per_metre);
 
 // One panel per map size; empty when no run of the dataset has both timings.
-std::optional<Figure> platform_speed_figure(const ReportData& data, const std::string& dataset,
+std::optional<Figure> platform_speed_figure(const results::ResultsDocument& data, const std::string& dataset,
                                             const PlatformSpeedOptions& options);
 
 }  // namespace vprbench::report::plots

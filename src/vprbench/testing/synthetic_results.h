@@ -9,7 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-namespace vprbench::report {
+#include "vprbench/results/run_record.h"
+
+namespace vprbench::testing {
 
 struct SyntheticOptions {
   int techniques = 10;
@@ -26,6 +28,10 @@ struct SyntheticOptions {
 // Technique names used: the ten of the paper (HOG, CoHOG, ...), then "Technique11", ...
 std::vector<std::string> synthetic_technique_names(int count);
 
+// The results document; with `csv_outdir`, each run's per-query CSV is written under it as well.
+results::ResultsDocument synthetic_document(const SyntheticOptions& options, const std::string& dataset_root,
+                                            const std::filesystem::path& csv_outdir = {});
+
 // The results.json document. Each run names per_query/<dataset>/<technique>.csv; dataset paths are
 // "synthetic_datasets/<name>" under `dataset_root` (not created here).
 nlohmann::json synthetic_results(const SyntheticOptions& options = {}, const std::string& dataset_root = "/nonexistent");
@@ -35,4 +41,4 @@ nlohmann::json synthetic_results(const SyntheticOptions& options = {}, const std
 void write_synthetic_outdir(const std::filesystem::path& outdir, const SyntheticOptions& options = {},
                             bool images = true);
 
-}  // namespace vprbench::report
+}  // namespace vprbench::testing

@@ -1,6 +1,6 @@
-// End-to-end: the ten VPR-Bench precomputed corridor files through run_place_matching, checked against
+// End-to-end: the ten VPR-Bench precomputed corridor files through evaluate(), checked against
 // the metrics the reference folder gives (computed there with scikit-learn from the same matrices).
-#include "vprbench/analysis/place_matching.h"
+#include "vprbench/pipeline/evaluate.h"
 
 #include <fstream>
 #include <map>
@@ -47,14 +47,14 @@ TEST(PlaceMatching, ReproducesVprBenchCorridorMetricsExactly) {
   ASSERT_EQ(expected.size(), 10u);
 
   testing::TempDir out;
-  EvalOptions options;
+  EvaluateOptions options;
   options.datasets = {corridor};
   for (const auto& row : expected)
     options.techniques.push_back("precomputed:" + (precomputed / "corridor" / row.at("method")).string());
   options.metrics.protocol = Protocol::kVprBench;
   options.out = out.path();
   options.write_report = false;
-  run_place_matching(options);
+  evaluate(options);
 
   const auto results = read_json(out.path() / "results.json");
   ASSERT_EQ(results["runs"].size(), 10u);
@@ -92,13 +92,13 @@ TEST(PlaceMatching, SimilarityMatrixAndVprBenchFileAgree) {
   VPRBENCH_REQUIRE_SHARED(corridor, "datasets/corridor");
   VPRBENCH_REQUIRE_SHARED(hog, "reference_outputs/vprbench_precomputed/corridor/HOG");
   testing::TempDir out;
-  EvalOptions options;
+  EvaluateOptions options;
   options.datasets = {corridor};
   options.techniques = {"precomputed:" + hog.string(), "precomputed:" + (hog / "similarity.npy").string() + ",name=HOGmatrix"};
   options.out = out.path();
   options.save_scores = true;
   options.write_report = false;
-  run_place_matching(options);
+  evaluate(options);
   const auto results = read_json(out.path() / "results.json");
   ASSERT_EQ(results["runs"].size(), 2u);
   EXPECT_EQ(results["runs"][1]["technique"]["name"], "HOGmatrix");

@@ -1,0 +1,16 @@
+#include "vprbench/pipeline/evaluate_options.h"
+
+#include "vprbench/core/error.h"
+
+namespace vprbench {
+
+void EvaluateOptions::check() const {
+  if (datasets.empty()) throw Error("eval: give at least one --dataset");
+  if (techniques.empty()) throw Error("eval: give at least one --technique");
+  if (out.empty()) throw Error("eval: give an output folder with --out");
+  for (int n : metrics.recall_at)
+    if (n < 1) throw Error("eval: --recall-at values must be positive integers, got " + std::to_string(n));
+  if (threads < 0) throw Error("eval: --threads must be 0 (all cores) or a positive number, got " + std::to_string(threads));
+}
+
+}  // namespace vprbench

@@ -1,0 +1,371 @@
+#include "vprbench/results/results_json.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "vprbench/core/error.h"
+#include "vprbench/io/atomic_file.h"
+#include "vprbench/results/metric_table.h"
+
+namespace vprbench::results {
+
+namespace {
+
+using nlohmann::json;
+
+// ---- writing ----
+
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json optional_number(const std::optional<double>& v) { return v ? number(*v) : json(nullptr); }
+
+json numbers(const std::vector<double>& values) {
+  auto out = json::array();
+  for (const double v : values) out.push_back(number(v));
+  return out;
+}
+
+// A metric's value, or null with its reason under `undefined`.
+void put_metric(json& out, json& undefined, const std::string& key, const std::string& undefined_key,
+                const MetricValue& value) {
+  if (value.value && std::isfinite(*value.value)) {
+    out[key] = *value.value;
+    return;
+  }
+  out[key] = nullptr;
+  undefined[undefined_key] = value.value ? "not a finite number"
+                                         : (value.undefined_reason.empty() ? "not computed" : value.undefined_reason);
+}
+
+json metrics_to_json(const Metrics& m) {
+  json out = json::object();
+  json undefined = json::object();
+  for (const auto& column : stored_metrics()) put_metric(out, undefined, column.key, column.key, m.*column.field);
+  // RecallRate@N as {"N": value}; an undefined one is named "recall_at_n.<N>" under "undefined".
+  json recall = json::object();
+  for (const auto& [n, value] : m.recall_at_n) {
+    const std::string text = std::to_string(n);
+    put_metric(recall, undefined, text, recall_at_n_key() + "." + text, value);
+  }
+  out[recall_at_n_key()] = recall;
+  if (!undefined.empty()) out["undefined"] = undefined;
+  return out;
+}
+
+json curves_to_json(const Metrics& m) {
+  json out = json::object();
+  out["pr"] = {{"recall", numbers(m.pr.x)}, {"precision", numbers(m.pr.y)}, {"thresholds", numbers(m.pr.thresholds)}};
+  if (!m.roc.x.empty())
+    out["roc"] = {{"fpr", numbers(m.roc.x)}, {"tpr", numbers(m.roc.y)}, {"thresholds", numbers(m.roc.thresholds)}};
+  json histogram = json::object();
+  for (const auto& [gap, count] : m.tp_gap_histogram) histogram[std::to_string(gap)] = count;
+  out["tp_gaps"] = {{"gaps", m.tp_gaps}, {"histogram", histogram}};
+  return out;
+}
+
+json timing_to_json(const TechniqueTiming& t) {
+  return {{"encode_s_per_image", optional_number(t.encode_s_per_image)},
+          {"match_s_per_pair", optional_number(t.match_s_per_pair)},
+          {"match_s_per_pair_float64", optional_number(t.match_s_per_pair_float64)},
+          {"decode_s_per_image", optional_number(t.decode_s_per_image)},
+          {"model_load_s", optional_number(t.model_load_s)},
+          {"encode_wall_s", optional_number(t.encode_wall_s)},
+          {"match_wall_s", optional_number(t.match_wall_s)},
+          {"source", t.source}};
+}
+
+json dataset_to_json(const DatasetFacts& d) {
+  return {{"name", d.name},
+          {"path", d.path},
+          {"queries", d.queries},
+          {"refs", d.refs},
+          {"true_negatives", d.true_negatives},
+          {"has_images", d.has_images},
+          {"ground_truth_file", d.ground_truth_file},
+          {"ground_truth_dropped_refs", d.ground_truth_dropped_refs}};
+}
+
+// ---- reading ----
+
+// Carries the file name so every error names it and the JSON path of the problem.
+struct Reader {
+  const std::string& source;
+
+  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+    throw Error(source + ": " + where + ": " + what);
+  }
+
+  const json& object_at(const json& parent, const std::string& key, const std::string& where) const {
+    if (!parent.contains(key)) fail(where, "missing \"" + key + "\"");
+    const json& v = parent.at(key);
+    if (!v.is_object()) fail(where + "." + key, "expected an object");
+    return v;
+  }
+
+  // The object at `key`, or nullptr when absent or null.
+  const json* optional_object(const json& parent, const std::string& key, const std::string& where) const {
+    if (!parent.contains(key) || parent.at(key).is_null()) return nullptr;
+    if (!parent.at(key).is_object()) fail(where + "." + key, "expected an object");
+    return &parent.at(key);
+  }
+
+  std::string string_or(const json& parent, const std::string& key, const std::string& where,
+                        const std::string& fallback = {}) const {
+    if (!parent.contains(key) || parent.at(key).is_null()) return fallback;
+    const json& v = parent.at(key);
+    if (!v.is_string()) fail(where + "." + key, "expected a string");
+    return v.get<std::string>();
+  }
+
+  std::string required_string(const json& parent, const std::string& key, const std::string& where) const {
+    if (!parent.contains(key)) fail(where, "missing \"" + key + "\"");
+    const std::string s = string_or(parent, key, where);
+    if (s.empty()) fail(where + "." + key, "empty name");
+    return s;
+  }
+
+  bool bool_or(const json& parent, const std::string& key, const std::string& where, bool fallback) const {
+    if (!parent.contains(key) || parent.at(key).is_null()) return fallback;
+    if (!parent.at(key).is_boolean()) fail(where + "." + key, "expected true or false");
+    return parent.at(key).get<bool>();
+  }
+
+  std::optional<double> number_or_null(const json& v, const std::string& where) const {
+    if (v.is_null()) return std::nullopt;
+    if (!v.is_number()) fail(where, "expected a number or null");
+    return v.get<double>();
+  }
+
+  std::optional<double> optional_number(const json& parent, const std::string& key, const std::string& where) const {
+    if (!parent.contains(key)) return std::nullopt;
+    return number_or_null(parent.at(key), where + "." + key);
+  }
+
+  std::size_t count_or_zero(const json& parent, const std::string& key, const std::string& where) const {
+    const auto v = optional_number(parent, key, where);
+    if (!v) return 0;
+    if (*v < 0 || *v != std::floor(*v)) fail(where + "." + key, "expected a non-negative integer");
+    return static_cast<std::size_t>(*v);
+  }
+
+  // Numbers of an array; null is refused (`null_as_nan` false) or read as NaN (thresholds: -inf was null).
+  std::vector<double> number_array(const json& parent, const std::string& key, const std::string& where,
+                                   bool null_as_nan = false) const {
+    std::vector<double> out;
+    if (!parent.contains(key) || parent.at(key).is_null()) return out;
+    const json& arr = parent.at(key);
+    if (!arr.is_array()) fail(where + "." + key, "expected an array of numbers");
+    out.reserve(arr.size());
+    for (std::size_t i = 0; i < arr.size(); ++i) {
+      const std::string at = where + "." + key + "[" + std::to_string(i) + "]";
+      const auto v = number_or_null(arr[i], at);
+      if (!v && !null_as_nan) fail(at, "null inside a curve");
+      out.push_back(v.value_or(std::nan("")));
+    }
+    return out;
+  }
+
+  Curve curve(const json& obj, const std::string& xkey, const std::string& ykey, const std::string& where) const {
+    Curve c{number_array(obj, xkey, where), number_array(obj, ykey, where), number_array(obj, "thresholds", where, true)};
+    if (c.x.size() != c.y.size())
+      fail(where, "\"" + xkey + "\" and \"" + ykey + "\" differ in length (" + std::to_string(c.x.size()) + " vs " +
+                      std::to_string(c.y.size()) + ")");
+    return c;
+  }
+
+  int index_key(const std::string& key, const std::string& where, int minimum, const std::string& what) const {
+    int n = 0;
+    std::istringstream in(key);
+    if (!(in >> n) || !in.eof() || n < minimum) fail(where, "key \"" + key + "\" is not " + what);
+    return n;
+  }
+};
+
+// The reason of an undefined metric: "undefined": {"key": why} or, for RecallRate@N, "recall_at_n.N" (also
+// accepted nested as "recall_at_n": {"N": why}).
+std::string undefined_reason(const json& undefined, const std::string& key, const std::string& n = {}) {
+  const auto text = [](const json& v) { return v.is_string() ? v.get<std::string>() : std::string{}; };
+  if (!undefined.is_object()) return {};
+  if (n.empty()) return undefined.contains(key) ? text(undefined.at(key)) : std::string{};
+  if (undefined.contains(key + "." + n)) return text(undefined.at(key + "." + n));
+  if (undefined.contains(key) && undefined.at(key).is_object() && undefined.at(key).contains(n))
+    return text(undefined.at(key).at(n));
+  return {};
+}
+
+MetricValue metric_from(std::optional<double> v, std::string reason) {
+  if (v) return MetricValue::of(*v);
+  return MetricValue::undefined(reason.empty() ? "not reported" : std::move(reason));
+}
+
+void read_metrics(const Reader& r, const json& m, const std::string& where, Metrics& out) {
+  const json undefined = m.contains("undefined") ? m.at("undefined") : json::object();
+  for (const auto& column : stored_metrics()) {
+    MetricValue& slot = out.*column.field;
+    if (!m.contains(column.key)) {
+      slot = MetricValue::undefined("not in results.json");
+      continue;
+    }
+    slot = metric_from(r.number_or_null(m.at(column.key), where + "." + column.key),
+                       undefined_reason(undefined, column.key));
+  }
+  const std::string& rkey = recall_at_n_key();
+  if (m.contains(rkey) && !m.at(rkey).is_null()) {
+    const json& rn = m.at(rkey);
+    if (!rn.is_object()) r.fail(where + "." + rkey, "expected an object {\"N\": value}");
+    for (const auto& [key, value] : rn.items()) {
+      const int n = r.index_key(key, where + "." + rkey, 1, "N >= 1");
+      out.recall_at_n[n] = metric_from(r.number_or_null(value, where + "." + rkey + "." + key),
+                                       undefined_reason(undefined, rkey, key));
+    }
+  }
+}
+
+void read_curves(const Reader& r, const json& c, const std::string& where, Metrics& out) {
+  if (const json* pr = r.optional_object(c, "pr", where)) out.pr = r.curve(*pr, "recall", "precision", where + ".pr");
+  if (const json* roc = r.optional_object(c, "roc", where)) out.roc = r.curve(*roc, "fpr", "tpr", where + ".roc");
+  if (const json* g = r.optional_object(c, "tp_gaps", where)) {
+    const std::string gw = where + ".tp_gaps";
+    for (const double gap : r.number_array(*g, "gaps", gw)) out.tp_gaps.push_back(static_cast<int>(gap));
+    if (const json* histogram = r.optional_object(*g, "histogram", gw)) {
+      for (const auto& [key, value] : histogram->items()) {
+        const int gap = r.index_key(key, gw + ".histogram", 0, "a gap >= 0");
+        const auto count = r.number_or_null(value, gw + ".histogram." + key);
+        if (!count || *count < 0) r.fail(gw + ".histogram." + key, "expected a count >= 0");
+        out.tp_gap_histogram[gap] = static_cast<int>(*count);
+      }
+    } else {
+      for (const int gap : out.tp_gaps) ++out.tp_gap_histogram[gap];  // no histogram: count the raw gaps
+    }
+  }
+}
+
+RunRecord read_run(const Reader& r, const json& run, const std::string& where, const std::string& top_protocol) {
+  if (!run.is_object()) r.fail(where, "expected an object");
+  RunRecord out;
+  const json& ds = r.object_at(run, "dataset", where);
+  const std::string dw = where + ".dataset";
+  out.dataset.name = r.required_string(ds, "name", dw);
+  out.dataset.path = r.string_or(ds, "path", dw);
+  out.dataset.queries = r.count_or_zero(ds, "queries", dw);
+  out.dataset.refs = r.count_or_zero(ds, "refs", dw);
+  out.dataset.true_negatives = r.count_or_zero(ds, "true_negatives", dw);
+  out.dataset.has_images = r.bool_or(ds, "has_images", dw, false);
+  out.dataset.ground_truth_file = r.string_or(ds, "ground_truth_file", dw);
+  out.dataset.ground_truth_dropped_refs = r.count_or_zero(ds, "ground_truth_dropped_refs", dw);
+
+  const json& tech = r.object_at(run, "technique", where);
+  out.technique.name = r.required_string(tech, "name", where + ".technique");
+  out.technique.spec = r.string_or(tech, "spec", where + ".technique");
+  out.protocol = r.string_or(run, "protocol", where, top_protocol);
+
+  read_metrics(r, r.object_at(run, "metrics", where), where + ".metrics", out.metrics);
+  if (const json* c = r.optional_object(run, "curves", where)) read_curves(r, *c, where + ".curves", out.metrics);
+
+  if (const json* t = r.optional_object(run, "timing", where)) {
+    const std::string tw = where + ".timing";
+    out.timing.encode_s_per_image = r.optional_number(*t, "encode_s_per_image", tw);
+    out.timing.match_s_per_pair = r.optional_number(*t, "match_s_per_pair", tw);
+    out.timing.match_s_per_pair_float64 = r.optional_number(*t, "match_s_per_pair_float64", tw);
+    out.timing.decode_s_per_image = r.optional_number(*t, "decode_s_per_image", tw);
+    out.timing.model_load_s = r.optional_number(*t, "model_load_s", tw);
+    out.timing.encode_wall_s = r.optional_number(*t, "encode_wall_s", tw);
+    out.timing.match_wall_s = r.optional_number(*t, "match_wall_s", tw);
+    out.timing.source = r.string_or(*t, "source", tw);
+  } else {
+    out.timing.source = "no timing in results.json";
+  }
+  if (const json* d = r.optional_object(run, "descriptor", where)) {
+    const std::string dw2 = where + ".descriptor";
+    DescriptorInfo info;
+    info.dims = r.count_or_zero(*d, "dims", dw2);
+    info.bytes = r.count_or_zero(*d, "bytes", dw2);
+    info.dtype = r.string_or(*d, "dtype", dw2);
+    info.note = r.string_or(*d, "note", dw2);
+    out.descriptor = info;
+  }
+  out.per_query_csv = r.string_or(run, "per_query_csv", where);
+  out.scores_npy = r.string_or(run, "scores_npy", where);
+  if (run.contains("notes") && !run.at("notes").is_null()) {
+    if (!run.at("notes").is_array()) r.fail(where + ".notes", "expected an array of strings");
+    for (const auto& note : run.at("notes")) {
+      if (!note.is_string()) r.fail(where + ".notes", "expected an array of strings");
+      out.notes.push_back(note.get<std::string>());
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+json run_to_json(const RunRecord& run) {
+  json out = {{"dataset", dataset_to_json(run.dataset)},
+              {"technique", {{"name", run.technique.name}, {"spec", run.technique.spec}}},
+              {"protocol", run.protocol},
+              {"timing", timing_to_json(run.timing)},
+              {"per_query_csv", run.per_query_csv},
+              {"notes", run.notes},
+              {"metrics", metrics_to_json(run.metrics)},
+              {"curves", curves_to_json(run.metrics)}};
+  if (run.descriptor)
+    out["descriptor"] = {{"dims", run.descriptor->dims},
+                         {"bytes", run.descriptor->bytes},
+                         {"dtype", run.descriptor->dtype},
+                         {"note", run.descriptor->note}};
+  if (!run.scores_npy.empty()) out["scores_npy"] = run.scores_npy;
+  return out;
+}
+
+json to_json(const ResultsDocument& document) {
+  json runs = json::array();
+  for (const auto& run : document.runs) runs.push_back(run_to_json(run));
+  return {{"vprbench_version", document.vprbench_version},
+          {"created_utc", document.created_utc},
+          {"command", document.command},
+          {"machine", document.machine},
+          {"protocol", document.protocol},
+          {"complete", document.complete},
+          {"runs", std::move(runs)}};
+}
+
+ResultsDocument results_from_json(const json& root, const std::string& source) {
+  const Reader r{source};
+  if (!root.is_object()) r.fail("top level", "expected a JSON object");
+  ResultsDocument out;
+  out.vprbench_version = r.string_or(root, "vprbench_version", "top level");
+  out.created_utc = r.string_or(root, "created_utc", "top level");
+  out.command = r.string_or(root, "command", "top level");
+  out.protocol = r.string_or(root, "protocol", "top level");
+  out.complete = r.bool_or(root, "complete", "top level", false);
+  if (const json* machine = r.optional_object(root, "machine", "top level")) out.machine = *machine;
+  if (!root.contains("runs")) r.fail("top level", "missing \"runs\"");
+  const json& runs = root.at("runs");
+  if (!runs.is_array()) r.fail("runs", "expected an array");
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const std::string where = "runs[" + std::to_string(i) + "]";
+    RunRecord run = read_run(r, runs[i], where, out.protocol);
+    if (out.find(run.dataset.name, run.technique.name))
+      r.fail(where, "technique \"" + run.technique.name + "\" appears twice on dataset \"" + run.dataset.name + "\"");
+    out.runs.push_back(std::move(run));
+  }
+  return out;
+}
+
+void write_results_json(const std::filesystem::path& file, const ResultsDocument& document) {
+  write_file_atomically(file, to_json(document).dump(1));
+}
+
+ResultsDocument read_results_json(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error(file.string() + ": cannot open (run `vprbench eval --out DIR` first)");
+  json root;
+  try {
+    root = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw Error(file.string() + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
+  return results_from_json(root, file.string());
+}
+
+}  // namespace vprbench::results

@@ -1,0 +1,61 @@
+#pragma once
+// The run record: what one evaluation of one technique on one dataset produced, and the document that holds
+// every run of an output folder. This is the one data model of results: the pipeline fills it, the
+// writers of results/ serialise it, their readers give it back, and the report renders it.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "vprbench/core/timing.h"
+#include "vprbench/metrics/metrics.h"
+
+namespace vprbench::results {
+
+// The dataset as one run saw it.
+struct DatasetFacts {
+  std::string name;  // unique within the document
+  std::string path;
+  std::size_t queries = 0, refs = 0, true_negatives = 0;
+  bool has_images = false;
+  std::string ground_truth_file;
+  std::size_t ground_truth_dropped_refs = 0;
+};
+
+struct TechniqueFacts {
+  std::string name;  // unique within a dataset's runs
+  std::string spec;  // every parameter, defaults included
+};
+
+struct RunRecord {
+  DatasetFacts dataset;
+  TechniqueFacts technique;
+  std::string protocol;  // "standard" | "vprbench" (core/protocol.h), as written
+  // Every metric value and curve. The per-query fields of Metrics (`correct`, the counts) are not part of
+  // results.json; the per-query CSV carries them.
+  Metrics metrics;
+  TechniqueTiming timing;
+  std::optional<DescriptorInfo> descriptor;
+  std::string per_query_csv;  // relative to the output folder; empty when absent
+  std::string scores_npy;     // relative to the output folder; empty unless --save-scores
+  std::vector<std::string> notes;
+};
+
+struct ResultsDocument {
+  std::string vprbench_version, created_utc, command, protocol;
+  nlohmann::json machine = nlohmann::json::object();  // free-form: hostname, cpu, cores, os
+  bool complete = false;  // false while runs are still being added, or when a run failed
+  std::vector<RunRecord> runs;
+
+  // Names in order of first appearance in `runs` (the order the runs were made).
+  std::vector<std::string> datasets() const;
+  std::vector<std::string> techniques() const;
+  // The run of `technique` on `dataset`, or nullptr when there is none.
+  const RunRecord* find(const std::string& dataset, const std::string& technique) const;
+  // The runs of one dataset, in run order.
+  std::vector<const RunRecord*> runs_of(const std::string& dataset) const;
+};
+
+}  // namespace vprbench::results

@@ -1,0 +1,102 @@
+#include "vprbench/results/summary_csv.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "vprbench/core/error.h"
+#include "vprbench/io/atomic_file.h"
+#include "vprbench/results/metric_table.h"
+
+namespace vprbench::results {
+
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream ss(line);
+  for (std::string f; std::getline(ss, f, ',');) fields.push_back(f);
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+}  // namespace
+
+SummaryTable summary_of(const ResultsDocument& document) {
+  SummaryTable table;
+  table.techniques = document.techniques();
+  table.datasets = document.datasets();
+  const MetricColumn& auc_pr = metric_column(MetricId::kAucPr);
+  for (const auto& dataset : table.datasets) {
+    std::vector<std::optional<double>> row;
+    for (const auto& technique : table.techniques) {
+      const RunRecord* run = document.find(dataset, technique);
+      row.push_back(run ? auc_pr.get(*run).value : std::nullopt);
+    }
+    table.auc_pr.push_back(std::move(row));
+  }
+  return table;
+}
+
+void write_summary_csv(const std::filesystem::path& file, const SummaryTable& table) {
+  std::ostringstream out;
+  out.precision(10);
+  out << "dataset";
+  for (const auto& t : table.techniques) out << ',' << t;
+  out << '\n';
+  for (std::size_t d = 0; d < table.datasets.size(); ++d) {
+    out << table.datasets[d];
+    for (const auto& cell : table.auc_pr[d]) {
+      out << ',';
+      if (cell) out << *cell;
+    }
+    out << '\n';
+  }
+  write_file_atomically(file, out.str());
+}
+
+SummaryTable read_summary_csv(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw Error(file.string() + ": cannot open");
+  SummaryTable table;
+  std::string line;
+  std::size_t line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto fields = split(line);
+    const auto bad = [&](const std::string& what) {
+      return Error(file.string() + ": line " + std::to_string(line_no) + ": " + what);
+    };
+    if (line_no == 1) {
+      if (fields.empty() || fields[0] != "dataset") throw bad("expected a header starting with \"dataset\"");
+      table.techniques.assign(fields.begin() + 1, fields.end());
+      continue;
+    }
+    if (line.empty()) continue;
+    if (fields.size() != table.techniques.size() + 1)
+      throw bad("expected " + std::to_string(table.techniques.size() + 1) + " fields, got " +
+                std::to_string(fields.size()));
+    table.datasets.push_back(fields[0]);
+    std::vector<std::optional<double>> row;
+    for (std::size_t i = 1; i < fields.size(); ++i) {
+      if (fields[i].empty()) {
+        row.emplace_back();
+        continue;
+      }
+      std::size_t used = 0;
+      double v = 0;
+      try {
+        v = std::stod(fields[i], &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != fields[i].size()) throw bad("\"" + fields[i] + "\" is not a number");
+      row.push_back(v);
+    }
+    table.auc_pr.push_back(std::move(row));
+  }
+  if (line_no == 0) throw Error(file.string() + ": empty file");
+  return table;
+}
+
+}  // namespace vprbench::results
