@@ -192,7 +192,7 @@ ReportOutput write_report_files(const std::filesystem::path& outdir, const Repor
     };
     emit(report::plots::pr_figure(data, dataset), "pr",
          "Precision-recall curves; the legend gives each technique's AUC-PR.");
-    emit(report::plots::recall_at_n_figure(data, dataset), "recall_at_n",
+    emit(report::plots::recall_at_n_figure(data, dataset), results::recall_at_n_key(),  // named after its metric
          "RecallRate@N: the fraction of queries with a correct match among the N best-scoring references.");
     if (const auto roc = report::plots::roc_figure(data, dataset))
       emit(*roc, "roc", "ROC curves; the legend gives each technique's AUC-ROC.");

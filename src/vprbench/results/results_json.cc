@@ -42,7 +42,7 @@ json metrics_to_json(const Metrics& m) {
   json out = json::object();
   json undefined = json::object();
   for (const auto& column : stored_metrics()) put_metric(out, undefined, column.key, column.key, m.*column.field);
-  // RecallRate@N as {"N": value}; an undefined one is named "recall_at_n.<N>" under "undefined".
+  // RecallRate@N as {"N": value}; an undefined one is named <key>.<N> under "undefined".
   json recall = json::object();
   for (const auto& [n, value] : m.recall_at_n) {
     const std::string text = std::to_string(n);
@@ -182,8 +182,8 @@ struct Reader {
   }
 };
 
-// The reason of an undefined metric: "undefined": {"key": why} or, for RecallRate@N, "recall_at_n.N" (also
-// accepted nested as "recall_at_n": {"N": why}).
+// The reason of an undefined metric: "undefined": {"key": why} or, for RecallRate@N, <key>.<N> (also
+// accepted nested as {"<recall_at_n key>": {"N": why}}).
 std::string undefined_reason(const json& undefined, const std::string& key, const std::string& n = {}) {
   const auto text = [](const json& v) { return v.is_string() ? v.get<std::string>() : std::string{}; };
   if (!undefined.is_object()) return {};
