@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages vprbench needs, only those that are missing.
 #   scripts/install-deps.sh          build + run
-#   scripts/install-deps.sh --test   also what the tests use (scikit-learn oracles, clang for fuzzing)
+#   scripts/install-deps.sh --test   also what the tests use (scikit-learn oracles, clang for fuzzing,
+#                                    clang-format for the style check)
 set -euo pipefail
 
 build_packages=(build-essential cmake ninja-build pkg-config libopencv-dev libopenblas-dev libvlfeat-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libplplot-dev plplot-driver-cairo)
-test_packages=(python3-numpy python3-sklearn python3-skimage clang-14 libclang-rt-14-dev)
+test_packages=(python3-numpy python3-sklearn python3-skimage clang-14 libclang-rt-14-dev clang-format-14)
 
 wanted=("${build_packages[@]}")
 if [[ "${1:-}" == "--test" ]]; then wanted+=("${test_packages[@]}"); fi
