@@ -24,14 +24,15 @@ struct GroundTruthLoadReport {
   std::size_t reordered_lists = 0;       // lists that were unsorted or had duplicates
 };
 
-// Reads `ground_truth_new.npy` (VPR-Bench object array, or a plain integer array) or `ground_truth.csv`.
+// Reads a ground-truth file in any format of the table (dataset/ground_truth_formats.h: VPR-Bench's object
+// array .npy, a plain integer .npy, ground_truth.csv), the format picked from the file itself.
 // Lists `[-1]` or empty mean a true negative. Indices outside 0..num_refs-1 are dropped and counted in
-// the report. Throws vprbench::Error naming the file on anything malformed.
+// the report. Throws vprbench::Error naming the file on anything malformed or of no known format.
 GroundTruth load_ground_truth_file(const std::filesystem::path& file, std::size_t num_refs,
                                    GroundTruthLoadReport* report = nullptr);
 
-// Finds the ground-truth file of a dataset folder: ground_truth_new.npy first, then ground_truth.csv.
-// Throws vprbench::Error when neither exists.
+// Finds the ground-truth file of a dataset folder: the first of the names the formats look for, in table
+// order (ground_truth_new.npy, then ground_truth.csv). Throws vprbench::Error when none exists.
 std::filesystem::path find_ground_truth_file(const std::filesystem::path& dataset_dir);
 
 }  // namespace vprbench
