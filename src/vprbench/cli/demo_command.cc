@@ -7,9 +7,9 @@
 #include <unistd.h>
 
 #include "vprbench/analysis/place_matching.h"
-#include "vprbench/analysis/synthetic_dataset.h"
 #include "vprbench/cli/commands.h"
 #include "vprbench/core/error.h"
+#include "vprbench/dataset/synthetic_dataset.h"
 
 namespace vprbench::cli {
 

@@ -1,4 +1,4 @@
-#include "vprbench/analysis/synthetic_dataset.h"
+#include "vprbench/dataset/synthetic_dataset.h"
 
 #include <algorithm>
 #include <cmath>
