@@ -5,6 +5,7 @@
 #include <map>
 
 #include "vprbench/core/error.h"
+#include "vprbench/dataset/dataset_layouts.h"
 
 namespace vprbench {
 
@@ -62,27 +63,7 @@ Dataset load_dataset(const std::filesystem::path& dir, const DatasetLoadOptions&
   dataset.root = std::filesystem::absolute(dir).lexically_normal();
   dataset.name = dataset.root.filename().empty() ? dataset.root.parent_path().filename().string()
                                                  : dataset.root.filename().string();
-  const auto query_dir = dir / "query";
-  const auto ref_dir = dir / "ref";
-  const bool has_query_dir = std::filesystem::is_directory(query_dir, ec);
-  const bool has_ref_dir = std::filesystem::is_directory(ref_dir, ec);
-  if (has_query_dir) dataset.query_images = list_images_by_index(query_dir);
-  if (has_ref_dir) dataset.ref_images = list_images_by_index(ref_dir);
-  if (has_query_dir && dataset.query_images.empty())
-    throw Error(query_dir.string() + ": query folder has no images (jpg, jpeg, png, bmp)");
-  if (has_ref_dir && dataset.ref_images.empty())
-    throw Error(ref_dir.string() + ": ref folder has no images (jpg, jpeg, png, bmp)");
-  if (has_query_dir != has_ref_dir)
-    throw Error(dir.string() + ": has a " + (has_query_dir ? "query/" : "ref/") + " folder but no " +
-                (has_query_dir ? "ref/" : "query/") + " folder");
-
-  dataset.num_refs = dataset.has_images() ? dataset.ref_images.size() : options.num_refs_hint;
-  const auto gt_file = find_ground_truth_file(dataset.root);
-  dataset.ground_truth = load_ground_truth_file(gt_file, dataset.num_refs, &dataset.ground_truth_report);
-  dataset.num_queries = dataset.ground_truth.num_queries();
-  if (dataset.has_images() && dataset.query_images.size() != dataset.num_queries)
-    throw Error(gt_file.string() + ": ground truth has " + std::to_string(dataset.num_queries) + " queries but " +
-                query_dir.string() + " has " + std::to_string(dataset.query_images.size()) + " images");
+  detect_dataset_layout(dir).load(dir, options, dataset);
   return dataset;
 }
 

@@ -8,10 +8,10 @@
 
 namespace vprbench {
 
-// A dataset in the VPR-Bench template: DIR/query/<int>.<ext>, DIR/ref/<int>.<ext>, and a ground-truth
-// file. Images are ordered by the integer in their name. A folder with ground truth and no images is
-// valid (every technique must then be precomputed); its sizes come from the ground truth and, for the
-// reference count, from the first technique's data (see `has_images`).
+// A dataset as loaded from a folder in one of the layouts of dataset/dataset_layouts.h: the VPR-Bench
+// template (DIR/query/<int>.<ext>, DIR/ref/<int>.<ext>, and a ground-truth file; images ordered by the
+// integer in their name), or ground truth alone (every technique must then be precomputed; its sizes come
+// from the ground truth and, for the reference count, from the first technique's data; see `has_images`).
 struct Dataset {
   std::string name;                     // the folder's name
   std::filesystem::path root;
@@ -31,8 +31,9 @@ struct DatasetLoadOptions {
   std::size_t num_refs_hint = 0;
 };
 
-// Loads a dataset folder. Throws vprbench::Error (one line naming the file and the problem) when the
-// folder, a ground-truth file or an image name is wrong.
+// Loads a dataset folder through the first layout that fits it. Throws vprbench::Error (one line naming
+// the file and the problem) when the folder, a ground-truth file or an image name is wrong, or when no
+// layout fits.
 Dataset load_dataset(const std::filesystem::path& dir, const DatasetLoadOptions& options = {});
 
 // Lists the images of one folder ordered by their integer names; throws on a non-integer name or two
