@@ -1,0 +1,36 @@
+#include <cstdio>
+#include <string>
+
+#include "vprbench/cli/commands.h"
+#include "vprbench/dataset/dataset_layouts.h"
+#include "vprbench/dataset/ground_truth_formats.h"
+
+namespace vprbench::cli {
+
+namespace {
+
+std::string comma_list(const std::vector<std::string>& items) {
+  std::string text;
+  for (const auto& item : items) text += (text.empty() ? "" : ", ") + item;
+  return text;
+}
+
+}  // namespace
+
+void add_formats_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions) {
+  auto* sub = app.add_subcommand("formats", "List the dataset layouts and ground-truth formats vprbench reads");
+  actions.emplace_back(sub, [] {
+    std::printf("Dataset layouts (tried in this order; the first that fits a folder loads it):\n");
+    for (const auto& layout : dataset_layouts())
+      std::printf("%s\n    %s\n    looks for: %s\n", layout.name.c_str(), layout.description.c_str(),
+                  layout.looks_for.c_str());
+    std::printf("\nGround-truth formats (a dataset's file is the first found of %s;\nits contents pick the format):\n",
+                comma_list(ground_truth_file_names()).c_str());
+    for (const auto& format : ground_truth_formats())
+      std::printf("%s\n    %s\n    files: %s\n", format.name.c_str(), format.description.c_str(),
+                  comma_list(format.file_names).c_str());
+    return 0;
+  });
+}
+
+}  // namespace vprbench::cli
