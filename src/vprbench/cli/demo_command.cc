@@ -6,10 +6,10 @@
 
 #include <unistd.h>
 
-#include "vprbench/pipeline/evaluate.h"
-#include "vprbench/analysis/synthetic_dataset.h"
 #include "vprbench/cli/commands.h"
 #include "vprbench/core/error.h"
+#include "vprbench/dataset/synthetic_dataset.h"
+#include "vprbench/pipeline/evaluate.h"
 
 namespace vprbench::cli {
 
