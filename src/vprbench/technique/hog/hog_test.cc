@@ -1,4 +1,4 @@
-#include "vprbench/technique/hog.h"
+#include "vprbench/technique/hog/hog.h"
 
 #include <cmath>
 #include <cstdio>
