@@ -54,7 +54,7 @@ void BM_CohogMatchOnePerPair(benchmark::State& state) {
   std::size_t q = 0;
   double flops = 0;
   for (auto _ : state) {
-    technique().match_one(set.queries[q], set.refs, row.data());
+    technique().match_one(set.queries[q], set.refs, row.data(), Protocol::kStandard);
     flops += cohog::match_flops({set.queries[q]}, set.refs);
     q = (q + 1) % set.queries.size();
   }
@@ -69,7 +69,7 @@ void BM_CohogMatchAll(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   select_kernel(state.range(1));
   ScoreMatrix out(set.queries.size(), set.refs.size());
-  for (auto _ : state) technique().match_all(set.queries, set.refs, out, threads);
+  for (auto _ : state) technique().match_all(set.queries, set.refs, out, threads, Protocol::kStandard);
   const double flops = cohog::match_flops(set.queries, set.refs);
   state.counters["GFLOPs"] = benchmark::Counter(flops * 1e-9 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["kept_blocks_per_query"] = static_cast<double>(stacked_kept_blocks().size() / 32) / static_cast<double>(set.queries.size());

@@ -32,7 +32,7 @@ void match_one_per_pair(benchmark::State& state, const std::vector<Descriptor>& 
   ScopedLibraryThreads single(1, 1);
   std::size_t q = 0;
   for (auto _ : state) {
-    technique().match_one(queries[q], refs, row.data());
+    technique().match_one(queries[q], refs, row.data(), Protocol::kStandard);
     q = (q + 1) % queries.size();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * refs.size()));  // pairs per second
@@ -55,7 +55,7 @@ BENCHMARK(BM_HogMatchOnePerPairFloat64)->Unit(benchmark::kMicrosecond)->UseRealT
 void BM_HogMatchAll(benchmark::State& state) {
   const auto& set = corridor();
   ScoreMatrix out(set.queries.size(), set.refs.size());
-  for (auto _ : state) technique().match_all(set.queries, set.refs, out, static_cast<int>(state.range(0)));
+  for (auto _ : state) technique().match_all(set.queries, set.refs, out, static_cast<int>(state.range(0)), Protocol::kStandard);
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * set.queries.size() * set.refs.size()));
 }
 BENCHMARK(BM_HogMatchAll)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -59,8 +59,8 @@ std::vector<std::size_t> spread_order(std::size_t n) {
 
 // Mean over the timed queries of (time of match_one against the whole map) / R, on the calling thread.
 double time_match_one(const ImageTechnique& technique, const std::vector<Descriptor>& queries,
-                      const std::vector<Descriptor>& refs, double budget_s, std::size_t min_queries,
-                      const std::function<Descriptor(std::size_t)>& query_at) {
+                      const std::vector<Descriptor>& refs, Protocol protocol, double budget_s,
+                      std::size_t min_queries, const std::function<Descriptor(std::size_t)>& query_at) {
   std::vector<double> row(refs.size());
   double sum_per_pair = 0;
   std::size_t timed = 0;
@@ -68,7 +68,7 @@ double time_match_one(const ImageTechnique& technique, const std::vector<Descrip
   for (const std::size_t q : spread_order(queries.size())) {
     const Descriptor query = query_at(q);
     const auto t0 = Clock::now();
-    technique.match_one(query, refs, row.data());
+    technique.match_one(query, refs, row.data(), protocol);
     sum_per_pair += seconds_since(t0) / static_cast<double>(refs.size());
     ++timed;
     if (timed >= min_queries && seconds_since(start) > budget_s) break;
@@ -132,9 +132,10 @@ ScopedLibraryThreads::~ScopedLibraryThreads() {
 }
 
 void ImageTechnique::match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
-                               ScoreMatrix& out, int threads) const {
+                               ScoreMatrix& out, int threads, Protocol protocol) const {
   ScopedLibraryThreads single(1, 1);  // the queries are already spread over our threads
-  parallel_for_index(queries.size(), threads, [&](std::size_t q) { match_one(queries[q], refs, out.row(q)); });
+  parallel_for_index(queries.size(), threads,
+                     [&](std::size_t q) { match_one(queries[q], refs, out.row(q), protocol); });
 }
 
 DescriptorInfo ImageTechnique::describe(const Descriptor& descriptor) const {
@@ -200,7 +201,7 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
   TechniqueOutput output;
   output.scores = ScoreMatrix(num_queries, num_refs);
   const auto match0 = Clock::now();
-  match_all(queries, refs, output.scores, threads);
+  match_all(queries, refs, output.scores, threads, context.protocol);
   output.timing.match_wall_s = seconds_since(match0);
   if (context.show_progress)
     std::fprintf(stderr, "%s: matched %zu x %zu in %.3f s\n", name().c_str(), num_queries, num_refs,
@@ -209,15 +210,15 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
   {
     ScopedLibraryThreads single(1, 1);
     output.timing.match_s_per_pair =
-        time_match_one(*this, queries, refs, kMatchTimingBudgetS, kMatchTimingMinQueries,
+        time_match_one(*this, queries, refs, context.protocol, kMatchTimingBudgetS, kMatchTimingMinQueries,
                        [&](std::size_t q) { return queries[q]; });
     if (!to_float64(queries.front()).values.empty()) {
       std::vector<Descriptor> refs64;
       refs64.reserve(refs.size());
       for (const auto& ref : refs) refs64.push_back(to_float64(ref));
       output.timing.match_s_per_pair_float64 =
-          time_match_one(*this, queries, refs64, kMatchTimingBudgetFloat64S, kMatchTimingMinQueriesFloat64,
-                         [&](std::size_t q) { return to_float64(queries[q]); });
+          time_match_one(*this, queries, refs64, context.protocol, kMatchTimingBudgetFloat64S,
+                         kMatchTimingMinQueriesFloat64, [&](std::size_t q) { return to_float64(queries[q]); });
     }
   }
 

@@ -25,11 +25,14 @@ class ImageTechnique : public Technique {
  public:
   // Encodes one 8-bit BGR image. Called from several threads at once: must not mutate shared state.
   virtual Descriptor encode(const cv::Mat& bgr) const = 0;
-  // Scores one query against every ref into out_row[0..R-1] (higher = more similar).
-  virtual void match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row) const = 0;
+  // Scores one query against every ref into out_row[0..R-1] (higher = more similar). The protocol comes
+  // with every call (RunContext::protocol in evaluate) because a few scores depend on it (cnn's L1); a
+  // technique never stores it.
+  virtual void match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row,
+                         Protocol protocol) const = 0;
   // Scores all queries against all refs. Default: match_one per query on all threads. Override to batch.
   virtual void match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
-                         ScoreMatrix& out, int threads) const;
+                         ScoreMatrix& out, int threads, Protocol protocol) const;
   // Size of one descriptor, for the descriptor-size analysis.
   virtual DescriptorInfo describe(const Descriptor& descriptor) const;
   // A float64 copy of a descriptor for the paper's float64 t_m row; return an empty Descriptor (the

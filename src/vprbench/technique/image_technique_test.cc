@@ -25,8 +25,9 @@ class MeanBlue : public ImageTechnique {
     d.values = (cv::Mat_<float>(1, 1) << static_cast<float>(cv::mean(bgr)[0]));
     return d;
   }
-  void match_one(const Descriptor& q, const std::vector<Descriptor>& refs, double* out) const override {
+  void match_one(const Descriptor& q, const std::vector<Descriptor>& refs, double* out, Protocol protocol) const override {
     ++match_ones;
+    vprbench_matches += protocol == Protocol::kVprBench;
     for (std::size_t r = 0; r < refs.size(); ++r)
       out[r] = -std::fabs(static_cast<double>(q.values.at<float>(0, 0)) - refs[r].values.at<float>(0, 0));
   }
@@ -35,13 +36,14 @@ class MeanBlue : public ImageTechnique {
     d.values.convertTo(out.values, CV_64F);
     return out;
   }
-  mutable std::atomic<int> encodes{0}, match_ones{0};
+  mutable std::atomic<int> encodes{0}, match_ones{0}, vprbench_matches{0};
 };
 
 // Handles float64 descriptors too (the float64 t_m run).
 class MeanBlue64 : public MeanBlue {
-  void match_one(const Descriptor& q, const std::vector<Descriptor>& refs, double* out) const override {
+  void match_one(const Descriptor& q, const std::vector<Descriptor>& refs, double* out, Protocol protocol) const override {
     ++match_ones;
+    vprbench_matches += protocol == Protocol::kVprBench;
     auto value = [](const Descriptor& d) {
       return d.values.depth() == CV_64F ? d.values.at<double>(0, 0) : static_cast<double>(d.values.at<float>(0, 0));
     };
@@ -93,6 +95,21 @@ TEST(ImageTechnique, EvaluateScoresEveryPairAndTimesThePaperWay) {
   EXPECT_EQ(out.descriptor->dims, 1u);
   EXPECT_EQ(out.descriptor->bytes, 4u);
   EXPECT_EQ(out.descriptor->dtype, "float32");
+}
+
+// The run's protocol reaches every match_one (the matrix and both t_m timings) as an argument.
+TEST(ImageTechnique, EvaluatePassesTheProtocolToEveryMatch) {
+  testing::TempDir dir;
+  const Dataset dataset = write_dataset(dir, {10, 50}, {0, 50});
+  MeanBlue64 technique;
+  RunContext context;
+  context.protocol = Protocol::kVprBench;
+  technique.evaluate(dataset, context);
+  EXPECT_GE(technique.match_ones.load(), 5);  // 2 for the matrix, 2 for t_m, at least 1 for the float64 t_m
+  EXPECT_EQ(technique.vprbench_matches.load(), technique.match_ones.load());
+  MeanBlue64 standard;
+  standard.evaluate(dataset, RunContext{});
+  EXPECT_EQ(standard.vprbench_matches.load(), 0);
 }
 
 TEST(ImageTechnique, NoFloat64VariantLeavesThatTimingEmpty) {

@@ -123,7 +123,7 @@ TEST(AlexNet, OriginalPrototxtWithRandomWeightsEndToEnd) {
   // Score: the dot product.
   const Descriptor r = cnn->encode(read_image_bgr(img1));
   double row[1];
-  cnn->match_one(d, {r}, row);
+  cnn->match_one(d, {r}, row, Protocol::kStandard);
   EXPECT_NEAR(row[0], dot(d.values, r.values), 1e-9);
   EXPECT_LT(row[0], 1.0);
 }
@@ -241,7 +241,7 @@ TEST(Calc, OriginalPrototxtWithRandomWeightsEndToEnd) {
   cv::Mat expected = want.reshape(1, 1) / cv::norm(want);
   EXPECT_LT(relative(d.values, expected), 1e-4);
   double row[1];
-  cnn->match_one(d, {d}, row);
+  cnn->match_one(d, {d}, row, Protocol::kStandard);
   EXPECT_NEAR(row[0], 1.0, 1e-6);
 }
 

@@ -85,8 +85,9 @@ double CnnTechnique::score(const cv::Mat& query, const cv::Mat& ref, Protocol pr
   return run(query.ptr<float>(), ref.ptr<float>());
 }
 
-void CnnTechnique::match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row) const {
-  for (std::size_t r = 0; r < refs.size(); ++r) out_row[r] = score(query.values, refs[r].values, protocol_);
+void CnnTechnique::match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row,
+                             Protocol protocol) const {
+  for (std::size_t r = 0; r < refs.size(); ++r) out_row[r] = score(query.values, refs[r].values, protocol);
 }
 
 Descriptor CnnTechnique::to_float64(const Descriptor& descriptor) const {
@@ -96,7 +97,6 @@ Descriptor CnnTechnique::to_float64(const Descriptor& descriptor) const {
 }
 
 TechniqueOutput CnnTechnique::evaluate(const Dataset& dataset, const RunContext& context) {
-  protocol_ = context.protocol;
   TechniqueOutput output = ImageTechnique::evaluate(dataset, context);
   output.timing.model_load_s = load_s_;
   return output;

@@ -46,8 +46,10 @@ class CnnTechnique : public ImageTechnique {
   std::string name() const override { return pipeline_.name; }
   std::string spec() const override { return pipeline_.spec; }
   Descriptor encode(const cv::Mat& bgr) const override;
-  void match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row) const override;
+  void match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row,
+                 Protocol protocol) const override;
   Descriptor to_float64(const Descriptor& descriptor) const override;
+  // ImageTechnique's evaluate plus model_load_s (the model was read when the technique was built).
   TechniqueOutput evaluate(const Dataset& dataset, const RunContext& context) override;
 
   // The steps of encode, for tests and benchmarks.
@@ -58,7 +60,6 @@ class CnnTechnique : public ImageTechnique {
 
   const CnnPipeline& pipeline() const { return pipeline_; }
   const Network& network() const { return *network_; }
-  double model_load_seconds() const { return load_s_; }
   // Scores the way match_one does, under a given protocol.
   double score(const cv::Mat& query, const cv::Mat& ref, Protocol protocol) const;
 
@@ -72,7 +73,6 @@ class CnnTechnique : public ImageTechnique {
   LinearMap pca_, projection_;
   cv::Mat sample_output_;
   double load_s_ = 0;
-  Protocol protocol_ = Protocol::kStandard;
 };
 
 // Common spec parameters of the network techniques: backend=, target=.

@@ -134,7 +134,7 @@ TEST(RegionVlad, OriginalPrototxtAndMeanWithRandomWeightsEndToEnd) {
   for (int i = 0; i < 256 * 384; ++i) worst = std::max(worst, std::abs(d.values.ptr<float>()[i] - v[i] / std::sqrt(norm)));
   EXPECT_LT(worst, 1e-4);
   double row[1];
-  cnn->match_one(d, {d}, row);
+  cnn->match_one(d, {d}, row, Protocol::kStandard);
   EXPECT_NEAR(row[0], 1.0, 1e-5);
 }
 

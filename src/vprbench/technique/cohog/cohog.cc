@@ -50,13 +50,14 @@ Descriptor CohogTechnique::encode(const cv::Mat& bgr) const {
   return d;
 }
 
-void CohogTechnique::match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row) const {
+void CohogTechnique::match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row,
+                               Protocol /*one score under both*/) const {
   const std::vector<Descriptor> one{query};
   cohog::match_range(one, 0, 1, refs, out_row, refs.size());
 }
 
 void CohogTechnique::match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
-                               ScoreMatrix& out, int threads) const {
+                               ScoreMatrix& out, int threads, Protocol /*one score under both*/) const {
   cohog::match_all_threads(queries, refs, out.values.data(), threads);
 }
 

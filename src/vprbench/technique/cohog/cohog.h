@@ -30,9 +30,10 @@ class CohogTechnique : public ImageTechnique {
 
   // values: blocks x 4*bins CV_32F (L2-normalised regional HOG); weights: 1 x blocks CV_32F goodness.
   Descriptor encode(const cv::Mat& bgr) const override;
-  void match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row) const override;
+  void match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row,
+                 Protocol protocol) const override;
   void match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs, ScoreMatrix& out,
-                 int threads) const override;
+                 int threads, Protocol protocol) const override;
   DescriptorInfo describe(const Descriptor& descriptor) const override;
   Descriptor to_float64(const Descriptor& descriptor) const override;
 

@@ -52,12 +52,14 @@ cv::Mat stack(const std::vector<Descriptor>& descriptors, int dims) {
 
 }  // namespace
 
-void DenseVladTechnique::match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row) const {
+void DenseVladTechnique::match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row,
+                                   Protocol /*dot under both*/) const {
   for (std::size_t r = 0; r < refs.size(); ++r) out_row[r] = dot(query.values, refs[r].values);
 }
 
 void DenseVladTechnique::match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
-                                   ScoreMatrix& out, int /*threads: BLAS uses its own pool*/) const {
+                                   ScoreMatrix& out, int /*threads: BLAS uses its own pool*/,
+                                   Protocol /*dot under both*/) const {
   out = ScoreMatrix(queries.size(), refs.size());
   if (queries.empty() || refs.empty()) return;
   const int dims = queries.front().values.cols;

@@ -27,10 +27,11 @@ class DenseVladTechnique : public ImageTechnique {
   std::string name() const override { return "densevlad"; }
   std::string spec() const override { return spec_; }
   Descriptor encode(const cv::Mat& bgr) const override;
-  void match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row) const override;
+  void match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row,
+                 Protocol protocol) const override;
   // One sgemm of the stacked query and ref descriptors.
   void match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs, ScoreMatrix& out,
-                 int threads) const override;
+                 int threads, Protocol protocol) const override;
   DescriptorInfo describe(const Descriptor& descriptor) const override;
   Descriptor to_float64(const Descriptor& descriptor) const override;
 

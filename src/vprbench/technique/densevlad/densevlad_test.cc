@@ -100,12 +100,12 @@ TEST_F(TinyModel, MatchAllAgreesWithMatchOneAndSelfScoresOne) {
   for (int i = 0; i < 3; ++i) queries.push_back(dv.encode(blobs(200 + i)));
   for (int i = 0; i < 4; ++i) refs.push_back(dv.encode(blobs(200 + i)));
   ScoreMatrix all;
-  dv.match_all(queries, refs, all, 1);
+  dv.match_all(queries, refs, all, 1, Protocol::kStandard);
   ASSERT_EQ(all.rows, 3u);
   ASSERT_EQ(all.cols, 4u);
   for (std::size_t q = 0; q < 3; ++q) {
     std::vector<double> row(4);
-    dv.match_one(queries[q], refs, row.data());
+    dv.match_one(queries[q], refs, row.data(), Protocol::kStandard);
     for (std::size_t r = 0; r < 4; ++r) {
       EXPECT_NEAR(all.at(q, r), row[r], 1e-5);
       EXPECT_LE(std::abs(row[r]), 1.0 + 1e-5);
@@ -116,7 +116,7 @@ TEST_F(TinyModel, MatchAllAgreesWithMatchOneAndSelfScoresOne) {
   std::vector<Descriptor> refs64;
   for (const auto& r : refs) refs64.push_back(dv.to_float64(r));
   std::vector<double> row64(4);
-  dv.match_one(dv.to_float64(queries[0]), refs64, row64.data());
+  dv.match_one(dv.to_float64(queries[0]), refs64, row64.data(), Protocol::kStandard);
   EXPECT_NEAR(row64[1], all.at(0, 1), 1e-5);
 }
 

@@ -184,7 +184,8 @@ Descriptor HogTechnique::encode(const cv::Mat& bgr) const {
   return d;
 }
 
-void HogTechnique::match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row) const {
+void HogTechnique::match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row,
+                             Protocol /*cosine under both*/) const {
   const double qq = dot_norm_mat(query.values, query.values).bb;
   const double qnorm = std::sqrt(qq);
   for (std::size_t r = 0; r < refs.size(); ++r) {
@@ -194,7 +195,7 @@ void HogTechnique::match_one(const Descriptor& query, const std::vector<Descript
 }
 
 void HogTechnique::match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
-                             ScoreMatrix& out, int threads) const {
+                             ScoreMatrix& out, int threads, Protocol /*cosine under both*/) const {
   if (queries.empty() || refs.empty()) return;
   const int dims = static_cast<int>(queries.front().values.total());
   ScopedLibraryThreads blas(1, threads);  // one big GEMM: let OpenBLAS use every thread

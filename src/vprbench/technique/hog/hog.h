@@ -32,10 +32,11 @@ class HogTechnique : public ImageTechnique {
   std::string spec() const override { return spec_; }
 
   Descriptor encode(const cv::Mat& bgr) const override;
-  void match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row) const override;
+  void match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row,
+                 Protocol protocol) const override;
   // One GEMM of L2-normalised float64 descriptors (tiled so that very large maps fit in memory).
   void match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs, ScoreMatrix& out,
-                 int threads) const override;
+                 int threads, Protocol protocol) const override;
   Descriptor to_float64(const Descriptor& descriptor) const override;
 
  private:

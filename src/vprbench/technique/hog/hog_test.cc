@@ -98,10 +98,10 @@ TEST(HogMatch, MatchOneAndMatchAllAgreeWithANaiveLoop) {
   auto hog = make_hog("hog");
   const auto queries = random_descriptors(7, 1001, 1), refs = random_descriptors(9, 1001, 2);
   ScoreMatrix all(queries.size(), refs.size());
-  hog->match_all(queries, refs, all, 2);
+  hog->match_all(queries, refs, all, 2, Protocol::kStandard);
   std::vector<double> row(refs.size());
   for (std::size_t q = 0; q < queries.size(); ++q) {
-    hog->match_one(queries[q], refs, row.data());
+    hog->match_one(queries[q], refs, row.data(), Protocol::kStandard);
     for (std::size_t r = 0; r < refs.size(); ++r) {
       const double expected = naive_cosine(queries[q].values, refs[r].values);
       EXPECT_NEAR(row[r], expected, 1e-13);
@@ -112,7 +112,7 @@ TEST(HogMatch, MatchOneAndMatchAllAgreeWithANaiveLoop) {
   const Descriptor q64 = hog->to_float64(queries[0]);
   std::vector<Descriptor> refs64;
   for (const auto& r : refs) refs64.push_back(hog->to_float64(r));
-  hog->match_one(q64, refs64, row.data());
+  hog->match_one(q64, refs64, row.data(), Protocol::kStandard);
   for (std::size_t r = 0; r < refs.size(); ++r) EXPECT_NEAR(row[r], naive_cosine(queries[0].values, refs[r].values), 1e-13);
 }
 
@@ -122,7 +122,7 @@ TEST(HogMatch, ZeroDescriptorScoresNaNAsTheOriginal) {
   const auto refs = random_descriptors(3, 40, 4);
   queries[1].values.setTo(0);
   ScoreMatrix all(2, 3);
-  hog->match_all(queries, refs, all, 1);
+  hog->match_all(queries, refs, all, 1, Protocol::kStandard);
   EXPECT_FALSE(std::isnan(all.at(0, 0)));
   for (std::size_t r = 0; r < 3; ++r) EXPECT_TRUE(std::isnan(all.at(1, r)));
 }
