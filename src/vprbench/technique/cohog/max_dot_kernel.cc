@@ -5,106 +5,98 @@
 namespace vprbench::cohog {
 namespace {
 
-// 32 query rows (two vectors of 16) x NR ref rows: 2 x NR accumulators, summed over depth, then folded
-// into the running max of each query row. NR = 12 leaves registers for the loads and the two maxima.
-template <int NR>
-__attribute__((target("avx512f"))) inline void tile(const float* at, int m_padded, int depth, const float* b,
-                                                    __m512& max0, __m512& max1) {
-  __m512 acc0[NR], acc1[NR];
+// One kernel for float and double: what differs is only the AVX-512 vector and its intrinsics, so they
+// sit in a small traits struct (`Lanes`) and the tiles below are written once.
+#define VPRBENCH_AVX512 __attribute__((target("avx512f")))
+
+struct FloatLanes {
+  using Scalar = float;
+  using Vector = __m512;
+  static constexpr int kWidth = 16;
+  static VPRBENCH_AVX512 inline Vector zero() { return _mm512_setzero_ps(); }
+  static VPRBENCH_AVX512 inline Vector load(const float* p) { return _mm512_loadu_ps(p); }
+  static VPRBENCH_AVX512 inline Vector broadcast(float x) { return _mm512_set1_ps(x); }
+  static VPRBENCH_AVX512 inline Vector fma(Vector a, Vector b, Vector c) { return _mm512_fmadd_ps(a, b, c); }
+  // Masked form: GCC 12 warns on the plain _mm512_max_ps.
+  static VPRBENCH_AVX512 inline Vector max(Vector a, Vector b) { return _mm512_mask_max_ps(a, 0xFFFF, a, b); }
+  static VPRBENCH_AVX512 inline void store(float* p, Vector v) { _mm512_storeu_ps(p, v); }
+  static constexpr float minus_infinity() { return -__builtin_inff(); }
+};
+
+struct DoubleLanes {
+  using Scalar = double;
+  using Vector = __m512d;
+  static constexpr int kWidth = 8;
+  static VPRBENCH_AVX512 inline Vector zero() { return _mm512_setzero_pd(); }
+  static VPRBENCH_AVX512 inline Vector load(const double* p) { return _mm512_loadu_pd(p); }
+  static VPRBENCH_AVX512 inline Vector broadcast(double x) { return _mm512_set1_pd(x); }
+  static VPRBENCH_AVX512 inline Vector fma(Vector a, Vector b, Vector c) { return _mm512_fmadd_pd(a, b, c); }
+  static VPRBENCH_AVX512 inline Vector max(Vector a, Vector b) { return _mm512_mask_max_pd(a, 0xFF, a, b); }
+  static VPRBENCH_AVX512 inline void store(double* p, Vector v) { _mm512_storeu_pd(p, v); }
+  static constexpr double minus_infinity() { return -__builtin_inf(); }
+};
+
+// 2 vectors of query rows (32 floats or 16 doubles) x NR ref rows: 2 x NR accumulators, summed over
+// depth, then folded into the running max of each query row. NR = 12 leaves registers for the loads and
+// the two maxima.
+template <class L, int NR>
+VPRBENCH_AVX512 inline void tile(const typename L::Scalar* at, int m_padded, int depth, const typename L::Scalar* b,
+                                 typename L::Vector& max0, typename L::Vector& max1) {
+  typename L::Vector acc0[NR], acc1[NR];
 #pragma GCC unroll 16
   for (int jj = 0; jj < NR; ++jj) {
-    acc0[jj] = _mm512_setzero_ps();
-    acc1[jj] = _mm512_setzero_ps();
+    acc0[jj] = L::zero();
+    acc1[jj] = L::zero();
   }
   for (int k = 0; k < depth; ++k) {
-    const __m512 a0 = _mm512_loadu_ps(at + static_cast<std::ptrdiff_t>(k) * m_padded);
-    const __m512 a1 = _mm512_loadu_ps(at + static_cast<std::ptrdiff_t>(k) * m_padded + 16);
+    const typename L::Vector a0 = L::load(at + static_cast<std::ptrdiff_t>(k) * m_padded);
+    const typename L::Vector a1 = L::load(at + static_cast<std::ptrdiff_t>(k) * m_padded + L::kWidth);
 #pragma GCC unroll 16
     for (int jj = 0; jj < NR; ++jj) {
-      const __m512 bv = _mm512_set1_ps(b[jj * depth + k]);
-      acc0[jj] = _mm512_fmadd_ps(a0, bv, acc0[jj]);
-      acc1[jj] = _mm512_fmadd_ps(a1, bv, acc1[jj]);
+      const typename L::Vector bv = L::broadcast(b[jj * depth + k]);
+      acc0[jj] = L::fma(a0, bv, acc0[jj]);
+      acc1[jj] = L::fma(a1, bv, acc1[jj]);
     }
   }
 #pragma GCC unroll 16
   for (int jj = 0; jj < NR; ++jj) {
-    max0 = _mm512_mask_max_ps(max0, 0xFFFF, max0, acc0[jj]);  // masked form: GCC 12 warns on the plain one
-    max1 = _mm512_mask_max_ps(max1, 0xFFFF, max1, acc1[jj]);
+    max0 = L::max(max0, acc0[jj]);
+    max1 = L::max(max1, acc1[jj]);
   }
 }
 
-template <int NR>
-__attribute__((target("avx512f"))) void tail(const float* at, int m_padded, int depth, const float* b, int left,
-                                             __m512& max0, __m512& max1) {
+// The last `left` (< NR) refs: the tile of exactly that width, so the accumulators stay in registers.
+template <class L, int NR>
+VPRBENCH_AVX512 void tail(const typename L::Scalar* at, int m_padded, int depth, const typename L::Scalar* b, int left,
+                          typename L::Vector& max0, typename L::Vector& max1) {
   if constexpr (NR > 0) {
-    if (left == NR) return tile<NR>(at, m_padded, depth, b, max0, max1);
-    return tail<NR - 1>(at, m_padded, depth, b, left, max0, max1);
+    if (left == NR) return tile<L, NR>(at, m_padded, depth, b, max0, max1);
+    return tail<L, NR - 1>(at, m_padded, depth, b, left, max0, max1);
   }
 }
 
 constexpr int kRefsPerTile = 12;
 
-__attribute__((target("avx512f"))) void max_dots_avx512(const float* at, int m_padded, int depth, const float* b,
-                                                        int n, float* best) {
-  for (int i0 = 0; i0 < m_padded; i0 += kRowsPerGroup) {
-    __m512 max0 = _mm512_set1_ps(-__builtin_inff()), max1 = max0;
+template <class L>
+VPRBENCH_AVX512 void max_dots_avx512(const typename L::Scalar* at, int m_padded, int depth,
+                                     const typename L::Scalar* b, int n, typename L::Scalar* best) {
+  constexpr int kGroup = 2 * L::kWidth;  // query rows per tile: float 32 (= kRowsPerGroup), double 16
+  for (int i0 = 0; i0 < m_padded; i0 += kGroup) {
+    typename L::Vector max0 = L::broadcast(L::minus_infinity()), max1 = max0;
     int j = 0;
     for (; j + kRefsPerTile <= n; j += kRefsPerTile)
-      tile<kRefsPerTile>(at + i0, m_padded, depth, b + static_cast<std::ptrdiff_t>(j) * depth, max0, max1);
-    if (j < n) tail<kRefsPerTile - 1>(at + i0, m_padded, depth, b + static_cast<std::ptrdiff_t>(j) * depth, n - j, max0, max1);
-    _mm512_storeu_ps(best + i0, max0);
-    _mm512_storeu_ps(best + i0 + 16, max1);
+      tile<L, kRefsPerTile>(at + i0, m_padded, depth, b + static_cast<std::ptrdiff_t>(j) * depth, max0, max1);
+    if (j < n)
+      tail<L, kRefsPerTile - 1>(at + i0, m_padded, depth, b + static_cast<std::ptrdiff_t>(j) * depth, n - j, max0, max1);
+    L::store(best + i0, max0);
+    L::store(best + i0 + L::kWidth, max1);
   }
 }
 
-// The float64 variant (the paper's float64 t_m row): 16 query rows (two vectors of 8) x 12 ref rows.
-template <int NR>
-__attribute__((target("avx512f"))) inline void tile64(const double* at, int m_padded, int depth, const double* b,
-                                                      __m512d& max0, __m512d& max1) {
-  __m512d acc0[NR], acc1[NR];
-#pragma GCC unroll 16
-  for (int jj = 0; jj < NR; ++jj) {
-    acc0[jj] = _mm512_setzero_pd();
-    acc1[jj] = _mm512_setzero_pd();
-  }
-  for (int k = 0; k < depth; ++k) {
-    const __m512d a0 = _mm512_loadu_pd(at + static_cast<std::ptrdiff_t>(k) * m_padded);
-    const __m512d a1 = _mm512_loadu_pd(at + static_cast<std::ptrdiff_t>(k) * m_padded + 8);
-#pragma GCC unroll 16
-    for (int jj = 0; jj < NR; ++jj) {
-      const __m512d bv = _mm512_set1_pd(b[jj * depth + k]);
-      acc0[jj] = _mm512_fmadd_pd(a0, bv, acc0[jj]);
-      acc1[jj] = _mm512_fmadd_pd(a1, bv, acc1[jj]);
-    }
-  }
-#pragma GCC unroll 16
-  for (int jj = 0; jj < NR; ++jj) {
-    max0 = _mm512_mask_max_pd(max0, 0xFF, max0, acc0[jj]);
-    max1 = _mm512_mask_max_pd(max1, 0xFF, max1, acc1[jj]);
-  }
-}
+static_assert(2 * FloatLanes::kWidth == kRowsPerGroup, "a float tile covers one group of query rows");
+static_assert(kRowsPerGroup % (2 * DoubleLanes::kWidth) == 0, "a group of query rows is whole double tiles");
 
-template <int NR>
-__attribute__((target("avx512f"))) void tail64(const double* at, int m_padded, int depth, const double* b, int left,
-                                               __m512d& max0, __m512d& max1) {
-  if constexpr (NR > 0) {
-    if (left == NR) return tile64<NR>(at, m_padded, depth, b, max0, max1);
-    return tail64<NR - 1>(at, m_padded, depth, b, left, max0, max1);
-  }
-}
-
-__attribute__((target("avx512f"))) void max_dots_avx512(const double* at, int m_padded, int depth, const double* b,
-                                                        int n, double* best) {
-  for (int i0 = 0; i0 < m_padded; i0 += 16) {
-    __m512d max0 = _mm512_set1_pd(-__builtin_inf()), max1 = max0;
-    int j = 0;
-    for (; j + kRefsPerTile <= n; j += kRefsPerTile)
-      tile64<kRefsPerTile>(at + i0, m_padded, depth, b + static_cast<std::ptrdiff_t>(j) * depth, max0, max1);
-    if (j < n) tail64<kRefsPerTile - 1>(at + i0, m_padded, depth, b + static_cast<std::ptrdiff_t>(j) * depth, n - j, max0, max1);
-    _mm512_storeu_pd(best + i0, max0);
-    _mm512_storeu_pd(best + i0 + 8, max1);
-  }
-}
+#undef VPRBENCH_AVX512
 
 }  // namespace
 
@@ -114,11 +106,11 @@ bool max_dot_kernel_available() {
 }
 
 void max_dots(const float* at, int m_padded, int depth, const float* b, int n, float* best) {
-  max_dots_avx512(at, m_padded, depth, b, n, best);
+  max_dots_avx512<FloatLanes>(at, m_padded, depth, b, n, best);
 }
 
 void max_dots(const double* at, int m_padded, int depth, const double* b, int n, double* best) {
-  max_dots_avx512(at, m_padded, depth, b, n, best);
+  max_dots_avx512<DoubleLanes>(at, m_padded, depth, b, n, best);
 }
 
 }  // namespace vprbench::cohog
