@@ -2,6 +2,7 @@
 // over the original's 30-region spatial pyramid (256 x 30), scored by L1.
 #include "vprbench/core/error.h"
 #include "vprbench/technique/cnn/cnn_technique.h"
+#include "vprbench/technique/cnn/spec_helpers.h"
 #include "vprbench/technique/entries.h"
 
 namespace vprbench {
@@ -11,17 +12,12 @@ TechniqueEntry chen_entry(const std::string& name, const std::string& weights, c
                           const std::string& summary) {
   return {name, summary, [=](const TechniqueSpec&, SpecParams& params) -> std::unique_ptr<Technique> {
             using namespace cnn;
-            CnnPipeline p;
-            p.name = name;
-            p.source = {name, "the authors' release (Chen et al. 2017), linked from VPR-Bench's must_downloads.txt"};
-            p.network.model = params.get_string("model", "models/" + name + "/" + weights, "Caffe weights");
-            p.network.config = params.get_string("config", "models/" + name + "/deploy.prototxt", "Caffe prototxt");
+            CnnPipeline p = read_network_files(params, {.technique = name, .where = "the authors' release (Chen et al. 2017), linked from VPR-Bench's must_downloads.txt",
+                                                        .model = "models/" + name + "/" + weights, .config = "models/" + name + "/deploy.prototxt"});
             const std::string mean_file = params.get_string("mean", "models/" + name + "/" + mean, "mean .npy (3, 256, 256), BGR");
             p.output = params.get_string("layer", "conv5", "blob to read (after its in-place ReLU)");
             p.network.truncate_after_blob = p.output;
-            read_backend_params(params, p.network);
-            params.reject_unknown();
-            p.spec = params.canonical_spec();
+            finish_network_spec(params, p);
             // caffe.io.Transformer: bilinear resize of the float image to 227, BGR, x255 (of /255), minus the
             // mean resized bilinearly from 256 x 256.
             p.preprocess.size = {227, 227};

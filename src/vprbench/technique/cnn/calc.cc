@@ -1,5 +1,6 @@
 // `calc` (Merrill & Huang 2018): the CALC auto-encoder's `descriptor` blob (1064 dims), L2, dot product.
 #include "vprbench/technique/cnn/cnn_technique.h"
+#include "vprbench/technique/cnn/spec_helpers.h"
 #include "vprbench/technique/entries.h"
 
 namespace vprbench {
@@ -8,16 +9,11 @@ TechniqueEntry calc_entry() {
   return {"calc", "CALC convolutional auto-encoder (Caffe) 'descriptor' blob, 1064 dims, L2, dot product",
           [](const TechniqueSpec&, SpecParams& params) -> std::unique_ptr<Technique> {
             using namespace cnn;
-            CnnPipeline p;
-            p.name = "calc";
-            p.source = {"calc", "the authors' release: http://udel.edu/~nmerrill/calc.tar.gz"};
-            p.network.model = params.get_string("model", "models/calc/calc.caffemodel", "Caffe weights");
-            p.network.config = params.get_string("config", "models/calc/deploy.prototxt", "Caffe prototxt");
+            CnnPipeline p = read_network_files(params, {.technique = "calc", .where = "the authors' release: http://udel.edu/~nmerrill/calc.tar.gz",
+                                                        .model = "models/calc/calc.caffemodel", .config = "models/calc/deploy.prototxt"});
             p.output = params.get_string("layer", "descriptor", "blob to read");
             p.network.truncate_after_blob = p.output;
-            read_backend_params(params, p.network);
-            params.reject_unknown();
-            p.spec = params.canonical_spec();
+            finish_network_spec(params, p);
             // YUV equalisation, grey, cubic resize of the 8-bit image to 160 x 120, raw scale 1/255.
             p.preprocess.size = {160, 120};
             p.preprocess.interpolation = 2;  // cv::INTER_CUBIC

@@ -14,11 +14,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 }  // namespace
 
-void read_backend_params(SpecParams& params, NetworkOptions& options) {
-  options.backend = params.get_string("backend", "default", "OpenCV DNN backend: default, opencv, cuda, vkcom, ...");
-  options.target = params.get_string("target", "cpu", "OpenCV DNN target: cpu, opencl, opencl_fp16, cuda, cuda_fp16, ...");
-}
-
 CnnTechnique::CnnTechnique(CnnPipeline pipeline) : pipeline_(std::move(pipeline)) {
   const auto start = std::chrono::steady_clock::now();
   network_ = std::make_unique<Network>(pipeline_.network, pipeline_.source);

@@ -7,7 +7,6 @@
 #include "vprbench/technique/cnn/preprocess.h"
 #include "vprbench/technique/cnn/projection.h"
 #include "vprbench/technique/image_technique.h"
-#include "vprbench/technique/spec.h"
 
 namespace vprbench::cnn {
 
@@ -74,8 +73,5 @@ class CnnTechnique : public ImageTechnique {
   cv::Mat sample_output_;
   double load_s_ = 0;
 };
-
-// Common spec parameters of the network techniques: backend=, target=.
-void read_backend_params(SpecParams& params, NetworkOptions& options);
 
 }  // namespace vprbench::cnn

@@ -10,11 +10,8 @@ TechniqueEntry cnn_entry() {
   return {"cnn", "any ONNX/Caffe/TensorFlow network: a layer, a pooling (flatten, gap, mac, gem, rmac, spp, netvlad), PCA, L2",
           [](const TechniqueSpec&, SpecParams& params) -> std::unique_ptr<Technique> {
             using namespace cnn;
-            CnnPipeline p;
-            p.name = "cnn";
-            p.source = {"cnn", "a model file you exported; docs/techniques.md shows how"};
-            p.network.model = params.get_string("model", "", "model file: .onnx, .caffemodel (with config=.prototxt) or .pb");
-            p.network.config = params.get_string("config", "", "network definition for Caffe (.prototxt) or TensorFlow (.pbtxt)");
+            CnnPipeline p = read_network_files(params, {.technique = "cnn", .where = "a model file you exported; docs/techniques.md shows how",
+                                                        .model_help = "model file: .onnx, .caffemodel (with config=.prototxt) or .pb", .config_help = "network definition for Caffe (.prototxt) or TensorFlow (.pbtxt)"});
             p.output = params.get_string("layer", "", "output layer (ONNX/TF) or blob (Caffe) to read; empty = the last");
             p.preprocess.size = parse_size(params.get_string("size", "224x224", "input WIDTHxHEIGHT"), "size", "cnn");
             const std::string colour = params.get_string("colour", "rgb", "channel order fed to the network: rgb, bgr or gray");
@@ -41,9 +38,7 @@ TechniqueEntry cnn_entry() {
             const std::string score = params.get_string("score", "dot", "dot or l1");
             if (score != "dot" && score != "l1") throw Error("cnn: parameter 'score' must be dot or l1, got '" + score + "'");
             p.score = score == "l1" ? Score::kL1 : Score::kDot;
-            read_backend_params(params, p.network);
-            params.reject_unknown();
-            p.spec = params.canonical_spec();
+            finish_network_spec(params, p);
             if (p.network.model.empty()) throw Error("cnn: parameter 'model' is required (an .onnx, .caffemodel or .pb file)");
             if (!mean_file.empty()) p.preprocess.mean_image = read_mean_file(mean_file);
             if (p.pooling.kind == Pooling::Kind::kNetVlad) {

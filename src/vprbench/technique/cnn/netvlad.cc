@@ -13,10 +13,8 @@ TechniqueEntry netvlad_entry() {
   return {"netvlad", "VGG16 + NetVLAD (K=64) + whitening PCA 4096 (Pittsburgh-30k), from ONNX; L2, dot product",
           [](const TechniqueSpec&, SpecParams& params) -> std::unique_ptr<Technique> {
             using namespace cnn;
-            CnnPipeline p;
-            p.name = "netvlad";
-            p.source = {"netvlad", "export the Pittsburgh-30k VGG16-NetVLAD weights to ONNX as docs/models.md shows"};
-            p.network.model = params.get_string("model", "models/netvlad/vgg16_netvlad_pitts30k.onnx", "ONNX export");
+            CnnPipeline p = read_network_files(params, {.technique = "netvlad", .where = "export the Pittsburgh-30k VGG16-NetVLAD weights to ONNX as docs/models.md shows",
+                                                        .model = "models/netvlad/vgg16_netvlad_pitts30k.onnx", .model_help = "ONNX export", .has_config = false});
             p.output = params.get_string("layer", "", "output: empty = the export's output; conv5_3 with clusters=");
             p.preprocess.size = parse_size(params.get_string("size", "640x480", "input WIDTHxHEIGHT"), "size", "netvlad");
             p.preprocess.scale = parse_fraction(params.get_string("scale", "1/255", "multiplies the 0..255 pixels"), "scale", "netvlad");
@@ -27,9 +25,7 @@ TechniqueEntry netvlad_entry() {
             const double alpha = params.get_double("alpha", 100.0, "assignment sharpness without an assign file");
             p.pca_file = params.get_string("pca", "", "whitening PCA .npy (4096, 32768[+1])");
             p.pca_mean_file = params.get_string("pca_mean", "", "mean .npy subtracted before the PCA");
-            read_backend_params(params, p.network);
-            params.reject_unknown();
-            p.spec = params.canonical_spec();
+            finish_network_spec(params, p);
             p.preprocess.interpolation = 2;  // cv::INTER_CUBIC, as the original
             p.preprocess.rgb = true;
             if (!clusters.empty()) {

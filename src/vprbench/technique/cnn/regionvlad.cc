@@ -9,6 +9,7 @@
 #include "vprbench/core/error.h"
 #include "vprbench/io/npy.h"
 #include "vprbench/technique/cnn/cnn_technique.h"
+#include "vprbench/technique/cnn/spec_helpers.h"
 #include "vprbench/technique/entries.h"
 
 namespace vprbench::cnn {
@@ -116,18 +117,14 @@ cv::Mat regionvlad_vlad(const cv::Mat& rois, const cv::Mat& centers) {
 
 RegionVladSetup regionvlad_setup(SpecParams& params) {
   RegionVladSetup setup;
+  setup.pipeline = read_network_files(params, {.technique = "regionvlad", .where = "Places365: http://places2.csail.mit.edu/models_places365/alexnet_places365.caffemodel",
+                                               .model = "models/regionvlad/alexnet_places365.caffemodel", .config = "models/regionvlad/deploy_alexnet_places365.prototxt"});
   CnnPipeline& p = setup.pipeline;
-  p.name = "regionvlad";
-  p.source = {"regionvlad", "Places365: http://places2.csail.mit.edu/models_places365/alexnet_places365.caffemodel"};
-  p.network.model = params.get_string("model", "models/regionvlad/alexnet_places365.caffemodel", "Caffe weights");
-  p.network.config = params.get_string("config", "models/regionvlad/deploy_alexnet_places365.prototxt", "Caffe prototxt");
   const std::string mean_file = params.get_string("mean", "models/regionvlad/places365CNN_mean.binaryproto", "Caffe mean BlobProto");
   setup.vocabulary_file = params.get_string("vocabulary", "models/regionvlad/vocabulary_400_256_conv3.npy", "words .npy (256, 384)");
   p.output = params.get_string("layer", "conv3", "blob to read (after its in-place ReLU)");
   setup.regions = params.get_int("regions", 400, "number of regions kept");
-  read_backend_params(params, p.network);
-  params.reject_unknown();
-  p.spec = params.canonical_spec();
+  finish_network_spec(params, p);
   p.network.truncate_after_blob = p.output;
   if (setup.regions < 1) throw Error("regionvlad: parameter 'regions' must be at least 1");
   // caffe.io.Transformer as the original sets it up: bilinear resize of the float image to 227,

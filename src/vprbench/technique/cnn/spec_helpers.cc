@@ -48,6 +48,22 @@ double parse_fraction(const std::string& text, const std::string& key, const std
   throw Error(technique + ": parameter '" + key + "' must be a number or a fraction such as 1/255, got '" + text + "'");
 }
 
+CnnPipeline read_network_files(SpecParams& params, const NetworkFiles& files) {
+  CnnPipeline p;
+  p.name = files.technique;
+  p.source = {files.technique, files.where};
+  p.network.model = params.get_string("model", files.model, files.model_help);
+  if (files.has_config) p.network.config = params.get_string("config", files.config, files.config_help);
+  return p;
+}
+
+void finish_network_spec(SpecParams& params, CnnPipeline& p) {
+  p.network.backend = params.get_string("backend", "default", "OpenCV DNN backend: default, opencv, cuda, vkcom, ...");
+  p.network.target = params.get_string("target", "cpu", "OpenCV DNN target: cpu, opencl, opencl_fp16, cuda, cuda_fp16, ...");
+  params.reject_unknown();
+  p.spec = params.canonical_spec();
+}
+
 void read_netvlad_clusters(const std::string& centroids_file, const std::string& assign_file, double alpha,
                            cv::Mat& centroids, cv::Mat& weights, cv::Mat& bias) {
   centroids = read_matrix(centroids_file, "NetVLAD centroids (K, C)");

@@ -3,9 +3,30 @@
 
 #include <opencv2/core.hpp>
 
+#include "vprbench/technique/cnn/cnn_technique.h"
 #include "vprbench/technique/spec.h"
 
 namespace vprbench::cnn {
+
+// A network technique's model files (the defaults of its model= and config=) and where the published
+// ones come from, named in the error when a file is missing.
+struct NetworkFiles {
+  std::string technique;    // "alexnet": also the pipeline's name
+  std::string where;
+  std::string model = "";   // default of model= ("": none, the user names the file)
+  std::string model_help = "Caffe weights";
+  bool has_config = true;   // false for an ONNX export (one file): no config= parameter
+  std::string config = "";  // default of config=
+  std::string config_help = "Caffe prototxt";
+};
+
+// Reads model= and config=, the first parameters of every network spec, into a pipeline named after the
+// technique; the recipe fills in the rest.
+CnnPipeline read_network_files(SpecParams& params, const NetworkFiles& files);
+
+// Reads backend= and target= (the last parameters of every network spec, so that they end its canonical
+// spec), rejects unknown parameters and records the canonical spec in `p`.
+void finish_network_spec(SpecParams& params, CnnPipeline& p);
 
 // "640x480" -> (640, 480). Throws vprbench::Error naming the technique and key.
 cv::Size parse_size(const std::string& text, const std::string& key, const std::string& technique);
