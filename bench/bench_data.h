@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "vprbench/core/parallel.h"
 #include "vprbench/core/test_support.h"
 #include "vprbench/dataset/dataset.h"
 #include "vprbench/io/image_io.h"

@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_data.h"
+#include "vprbench/core/parallel.h"
 #include "vprbench/technique/cohog/cohog.h"
 #include "vprbench/technique/cohog/matcher.h"
 #include "vprbench/technique/registry.h"

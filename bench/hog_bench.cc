@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_data.h"
+#include "vprbench/core/parallel.h"
 #include "vprbench/technique/hog/hog.h"
 #include "vprbench/technique/registry.h"
 

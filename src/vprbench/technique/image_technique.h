@@ -1,6 +1,4 @@
 #pragma once
-#include <cstddef>
-#include <functional>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -40,26 +38,6 @@ class ImageTechnique : public Technique {
   virtual Descriptor to_float64(const Descriptor& descriptor) const;
 
   TechniqueOutput evaluate(const Dataset& dataset, const RunContext& context) override;
-};
-
-// The number of worker threads for a RunContext::threads value (0 = all cores, at least 1).
-int resolve_threads(int threads);
-
-// Runs fn(i) for i in [0, n) on `threads` std::threads (work taken one index at a time). The first
-// exception thrown by fn is rethrown on the calling thread once every worker has stopped.
-void parallel_for_index(std::size_t n, int threads, const std::function<void(std::size_t)>& fn);
-
-// Sets OpenCV's and OpenBLAS's internal thread counts for a scope and restores them after, so that a
-// per-image timer measures one thread, and work already split over our own threads is not split again.
-class ScopedLibraryThreads {
- public:
-  ScopedLibraryThreads(int opencv_threads, int blas_threads);
-  ~ScopedLibraryThreads();
-  ScopedLibraryThreads(const ScopedLibraryThreads&) = delete;
-  ScopedLibraryThreads& operator=(const ScopedLibraryThreads&) = delete;
-
- private:
-  int saved_opencv_, saved_blas_;
 };
 
 }  // namespace vprbench

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "vprbench/core/error.h"
+#include "vprbench/core/parallel.h"
 #include "vprbench/technique/cohog/max_dot_kernel.h"
 
 namespace vprbench::cohog {

@@ -15,11 +15,11 @@ extern "C" {
 }
 
 #include "vprbench/core/error.h"
+#include "vprbench/core/parallel.h"
 #include "vprbench/core/version.h"
 #include "vprbench/dataset/dataset.h"
 #include "vprbench/io/image_io.h"
 #include "vprbench/technique/densevlad/densevlad.h"
-#include "vprbench/technique/image_technique.h"
 
 namespace vprbench::densevlad {
 

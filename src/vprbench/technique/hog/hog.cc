@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vprbench/core/error.h"
+#include "vprbench/core/parallel.h"
 #include "vprbench/technique/entries.h"
 
 namespace vprbench {
