@@ -45,6 +45,7 @@ find_package(BLAS REQUIRED)
 file(GLOB_RECURSE VPRBENCH_SOURCES CONFIGURE_DEPENDS src/vprbench/*.cc)
 list(FILTER VPRBENCH_SOURCES EXCLUDE REGEX "_test\\.cc$")
 list(FILTER VPRBENCH_SOURCES EXCLUDE REGEX "/cli/")
+list(FILTER VPRBENCH_SOURCES EXCLUDE REGEX "/testing/")  # vprbench_testing, below
 
 configure_file(src/vprbench/core/version.h.in ${CMAKE_BINARY_DIR}/generated/vprbench/core/version.h)
 
@@ -64,12 +65,20 @@ add_executable(vprbench ${VPRBENCH_CLI_SOURCES})
 target_link_libraries(vprbench PRIVATE vprbench_lib CLI11::CLI11)
 set_target_properties(vprbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
+# Helpers for the tests and the benchmarks only (src/vprbench/testing/: shared/ lookup, temporary folders,
+# fidelity comparisons, model files with random weights), kept out of vprbench_lib. No GTest here: its one
+# use is inside the VPRBENCH_REQUIRE_SHARED macro, which only tests expand.
+if(VPRBENCH_BUILD_TESTS OR VPRBENCH_BUILD_BENCH)
+  add_library(vprbench_testing STATIC src/vprbench/testing/model_writer.cc)
+  target_link_libraries(vprbench_testing PUBLIC vprbench_lib)
+endif()
+
 if(VPRBENCH_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB_RECURSE VPRBENCH_TEST_SOURCES CONFIGURE_DEPENDS src/vprbench/*_test.cc)
   add_executable(vprbench_tests ${VPRBENCH_TEST_SOURCES})
-  target_link_libraries(vprbench_tests PRIVATE vprbench_lib GTest::gtest GTest::gtest_main)
+  target_link_libraries(vprbench_tests PRIVATE vprbench_testing vprbench_lib GTest::gtest GTest::gtest_main)
   target_compile_definitions(vprbench_tests PRIVATE
     VPRBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     VPRBENCH_BINARY="$<TARGET_FILE:vprbench>")

@@ -3,7 +3,7 @@ file(GLOB VPRBENCH_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 foreach(src ${VPRBENCH_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE vprbench_lib benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE vprbench_testing vprbench_lib benchmark::benchmark)
   # Benchmarks on real data find shared/ beside the checkout (or $VPRBENCH_SHARED), as the tests do.
   target_compile_definitions(${name} PRIVATE VPRBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

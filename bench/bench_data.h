@@ -8,10 +8,10 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vprbench/core/parallel.h"
-#include "vprbench/core/test_support.h"
 #include "vprbench/dataset/dataset.h"
 #include "vprbench/io/image_io.h"
 #include "vprbench/technique/image_technique.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench::bench {
 

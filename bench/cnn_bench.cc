@@ -9,10 +9,10 @@
 
 #include <opencv2/core/utility.hpp>
 
-#include "vprbench/core/test_support.h"
 #include "vprbench/io/image_io.h"
 #include "vprbench/technique/cnn/cnn_technique.h"
 #include "vprbench/technique/registry.h"
+#include "vprbench/testing/test_support.h"
 
 namespace {
 

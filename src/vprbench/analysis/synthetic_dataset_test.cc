@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "vprbench/core/error.h"
-#include "vprbench/core/test_support.h"
 #include "vprbench/dataset/dataset.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench {
 namespace {

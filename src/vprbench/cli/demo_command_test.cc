@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "vprbench/core/test_support.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench {
 namespace {

@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "vprbench/core/test_support.h"
 #include "vprbench/io/npy.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench {
 namespace {

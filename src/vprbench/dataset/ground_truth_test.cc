@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "vprbench/core/error.h"
-#include "vprbench/core/test_support.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench {
 namespace {

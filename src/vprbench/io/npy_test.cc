@@ -10,7 +10,7 @@
 #include <string>
 
 #include "vprbench/core/error.h"
-#include "vprbench/core/test_support.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench {
 namespace {

@@ -13,8 +13,8 @@
 #include <string>
 
 #include "vprbench/core/error.h"
-#include "vprbench/core/test_support.h"
 #include "vprbench/io/npy.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench {
 namespace {

@@ -11,10 +11,10 @@
 
 #include <gtest/gtest.h>
 
-#include "vprbench/core/test_support.h"
 #include "vprbench/io/npy.h"
 #include "vprbench/metrics/metrics.h"
 #include "vprbench/search/query_ranking.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench {
 namespace {

@@ -13,9 +13,9 @@
 
 #include <gtest/gtest.h>
 
-#include "vprbench/core/test_support.h"
 #include "vprbench/metrics/metrics.h"
 #include "vprbench/metrics/numeric.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench {
 namespace {

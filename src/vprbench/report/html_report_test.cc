@@ -15,8 +15,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "vprbench/core/error.h"
-#include "vprbench/core/test_support.h"
 #include "vprbench/report/synthetic_results.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench {
 namespace {

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "vprbench/core/error.h"
-#include "vprbench/core/test_support.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench::report {
 namespace {

@@ -9,7 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "vprbench/core/error.h"
-#include "vprbench/core/test_support.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench {
 namespace {

@@ -10,16 +10,17 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vprbench/core/error.h"
-#include "vprbench/core/test_support.h"
 #include "vprbench/io/image_io.h"
 #include "vprbench/io/npy.h"
 #include "vprbench/technique/cnn/cnn_technique.h"
-#include "vprbench/technique/cnn/model_writer.h"
 #include "vprbench/technique/registry.h"
+#include "vprbench/testing/model_writer.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench::cnn {
 namespace {
 
+namespace model_writer = testing::model_writer;
 using model_writer::CaffeLayerBlobs;
 using model_writer::random_tensor;
 

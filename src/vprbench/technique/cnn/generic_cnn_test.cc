@@ -6,10 +6,10 @@
 #include <fstream>
 
 #include "vprbench/core/error.h"
-#include "vprbench/core/test_support.h"
 #include "vprbench/io/image_io.h"
 #include "vprbench/technique/cnn/cnn_technique.h"
 #include "vprbench/technique/registry.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench::cnn {
 namespace {

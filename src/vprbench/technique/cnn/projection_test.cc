@@ -5,9 +5,9 @@
 #include <fstream>
 
 #include "vprbench/core/error.h"
-#include "vprbench/core/test_support.h"
 #include "vprbench/io/npy.h"
 #include "vprbench/technique/cnn/projection.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench::cnn {
 namespace {

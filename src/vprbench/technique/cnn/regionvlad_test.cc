@@ -7,18 +7,18 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "vprbench/core/test_support.h"
 #include "vprbench/io/image_io.h"
 #include "vprbench/io/npy.h"
 #include "vprbench/technique/cnn/cnn_technique.h"
-#include "vprbench/technique/cnn/model_writer.h"
 #include "vprbench/technique/cnn/regionvlad.h"
 #include "vprbench/technique/registry.h"
+#include "vprbench/testing/model_writer.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench::cnn {
 namespace {
 
-namespace mw = model_writer;
+namespace mw = testing::model_writer;
 
 int find(std::vector<int>& parent, int i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];

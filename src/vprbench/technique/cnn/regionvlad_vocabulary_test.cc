@@ -17,20 +17,20 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vprbench/core/error.h"
-#include "vprbench/core/test_support.h"
 #include "vprbench/io/image_io.h"
 #include "vprbench/io/npy.h"
 #include "vprbench/technique/cnn/cnn_technique.h"
-#include "vprbench/technique/cnn/model_writer.h"
 #include "vprbench/technique/cnn/regionvlad.h"
 #include "vprbench/technique/cnn/regionvlad_vocabulary.h"
 #include "vprbench/technique/registry.h"
+#include "vprbench/testing/model_writer.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench::cnn {
 namespace {
 
 namespace fs = std::filesystem;
-namespace mw = model_writer;
+namespace mw = testing::model_writer;
 
 // A 6-channel conv + in-place ReLU on 227 x 227 input (14 x 14 maps), weights scaled so that activations span
 // several integers (regions of equal truncated value), a per-channel .npy mean, and a dataset of 3 + 3

@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "vprbench/core/error.h"
-#include "vprbench/core/test_support.h"
 #include "vprbench/io/npy.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench::cohog {
 namespace {

@@ -9,10 +9,10 @@
 #include <gtest/gtest.h>
 
 #include "vprbench/core/error.h"
-#include "vprbench/core/test_support.h"
 #include "vprbench/dataset/dataset.h"
 #include "vprbench/technique/densevlad/train_vocabulary.h"
 #include "vprbench/technique/registry.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench::densevlad {
 namespace {

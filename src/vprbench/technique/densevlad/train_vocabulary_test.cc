@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "vprbench/core/error.h"
-#include "vprbench/core/test_support.h"
 #include "vprbench/technique/densevlad/densevlad.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench::densevlad {
 namespace {

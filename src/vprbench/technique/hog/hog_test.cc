@@ -7,13 +7,13 @@
 #include <gtest/gtest.h>
 
 #include "vprbench/core/error.h"
-#include "vprbench/core/test_support.h"
 #include "vprbench/dataset/dataset.h"
 #include "vprbench/io/npy.h"
 #include "vprbench/metrics/metrics.h"
 #include "vprbench/search/query_ranking.h"
-#include "vprbench/technique/fidelity_test_support.h"
 #include "vprbench/technique/registry.h"
+#include "vprbench/testing/fidelity_support.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench {
 namespace {

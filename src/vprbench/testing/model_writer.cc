@@ -1,4 +1,4 @@
-#include "vprbench/technique/cnn/model_writer.h"
+#include "vprbench/testing/model_writer.h"
 
 #include <cstring>
 #include <fstream>
@@ -8,7 +8,9 @@
 #include "vprbench/core/error.h"
 #include "vprbench/technique/cnn/protobuf_wire.h"
 
-namespace vprbench::cnn::model_writer {
+namespace vprbench::testing::model_writer {
+
+namespace pb = cnn::pb;  // the library's minimal protobuf wire format (it reads Caffe mean files with it)
 
 namespace {
 void write_file(const std::filesystem::path& file, const std::vector<std::uint8_t>& bytes) {
@@ -142,4 +144,4 @@ OnnxAttribute ints(const std::string& name, std::vector<std::int64_t> values) {
 OnnxAttribute integer(const std::string& name, std::int64_t value) { return {name, OnnxAttribute::Kind::kInt, {value}, 0}; }
 OnnxAttribute real(const std::string& name, float value) { return {name, OnnxAttribute::Kind::kFloat, {}, value}; }
 
-}  // namespace vprbench::cnn::model_writer
+}  // namespace vprbench::testing::model_writer

@@ -8,7 +8,7 @@
 // Writes small model files with given (typically random) weights: Caffe .caffemodel blobs for a prototxt,
 // and ONNX graphs of a few operators. They make test models with the published architectures' layer
 // names and shapes when the real weights are not at hand, and need no Caffe, ONNX or protobuf library.
-namespace vprbench::cnn::model_writer {
+namespace vprbench::testing::model_writer {
 
 struct Tensor {
   std::vector<std::int64_t> shape;
@@ -52,4 +52,4 @@ OnnxAttribute ints(const std::string& name, std::vector<std::int64_t> values);
 OnnxAttribute integer(const std::string& name, std::int64_t value);
 OnnxAttribute real(const std::string& name, float value);
 
-}  // namespace vprbench::cnn::model_writer
+}  // namespace vprbench::testing::model_writer
