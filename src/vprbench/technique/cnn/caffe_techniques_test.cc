@@ -14,6 +14,7 @@
 #include "vprbench/io/npy.h"
 #include "vprbench/technique/cnn/cnn_technique.h"
 #include "vprbench/technique/registry.h"
+#include "vprbench/testing/create_as.h"
 #include "vprbench/testing/model_writer.h"
 #include "vprbench/testing/test_support.h"
 
@@ -23,14 +24,6 @@ namespace {
 namespace model_writer = testing::model_writer;
 using model_writer::CaffeLayerBlobs;
 using model_writer::random_tensor;
-
-std::unique_ptr<CnnTechnique> make(const std::string& spec) {
-  auto technique = create_technique(spec);
-  auto* cnn = dynamic_cast<CnnTechnique*>(technique.get());
-  EXPECT_NE(cnn, nullptr);
-  technique.release();
-  return std::unique_ptr<CnnTechnique>(cnn);
-}
 
 // conv weights (out, in / group, k, k) and biases, as the published AlexNet-style definitions have them.
 std::vector<CaffeLayerBlobs> convs(const std::vector<std::tuple<std::string, int, int, int>>& layers) {
@@ -90,7 +83,7 @@ TEST(AlexNet, OriginalPrototxtWithRandomWeightsEndToEnd) {
   testing::TempDir tmp;
   const auto weights = tmp.path() / "alexnet.caffemodel";
   model_writer::write_caffemodel(weights, convs({{"conv1", 96, 3, 11}, {"conv2", 256, 48, 5}, {"conv3", 384, 256, 3}}));
-  const auto cnn = make("alexnet:model=" + weights.string() + ",config=" + defs.string() + ",project=64");
+  const auto cnn = testing::create_as<CnnTechnique>("alexnet:model=" + weights.string() + ",config=" + defs.string() + ",project=64");
   const cv::Mat bgr = read_image_bgr(img0);
 
   // Pre-processing: equalised, cubic 227 x 227 on 8 bits, RGB, /255, no mean.
@@ -161,7 +154,7 @@ void check_chen(const std::string& name, const std::string& mean_name) {
   const auto weights = tmp.path() / "w.caffemodel";
   model_writer::write_caffemodel(weights, convs({{"conv1", 96, 3, 11}, {"conv2", 256, 48, 5}, {"conv3", 384, 256, 3},
                                                  {"conv4", 384, 192, 3}, {"conv5", 256, 192, 3}}));
-  const auto cnn = make(name + ":model=" + weights.string() + ",config=" + (dir / "deploy.prototxt").string() +
+  const auto cnn = testing::create_as<CnnTechnique>(name + ":model=" + weights.string() + ",config=" + (dir / "deploy.prototxt").string() +
                         ",mean=" + (dir / mean_name).string());
   const cv::Mat bgr = read_image_bgr(img0);
 
@@ -220,7 +213,7 @@ TEST(Calc, OriginalPrototxtWithRandomWeightsEndToEnd) {
   testing::TempDir tmp;
   const auto weights = tmp.path() / "calc.caffemodel";
   model_writer::write_caffemodel(weights, convs({{"conv1", 64, 1, 5}, {"conv2", 128, 64, 4}, {"conv3", 4, 128, 3}}));
-  const auto cnn = make("calc:model=" + weights.string() + ",config=" + defs.string());
+  const auto cnn = testing::create_as<CnnTechnique>("calc:model=" + weights.string() + ",config=" + defs.string());
   const cv::Mat bgr = read_image_bgr(img0);
   // Equalised, grey, cubic 160 x 120 on 8 bits, /255.
   cv::Mat gray, small;

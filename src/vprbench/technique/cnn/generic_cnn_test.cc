@@ -9,6 +9,7 @@
 #include "vprbench/io/image_io.h"
 #include "vprbench/technique/cnn/cnn_technique.h"
 #include "vprbench/technique/registry.h"
+#include "vprbench/testing/create_as.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench::cnn {
@@ -27,17 +28,9 @@ float nhwc(const std::vector<float>& v, int n, int h, int w, int c_count, int c,
   return v[((static_cast<std::size_t>(n) * h + y) * w + x) * c_count + c];
 }
 
-std::unique_ptr<CnnTechnique> make(const std::string& spec) {
-  auto technique = create_technique(spec);
-  auto* cnn = dynamic_cast<CnnTechnique*>(technique.get());
-  EXPECT_NE(cnn, nullptr);
-  technique.release();
-  return std::unique_ptr<CnnTechnique>(cnn);
-}
-
 TEST(GenericCnn, MobileNetV2MatchesTfjsOnTestVectors) {
   VPRBENCH_REQUIRE_SHARED(dir, "models/mobilenet_v2_nsfwjs");
-  const auto cnn = make("cnn:model=" + (dir / "model.onnx").string() + ",layer=dense_3,pool=flatten,l2=false");
+  const auto cnn = testing::create_as<CnnTechnique>("cnn:model=" + (dir / "model.onnx").string() + ",layer=dense_3,pool=flatten,l2=false");
   const auto inputs = read_f32(dir / "test_vectors/inputs_nhwc_3x224x224x3.f32", 3 * 224 * 224 * 3);
   const int dims[] = {3, 3, 224, 224};
   cv::Mat blob(4, dims, CV_32F);
@@ -78,7 +71,7 @@ TEST(GenericCnn, MobileNetV2MatchesTfjsOnTestVectors) {
 TEST(GenericCnn, EncodeReproducesTestVectorPreprocessingAndOutput) {
   VPRBENCH_REQUIRE_SHARED(dir, "models/mobilenet_v2_nsfwjs");
   VPRBENCH_REQUIRE_SHARED(image, "datasets/corridor/query/0.jpg");
-  const auto cnn = make("cnn:model=" + (dir / "model.onnx").string() + ",layer=flatten_1,l2=false");
+  const auto cnn = testing::create_as<CnnTechnique>("cnn:model=" + (dir / "model.onnx").string() + ",layer=flatten_1,l2=false");
   const cv::Mat bgr = read_image_bgr(image);
   const cv::Mat blob = cnn->input_blob(bgr);
   const auto inputs = read_f32(dir / "test_vectors/inputs_nhwc_3x224x224x3.f32", 224 * 224 * 3);
@@ -103,7 +96,7 @@ TEST(GenericCnn, PoolingsOfOutReluMatchIndependentValues) {
   const auto flat = read_f32(dir / "test_vectors/expected_flatten_1.f32", 1280);
   const cv::Mat bgr = read_image_bgr(image);
   for (const std::string pool : {"gap", "mac", "gem:p=3"}) {
-    const auto cnn = make("cnn:model=" + (dir / "model.onnx").string() + ",layer=out_relu,pool=" + pool);
+    const auto cnn = testing::create_as<CnnTechnique>("cnn:model=" + (dir / "model.onnx").string() + ",layer=out_relu,pool=" + pool);
     std::vector<double> want(1280);
     for (int c = 0; c < 1280; ++c) {
       double acc = 0;

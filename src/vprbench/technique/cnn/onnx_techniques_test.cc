@@ -11,7 +11,7 @@
 #include "vprbench/io/image_io.h"
 #include "vprbench/io/npy.h"
 #include "vprbench/technique/cnn/cnn_technique.h"
-#include "vprbench/technique/registry.h"
+#include "vprbench/testing/create_as.h"
 #include "vprbench/testing/model_writer.h"
 #include "vprbench/testing/test_support.h"
 
@@ -19,14 +19,6 @@ namespace vprbench::cnn {
 namespace {
 
 namespace mw = testing::model_writer;
-
-std::unique_ptr<CnnTechnique> make(const std::string& spec) {
-  auto technique = create_technique(spec);
-  auto* cnn = dynamic_cast<CnnTechnique*>(technique.get());
-  EXPECT_NE(cnn, nullptr);
-  technique.release();
-  return std::unique_ptr<CnnTechnique>(cnn);
-}
 
 // input (1, 3, 48, 64) -> Conv 3x3 stride 16 pad 1 -> Relu named `name` (channels x 3 x 4).
 void write_backbone(const std::filesystem::path& file, const std::string& name, int channels) {
@@ -65,7 +57,7 @@ TEST(NetVlad, TinyConv53WithClusterAndPcaFiles) {
   write_npy(tmp.path() / "c.npy", centroids.values.data(), {64, 512});
   write_npy(tmp.path() / "a.npy", assign.values.data(), {64, 513});
   write_npy(tmp.path() / "p.npy", pca.values.data(), {16, 64 * 512 + 1});
-  const auto cnn = make("netvlad:model=" + model.string() + ",layer=conv5_3,size=64x48,clusters=" +
+  const auto cnn = testing::create_as<CnnTechnique>("netvlad:model=" + model.string() + ",layer=conv5_3,size=64x48,clusters=" +
                         (tmp.path() / "c.npy").string() + ",assign=" + (tmp.path() / "a.npy").string() +
                         ",pca=" + (tmp.path() / "p.npy").string());
   const cv::Mat bgr = read_image_bgr(img);
@@ -123,7 +115,7 @@ TEST(ApGem, TinyResNetStageWithGem) {
   testing::TempDir tmp;
   const auto model = tmp.path() / "apgem.onnx";
   write_backbone(model, "layer4", 2048);
-  const auto cnn = make("apgem:model=" + model.string() + ",layer=layer4,pool=gem:p=3,size=64x48");
+  const auto cnn = testing::create_as<CnnTechnique>("apgem:model=" + model.string() + ",layer=layer4,pool=gem:p=3,size=64x48");
   const cv::Mat bgr = read_image_bgr(img);
   const cv::Mat want_in = normalized_rgb(bgr, {64, 48}, cv::INTER_LINEAR);
   const cv::Mat blob = cnn->input_blob(bgr);

@@ -12,22 +12,15 @@
 #include "vprbench/metrics/metrics.h"
 #include "vprbench/search/query_ranking.h"
 #include "vprbench/technique/registry.h"
+#include "vprbench/testing/create_as.h"
 #include "vprbench/testing/fidelity_support.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench {
 namespace {
 
-std::unique_ptr<HogTechnique> make_hog(const std::string& spec) {
-  auto technique = create_technique(spec);
-  auto* hog = dynamic_cast<HogTechnique*>(technique.get());
-  EXPECT_NE(hog, nullptr);
-  technique.release();
-  return std::unique_ptr<HogTechnique>(hog);
-}
-
 TEST(HogParams, DefaultsAreTheOriginalsAndGive35721Dims) {
-  auto hog = make_hog("hog");
+  auto hog = testing::create_as<HogTechnique>("hog");
   EXPECT_EQ(hog->spec(), "hog:size=512,block=16,stride=8,cell=16,bins=9");
   cv::Mat image(120, 160, CV_8UC3, cv::Scalar(10, 200, 30));
   cv::randu(image, 0, 255);
@@ -43,7 +36,7 @@ TEST(HogParams, PaperBlock32VariantGives34596Dims) {
   p.block = 32;
   p.stride = 16;
   EXPECT_EQ(p.dims(), 34596u);
-  auto hog = make_hog("hog:block=32,stride=16");
+  auto hog = testing::create_as<HogTechnique>("hog:block=32,stride=16");
   cv::Mat image(64, 64, CV_8UC3, cv::Scalar(0, 0, 0));
   cv::randu(image, 0, 255);
   EXPECT_EQ(hog->encode(image).values.total(), 34596u);
@@ -95,7 +88,7 @@ double naive_cosine(const cv::Mat& a, const cv::Mat& b) {
 }
 
 TEST(HogMatch, MatchOneAndMatchAllAgreeWithANaiveLoop) {
-  auto hog = make_hog("hog");
+  auto hog = testing::create_as<HogTechnique>("hog");
   const auto queries = random_descriptors(7, 1001, 1), refs = random_descriptors(9, 1001, 2);
   ScoreMatrix all(queries.size(), refs.size());
   hog->match_all(queries, refs, all, 2, Protocol::kStandard);
@@ -117,7 +110,7 @@ TEST(HogMatch, MatchOneAndMatchAllAgreeWithANaiveLoop) {
 }
 
 TEST(HogMatch, ZeroDescriptorScoresNaNAsTheOriginal) {
-  auto hog = make_hog("hog");
+  auto hog = testing::create_as<HogTechnique>("hog");
   auto queries = random_descriptors(2, 40, 3);
   const auto refs = random_descriptors(3, 40, 4);
   queries[1].values.setTo(0);
@@ -132,7 +125,7 @@ TEST(HogFidelity, CorridorMatchesTheOriginalRunToday) {
   VPRBENCH_REQUIRE_SHARED(dataset_dir, "datasets/corridor");
   VPRBENCH_REQUIRE_SHARED(reference, "reference_outputs/original_today/corridor_HOG_similarity.npy");
   const Dataset dataset = load_dataset(dataset_dir);
-  auto hog = make_hog("hog");
+  auto hog = testing::create_as<HogTechnique>("hog");
   RunContext context;
   const TechniqueOutput out = hog->evaluate(dataset, context);
   const NpyArray expected = read_npy(reference);
