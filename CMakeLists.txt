@@ -105,6 +105,7 @@ set_target_properties(vprbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINAR
 
 # Test-only helpers (synthetic results, model writer, fidelity helpers): linked by tests and benchmarks only.
 file(GLOB VPRBENCH_TESTING_SOURCES CONFIGURE_DEPENDS src/vprbench/testing/*.cc)
+list(FILTER VPRBENCH_TESTING_SOURCES EXCLUDE REGEX "_test\\.cc$")
 add_library(vprbench_testing STATIC ${VPRBENCH_TESTING_SOURCES})
 target_link_libraries(vprbench_testing PUBLIC vprbench_lib)
 

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "vprbench/core/test_support.h"
+#include "vprbench/testing/test_support.h"
 #include "vprbench/dataset/dataset_layouts.h"
 #include "vprbench/dataset/ground_truth_formats.h"
 

@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "vprbench/core/error.h"
-#include "vprbench/core/test_support.h"
+#include "vprbench/testing/test_support.h"
 #include "vprbench/dataset/synthetic_dataset.h"
 
 namespace vprbench {

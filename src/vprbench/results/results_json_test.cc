@@ -10,7 +10,7 @@
 
 #include "vprbench/core/error.h"
 #include "vprbench/results/metric_table.h"
-#include "vprbench/core/test_support.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench::results {
 namespace {

@@ -1,19 +1,13 @@
 #include "vprbench/technique/image_technique.h"
 
-#include <cblas.h>
-
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
-#include <exception>
-#include <mutex>
+#include <functional>
 #include <numeric>
-#include <thread>
-
-#include <opencv2/core/utility.hpp>
 
 #include "vprbench/core/error.h"
+#include "vprbench/core/parallel.h"
 #include "vprbench/io/image_io.h"
 
 namespace vprbench {
@@ -59,8 +53,8 @@ std::vector<std::size_t> spread_order(std::size_t n) {
 
 // Mean over the timed queries of (time of match_one against the whole map) / R, on the calling thread.
 double time_match_one(const ImageTechnique& technique, const std::vector<Descriptor>& queries,
-                      const std::vector<Descriptor>& refs, double budget_s, std::size_t min_queries,
-                      const std::function<Descriptor(std::size_t)>& query_at) {
+                      const std::vector<Descriptor>& refs, Protocol protocol, double budget_s,
+                      std::size_t min_queries, const std::function<Descriptor(std::size_t)>& query_at) {
   std::vector<double> row(refs.size());
   double sum_per_pair = 0;
   std::size_t timed = 0;
@@ -68,7 +62,7 @@ double time_match_one(const ImageTechnique& technique, const std::vector<Descrip
   for (const std::size_t q : spread_order(queries.size())) {
     const Descriptor query = query_at(q);
     const auto t0 = Clock::now();
-    technique.match_one(query, refs, row.data());
+    technique.match_one(query, refs, row.data(), protocol);
     sum_per_pair += seconds_since(t0) / static_cast<double>(refs.size());
     ++timed;
     if (timed >= min_queries && seconds_since(start) > budget_s) break;
@@ -87,54 +81,11 @@ std::string depth_name(int depth) {
 
 }  // namespace
 
-int resolve_threads(int threads) {
-  if (threads > 0) return threads;
-  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
-
-void parallel_for_index(std::size_t n, int threads, const std::function<void(std::size_t)>& fn) {
-  const auto workers = static_cast<std::size_t>(std::max(1, threads));
-  if (workers == 1 || n <= 1) {
-    for (std::size_t i = 0; i < n; ++i) fn(i);
-    return;
-  }
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr first_error;
-  std::mutex error_mutex;
-  auto work = [&] {
-    for (std::size_t i = next++; i < n && !failed; i = next++) {
-      try {
-        fn(i);
-      } catch (...) {
-        std::lock_guard lock(error_mutex);
-        if (!first_error) first_error = std::current_exception();
-        failed = true;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < std::min(workers, n); ++t) pool.emplace_back(work);
-  work();
-  for (auto& thread : pool) thread.join();
-  if (first_error) std::rethrow_exception(first_error);
-}
-
-ScopedLibraryThreads::ScopedLibraryThreads(int opencv_threads, int blas_threads)
-    : saved_opencv_(cv::getNumThreads()), saved_blas_(openblas_get_num_threads()) {
-  cv::setNumThreads(opencv_threads);
-  openblas_set_num_threads(blas_threads);
-}
-
-ScopedLibraryThreads::~ScopedLibraryThreads() {
-  cv::setNumThreads(saved_opencv_);
-  openblas_set_num_threads(saved_blas_);
-}
-
 void ImageTechnique::match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
-                               ScoreMatrix& out, int threads) const {
+                               ScoreMatrix& out, int threads, Protocol protocol) const {
   ScopedLibraryThreads single(1, 1);  // the queries are already spread over our threads
-  parallel_for_index(queries.size(), threads, [&](std::size_t q) { match_one(queries[q], refs, out.row(q)); });
+  parallel_for_index(queries.size(), threads,
+                     [&](std::size_t q) { match_one(queries[q], refs, out.row(q), protocol); });
 }
 
 DescriptorInfo ImageTechnique::describe(const Descriptor& descriptor) const {
@@ -200,7 +151,7 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
   TechniqueOutput output;
   output.scores = ScoreMatrix(num_queries, num_refs);
   const auto match0 = Clock::now();
-  match_all(queries, refs, output.scores, threads);
+  match_all(queries, refs, output.scores, threads, context.protocol);
   output.timing.match_wall_s = seconds_since(match0);
   if (context.show_progress)
     std::fprintf(stderr, "%s: matched %zu x %zu in %.3f s\n", name().c_str(), num_queries, num_refs,
@@ -209,15 +160,15 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
   {
     ScopedLibraryThreads single(1, 1);
     output.timing.match_s_per_pair =
-        time_match_one(*this, queries, refs, kMatchTimingBudgetS, kMatchTimingMinQueries,
+        time_match_one(*this, queries, refs, context.protocol, kMatchTimingBudgetS, kMatchTimingMinQueries,
                        [&](std::size_t q) { return queries[q]; });
     if (!to_float64(queries.front()).values.empty()) {
       std::vector<Descriptor> refs64;
       refs64.reserve(refs.size());
       for (const auto& ref : refs) refs64.push_back(to_float64(ref));
       output.timing.match_s_per_pair_float64 =
-          time_match_one(*this, queries, refs64, kMatchTimingBudgetFloat64S, kMatchTimingMinQueriesFloat64,
-                         [&](std::size_t q) { return to_float64(queries[q]); });
+          time_match_one(*this, queries, refs64, context.protocol, kMatchTimingBudgetFloat64S,
+                         kMatchTimingMinQueriesFloat64, [&](std::size_t q) { return to_float64(queries[q]); });
     }
   }
 

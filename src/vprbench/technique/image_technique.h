@@ -1,6 +1,4 @@
 #pragma once
-#include <cstddef>
-#include <functional>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -25,11 +23,14 @@ class ImageTechnique : public Technique {
  public:
   // Encodes one 8-bit BGR image. Called from several threads at once: must not mutate shared state.
   virtual Descriptor encode(const cv::Mat& bgr) const = 0;
-  // Scores one query against every ref into out_row[0..R-1] (higher = more similar).
-  virtual void match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row) const = 0;
+  // Scores one query against every ref into out_row[0..R-1] (higher = more similar). The protocol comes
+  // with every call (RunContext::protocol in evaluate) because a few scores depend on it (cnn's L1); a
+  // technique never stores it.
+  virtual void match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row,
+                         Protocol protocol) const = 0;
   // Scores all queries against all refs. Default: match_one per query on all threads. Override to batch.
   virtual void match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
-                         ScoreMatrix& out, int threads) const;
+                         ScoreMatrix& out, int threads, Protocol protocol) const;
   // Size of one descriptor, for the descriptor-size analysis.
   virtual DescriptorInfo describe(const Descriptor& descriptor) const;
   // A float64 copy of a descriptor for the paper's float64 t_m row; return an empty Descriptor (the
@@ -37,26 +38,6 @@ class ImageTechnique : public Technique {
   virtual Descriptor to_float64(const Descriptor& descriptor) const;
 
   TechniqueOutput evaluate(const Dataset& dataset, const RunContext& context) override;
-};
-
-// The number of worker threads for a RunContext::threads value (0 = all cores, at least 1).
-int resolve_threads(int threads);
-
-// Runs fn(i) for i in [0, n) on `threads` std::threads (work taken one index at a time). The first
-// exception thrown by fn is rethrown on the calling thread once every worker has stopped.
-void parallel_for_index(std::size_t n, int threads, const std::function<void(std::size_t)>& fn);
-
-// Sets OpenCV's and OpenBLAS's internal thread counts for a scope and restores them after, so that a
-// per-image timer measures one thread, and work already split over our own threads is not split again.
-class ScopedLibraryThreads {
- public:
-  ScopedLibraryThreads(int opencv_threads, int blas_threads);
-  ~ScopedLibraryThreads();
-  ScopedLibraryThreads(const ScopedLibraryThreads&) = delete;
-  ScopedLibraryThreads& operator=(const ScopedLibraryThreads&) = delete;
-
- private:
-  int saved_opencv_, saved_blas_;
 };
 
 }  // namespace vprbench

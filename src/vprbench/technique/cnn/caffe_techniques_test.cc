@@ -10,26 +10,20 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vprbench/core/error.h"
-#include "vprbench/core/test_support.h"
 #include "vprbench/io/image_io.h"
 #include "vprbench/io/npy.h"
 #include "vprbench/technique/cnn/cnn_technique.h"
-#include "vprbench/technique/cnn/model_writer.h"
 #include "vprbench/technique/registry.h"
+#include "vprbench/testing/create_as.h"
+#include "vprbench/testing/model_writer.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench::cnn {
 namespace {
 
+namespace model_writer = testing::model_writer;
 using model_writer::CaffeLayerBlobs;
 using model_writer::random_tensor;
-
-std::unique_ptr<CnnTechnique> make(const std::string& spec) {
-  auto technique = create_technique(spec);
-  auto* cnn = dynamic_cast<CnnTechnique*>(technique.get());
-  EXPECT_NE(cnn, nullptr);
-  technique.release();
-  return std::unique_ptr<CnnTechnique>(cnn);
-}
 
 // conv weights (out, in / group, k, k) and biases, as the published AlexNet-style definitions have them.
 std::vector<CaffeLayerBlobs> convs(const std::vector<std::tuple<std::string, int, int, int>>& layers) {
@@ -89,7 +83,7 @@ TEST(AlexNet, OriginalPrototxtWithRandomWeightsEndToEnd) {
   testing::TempDir tmp;
   const auto weights = tmp.path() / "alexnet.caffemodel";
   model_writer::write_caffemodel(weights, convs({{"conv1", 96, 3, 11}, {"conv2", 256, 48, 5}, {"conv3", 384, 256, 3}}));
-  const auto cnn = make("alexnet:model=" + weights.string() + ",config=" + defs.string() + ",project=64");
+  const auto cnn = testing::create_as<CnnTechnique>("alexnet:model=" + weights.string() + ",config=" + defs.string() + ",project=64");
   const cv::Mat bgr = read_image_bgr(img0);
 
   // Pre-processing: equalised, cubic 227 x 227 on 8 bits, RGB, /255, no mean.
@@ -123,7 +117,7 @@ TEST(AlexNet, OriginalPrototxtWithRandomWeightsEndToEnd) {
   // Score: the dot product.
   const Descriptor r = cnn->encode(read_image_bgr(img1));
   double row[1];
-  cnn->match_one(d, {r}, row);
+  cnn->match_one(d, {r}, row, Protocol::kStandard);
   EXPECT_NEAR(row[0], dot(d.values, r.values), 1e-9);
   EXPECT_LT(row[0], 1.0);
 }
@@ -160,7 +154,7 @@ void check_chen(const std::string& name, const std::string& mean_name) {
   const auto weights = tmp.path() / "w.caffemodel";
   model_writer::write_caffemodel(weights, convs({{"conv1", 96, 3, 11}, {"conv2", 256, 48, 5}, {"conv3", 384, 256, 3},
                                                  {"conv4", 384, 192, 3}, {"conv5", 256, 192, 3}}));
-  const auto cnn = make(name + ":model=" + weights.string() + ",config=" + (dir / "deploy.prototxt").string() +
+  const auto cnn = testing::create_as<CnnTechnique>(name + ":model=" + weights.string() + ",config=" + (dir / "deploy.prototxt").string() +
                         ",mean=" + (dir / mean_name).string());
   const cv::Mat bgr = read_image_bgr(img0);
 
@@ -219,7 +213,7 @@ TEST(Calc, OriginalPrototxtWithRandomWeightsEndToEnd) {
   testing::TempDir tmp;
   const auto weights = tmp.path() / "calc.caffemodel";
   model_writer::write_caffemodel(weights, convs({{"conv1", 64, 1, 5}, {"conv2", 128, 64, 4}, {"conv3", 4, 128, 3}}));
-  const auto cnn = make("calc:model=" + weights.string() + ",config=" + defs.string());
+  const auto cnn = testing::create_as<CnnTechnique>("calc:model=" + weights.string() + ",config=" + defs.string());
   const cv::Mat bgr = read_image_bgr(img0);
   // Equalised, grey, cubic 160 x 120 on 8 bits, /255.
   cv::Mat gray, small;
@@ -241,7 +235,7 @@ TEST(Calc, OriginalPrototxtWithRandomWeightsEndToEnd) {
   cv::Mat expected = want.reshape(1, 1) / cv::norm(want);
   EXPECT_LT(relative(d.values, expected), 1e-4);
   double row[1];
-  cnn->match_one(d, {d}, row);
+  cnn->match_one(d, {d}, row, Protocol::kStandard);
   EXPECT_NEAR(row[0], 1.0, 1e-6);
 }
 

@@ -14,11 +14,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 }  // namespace
 
-void read_backend_params(SpecParams& params, NetworkOptions& options) {
-  options.backend = params.get_string("backend", "default", "OpenCV DNN backend: default, opencv, cuda, vkcom, ...");
-  options.target = params.get_string("target", "cpu", "OpenCV DNN target: cpu, opencl, opencl_fp16, cuda, cuda_fp16, ...");
-}
-
 CnnTechnique::CnnTechnique(CnnPipeline pipeline) : pipeline_(std::move(pipeline)) {
   const auto start = std::chrono::steady_clock::now();
   network_ = std::make_unique<Network>(pipeline_.network, pipeline_.source);
@@ -85,8 +80,9 @@ double CnnTechnique::score(const cv::Mat& query, const cv::Mat& ref, Protocol pr
   return run(query.ptr<float>(), ref.ptr<float>());
 }
 
-void CnnTechnique::match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row) const {
-  for (std::size_t r = 0; r < refs.size(); ++r) out_row[r] = score(query.values, refs[r].values, protocol_);
+void CnnTechnique::match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row,
+                             Protocol protocol) const {
+  for (std::size_t r = 0; r < refs.size(); ++r) out_row[r] = score(query.values, refs[r].values, protocol);
 }
 
 Descriptor CnnTechnique::to_float64(const Descriptor& descriptor) const {
@@ -96,7 +92,6 @@ Descriptor CnnTechnique::to_float64(const Descriptor& descriptor) const {
 }
 
 TechniqueOutput CnnTechnique::evaluate(const Dataset& dataset, const RunContext& context) {
-  protocol_ = context.protocol;
   TechniqueOutput output = ImageTechnique::evaluate(dataset, context);
   output.timing.model_load_s = load_s_;
   return output;

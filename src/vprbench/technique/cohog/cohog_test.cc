@@ -6,13 +6,13 @@
 #include <gtest/gtest.h>
 
 #include "vprbench/core/error.h"
-#include "vprbench/core/test_support.h"
 #include "vprbench/dataset/dataset.h"
 #include "vprbench/io/npy.h"
 #include "vprbench/metrics/metrics.h"
 #include "vprbench/search/query_ranking.h"
-#include "vprbench/technique/fidelity_test_support.h"
 #include "vprbench/technique/registry.h"
+#include "vprbench/testing/fidelity_support.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench {
 namespace {
@@ -58,7 +58,7 @@ TEST(CohogTechnique, BlankImageScoresNaN) {
   cv::randu(textured, 0, 256);
   const std::vector<Descriptor> refs{cohog->encode(textured), cohog->encode(cv::Mat(120, 160, CV_8UC3, cv::Scalar(0, 0, 0)))};
   double row[2];
-  cohog->match_one(refs[0], refs, row);
+  cohog->match_one(refs[0], refs, row, Protocol::kStandard);
   EXPECT_NEAR(row[0], 1.0, 1e-6);  // an image against itself: every kept block finds itself
   EXPECT_TRUE(std::isnan(row[1]));
 }
