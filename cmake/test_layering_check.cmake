@@ -20,6 +20,8 @@ file(REMOVE_RECURSE "${scratch}")
 if(bad_result EQUAL 0)
   message(FATAL_ERROR "the layering check accepted metrics/ including technique/")
 endif()
+# CMake wraps long messages: compare with the white space folded.
+string(REGEX REPLACE "[ \t\r\n]+" " " bad_output "${bad_output}")
 if(NOT bad_output MATCHES "src/vprbench/metrics/backward.h includes vprbench/technique/: metrics may include only core, dataset, search")
   message(FATAL_ERROR "the layering check failed without naming the file and the rule:\n${bad_output}")
 endif()

@@ -38,10 +38,41 @@ Metrics sample() {
   return m;
 }
 
+// ---- round trip: every field of the record, values, NaN and null included ----
+
+RunRecord full_run(const std::string& dataset, const std::string& technique) {
+  RunRecord r;
+  r.dataset = {dataset, "/data/" + dataset, 111, 112, 3, true, "/data/" + dataset + "/ground_truth_new.npy", 2};
+  r.technique = {technique, technique + ":block=32,stride=16"};
+  r.protocol = "vprbench";
+  Metrics& m = r.metrics;
+  double v = 0.11;
+  for (const auto& column : stored_metrics()) m.*column.field = MetricValue::of(v += 0.01);
+  m.auc_roc = MetricValue::undefined("no true negatives in the ground truth");
+  m.pcu = MetricValue::of(std::numeric_limits<double>::quiet_NaN());
+  m.recall_at_n = {{1, MetricValue::of(0.5)}, {2, MetricValue::of(0.75)}, {10, MetricValue::of(1.0)},
+                   {200, MetricValue::undefined("N = 200 is more than the 112 references")}};
+  m.pr = {{0, 0.5, 1}, {1, 0.75, 0.5}, {0.9, 0.25, -std::numeric_limits<double>::infinity()}};
+  m.roc = {{0, 0.5, 1}, {0, 0.8, 1}, {2, 0.3, 0.1}};
+  m.tp_gaps = {1, 1, 4};
+  m.tp_gap_histogram = {{1, 2}, {4, 1}};
+  r.timing.encode_s_per_image = 0.0042;
+  r.timing.match_s_per_pair = 7.9e-6;
+  r.timing.match_s_per_pair_float64 = 1.1e-5;
+  r.timing.decode_s_per_image = std::nullopt;
+  r.timing.model_load_s = 0.25;
+  r.timing.encode_wall_s = 1.5;
+  r.timing.match_wall_s = std::nullopt;
+  r.timing.source = "measured";
+  r.descriptor = DescriptorInfo{34596, 138384, "float32", "HOG cells x 9 bins"};
+  r.per_query_csv = "per_query/" + dataset + "/" + technique + ".csv";
+  r.scores_npy = "scores/" + dataset + "/" + technique + ".npy";
+  r.notes = {"first note", "second, with \"quotes\" and ünïcode"};
+  return r;
+}
+
 json metrics_json(const Metrics& m) {
-  RunRecord run;
-  run.dataset.name = "d";
-  run.technique.name = "t";
+  RunRecord run = full_run("d", "t");
   run.metrics = m;
   return run_to_json(run);
 }
@@ -88,39 +119,6 @@ TEST(CurvesJson, KeysAndAbsentRoc) {
   EXPECT_EQ(r.at("roc").at("fpr"), nlohmann::json({0.0, 1.0}));
   EXPECT_EQ(r.at("roc").at("tpr"), nlohmann::json({0.0, 1.0}));
   EXPECT_EQ(r.at("roc").at("thresholds"), nlohmann::json({2.0, 1.0}));
-}
-
-// ---- round trip: every field of the record, values, NaN and null included ----
-
-RunRecord full_run(const std::string& dataset, const std::string& technique) {
-  RunRecord r;
-  r.dataset = {dataset, "/data/" + dataset, 111, 112, 3, true, "/data/" + dataset + "/ground_truth_new.npy", 2};
-  r.technique = {technique, technique + ":block=32,stride=16"};
-  r.protocol = "vprbench";
-  Metrics& m = r.metrics;
-  double v = 0.11;
-  for (const auto& column : stored_metrics()) m.*column.field = MetricValue::of(v += 0.01);
-  m.auc_roc = MetricValue::undefined("no true negatives in the ground truth");
-  m.pcu = MetricValue::of(std::numeric_limits<double>::quiet_NaN());
-  m.recall_at_n = {{1, MetricValue::of(0.5)}, {2, MetricValue::of(0.75)}, {10, MetricValue::of(1.0)},
-                   {200, MetricValue::undefined("N = 200 is more than the 112 references")}};
-  m.pr = {{0, 0.5, 1}, {1, 0.75, 0.5}, {0.9, 0.25, -std::numeric_limits<double>::infinity()}};
-  m.roc = {{0, 0.5, 1}, {0, 0.8, 1}, {2, 0.3, 0.1}};
-  m.tp_gaps = {1, 1, 4};
-  m.tp_gap_histogram = {{1, 2}, {4, 1}};
-  r.timing.encode_s_per_image = 0.0042;
-  r.timing.match_s_per_pair = 7.9e-6;
-  r.timing.match_s_per_pair_float64 = 1.1e-5;
-  r.timing.decode_s_per_image = std::nullopt;
-  r.timing.model_load_s = 0.25;
-  r.timing.encode_wall_s = 1.5;
-  r.timing.match_wall_s = std::nullopt;
-  r.timing.source = "measured";
-  r.descriptor = DescriptorInfo{34596, 138384, "float32", "HOG cells x 9 bins"};
-  r.per_query_csv = "per_query/" + dataset + "/" + technique + ".csv";
-  r.scores_npy = "scores/" + dataset + "/" + technique + ".npy";
-  r.notes = {"first note", "second, with \"quotes\" and ünïcode"};
-  return r;
 }
 
 // Equal, treating two NaNs as equal.
