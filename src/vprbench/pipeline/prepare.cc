@@ -22,6 +22,17 @@ std::vector<std::string> unique_names(const std::vector<std::string>& names) {
   return out;
 }
 
+// Gives each item its display name (unique in the run) and its file stem (unique after sanitising).
+template <class Item>
+void assign_names(std::vector<Item>& items, const std::vector<std::string>& raw_names) {
+  const auto names = unique_names(raw_names);
+  UniqueFileNames stems;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    items[i].name = names[i];
+    items[i].file_stem = stems.claim(names[i]);
+  }
+}
+
 }  // namespace
 
 Prepared prepare(const EvaluateOptions& options) {
@@ -35,12 +46,7 @@ Prepared prepare(const EvaluateOptions& options) {
     raw_names.push_back(t.technique->name());
     prepared.techniques.push_back(std::move(t));
   }
-  const auto technique_names = unique_names(raw_names);
-  UniqueFileNames technique_stems;
-  for (std::size_t i = 0; i < prepared.techniques.size(); ++i) {
-    prepared.techniques[i].name = technique_names[i];
-    prepared.techniques[i].file_stem = technique_stems.claim(technique_names[i]);
-  }
+  assign_names(prepared.techniques, raw_names);
 
   std::vector<std::string> raw_dataset_names;
   for (const auto& dir : options.datasets) {
@@ -57,12 +63,7 @@ Prepared prepare(const EvaluateOptions& options) {
     raw_dataset_names.push_back(d.name);
     prepared.datasets.push_back(std::move(p));
   }
-  const auto dataset_names = unique_names(raw_dataset_names);
-  UniqueFileNames dataset_stems;
-  for (std::size_t i = 0; i < prepared.datasets.size(); ++i) {
-    prepared.datasets[i].name = dataset_names[i];
-    prepared.datasets[i].file_stem = dataset_stems.claim(dataset_names[i]);
-  }
+  assign_names(prepared.datasets, raw_dataset_names);
   return prepared;
 }
 

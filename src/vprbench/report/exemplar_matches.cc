@@ -1,32 +1,20 @@
 #include "vprbench/report/exemplar_matches.h"
 
 #include <algorithm>
-#include <cctype>
 #include <fstream>
 #include <map>
-#include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "vprbench/core/error.h"
 #include "vprbench/io/atomic_file.h"
+#include "vprbench/io/text_fields.h"
 #include "vprbench/results/per_query_csv.h"
 
 namespace vprbench::report {
 
 namespace {
-
-bool parse_int(const std::string& text, int& out) {
-  if (text.empty()) return false;
-  std::size_t used = 0;
-  try {
-    out = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    return false;
-  }
-  return used == text.size();
-}
 
 // A run's per-query outcomes by query index.
 std::map<int, results::PerQueryRow> outcomes_by_query(const std::filesystem::path& file) {
@@ -42,8 +30,8 @@ std::map<int, std::filesystem::path> index_images(const std::filesystem::path& f
   if (!std::filesystem::is_directory(folder, ec)) return out;
   for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
     if (!entry.is_regular_file()) continue;
-    int index = 0;
-    if (parse_int(entry.path().stem().string(), index) && index >= 0) out.emplace(index, entry.path());
+    const auto index = parse_integer(entry.path().stem().string());
+    if (index && *index >= 0 && *index <= INT32_MAX) out.emplace(static_cast<int>(*index), entry.path());
   }
   return out;
 }

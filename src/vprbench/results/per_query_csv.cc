@@ -5,34 +5,17 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <optional>
 
 #include "vprbench/core/error.h"
 #include "vprbench/io/atomic_file.h"
+#include "vprbench/io/text_fields.h"
 
 namespace vprbench::results {
 
 namespace {
 
 const char* const kHeader = "query,top1_ref,score,correct,ground_truth";
-
-bool parse_int(const std::string& text, long long& out) {
-  if (text.empty()) return false;
-  std::size_t used = 0;
-  try {
-    out = std::stoll(text, &used);
-  } catch (const std::exception&) {
-    return false;
-  }
-  return used == text.size();
-}
-
-std::vector<std::string> split_fields(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream ss(line);
-  for (std::string f; std::getline(ss, f, ',');) fields.push_back(f);
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
 
 }  // namespace
 
@@ -78,25 +61,22 @@ std::vector<PerQueryRow> read_per_query_csv(const std::filesystem::path& file) {
       return Error(file.string() + ": line " + std::to_string(line_no) + ": " + what);
     };
     const auto fields = split_fields(line);
+    std::optional<std::int64_t> v;
     if (fields.size() < 4) throw bad(std::string("expected ") + kHeader);
     PerQueryRow row;
-    long long v = 0;
-    if (!parse_int(fields[0], v) || v < 0) throw bad("query \"" + fields[0] + "\" is not an index");
-    row.query = static_cast<std::size_t>(v);
-    if (!parse_int(fields[1], v) || v < -1 || v > INT32_MAX) throw bad("top1_ref \"" + fields[1] + "\" is not an index");
-    row.top1_ref = static_cast<int>(v);
+    if (!(v = parse_integer(fields[0])) || *v < 0) throw bad("query \"" + fields[0] + "\" is not an index");
+    row.query = static_cast<std::size_t>(*v);
+    if (!(v = parse_integer(fields[1])) || *v < -1 || *v > INT32_MAX)
+      throw bad("top1_ref \"" + fields[1] + "\" is not an index");
+    row.top1_ref = static_cast<int>(*v);
     std::string score = fields[2];
     std::transform(score.begin(), score.end(), score.begin(), [](unsigned char c) { return std::tolower(c); });
     if (score == "nan" || score.empty()) {
       row.score = std::nan("");
+    } else if (const auto number = parse_number(score)) {
+      row.score = *number;
     } else {
-      std::size_t used = 0;
-      try {
-        row.score = std::stod(score, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != score.size()) throw bad("score \"" + fields[2] + "\" is not a number");
+      throw bad("score \"" + fields[2] + "\" is not a number");
     }
     std::string c = fields[3];
     std::transform(c.begin(), c.end(), c.begin(), [](unsigned char ch) { return std::tolower(ch); });
@@ -107,8 +87,8 @@ std::vector<PerQueryRow> read_per_query_csv(const std::filesystem::path& file) {
     if (fields.size() > 4) {
       std::stringstream refs(fields[4]);
       for (std::string r; refs >> r;) {
-        if (!parse_int(r, v) || v > INT32_MAX) throw bad("ground_truth entry \"" + r + "\" is not an index");
-        if (v >= 0) row.ground_truth.push_back(static_cast<int>(v));  // -1 = a true negative
+        if (!(v = parse_integer(r)) || *v > INT32_MAX) throw bad("ground_truth entry \"" + r + "\" is not an index");
+        if (*v >= 0) row.ground_truth.push_back(static_cast<int>(*v));  // -1 = a true negative
       }
     }
     rows.push_back(std::move(row));

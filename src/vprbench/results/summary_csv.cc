@@ -5,21 +5,10 @@
 
 #include "vprbench/core/error.h"
 #include "vprbench/io/atomic_file.h"
+#include "vprbench/io/text_fields.h"
 #include "vprbench/results/metric_table.h"
 
 namespace vprbench::results {
-
-namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream ss(line);
-  for (std::string f; std::getline(ss, f, ',');) fields.push_back(f);
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
-
-}  // namespace
 
 SummaryTable summary_of(const ResultsDocument& document) {
   SummaryTable table;
@@ -63,7 +52,7 @@ SummaryTable read_summary_csv(const std::filesystem::path& file) {
   while (std::getline(in, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    const auto fields = split(line);
+    const auto fields = split_fields(line);
     const auto bad = [&](const std::string& what) {
       return Error(file.string() + ": line " + std::to_string(line_no) + ": " + what);
     };
@@ -83,15 +72,9 @@ SummaryTable read_summary_csv(const std::filesystem::path& file) {
         row.emplace_back();
         continue;
       }
-      std::size_t used = 0;
-      double v = 0;
-      try {
-        v = std::stod(fields[i], &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != fields[i].size()) throw bad("\"" + fields[i] + "\" is not a number");
-      row.push_back(v);
+      const auto v = parse_number(fields[i]);
+      if (!v) throw bad("\"" + fields[i] + "\" is not a number");
+      row.push_back(*v);
     }
     table.auc_pr.push_back(std::move(row));
   }

@@ -1,31 +1,17 @@
 // ground_truth.csv: a header `query,refs`, then one row per query in order, refs space-separated; the
 // VPR-Bench reference outputs ship one beside each ground_truth_new.npy.
-#include <charconv>
 #include <fstream>
 #include <optional>
 #include <string_view>
 
 #include "vprbench/dataset/formats/entries.h"
+#include "vprbench/io/text_fields.h"
 
 namespace vprbench {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
-
-std::optional<std::int64_t> parse_int(std::string_view s) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  std::int64_t v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
-  return v;
-}
 
 GroundTruth read_csv(const GroundTruthFile& source, ListCleaner& cleaner) {
   const fs::path& file = source.path();
@@ -37,7 +23,7 @@ GroundTruth read_csv(const GroundTruthFile& source, ListCleaner& cleaner) {
   GroundTruth gt;
   while (std::getline(in, line)) {
     ++line_no;
-    const std::string_view text = trim(line);
+    const std::string_view text = trim_field(line);
     if (!header_seen) {
       std::string_view h = text;
       if (h.size() >= 3 && h.substr(0, 3) == "\xEF\xBB\xBF") h.remove_prefix(3);  // a UTF-8 BOM
@@ -49,21 +35,21 @@ GroundTruth read_csv(const GroundTruthFile& source, ListCleaner& cleaner) {
     const auto where = "line " + std::to_string(line_no) + ": ";
     const auto comma = text.find(',');
     if (comma == std::string_view::npos) fail_file(file, where + "expected 'query,refs'");
-    const auto query = parse_int(trim(text.substr(0, comma)));
-    if (!query) fail_file(file, where + "query '" + std::string(trim(text.substr(0, comma))) + "' is not an integer");
+    const auto query = parse_integer(trim_field(text.substr(0, comma)));
+    if (!query) fail_file(file, where + "query '" + std::string(trim_field(text.substr(0, comma))) + "' is not an integer");
     if (*query != static_cast<std::int64_t>(gt.refs.size()))
       fail_file(file, where + "query " + std::to_string(*query) + " out of order (expected " +
                      std::to_string(gt.refs.size()) + "; rows must list queries 0..Q-1 in order)");
-    std::string_view refs = trim(text.substr(comma + 1));
-    if (refs.size() >= 2 && refs.front() == '"' && refs.back() == '"') refs = trim(refs.substr(1, refs.size() - 2));
+    std::string_view refs = trim_field(text.substr(comma + 1));
+    if (refs.size() >= 2 && refs.front() == '"' && refs.back() == '"') refs = trim_field(refs.substr(1, refs.size() - 2));
     std::vector<std::int64_t> raw;
     while (!refs.empty()) {
       const auto space = refs.find_first_of(" \t");
       const std::string_view token = refs.substr(0, space);
-      const auto v = parse_int(token);
+      const auto v = parse_integer(token);
       if (!v) fail_file(file, where + "ref '" + std::string(token) + "' is not an integer");
       raw.push_back(*v);
-      refs = space == std::string_view::npos ? std::string_view() : trim(refs.substr(space));
+      refs = space == std::string_view::npos ? std::string_view() : trim_field(refs.substr(space));
     }
     gt.refs.push_back(cleaner.clean(raw, /*minus_one_is_padding=*/false));
   }
