@@ -45,7 +45,8 @@ inline EncodedSet encode_corridor(const ImageTechnique& technique) {
   set.queries.resize(query_images.size());
   set.refs.resize(ref_images.size());
   ScopedLibraryThreads single(1, 1);
-  parallel_for_index(query_images.size(), 0, [&](std::size_t i) { set.queries[i] = technique.encode(query_images[i]); });
+  parallel_for_index(query_images.size(), 0,
+                     [&](std::size_t i) { set.queries[i] = technique.encode(query_images[i]); });
   parallel_for_index(ref_images.size(), 0, [&](std::size_t i) { set.refs[i] = technique.encode(ref_images[i]); });
   return set;
 }

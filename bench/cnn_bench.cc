@@ -69,12 +69,13 @@ void BM_EncodeAllCoresPerImage(benchmark::State& state) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   for (auto _ : state) {
     std::vector<std::thread> workers;
-    for (int i = 0; i < cores; ++i) workers.emplace_back([&] { benchmark::DoNotOptimize(f.technique->encode(f.image)); });
+    for (int i = 0; i < cores; ++i)
+      workers.emplace_back([&] { benchmark::DoNotOptimize(f.technique->encode(f.image)); });
     for (auto& w : workers) w.join();
   }
   state.SetItemsProcessed(state.iterations() * cores);
-  state.counters["ms_per_image"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * cores), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ms_per_image"] = benchmark::Counter(static_cast<double>(state.iterations() * cores),
+                                                      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   cv::setNumThreads(-1);
 }
 BENCHMARK(BM_EncodeAllCoresPerImage)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -30,7 +30,8 @@ const std::vector<float>& stacked_kept_blocks() {
     std::vector<float> out;
     for (const auto& q : corridor().queries)
       for (int i = 0; i < q.values.rows; ++i)
-        if (q.weights.at<float>(0, i) != 0) out.insert(out.end(), q.values.ptr<float>(i), q.values.ptr<float>(i) + q.values.cols);
+        if (q.weights.at<float>(0, i) != 0)
+          out.insert(out.end(), q.values.ptr<float>(i), q.values.ptr<float>(i) + q.values.cols);
     return out;
   }();
   return rows;
@@ -45,7 +46,9 @@ BENCHMARK(BM_CohogEncode)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // t_m the original's way: match_one of one query against all R refs on one thread; time / R per pair.
 // Arg kernel: 0 = the default (fused AVX-512 kernel where available), 1 = sgemm + row max.
-void select_kernel(std::int64_t arg) { cohog::set_match_kernel(arg == 0 ? cohog::MatchKernel::kAuto : cohog::MatchKernel::kSgemm); }
+void select_kernel(std::int64_t arg) {
+  cohog::set_match_kernel(arg == 0 ? cohog::MatchKernel::kAuto : cohog::MatchKernel::kSgemm);
+}
 
 void BM_CohogMatchOnePerPair(benchmark::State& state) {
   const auto& set = corridor();
@@ -72,10 +75,18 @@ void BM_CohogMatchAll(benchmark::State& state) {
   ScoreMatrix out(set.queries.size(), set.refs.size());
   for (auto _ : state) technique().match_all(set.queries, set.refs, out, threads, Protocol::kStandard);
   const double flops = cohog::match_flops(set.queries, set.refs);
-  state.counters["GFLOPs"] = benchmark::Counter(flops * 1e-9 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["kept_blocks_per_query"] = static_cast<double>(stacked_kept_blocks().size() / 32) / static_cast<double>(set.queries.size());
+  state.counters["GFLOPs"] =
+      benchmark::Counter(flops * 1e-9 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["kept_blocks_per_query"] =
+      static_cast<double>(stacked_kept_blocks().size() / 32) / static_cast<double>(set.queries.size());
 }
-BENCHMARK(BM_CohogMatchAll)->ArgNames({"threads", "sgemm"})->Args({1, 0})->Args({2, 0})->Args({2, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CohogMatchAll)
+    ->ArgNames({"threads", "sgemm"})
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // Reference: sgemm alone on exactly the blocks the matcher multiplies (every kept query block against
 // every ref's 961 blocks, in the matcher's row tiles), on `threads` threads, no row max.
@@ -93,13 +104,15 @@ void BM_SgemmSameBlocks(benchmark::State& state) {
       c.resize(static_cast<std::size_t>(cohog::kTileRows) * static_cast<std::size_t>(n));
       const int m = static_cast<int>(std::min<std::size_t>(cohog::kTileRows, total_rows - t * cohog::kTileRows));
       for (const auto& ref : set.refs) {
-        cblas_sgemm(CblasRowMajor, CblasNoTrans, CblasTrans, m, n, depth, 1.0f, rows.data() + t * cohog::kTileRows * depth, depth,
-                    ref.values.ptr<float>(), depth, 0.0f, c.data(), n);
+        cblas_sgemm(CblasRowMajor, CblasNoTrans, CblasTrans, m, n, depth, 1.0f,
+                    rows.data() + t * cohog::kTileRows * depth, depth, ref.values.ptr<float>(), depth, 0.0f, c.data(),
+                    n);
         benchmark::DoNotOptimize(c.data());
       }
     });
   const double flops = 2.0 * static_cast<double>(total_rows) * n * depth * static_cast<double>(set.refs.size());
-  state.counters["GFLOPs"] = benchmark::Counter(flops * 1e-9 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["GFLOPs"] =
+      benchmark::Counter(flops * 1e-9 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SgemmSameBlocks)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -113,7 +126,8 @@ void BM_SgemmSquare(benchmark::State& state) {
     cblas_sgemm(CblasRowMajor, CblasNoTrans, CblasTrans, n, n, n, 1.0f, a.data(), n, b.data(), n, 0.0f, c.data(), n);
     benchmark::DoNotOptimize(c.data());
   }
-  state.counters["GFLOPs"] = benchmark::Counter(2.0 * n * n * n * 1e-9 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["GFLOPs"] =
+      benchmark::Counter(2.0 * n * n * n * 1e-9 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SgemmSquare)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 

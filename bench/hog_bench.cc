@@ -28,7 +28,8 @@ void BM_HogEncode(benchmark::State& state) {
 }
 BENCHMARK(BM_HogEncode)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void match_one_per_pair(benchmark::State& state, const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs) {
+void match_one_per_pair(benchmark::State& state, const std::vector<Descriptor>& queries,
+                        const std::vector<Descriptor>& refs) {
   std::vector<double> row(refs.size());
   ScopedLibraryThreads single(1, 1);
   std::size_t q = 0;
@@ -56,7 +57,8 @@ BENCHMARK(BM_HogMatchOnePerPairFloat64)->Unit(benchmark::kMicrosecond)->UseRealT
 void BM_HogMatchAll(benchmark::State& state) {
   const auto& set = corridor();
   ScoreMatrix out(set.queries.size(), set.refs.size());
-  for (auto _ : state) technique().match_all(set.queries, set.refs, out, static_cast<int>(state.range(0)), Protocol::kStandard);
+  for (auto _ : state)
+    technique().match_all(set.queries, set.refs, out, static_cast<int>(state.range(0)), Protocol::kStandard);
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * set.queries.size() * set.refs.size()));
 }
 BENCHMARK(BM_HogMatchAll)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -12,7 +12,8 @@ namespace {
 
 const std::filesystem::path& outdir() {
   static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() / ("vprbench_report_bench_" + std::to_string(std::random_device{}()));
+    auto d =
+        std::filesystem::temp_directory_path() / ("vprbench_report_bench_" + std::to_string(std::random_device{}()));
     vprbench::testing::write_synthetic_outdir(d);  // 10 techniques x {111, 200 queries}, with images
     return d;
   }();

@@ -19,7 +19,8 @@ TEST(DemoCommand, RunsEndToEndAndReportsWhereResultsAre) {
   const fs::path out = dir.path() / "demo";
   const fs::path stdout_file = dir.path() / "stdout.txt";
   const std::string command = "VPRBENCH_SHARED=/nonexistent " + testing::vprbench_binary() + " demo --out " +
-                              out.string() + " > " + stdout_file.string() + " 2> " + (dir.path() / "stderr.txt").string();
+                              out.string() + " > " + stdout_file.string() + " 2> " +
+                              (dir.path() / "stderr.txt").string();
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   std::ifstream in(stdout_file);
   std::stringstream printed;

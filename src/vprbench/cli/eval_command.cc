@@ -3,9 +3,9 @@
 
 #include <unistd.h>
 
-#include "vprbench/pipeline/evaluate.h"
 #include "vprbench/cli/commands.h"
 #include "vprbench/core/error.h"
+#include "vprbench/pipeline/evaluate.h"
 
 namespace vprbench::cli {
 
@@ -39,7 +39,8 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
   };
   auto args = std::make_shared<Args>();
   sub->add_option("--dataset", args->datasets, "dataset folder in the VPR-Bench template (repeatable)")->required();
-  sub->add_option("--technique", args->techniques, "technique spec, e.g. hog, cohog:et=0.4, precomputed:PATH (repeatable)")
+  sub->add_option("--technique", args->techniques,
+                  "technique spec, e.g. hog, cohog:et=0.4, precomputed:PATH (repeatable)")
       ->required();
   sub->add_option("--protocol", args->protocol, "metric definitions: standard (corrected) or vprbench (the original's)")
       ->capture_default_str();

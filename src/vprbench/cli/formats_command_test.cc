@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "vprbench/testing/test_support.h"
 #include "vprbench/dataset/dataset_layouts.h"
 #include "vprbench/dataset/ground_truth_formats.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench {
 namespace {

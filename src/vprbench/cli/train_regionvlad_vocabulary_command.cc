@@ -9,8 +9,9 @@
 namespace vprbench::cli {
 
 void add_train_regionvlad_vocabulary_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions) {
-  auto* sub = app.add_subcommand("train-regionvlad-vocabulary",
-                                 "Train the regionvlad words by k-means of the regions of datasets' images (docs/techniques.md)");
+  auto* sub = app.add_subcommand(
+      "train-regionvlad-vocabulary",
+      "Train the regionvlad words by k-means of the regions of datasets' images (docs/techniques.md)");
   struct Args {
     std::vector<std::string> datasets;
     std::string out;
@@ -22,8 +23,9 @@ void add_train_regionvlad_vocabulary_command(CLI::App& app, std::vector<std::pai
       ->required();
   sub->add_option("--out", args->out, "vocabulary .npy to write (then: --technique regionvlad:vocabulary=FILE)")
       ->required();
-  sub->add_option("--technique", o.technique,
-                  "regionvlad spec giving the network, pre-processing and regions (model=, config=, mean=, layer=, regions=)")
+  sub->add_option(
+         "--technique", o.technique,
+         "regionvlad spec giving the network, pre-processing and regions (model=, config=, mean=, layer=, regions=)")
       ->capture_default_str();
   sub->add_option("--words", o.words, "visual words (k-means centres)")->capture_default_str();
   sub->add_option("--seed", o.seed, "random seed (region sampling, k-means++)")->capture_default_str();

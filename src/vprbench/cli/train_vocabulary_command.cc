@@ -26,7 +26,8 @@ void add_train_vocabulary_command(CLI::App& app, std::vector<std::pair<CLI::App*
   sub->add_option("--words", o.words, "visual words (k-means centres)")->capture_default_str();
   sub->add_option("--dims", o.dims, "PCA-whitening output dims (0 = no whitening; at most images - 1 are kept)")
       ->capture_default_str();
-  sub->add_option("--max-descriptors", o.max_descriptors, "dense SIFT descriptors sampled for k-means, all images together")
+  sub->add_option("--max-descriptors", o.max_descriptors,
+                  "dense SIFT descriptors sampled for k-means, all images together")
       ->capture_default_str();
   sub->add_option("--seed", o.seed, "random seed (descriptor sampling, k-means++)")->capture_default_str();
   sub->add_option("--sizes", args->sizes, "SIFT bin sizes in px, '/'-separated")->capture_default_str();

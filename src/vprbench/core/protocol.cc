@@ -1,5 +1,5 @@
-#include "vprbench/core/error.h"
 #include "vprbench/core/protocol.h"
+#include "vprbench/core/error.h"
 
 namespace vprbench {
 
@@ -9,8 +9,6 @@ Protocol parse_protocol(const std::string& text) {
   throw Error("--protocol: unknown protocol '" + text + "' (expected 'standard' or 'vprbench')");
 }
 
-std::string protocol_name(Protocol protocol) {
-  return protocol == Protocol::kVprBench ? "vprbench" : "standard";
-}
+std::string protocol_name(Protocol protocol) { return protocol == Protocol::kVprBench ? "vprbench" : "standard"; }
 
 }  // namespace vprbench

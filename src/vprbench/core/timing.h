@@ -21,10 +21,10 @@ struct TechniqueTiming {
 
 // Size of one image's descriptor.
 struct DescriptorInfo {
-  std::size_t dims = 0;     // number of values per image
-  std::size_t bytes = 0;    // storage per image
-  std::string dtype;        // "float32", "float64", ...
-  std::string note;         // e.g. "961 blocks x 32 + 961 goodness weights"
+  std::size_t dims = 0;   // number of values per image
+  std::size_t bytes = 0;  // storage per image
+  std::string dtype;      // "float32", "float64", ...
+  std::string note;       // e.g. "961 blocks x 32 + 961 goodness weights"
 };
 
 }  // namespace vprbench

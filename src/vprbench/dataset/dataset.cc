@@ -19,10 +19,10 @@ bool is_image_extension(std::string ext) {
 // The integer in a file stem such as "0000042" (any zero padding). Throws on anything else.
 long long image_index(const std::filesystem::path& file) {
   const std::string stem = file.stem().string();
-  if (stem.empty() || stem.size() > 18 || !std::all_of(stem.begin(), stem.end(), [](unsigned char c) {
-        return std::isdigit(c);
-      }))
-    throw Error(file.string() + ": image name is not an integer (the VPR-Bench template names images 0.jpg, 1.jpg, ...)");
+  if (stem.empty() || stem.size() > 18 ||
+      !std::all_of(stem.begin(), stem.end(), [](unsigned char c) { return std::isdigit(c); }))
+    throw Error(file.string() +
+                ": image name is not an integer (the VPR-Bench template names images 0.jpg, 1.jpg, ...)");
   return std::stoll(stem);
 }
 
@@ -46,8 +46,8 @@ std::vector<std::filesystem::path> list_images_by_index(const std::filesystem::p
   for (const auto& [index, path] : by_index) {
     if (index != expected)
       throw Error((folder / (std::to_string(expected) + path.extension().string())).string() +
-                  ": image missing (indices jump from " + std::to_string(expected - 1) + " to " + std::to_string(index) +
-                  "; images must be numbered without gaps)");
+                  ": image missing (indices jump from " + std::to_string(expected - 1) + " to " +
+                  std::to_string(index) + "; images must be numbered without gaps)");
     ++expected;
   }
   std::vector<std::filesystem::path> files;

@@ -13,7 +13,7 @@ namespace vprbench {
 // integer in their name), or ground truth alone (every technique must then be precomputed; its sizes come
 // from the ground truth and, for the reference count, from the first technique's data; see `has_images`).
 struct Dataset {
-  std::string name;                     // the folder's name
+  std::string name;  // the folder's name
   std::filesystem::path root;
   std::vector<std::filesystem::path> query_images;  // ordered by integer name
   std::vector<std::filesystem::path> ref_images;

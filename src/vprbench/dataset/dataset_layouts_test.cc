@@ -7,8 +7,8 @@
 #include <fstream>
 
 #include "vprbench/core/error.h"
-#include "vprbench/testing/test_support.h"
 #include "vprbench/dataset/synthetic_dataset.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench {
 namespace {
@@ -47,8 +47,8 @@ TEST(DatasetLayouts, TemplateFolderPicksTheTemplateLayout) {
   TempDir dir;
   const fs::path root = dir.path() / "route";
   // Three tiny places: enough for a template folder, quick to write.
-  write_synthetic_dataset(root, {.frames = 3, .width = 32, .height = 24, .stride = 16, .lateral_shift_x = 2,
-                                 .lateral_shift_y = 2});
+  write_synthetic_dataset(
+      root, {.frames = 3, .width = 32, .height = 24, .stride = 16, .lateral_shift_x = 2, .lateral_shift_y = 2});
   EXPECT_EQ(detect_dataset_layout(root).name, "vprbench-template");
   const Dataset dataset = load_dataset(root);
   EXPECT_EQ(dataset.name, "route");

@@ -29,10 +29,14 @@ void write_npy_file(const fs::path& file, const std::string& descr, const std::s
 // ndarray (numpy.core.multiarray._reconstruct, then BUILD with the object list). Split literals keep a hex
 // escape from swallowing the opcode after it.
 const std::string kObjectArrayPickle =
-    "\x80\x02" "cnumpy.core.multiarray\n_reconstruct\ncnumpy\nndarray\nK\x00\x85U\x01" "b\x87R"s +
+    "\x80\x02"
+    "cnumpy.core.multiarray\n_reconstruct\ncnumpy\nndarray\nK\x00\x85U\x01"
+    "b\x87R"s +
     "(K\x01K\x02K\x02\x86" +
     "cnumpy\ndtype\nU\x02O8K\x00K\x01\x87R(K\x03U\x01|NNNJ\xff\xff\xff\xffJ\xff\xff\xff\xffK?tb"s +
-    "\x89](K\x00](K\x01K\x00" "eK\x01](J\xff\xff\xff\xff" "eetb."s;
+    "\x89](K\x00](K\x01K\x00"
+    "eK\x01](J\xff\xff\xff\xff"
+    "eetb."s;
 
 std::string error_of(const fs::path& file) {
   try {
@@ -97,8 +101,9 @@ TEST(GroundTruthFormats, UnknownFormatErrorListsKnownFormats) {
   TempDir dir;
   const fs::path file = dir.path() / "gt.txt";
   write_bytes(file, "query,refs\n0,1\n");
-  EXPECT_EQ(error_of(file), file.string() +
-                                ": unknown ground-truth format (known: vprbench-npy, plain-npy, csv; see `vprbench formats`)");
+  EXPECT_EQ(
+      error_of(file),
+      file.string() + ": unknown ground-truth format (known: vprbench-npy, plain-npy, csv; see `vprbench formats`)");
 }
 
 TEST(GroundTruthFormats, UnreadableNpyGivesItsOwnErrorNotUnknownFormat) {

@@ -16,8 +16,8 @@ std::vector<int> ListCleaner::clean(const std::vector<std::int64_t>& raw, bool m
   for (const std::int64_t v : raw) {
     if (v == -1 && minus_one_is_padding) continue;
     // num_refs == 0: the map size is unknown, so only negatives can be recognised as wrong.
-    const bool in_range = v >= 0 && v <= std::numeric_limits<int>::max() &&
-                          (num_refs_ == 0 || static_cast<std::uint64_t>(v) < num_refs_);
+    const bool in_range =
+        v >= 0 && v <= std::numeric_limits<int>::max() && (num_refs_ == 0 || static_cast<std::uint64_t>(v) < num_refs_);
     if (!in_range) {
       ++report_.dropped_out_of_range;
       continue;

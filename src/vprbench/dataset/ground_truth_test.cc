@@ -43,10 +43,12 @@ struct SharedGt {
   const char* name;
   std::size_t queries;
 };
-const SharedGt kShared[] = {{"17places", 406},       {"CrossSeason_CoHOG_Dataset", 191}, {"ESSEX3IN1_dataset", 210},
-                            {"GardensPointWalking", 200}, {"GardensPoint_TN", 400},      {"Living", 32},
-                            {"Nordland", 2760},      {"Pittsburgh", 1000},            {"SPEDTEST", 607},
-                            {"Synthia-NightToFall", 813}, {"Tokyo247", 315},           {"corridor", 111},
+const SharedGt kShared[] = {{"17places", 406},          {"CrossSeason_CoHOG_Dataset", 191},
+                            {"ESSEX3IN1_dataset", 210}, {"GardensPointWalking", 200},
+                            {"GardensPoint_TN", 400},   {"Living", 32},
+                            {"Nordland", 2760},         {"Pittsburgh", 1000},
+                            {"SPEDTEST", 607},          {"Synthia-NightToFall", 813},
+                            {"Tokyo247", 315},          {"corridor", 111},
                             {"inria_holidays", 300}};
 
 TEST(GroundTruthShared, All13FilesMatchTheirCsvRendering) {
@@ -259,7 +261,9 @@ TEST(GroundTruthNpy, ObjectArraysWithListsTuplesAndNdarrays) {
       "s = np.empty((1, 2), dtype=object); s[0, 0] = 0; s[0, 1] = ['a']\n"
       "np.save(d + '/strings.npy', s, allow_pickle=True)\n";
   std::ofstream(dir.path() / "make.py") << script;
-  ASSERT_EQ(std::system(("/usr/bin/python3 '" + (dir.path() / "make.py").string() + "' '" + dir.path().string() + "'").c_str()), 0);
+  ASSERT_EQ(std::system(
+                ("/usr/bin/python3 '" + (dir.path() / "make.py").string() + "' '" + dir.path().string() + "'").c_str()),
+            0);
   GroundTruthLoadReport report;
   const GroundTruth gt = load_ground_truth_file(dir.path() / "gt.npy", 7, &report);
   ASSERT_EQ(gt.num_queries(), 5u);

@@ -15,17 +15,17 @@ namespace vprbench {
 // (gain, gamma, a brightness ramp across the image, sensor noise). Ground truth: query i matches refs
 // i - tolerance .. i + tolerance. Used by `vprbench demo` and by tests that need images without shared/.
 struct SyntheticDatasetOptions {
-  int frames = 40;            // places per traversal
-  int width = 256;            // frame size in px
+  int frames = 40;  // places per traversal
+  int width = 256;  // frame size in px
   int height = 192;
-  int stride = 96;            // px of panorama between consecutive places
-  int lateral_shift_x = 8;    // query window offset along the route, px (less than stride / 2)
-  int lateral_shift_y = 4;    // query window offset across it, px
-  double gain = 0.6;          // query illumination: out = 255 * gain * (in / 255)^gamma + ramp + noise
+  int stride = 96;          // px of panorama between consecutive places
+  int lateral_shift_x = 8;  // query window offset along the route, px (less than stride / 2)
+  int lateral_shift_y = 4;  // query window offset across it, px
+  double gain = 0.6;        // query illumination: out = 255 * gain * (in / 255)^gamma + ramp + noise
   double gamma = 1.3;
-  double ramp = 40.0;         // brightness added at the right edge, falling linearly to -ramp/2 at the left
+  double ramp = 40.0;  // brightness added at the right edge, falling linearly to -ramp/2 at the left
   double noise_sigma = 1.5;
-  int tolerance = 1;          // ground truth: +- this many frames
+  int tolerance = 1;  // ground truth: +- this many frames
   std::uint32_t seed = 1;
 
   void check() const;  // throws vprbench::Error naming the bad value

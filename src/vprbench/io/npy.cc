@@ -8,9 +8,9 @@
 #include <limits>
 
 #include "vprbench/core/error.h"
-#include "vprbench/io/printable_text.h"
 #include "vprbench/io/atomic_file.h"
 #include "vprbench/io/pickle.h"
+#include "vprbench/io/printable_text.h"
 
 namespace vprbench {
 
@@ -42,8 +42,7 @@ class HeaderParser {
       expect(':');
       skip_space();
       if (key == "descr") {
-        if (peek() != '\'' && peek() != '"')
-          bad("'descr' is not a string (structured dtypes are not supported)");
+        if (peek() != '\'' && peek() != '"') bad("'descr' is not a string (structured dtypes are not supported)");
         header.descr = string_literal();
         seen_descr = true;
       } else if (key == "fortran_order") {
@@ -76,7 +75,8 @@ class HeaderParser {
   }
   char peek() const { return pos_ < text_.size() ? text_[pos_] : '\0'; }
   void skip_space() {
-    while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\n' || text_[pos_] == '\t' || text_[pos_] == '\r'))
+    while (pos_ < text_.size() &&
+           (text_[pos_] == ' ' || text_[pos_] == '\n' || text_[pos_] == '\t' || text_[pos_] == '\r'))
       ++pos_;
   }
   void expect(char c) {
@@ -248,15 +248,18 @@ NpyArray npy_array_of_dtype(const std::string& descr, const std::string& name) {
   if (code != 'U') array.item_size = size;
   // Normalise the byte order to what set_npy_payload leaves in memory (host order).
   const char host = std::endian::native == std::endian::little ? '<' : '>';
-  if (swap_unit == 1) array.descr[0] = '|';
-  else if (order == '|') unsupported("byte order '|' on a multi-byte type");
-  else if (order == '=') array.descr[0] = host;
+  if (swap_unit == 1)
+    array.descr[0] = '|';
+  else if (order == '|')
+    unsupported("byte order '|' on a multi-byte type");
+  else if (order == '=')
+    array.descr[0] = host;
   // A foreign order is remembered by the caller through descr until set_npy_payload swaps.
   return array;
 }
 
-void set_npy_payload(NpyArray& array, std::vector<std::size_t> shape, bool fortran_order,
-                     std::vector<std::uint8_t> raw, const std::string& name) {
+void set_npy_payload(NpyArray& array, std::vector<std::size_t> shape, bool fortran_order, std::vector<std::uint8_t> raw,
+                     const std::string& name) {
   if (array.kind == NpyArray::Kind::kObject) fail(name, "object array given raw bytes");
   const std::size_t count = checked_count(shape, array.item_size, name);
   const std::size_t needed = count * array.item_size;
@@ -265,9 +268,9 @@ void set_npy_payload(NpyArray& array, std::vector<std::size_t> shape, bool fortr
   raw.resize(needed);
   const char host = std::endian::native == std::endian::little ? '<' : '>';
   if ((array.descr[0] == '<' || array.descr[0] == '>') && array.descr[0] != host) {
-    const std::size_t unit = array.kind == NpyArray::Kind::kComplex ? array.item_size / 2
+    const std::size_t unit = array.kind == NpyArray::Kind::kComplex  ? array.item_size / 2
                              : array.kind == NpyArray::Kind::kString ? 4
-                                                                      : array.item_size;
+                                                                     : array.item_size;
     swap_bytes(raw, unit);
     array.descr[0] = host;
   }
@@ -289,25 +292,63 @@ double NpyArray::as_double(std::size_t i) const {
     throw Error("array index " + std::to_string(i) + " is out of range (" + std::to_string(size()) + " elements)");
   const std::uint8_t* p = data.data() + i * item_size;
   switch (kind) {
-    case Kind::kBool: return *p ? 1.0 : 0.0;
+    case Kind::kBool:
+      return *p ? 1.0 : 0.0;
     case Kind::kFloat:
-      if (item_size == 4) { float v; std::memcpy(&v, p, 4); return v; }
-      else { double v; std::memcpy(&v, p, 8); return v; }
+      if (item_size == 4) {
+        float v;
+        std::memcpy(&v, p, 4);
+        return v;
+      } else {
+        double v;
+        std::memcpy(&v, p, 8);
+        return v;
+      }
     case Kind::kInt:
       switch (item_size) {
-        case 1: { std::int8_t v; std::memcpy(&v, p, 1); return v; }
-        case 2: { std::int16_t v; std::memcpy(&v, p, 2); return v; }
-        case 4: { std::int32_t v; std::memcpy(&v, p, 4); return v; }
-        default: { std::int64_t v; std::memcpy(&v, p, 8); return static_cast<double>(v); }
+        case 1: {
+          std::int8_t v;
+          std::memcpy(&v, p, 1);
+          return v;
+        }
+        case 2: {
+          std::int16_t v;
+          std::memcpy(&v, p, 2);
+          return v;
+        }
+        case 4: {
+          std::int32_t v;
+          std::memcpy(&v, p, 4);
+          return v;
+        }
+        default: {
+          std::int64_t v;
+          std::memcpy(&v, p, 8);
+          return static_cast<double>(v);
+        }
       }
     case Kind::kUInt:
       switch (item_size) {
-        case 1: return *p;
-        case 2: { std::uint16_t v; std::memcpy(&v, p, 2); return v; }
-        case 4: { std::uint32_t v; std::memcpy(&v, p, 4); return v; }
-        default: { std::uint64_t v; std::memcpy(&v, p, 8); return static_cast<double>(v); }
+        case 1:
+          return *p;
+        case 2: {
+          std::uint16_t v;
+          std::memcpy(&v, p, 2);
+          return v;
+        }
+        case 4: {
+          std::uint32_t v;
+          std::memcpy(&v, p, 4);
+          return v;
+        }
+        default: {
+          std::uint64_t v;
+          std::memcpy(&v, p, 8);
+          return static_cast<double>(v);
+        }
       }
-    default: break;
+    default:
+      break;
   }
   throw Error("array of dtype '" + descr + "' is not numeric");
 }
@@ -382,8 +423,7 @@ NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& name,
       fail(name, "object array payload does not unpickle to a numpy array");
     if (value->array->kind != NpyArray::Kind::kObject)
       fail(name, "header says dtype object but the pickled array has dtype '" + value->array->descr + "'");
-    if (value->array->shape != header.shape)
-      fail(name, "pickled array's shape differs from the header's");
+    if (value->array->shape != header.shape) fail(name, "pickled array's shape differs from the header's");
     array.shape = header.shape;
     array.objects = value->array->objects;
     return array;
@@ -392,10 +432,11 @@ NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& name,
   const std::size_t count = checked_count(header.shape, array.item_size, name);
   const std::size_t needed = count * array.item_size;
   if (payload.size() < needed)
-    fail(name, "truncated npy data: " + std::to_string(payload.size()) + " bytes, shape needs " +
-                   std::to_string(needed));
+    fail(name,
+         "truncated npy data: " + std::to_string(payload.size()) + " bytes, shape needs " + std::to_string(needed));
   set_npy_payload(array, header.shape, header.fortran_order,
-                  std::vector<std::uint8_t>(payload.begin(), payload.begin() + static_cast<std::ptrdiff_t>(needed)), name);
+                  std::vector<std::uint8_t>(payload.begin(), payload.begin() + static_cast<std::ptrdiff_t>(needed)),
+                  name);
   return array;
 }
 
@@ -424,9 +465,12 @@ void write_npy_impl(const std::filesystem::path& file, const T* data, const std:
     shape_text += std::to_string(d) + ", ";
     count *= d;
   }
-  if (shape.size() > 1) shape_text.resize(shape_text.size() - 2);  // (3,) keeps its comma for 1-d
-  else if (shape.size() == 1) shape_text.resize(shape_text.size() - 1);
-  std::string header = std::string("{'descr': '") + descr + "', 'fortran_order': False, 'shape': (" + shape_text + "), }";
+  if (shape.size() > 1)
+    shape_text.resize(shape_text.size() - 2);  // (3,) keeps its comma for 1-d
+  else if (shape.size() == 1)
+    shape_text.resize(shape_text.size() - 1);
+  std::string header =
+      std::string("{'descr': '") + descr + "', 'fortran_order': False, 'shape': (" + shape_text + "), }";
   // Pad so that magic + version + length + header is a multiple of 64, ending in '\n'.
   const std::size_t total = 10 + header.size() + 1;
   header.append((64 - total % 64) % 64, ' ');

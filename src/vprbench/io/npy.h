@@ -15,10 +15,10 @@ struct PyValue;  // io/pickle.h
 struct NpyArray {
   enum class Kind { kBool, kInt, kUInt, kFloat, kComplex, kString, kObject };
   Kind kind = Kind::kFloat;
-  std::size_t item_size = 8;          // bytes per element (numeric kinds)
-  std::vector<std::size_t> shape;     // empty = a scalar
+  std::size_t item_size = 8;       // bytes per element (numeric kinds)
+  std::vector<std::size_t> shape;  // empty = a scalar
   bool fortran_order = false;
-  std::string descr;                  // the dtype as numpy writes it, e.g. "<f8", "|O"
+  std::string descr;  // the dtype as numpy writes it, e.g. "<f8", "|O"
   // Numeric payload, converted to host byte order and C order (fortran arrays are transposed on read).
   std::vector<std::uint8_t> data;
   // Object payload (kind == kObject), C order.
@@ -47,8 +47,8 @@ NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& name,
 NpyArray npy_array_of_dtype(const std::string& descr, const std::string& name);
 // Sets `array.shape` and fills `array.data` from `raw` (exactly size() * item_size bytes, Fortran order when
 // `fortran_order`), converted to host byte order and C order. Not for object arrays. Throws on a size mismatch.
-void set_npy_payload(NpyArray& array, std::vector<std::size_t> shape, bool fortran_order,
-                     std::vector<std::uint8_t> raw, const std::string& name);
+void set_npy_payload(NpyArray& array, std::vector<std::size_t> shape, bool fortran_order, std::vector<std::uint8_t> raw,
+                     const std::string& name);
 
 // Writes a float32 / float64 C-order array as NPY v1.0, atomically (temporary name, then rename).
 void write_npy(const std::filesystem::path& file, const float* data, const std::vector<std::size_t>& shape);

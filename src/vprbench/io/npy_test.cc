@@ -21,8 +21,8 @@ using vprbench::testing::TempDir;
 constexpr const char* kPython = "/usr/bin/python3";
 
 bool python_with_numpy() {
-  static const bool ok = fs::exists(kPython) &&
-                         std::system((std::string(kPython) + " -c 'import numpy' >/dev/null 2>&1").c_str()) == 0;
+  static const bool ok =
+      fs::exists(kPython) && std::system((std::string(kPython) + " -c 'import numpy' >/dev/null 2>&1").c_str()) == 0;
   return ok;
 }
 
@@ -247,7 +247,8 @@ TEST(NpyMalformed, HandBuiltHeaderParses) {
   const NpyArray a = parse_npy(npy_bytes(kHeaderF8, payload), "x.npy");
   EXPECT_EQ(a.to_doubles(), (std::vector<double>{1.5, -2.0}));
   // Python 2 numpy wrote longs in the shape: (2L,).
-  const NpyArray b = parse_npy(npy_bytes("{'descr': '<f8', 'fortran_order': False, 'shape': (2L,), }", payload), "x.npy");
+  const NpyArray b =
+      parse_npy(npy_bytes("{'descr': '<f8', 'fortran_order': False, 'shape': (2L,), }", payload), "x.npy");
   EXPECT_EQ(b.shape, (std::vector<std::size_t>{2}));
   const NpyArray c = parse_npy(npy_bytes(kHeaderF8, payload, 2), "x.npy");
   EXPECT_EQ(c.size(), 2u);

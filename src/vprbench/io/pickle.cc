@@ -23,24 +23,31 @@ namespace vprbench {
 
 namespace {
 
-constexpr std::size_t kMaxDepth = 64;           // nesting of containers and arrays
-constexpr std::size_t kMaxNodes = 1u << 23;     // objects created (about 1 GB at worst)
-constexpr std::size_t kMaxStack = 1u << 22;     // stack entries
-constexpr std::size_t kMaxMarks = 4096;         // open MARKs
-constexpr std::size_t kMaxMemo = 1u << 22;      // memo entries
+constexpr std::size_t kMaxDepth = 64;        // nesting of containers and arrays
+constexpr std::size_t kMaxNodes = 1u << 23;  // objects created (about 1 GB at worst)
+constexpr std::size_t kMaxStack = 1u << 22;  // stack entries
+constexpr std::size_t kMaxMarks = 4096;      // open MARKs
+constexpr std::size_t kMaxMemo = 1u << 22;   // memo entries
 
 // The callables a numpy pickle may name.
 enum class Global { kReconstruct, kNdarray, kDtype, kScalar, kFrombuffer, kCodecsEncode, kBytes };
 
 const char* global_name(Global g) {
   switch (g) {
-    case Global::kReconstruct: return "numpy.core.multiarray._reconstruct";
-    case Global::kNdarray: return "numpy.ndarray";
-    case Global::kDtype: return "numpy.dtype";
-    case Global::kScalar: return "numpy.core.multiarray.scalar";
-    case Global::kFrombuffer: return "numpy.core.numeric._frombuffer";
-    case Global::kCodecsEncode: return "_codecs.encode";
-    case Global::kBytes: return "bytes";
+    case Global::kReconstruct:
+      return "numpy.core.multiarray._reconstruct";
+    case Global::kNdarray:
+      return "numpy.ndarray";
+    case Global::kDtype:
+      return "numpy.dtype";
+    case Global::kScalar:
+      return "numpy.core.multiarray.scalar";
+    case Global::kFrombuffer:
+      return "numpy.core.numeric._frombuffer";
+    case Global::kCodecsEncode:
+      return "_codecs.encode";
+    case Global::kBytes:
+      return "bytes";
   }
   return "?";
 }
@@ -48,14 +55,22 @@ const char* global_name(Global g) {
 bool lookup_global(const std::string& module, const std::string& name, Global& out) {
   const bool multiarray = module == "numpy.core.multiarray" || module == "numpy._core.multiarray";
   const bool numeric = module == "numpy.core.numeric" || module == "numpy._core.numeric";
-  if (multiarray && name == "_reconstruct") out = Global::kReconstruct;
-  else if (multiarray && name == "scalar") out = Global::kScalar;
-  else if (numeric && name == "_frombuffer") out = Global::kFrombuffer;
-  else if (module == "numpy" && name == "ndarray") out = Global::kNdarray;
-  else if (module == "numpy" && name == "dtype") out = Global::kDtype;
-  else if (module == "_codecs" && name == "encode") out = Global::kCodecsEncode;
-  else if ((module == "builtins" || module == "__builtin__") && name == "bytes") out = Global::kBytes;
-  else return false;
+  if (multiarray && name == "_reconstruct")
+    out = Global::kReconstruct;
+  else if (multiarray && name == "scalar")
+    out = Global::kScalar;
+  else if (numeric && name == "_frombuffer")
+    out = Global::kFrombuffer;
+  else if (module == "numpy" && name == "ndarray")
+    out = Global::kNdarray;
+  else if (module == "numpy" && name == "dtype")
+    out = Global::kDtype;
+  else if (module == "_codecs" && name == "encode")
+    out = Global::kCodecsEncode;
+  else if ((module == "builtins" || module == "__builtin__") && name == "bytes")
+    out = Global::kBytes;
+  else
+    return false;
   return true;
 }
 
@@ -63,40 +78,65 @@ bool lookup_global(const std::string& module, const std::string& name, Global& o
 // more: globals, dtypes, arrays awaiting their state, and Python 2 str kept as raw bytes.
 struct Node {
   enum class Kind : std::uint8_t {
-    kNone, kBool, kInt, kFloat, kStr, kPy2Str, kBytes, kList, kTuple, kDict, kGlobal, kDtype, kArray
+    kNone,
+    kBool,
+    kInt,
+    kFloat,
+    kStr,
+    kPy2Str,
+    kBytes,
+    kList,
+    kTuple,
+    kDict,
+    kGlobal,
+    kDtype,
+    kArray
   };
   Kind kind = Kind::kNone;
-  bool frozen = false;     // referenced twice: never mutated again
-  bool built = false;      // kArray: received its state; kDtype: BUILD applied
-  bool memoized = false;   // in the memo: a later GET may still want its bytes
-  std::uint16_t depth = 0; // nesting below this node
+  bool frozen = false;      // referenced twice: never mutated again
+  bool built = false;       // kArray: received its state; kDtype: BUILD applied
+  bool memoized = false;    // in the memo: a later GET may still want its bytes
+  std::uint16_t depth = 0;  // nesting below this node
   bool boolean = false;
   std::int64_t integer = 0;
   double number = 0.0;
   Global global = Global::kReconstruct;
-  std::string text;                   // kStr: UTF-8; kDtype: type string such as "f8"
-  std::vector<std::uint8_t> raw;      // kPy2Str (latin-1 bytes), kBytes
-  char endian = '=';                  // kDtype
+  std::string text;                          // kStr: UTF-8; kDtype: type string such as "f8"
+  std::vector<std::uint8_t> raw;             // kPy2Str (latin-1 bytes), kBytes
+  char endian = '=';                         // kDtype
   std::vector<std::shared_ptr<Node>> items;  // kList, kTuple, kDict (k, v, ...), kArray of objects
-  std::shared_ptr<NpyArray> array;    // kArray
+  std::shared_ptr<NpyArray> array;           // kArray
 };
 using NodePtr = std::shared_ptr<Node>;
 
 const char* kind_name(Node::Kind k) {
   switch (k) {
-    case Node::Kind::kNone: return "None";
-    case Node::Kind::kBool: return "bool";
-    case Node::Kind::kInt: return "int";
-    case Node::Kind::kFloat: return "float";
-    case Node::Kind::kStr: return "str";
-    case Node::Kind::kPy2Str: return "str (Python 2)";
-    case Node::Kind::kBytes: return "bytes";
-    case Node::Kind::kList: return "list";
-    case Node::Kind::kTuple: return "tuple";
-    case Node::Kind::kDict: return "dict";
-    case Node::Kind::kGlobal: return "global";
-    case Node::Kind::kDtype: return "numpy.dtype";
-    case Node::Kind::kArray: return "numpy.ndarray";
+    case Node::Kind::kNone:
+      return "None";
+    case Node::Kind::kBool:
+      return "bool";
+    case Node::Kind::kInt:
+      return "int";
+    case Node::Kind::kFloat:
+      return "float";
+    case Node::Kind::kStr:
+      return "str";
+    case Node::Kind::kPy2Str:
+      return "str (Python 2)";
+    case Node::Kind::kBytes:
+      return "bytes";
+    case Node::Kind::kList:
+      return "list";
+    case Node::Kind::kTuple:
+      return "tuple";
+    case Node::Kind::kDict:
+      return "dict";
+    case Node::Kind::kGlobal:
+      return "global";
+    case Node::Kind::kDtype:
+      return "numpy.dtype";
+    case Node::Kind::kArray:
+      return "numpy.ndarray";
   }
   return "?";
 }
@@ -125,11 +165,20 @@ bool decode_utf8(std::string_view s, std::vector<std::uint32_t>* out) {
     const auto b0 = static_cast<unsigned char>(s[i]);
     std::uint32_t cp;
     std::size_t n;
-    if (b0 < 0x80) { cp = b0; n = 1; }
-    else if ((b0 & 0xE0) == 0xC0) { cp = b0 & 0x1F; n = 2; }
-    else if ((b0 & 0xF0) == 0xE0) { cp = b0 & 0x0F; n = 3; }
-    else if ((b0 & 0xF8) == 0xF0) { cp = b0 & 0x07; n = 4; }
-    else return false;
+    if (b0 < 0x80) {
+      cp = b0;
+      n = 1;
+    } else if ((b0 & 0xE0) == 0xC0) {
+      cp = b0 & 0x1F;
+      n = 2;
+    } else if ((b0 & 0xF0) == 0xE0) {
+      cp = b0 & 0x0F;
+      n = 3;
+    } else if ((b0 & 0xF8) == 0xF0) {
+      cp = b0 & 0x07;
+      n = 4;
+    } else
+      return false;
     if (i + n > s.size()) return false;
     for (std::size_t k = 1; k < n; ++k) {
       const auto b = static_cast<unsigned char>(s[i + k]);
@@ -169,8 +218,9 @@ class Unpickler {
 
   // ---- reading the byte stream ----
   std::span<const std::uint8_t> take(std::uint64_t n) {
-    if (n > in_.size() - pos_) bad("truncated pickle: an argument needs " + std::to_string(n) + " bytes, " +
-                                   std::to_string(in_.size() - pos_) + " left");
+    if (n > in_.size() - pos_)
+      bad("truncated pickle: an argument needs " + std::to_string(n) + " bytes, " + std::to_string(in_.size() - pos_) +
+          " left");
     const auto out = in_.subspan(pos_, static_cast<std::size_t>(n));
     pos_ += static_cast<std::size_t>(n);
     return out;
@@ -229,8 +279,9 @@ class Unpickler {
   std::size_t byte_limit() const { return 4 * in_.size() + (64u << 20); }
 
   void add_child(Node& parent, const NodePtr& child) {
-    if (parent.frozen) bad("pickle modifies a " + std::string(kind_name(parent.kind)) +
-                           " it has already referred to (a recursive structure), which vprbench refuses");
+    if (parent.frozen)
+      bad("pickle modifies a " + std::string(kind_name(parent.kind)) +
+          " it has already referred to (a recursive structure), which vprbench refuses");
     const std::size_t depth = static_cast<std::size_t>(child->depth) + 1;
     if (depth > kMaxDepth) bad("pickle nests deeper than " + std::to_string(kMaxDepth) + " levels");
     if (depth > parent.depth) parent.depth = static_cast<std::uint16_t>(depth);
@@ -295,7 +346,8 @@ class Unpickler {
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
     if (s.empty() || ec == std::errc::result_out_of_range)
       bad(std::string(what) + " '" + printable_text(s) + "' is not an integer vprbench can hold (int64)");
-    if (ec != std::errc() || end != s.data() + s.size()) bad(std::string(what) + " '" + printable_text(s) + "' is not an integer");
+    if (ec != std::errc() || end != s.data() + s.size())
+      bad(std::string(what) + " '" + printable_text(s) + "' is not an integer");
     return v;
   }
   std::uint64_t parse_index(std::string_view s) {
@@ -324,17 +376,38 @@ class Unpickler {
       if (++i >= s.size()) bad("STRING argument ends with a backslash");
       const char c = s[i];
       switch (c) {
-        case '\n': break;
-        case '\\': out.push_back('\\'); break;
-        case '\'': out.push_back('\''); break;
-        case '"': out.push_back('"'); break;
-        case 'a': out.push_back('\a'); break;
-        case 'b': out.push_back('\b'); break;
-        case 'f': out.push_back('\f'); break;
-        case 'n': out.push_back('\n'); break;
-        case 'r': out.push_back('\r'); break;
-        case 't': out.push_back('\t'); break;
-        case 'v': out.push_back('\v'); break;
+        case '\n':
+          break;
+        case '\\':
+          out.push_back('\\');
+          break;
+        case '\'':
+          out.push_back('\'');
+          break;
+        case '"':
+          out.push_back('"');
+          break;
+        case 'a':
+          out.push_back('\a');
+          break;
+        case 'b':
+          out.push_back('\b');
+          break;
+        case 'f':
+          out.push_back('\f');
+          break;
+        case 'n':
+          out.push_back('\n');
+          break;
+        case 'r':
+          out.push_back('\r');
+          break;
+        case 't':
+          out.push_back('\t');
+          break;
+        case 'v':
+          out.push_back('\v');
+          break;
         case 'x': {
           const int h = i + 1 < s.size() ? hex(s[i + 1]) : -1, l = i + 2 < s.size() ? hex(s[i + 2]) : -1;
           if (h < 0 || l < 0) bad("STRING argument has an invalid \\x escape");
@@ -345,7 +418,8 @@ class Unpickler {
         default:
           if (c >= '0' && c <= '7') {
             int v = c - '0';
-            for (int k = 0; k < 2 && i + 1 < s.size() && s[i + 1] >= '0' && s[i + 1] <= '7'; ++k) v = v * 8 + (s[++i] - '0');
+            for (int k = 0; k < 2 && i + 1 < s.size() && s[i + 1] >= '0' && s[i + 1] <= '7'; ++k)
+              v = v * 8 + (s[++i] - '0');
             out.push_back(static_cast<std::uint8_t>(v & 0xFF));
           } else {  // unknown escapes stay as written
             out.push_back('\\');
@@ -381,7 +455,10 @@ class Unpickler {
       std::uint32_t cp = 0;
       for (std::size_t k = 0; k < digits; ++k) {
         const char c = s[i + k];
-        int h = (c >= '0' && c <= '9') ? c - '0' : (c >= 'a' && c <= 'f') ? c - 'a' + 10 : (c >= 'A' && c <= 'F') ? c - 'A' + 10 : -1;
+        int h = (c >= '0' && c <= '9')   ? c - '0'
+                : (c >= 'a' && c <= 'f') ? c - 'a' + 10
+                : (c >= 'A' && c <= 'F') ? c - 'A' + 10
+                                         : -1;
         if (h < 0) bad("UNICODE argument has an invalid \\u escape");
         cp = (cp << 4) | static_cast<std::uint32_t>(h);
       }
@@ -446,37 +523,57 @@ class Unpickler {
         marks_.push_back(stack_.size());
         return;
       case '0':  // POP: an empty frame pops its MARK, as CPython does
-        if (stack_.size() <= frame_base() && !marks_.empty()) pop_mark();
-        else pop();
+        if (stack_.size() <= frame_base() && !marks_.empty())
+          pop_mark();
+        else
+          pop();
         return;
-      case '1': pop_mark(); return;  // POP_MARK
-      case '2': {                    // DUP
+      case '1':
+        pop_mark();
+        return;    // POP_MARK
+      case '2': {  // DUP
         NodePtr n = top();
         n->frozen = true;
         push(n);
         return;
       }
       // --- constants and numbers ---
-      case 'N': push(none()); return;
-      case 0x88: push(make_bool(true)); return;
-      case 0x89: push(make_bool(false)); return;
+      case 'N':
+        push(none());
+        return;
+      case 0x88:
+        push(make_bool(true));
+        return;
+      case 0x89:
+        push(make_bool(false));
+        return;
       case 'I': {
         const auto s = line();
-        if (s == "00" || s == "01") push(make_bool(s == "01"));
-        else push(make_int(parse_int(s, "INT argument")));
+        if (s == "00" || s == "01")
+          push(make_bool(s == "01"));
+        else
+          push(make_int(parse_int(s, "INT argument")));
         return;
       }
-      case 'J': push(make_int(static_cast<std::int32_t>(static_cast<std::uint32_t>(le(4))))); return;
-      case 'K': push(make_int(static_cast<std::int64_t>(le(1)))); return;
-      case 'M': push(make_int(static_cast<std::int64_t>(le(2)))); return;
+      case 'J':
+        push(make_int(static_cast<std::int32_t>(static_cast<std::uint32_t>(le(4)))));
+        return;
+      case 'K':
+        push(make_int(static_cast<std::int64_t>(le(1))));
+        return;
+      case 'M':
+        push(make_int(static_cast<std::int64_t>(le(2))));
+        return;
       case 'L': {
         auto s = line();
         if (!s.empty() && s.back() == 'L') s.remove_suffix(1);
         push(make_int(parse_int(s, "LONG argument")));
         return;
       }
-      case 0x8a: push(long_node(take(le(1)))); return;  // LONG1
-      case 0x8b: {                                      // LONG4
+      case 0x8a:
+        push(long_node(take(le(1))));
+        return;     // LONG1
+      case 0x8b: {  // LONG4
         const auto n = static_cast<std::int32_t>(static_cast<std::uint32_t>(le(4)));
         if (n < 0) bad("LONG4 with a negative length");
         push(long_node(take(static_cast<std::uint64_t>(n))));
@@ -517,26 +614,50 @@ class Unpickler {
         push(make_raw(Node::Kind::kPy2Str, take(static_cast<std::uint64_t>(len))));
         return;
       }
-      case 'U': push(make_raw(Node::Kind::kPy2Str, take(le(1)))); return;  // SHORT_BINSTRING
-      case 'B': push(make_raw(Node::Kind::kBytes, take(le(4)))); return;   // BINBYTES
-      case 'C': push(make_raw(Node::Kind::kBytes, take(le(1)))); return;   // SHORT_BINBYTES
-      case 0x8e: push(make_raw(Node::Kind::kBytes, take(le(8)))); return;  // BINBYTES8
-      case 0x96: push(make_raw(Node::Kind::kBytes, take(le(8)))); return;  // BYTEARRAY8 (read as bytes)
-      case 0x98: top(); return;  // READONLY_BUFFER: in-band buffers are plain bytes here
-      case 'V': {                // UNICODE
+      case 'U':
+        push(make_raw(Node::Kind::kPy2Str, take(le(1))));
+        return;  // SHORT_BINSTRING
+      case 'B':
+        push(make_raw(Node::Kind::kBytes, take(le(4))));
+        return;  // BINBYTES
+      case 'C':
+        push(make_raw(Node::Kind::kBytes, take(le(1))));
+        return;  // SHORT_BINBYTES
+      case 0x8e:
+        push(make_raw(Node::Kind::kBytes, take(le(8))));
+        return;  // BINBYTES8
+      case 0x96:
+        push(make_raw(Node::Kind::kBytes, take(le(8))));
+        return;  // BYTEARRAY8 (read as bytes)
+      case 0x98:
+        top();
+        return;    // READONLY_BUFFER: in-band buffers are plain bytes here
+      case 'V': {  // UNICODE
         const auto s = line();
         std::string text = raw_unicode_escape(s);
         charge(text.size());
         push(make_str(std::move(text)));
         return;
       }
-      case 'X': push(utf8_node(take(le(4)))); return;     // BINUNICODE
-      case 0x8c: push(utf8_node(take(le(1)))); return;    // SHORT_BINUNICODE
-      case 0x8d: push(utf8_node(take(le(8)))); return;    // BINUNICODE8
+      case 'X':
+        push(utf8_node(take(le(4))));
+        return;  // BINUNICODE
+      case 0x8c:
+        push(utf8_node(take(le(1))));
+        return;  // SHORT_BINUNICODE
+      case 0x8d:
+        push(utf8_node(take(le(8))));
+        return;  // BINUNICODE8
       // --- containers ---
-      case ']': push(make(Node::Kind::kList)); return;
-      case ')': push(make(Node::Kind::kTuple)); return;
-      case '}': push(make(Node::Kind::kDict)); return;
+      case ']':
+        push(make(Node::Kind::kList));
+        return;
+      case ')':
+        push(make(Node::Kind::kTuple));
+        return;
+      case '}':
+        push(make(Node::Kind::kDict));
+        return;
       case 'l': {  // LIST from MARK
         auto items = pop_mark();
         auto l = make(Node::Kind::kList);
@@ -544,7 +665,9 @@ class Unpickler {
         push(l);
         return;
       }
-      case 't': push(make_tuple(pop_mark())); return;
+      case 't':
+        push(make_tuple(pop_mark()));
+        return;
       case 0x85: {
         auto a = pop();
         push(make_tuple({a}));
@@ -590,13 +713,27 @@ class Unpickler {
         return;
       }
       // --- memo ---
-      case 'p': memo_put(parse_index(line())); return;
-      case 'q': memo_put(le(1)); return;
-      case 'r': memo_put(le(4)); return;
-      case 0x94: memo_put(memo_.size()); return;  // MEMOIZE
-      case 'g': memo_get(parse_index(line())); return;
-      case 'h': memo_get(le(1)); return;
-      case 'j': memo_get(le(4)); return;
+      case 'p':
+        memo_put(parse_index(line()));
+        return;
+      case 'q':
+        memo_put(le(1));
+        return;
+      case 'r':
+        memo_put(le(4));
+        return;
+      case 0x94:
+        memo_put(memo_.size());
+        return;  // MEMOIZE
+      case 'g':
+        memo_get(parse_index(line()));
+        return;
+      case 'h':
+        memo_get(le(1));
+        return;
+      case 'j':
+        memo_get(le(4));
+        return;
       // --- globals and calls ---
       case 'c': {  // GLOBAL "module\nname\n"
         const std::string module(line());
@@ -632,18 +769,25 @@ class Unpickler {
                       ", which vprbench refuses to load (only numpy arrays, dtypes and plain containers are allowed)");
         bad("INST opcode (class instantiation) is not supported");
       }
-      case 'o': bad("OBJ opcode (class instantiation) is not supported");
-      case 0x81: bad("NEWOBJ opcode (class instantiation) is not supported");
-      case 0x92: bad("NEWOBJ_EX opcode (class instantiation) is not supported");
+      case 'o':
+        bad("OBJ opcode (class instantiation) is not supported");
+      case 0x81:
+        bad("NEWOBJ opcode (class instantiation) is not supported");
+      case 0x92:
+        bad("NEWOBJ_EX opcode (class instantiation) is not supported");
       case 'P':
-      case 'Q': bad("persistent IDs are not supported");
+      case 'Q':
+        bad("persistent IDs are not supported");
       case 0x82:
       case 0x83:
-      case 0x84: bad("extension-registry opcodes (EXT1/2/4) are not supported");
-      case 0x97: bad("out-of-band buffers (NEXT_BUFFER) are not supported");
+      case 0x84:
+        bad("extension-registry opcodes (EXT1/2/4) are not supported");
+      case 0x97:
+        bad("out-of-band buffers (NEXT_BUFFER) are not supported");
       case 0x8f:
       case 0x90:
-      case 0x91: bad("sets are not supported (numpy does not write them)");
+      case 0x91:
+        bad("sets are not supported (numpy does not write them)");
       default: {
         static const char* kHex = "0123456789abcdef";
         bad(std::string("unknown pickle opcode 0x") + kHex[op >> 4] + kHex[op & 15]);
@@ -672,7 +816,8 @@ class Unpickler {
     if (n->kind != Node::Kind::kTuple) bad("array shape is a " + std::string(kind_name(n->kind)) + ", not a tuple");
     std::vector<std::size_t> shape;
     for (const auto& d : n->items) {
-      if (d->kind != Node::Kind::kInt || d->integer < 0) bad("array shape holds something other than a non-negative int");
+      if (d->kind != Node::Kind::kInt || d->integer < 0)
+        bad("array shape holds something other than a non-negative int");
       shape.push_back(static_cast<std::size_t>(d->integer));
     }
     if (shape.size() > 32) bad("array has more than 32 dimensions");
@@ -715,13 +860,15 @@ class Unpickler {
     bad(std::string(what) + " is a " + kind_name(n->kind) + ", not a string");
   }
   NpyArray array_of_dtype(const NodePtr& dtype) {
-    if (dtype->kind != Node::Kind::kDtype) bad("array dtype is a " + std::string(kind_name(dtype->kind)) + ", not a numpy.dtype");
+    if (dtype->kind != Node::Kind::kDtype)
+      bad("array dtype is a " + std::string(kind_name(dtype->kind)) + ", not a numpy.dtype");
     const std::string& type = dtype->text;
     char endian = dtype->endian;
     if (!type.empty() && (type[0] == '<' || type[0] == '>' || type[0] == '|' || type[0] == '=')) {
       return npy_array_of_dtype(type, name_);  // a full descr given as the type string
     }
-    if (!type.empty() && (type[0] == 'O' || type[0] == 'b' || type[0] == 'S' || type == "i1" || type == "u1")) endian = '|';
+    if (!type.empty() && (type[0] == 'O' || type[0] == 'b' || type[0] == 'S' || type == "i1" || type == "u1"))
+      endian = '|';
     return npy_array_of_dtype(std::string(1, endian) + type, name_);
   }
   static void require_args(bool ok, const char* call, const char* expected, Unpickler& self) {
@@ -729,8 +876,10 @@ class Unpickler {
   }
 
   NodePtr call(const NodePtr& func, const NodePtr& args) {
-    if (func->kind != Node::Kind::kGlobal) bad("REDUCE on a " + std::string(kind_name(func->kind)) + ", which is not callable");
-    if (args->kind != Node::Kind::kTuple) bad("REDUCE arguments are a " + std::string(kind_name(args->kind)) + ", not a tuple");
+    if (func->kind != Node::Kind::kGlobal)
+      bad("REDUCE on a " + std::string(kind_name(func->kind)) + ", which is not callable");
+    if (args->kind != Node::Kind::kTuple)
+      bad("REDUCE arguments are a " + std::string(kind_name(args->kind)) + ", not a tuple");
     const auto& a = args->items;
     switch (func->global) {
       case Global::kReconstruct: {
@@ -760,7 +909,8 @@ class Unpickler {
           return a[1];
         }
         std::vector<std::uint8_t> raw = a.size() == 2 ? bytes_of(a[1], "scalar data") : std::vector<std::uint8_t>();
-        if (raw.size() != arr.item_size) bad("scalar data has " + std::to_string(raw.size()) + " bytes, dtype needs " + std::to_string(arr.item_size));
+        if (raw.size() != arr.item_size)
+          bad("scalar data has " + std::to_string(raw.size()) + " bytes, dtype needs " + std::to_string(arr.item_size));
         set_npy_payload(arr, {}, false, std::move(raw), name_);
         return array_node(std::move(arr));
       }
@@ -774,7 +924,8 @@ class Unpickler {
         if (order != "C" && order != "F") bad("_frombuffer order '" + printable_text(order) + "' is not C or F");
         auto raw = bytes_of(a[0], "_frombuffer buffer");
         const std::size_t needed = element_count(shape) * arr.item_size;
-        if (raw.size() != needed) bad("array data has " + std::to_string(raw.size()) + " bytes, shape needs " + std::to_string(needed));
+        if (raw.size() != needed)
+          bad("array data has " + std::to_string(raw.size()) + " bytes, shape needs " + std::to_string(needed));
         set_npy_payload(arr, shape, order == "F", std::move(raw), name_);
         return array_node(std::move(arr));
       }
@@ -785,19 +936,23 @@ class Unpickler {
         if (encoding != "latin1" && encoding != "latin-1")
           bad("_codecs.encode with encoding '" + printable_text(encoding) + "' (only latin1 is supported)");
         auto n = make(Node::Kind::kBytes);
-        if (a[0]->kind == Node::Kind::kStr) n->raw = latin1(a[0]->text, "encoded text");
-        else n->raw = bytes_of(a[0], "encoded text");
+        if (a[0]->kind == Node::Kind::kStr)
+          n->raw = latin1(a[0]->text, "encoded text");
+        else
+          n->raw = bytes_of(a[0], "encoded text");
         return n;
       }
       case Global::kBytes: {
         // How Python 3 pickles b'' for protocols < 3: bytes().
-        require_args(a.empty() || (a.size() == 1 && (a[0]->kind == Node::Kind::kBytes || a[0]->kind == Node::Kind::kPy2Str)),
-                     "bytes", "nothing, or bytes", *this);
+        require_args(
+            a.empty() || (a.size() == 1 && (a[0]->kind == Node::Kind::kBytes || a[0]->kind == Node::Kind::kPy2Str)),
+            "bytes", "nothing, or bytes", *this);
         auto n = make(Node::Kind::kBytes);
         if (!a.empty()) n->raw = bytes_of(a[0], "bytes argument");
         return n;
       }
-      case Global::kNdarray: bad("numpy.ndarray called directly (numpy pickles use _reconstruct)");
+      case Global::kNdarray:
+        bad("numpy.ndarray called directly (numpy pickles use _reconstruct)");
     }
     bad("unknown callable");
   }
@@ -810,8 +965,10 @@ class Unpickler {
   }
 
   void build(NodePtr& target, const NodePtr& state) {
-    if (target->frozen) bad("BUILD on a " + std::string(kind_name(target->kind)) + " it has already referred to, which vprbench refuses");
-    if (state->kind != Node::Kind::kTuple) bad("BUILD state is a " + std::string(kind_name(state->kind)) + ", not a tuple");
+    if (target->frozen)
+      bad("BUILD on a " + std::string(kind_name(target->kind)) + " it has already referred to, which vprbench refuses");
+    if (state->kind != Node::Kind::kTuple)
+      bad("BUILD state is a " + std::string(kind_name(state->kind)) + ", not a tuple");
     const auto& s = state->items;
     if (target->kind == Node::Kind::kDtype) {
       // (version, endian, subarray, names, fields, elsize, alignment, flags[, metadata])
@@ -828,10 +985,12 @@ class Unpickler {
       target->built = true;
       return;
     }
-    if (target->kind != Node::Kind::kArray) bad("BUILD on a " + std::string(kind_name(target->kind)) + " is not supported");
+    if (target->kind != Node::Kind::kArray)
+      bad("BUILD on a " + std::string(kind_name(target->kind)) + " is not supported");
     if (target->built) bad("BUILD applied twice to a numpy.ndarray");
     // ndarray.__setstate__((version, shape, dtype, is_fortran, data)); version-less 4-tuples are older numpy.
-    if (s.size() != 5 && s.size() != 4) bad("numpy.ndarray state has " + std::to_string(s.size()) + " items, not 4 or 5");
+    if (s.size() != 5 && s.size() != 4)
+      bad("numpy.ndarray state has " + std::to_string(s.size()) + " items, not 4 or 5");
     const std::size_t o = s.size() == 5 ? 1 : 0;
     const auto shape = shape_of(s[o]);
     NpyArray arr = array_of_dtype(s[o + 1]);
@@ -843,15 +1002,18 @@ class Unpickler {
     const NodePtr& data = s[o + 3];
     if (arr.kind == NpyArray::Kind::kObject) {
       // Object elements come as a list in C order, whatever the memory layout.
-      if (data->kind != Node::Kind::kList) bad("object array data is a " + std::string(kind_name(data->kind)) + ", not a list");
+      if (data->kind != Node::Kind::kList)
+        bad("object array data is a " + std::string(kind_name(data->kind)) + ", not a list");
       if (data->items.size() != count)
-        bad("object array data has " + std::to_string(data->items.size()) + " items, shape needs " + std::to_string(count));
+        bad("object array data has " + std::to_string(data->items.size()) + " items, shape needs " +
+            std::to_string(count));
       arr.shape = shape;
       for (const auto& item : data->items) add_child(*target, item);
     } else {
       auto raw = bytes_of(data, "array data");
       const std::size_t needed = count * arr.item_size;
-      if (raw.size() != needed) bad("array data has " + std::to_string(raw.size()) + " bytes, shape needs " + std::to_string(needed));
+      if (raw.size() != needed)
+        bad("array data has " + std::to_string(raw.size()) + " bytes, shape needs " + std::to_string(needed));
       set_npy_payload(arr, shape, fortran, std::move(raw), name_);
     }
     *target->array = std::move(arr);
@@ -859,12 +1021,13 @@ class Unpickler {
   }
 
   // ---- conversion to the public PyValue (shared objects stay shared, so a DAG stays linear) ----
-  std::shared_ptr<PyValue> convert(const NodePtr& n,
-                                   std::unordered_map<const Node*, std::shared_ptr<PyValue>>& done) {
+  std::shared_ptr<PyValue> convert(const NodePtr& n, std::unordered_map<const Node*, std::shared_ptr<PyValue>>& done) {
     if (const auto it = done.find(n.get()); it != done.end()) return it->second;
     auto v = std::make_shared<PyValue>();
     switch (n->kind) {
-      case Node::Kind::kNone: v->type = PyValue::Type::kNone; break;
+      case Node::Kind::kNone:
+        v->type = PyValue::Type::kNone;
+        break;
       case Node::Kind::kBool:
         v->type = PyValue::Type::kBool;
         v->boolean = n->boolean;
@@ -893,7 +1056,7 @@ class Unpickler {
       case Node::Kind::kList:
       case Node::Kind::kTuple:
       case Node::Kind::kDict:
-        v->type = n->kind == Node::Kind::kList ? PyValue::Type::kList
+        v->type = n->kind == Node::Kind::kList    ? PyValue::Type::kList
                   : n->kind == Node::Kind::kTuple ? PyValue::Type::kTuple
                                                   : PyValue::Type::kDict;
         v->items.reserve(n->items.size());
@@ -939,13 +1102,17 @@ std::shared_ptr<PyValue> unpickle(std::span<const std::uint8_t> bytes, const std
 
 double PyValue::to_double() const {
   switch (type) {
-    case Type::kInt: return static_cast<double>(integer);
-    case Type::kBool: return boolean ? 1.0 : 0.0;
-    case Type::kFloat: return number;
+    case Type::kInt:
+      return static_cast<double>(integer);
+    case Type::kBool:
+      return boolean ? 1.0 : 0.0;
+    case Type::kFloat:
+      return number;
     case Type::kArray:
       if (array && array->shape.empty() && array->is_numeric() && array->size() == 1) return array->as_double(0);
       break;
-    default: break;
+    default:
+      break;
   }
   throw Error("value is not a number");
 }

@@ -16,9 +16,9 @@ struct PyValue {
   enum class Type { kNone, kBool, kInt, kFloat, kString, kBytes, kList, kTuple, kDict, kArray };
   Type type = Type::kNone;
   bool boolean = false;
-  std::int64_t integer = 0;  // kInt (values beyond int64 are refused)
-  double number = 0.0;       // kFloat
-  std::string text;          // kString (UTF-8) or kBytes
+  std::int64_t integer = 0;                     // kInt (values beyond int64 are refused)
+  double number = 0.0;                          // kFloat
+  std::string text;                             // kString (UTF-8) or kBytes
   std::vector<std::shared_ptr<PyValue>> items;  // kList, kTuple; kDict as key, value, key, value, ...
   std::shared_ptr<NpyArray> array;              // kArray (numpy.ndarray, or a numpy scalar as a 0-d array)
 

@@ -69,16 +69,23 @@ const Hostile kHostile[] = {
     {"protocol 4 builtins.eval via STACK_GLOBAL", "builtins.eval",
      [](const std::string& cmd, const std::string&) {
        const std::string code = "__import__('os').system('" + cmd + "')";
-       return "\x80\x04\x8c\x08" "builtins\x8c\x04" "eval\x93\x8c"s + static_cast<char>(code.size()) +
-              code + "\x85R.";
+       return "\x80\x04\x8c\x08"
+              "builtins\x8c\x04"
+              "eval\x93\x8c"s +
+              static_cast<char>(code.size()) + code + "\x85R.";
      }},
     {"protocol 2 subprocess.Popen", "subprocess.Popen",
      [](const std::string&, const std::string& marker) {
-       return "\x80\x02" "csubprocess\nPopen\n((S'touch'\nS'" + marker + "'\nltR.";
+       return "\x80\x02"
+              "csubprocess\nPopen\n((S'touch'\nS'" +
+              marker + "'\nltR.";
      }},
     {"os.system after a valid numpy prefix", "os.system",
      [](const std::string& cmd, const std::string&) {
-       return "\x80\x02" "cnumpy.core.multiarray\n_reconstruct\nq\x01" "cos\nsystem\n(S'" + cmd + "'\ntR.";
+       return "\x80\x02"
+              "cnumpy.core.multiarray\n_reconstruct\nq\x01"
+              "cos\nsystem\n(S'" +
+              cmd + "'\ntR.";
      }},
 };
 
@@ -127,7 +134,9 @@ TEST(PickleRefusal, OtherGlobalsAndObjectOpcodes) {
   EXPECT_NE(error_of("\x80\x04\x8f.").find("sets"), std::string::npos);
   // Allowed names used in ways numpy never does.
   EXPECT_NE(error_of("cnumpy\nndarray\n(K\x01tR.").find("called directly"), std::string::npos);
-  EXPECT_NE(error_of("c_codecs\nencode\n(X\x01\x00\x00\x00" "aX\x05\x00\x00\x00rot13tR."s).find("rot13"),
+  EXPECT_NE(error_of("c_codecs\nencode\n(X\x01\x00\x00\x00"
+                     "aX\x05\x00\x00\x00rot13tR."s)
+                .find("rot13"),
             std::string::npos);
   EXPECT_NE(error_of("cnumpy\ndtype\n.").find("callable"), std::string::npos);
 }
@@ -164,13 +173,19 @@ TEST(PickleOpcodes, UnicodeAndBytes) {
   // Protocol 0 UNICODE is raw-unicode-escape: \u20ac is the euro sign, \\u stays literal.
   const auto v = load("V\\u20ac\\\\u0041\xe9\n.");
   EXPECT_EQ(v->text, std::string("\xe2\x82\xac\\\\u0041\xc3\xa9"));
-  const auto b = load("\x80\x03" "C\x03\x00\xff\n."s);
+  const auto b = load(
+      "\x80\x03"
+      "C\x03\x00\xff\n."s);
   EXPECT_EQ(b->type, PyValue::Type::kBytes);
   EXPECT_EQ(b->text, "\x00\xff\n"s);
-  const auto enc = load("\x80\x02" "c_codecs\nencode\nX\x02\x00\x00\x00\xc3\xbfX\x06\x00\x00\x00latin1\x86R."s);
+  const auto enc = load(
+      "\x80\x02"
+      "c_codecs\nencode\nX\x02\x00\x00\x00\xc3\xbfX\x06\x00\x00\x00latin1\x86R."s);
   EXPECT_EQ(enc->type, PyValue::Type::kBytes);
   EXPECT_EQ(enc->text, "\xff");
-  const auto empty = load("\x80\x02" "c__builtin__\nbytes\n)R.");
+  const auto empty = load(
+      "\x80\x02"
+      "c__builtin__\nbytes\n)R.");
   EXPECT_EQ(empty->type, PyValue::Type::kBytes);
   EXPECT_TRUE(empty->text.empty());
   EXPECT_NE(error_of("\x80\x04\x8c\x02\xc3(.").find("UTF-8"), std::string::npos);
@@ -186,8 +201,7 @@ TEST(PickleOpcodes, IntegersOfEveryWidth) {
   // 2**63 - 1 fits; 2**63 needs a ninth byte and does not.
   EXPECT_EQ(load("\x80\x02\x8a\x08\xff\xff\xff\xff\xff\xff\xff\x7f."s)->integer, INT64_MAX);
   EXPECT_EQ(load("\x80\x02\x8a\x09\x00\x00\x00\x00\x00\x00\x00\x80\xff."s)->integer, INT64_MIN);
-  EXPECT_NE(error_of("\x80\x02\x8a\x09\x00\x00\x00\x00\x00\x00\x00\x80\x00."s).find("64 bits"),
-            std::string::npos);
+  EXPECT_NE(error_of("\x80\x02\x8a\x09\x00\x00\x00\x00\x00\x00\x00\x80\x00."s).find("64 bits"), std::string::npos);
   EXPECT_EQ(load("\x80\x02\x8b\x02\x00\x00\x00\x00\x80."s)->integer, -32768);
   EXPECT_NE(error_of("L99999999999999999999999L\n.").find("int64"), std::string::npos);
   EXPECT_EQ(load("\x80\x02G\x3f\xf8\x00\x00\x00\x00\x00\x00."s)->number, 1.5);
@@ -195,7 +209,11 @@ TEST(PickleOpcodes, IntegersOfEveryWidth) {
 
 TEST(PickleOpcodes, ContainersMemoAndMarks) {
   // {'a': (1, 2), 'b': [x, x]} with x fetched twice from the memo.
-  const auto v = load("\x80\x02}q\x00(X\x01\x00\x00\x00" "aK\x01K\x02\x86X\x01\x00\x00\x00" "b]q\x01(K\x07\x85q\x02h\x02" "eu."s);
+  const auto v = load(
+      "\x80\x02}q\x00(X\x01\x00\x00\x00"
+      "aK\x01K\x02\x86X\x01\x00\x00\x00"
+      "b]q\x01(K\x07\x85q\x02h\x02"
+      "eu."s);
   ASSERT_EQ(v->type, PyValue::Type::kDict);
   ASSERT_EQ(v->items.size(), 4u);
   EXPECT_EQ(v->items[0]->text, "a");
@@ -206,7 +224,11 @@ TEST(PickleOpcodes, ContainersMemoAndMarks) {
   EXPECT_EQ(list->items[0], list->items[1]);  // shared, as in Python
   EXPECT_EQ(list->items[0]->items[0]->integer, 7);
   // POP, POP_MARK, DUP.
-  const auto p = load("K\x01K\x02" "0(K\x03K\x04" "1" "2\x86.");
+  const auto p = load(
+      "K\x01K\x02"
+      "0(K\x03K\x04"
+      "1"
+      "2\x86.");
   ASSERT_EQ(p->type, PyValue::Type::kTuple);
   EXPECT_EQ(p->items[0]->integer, 1);
   EXPECT_EQ(p->items[1]->integer, 1);
@@ -218,8 +240,11 @@ TEST(PickleOpcodes, Protocol4FramesAndMemoize) {
 }
 
 TEST(PickleOpcodes, NumpyScalarIsAZeroDimensionalArray) {
-  const std::string p = "\x80\x02" "cnumpy.core.multiarray\nscalar\ncnumpy\ndtype\nU\x02" "f8K\x00K\x01\x87R(K\x03U\x01<NNNJ\xff\xff\xff\xffJ\xff\xff\xff\xffK\x00tbU\x08"s +
-                        "\x00\x00\x00\x00\x00\x00\xf8\x3f"s + "\x86R.";
+  const std::string p =
+      "\x80\x02"
+      "cnumpy.core.multiarray\nscalar\ncnumpy\ndtype\nU\x02"
+      "f8K\x00K\x01\x87R(K\x03U\x01<NNNJ\xff\xff\xff\xffJ\xff\xff\xff\xffK\x00tbU\x08"s +
+      "\x00\x00\x00\x00\x00\x00\xf8\x3f"s + "\x86R.";
   const auto v = load(p);
   ASSERT_EQ(v->type, PyValue::Type::kArray);
   EXPECT_TRUE(v->array->shape.empty());
@@ -237,10 +262,14 @@ TEST(PickleHostile, MalformedStreams) {
       {"\xff.", "unknown pickle opcode 0xff"},
       {"h\x05.", "memo entry 5"},
       {"e.", "MARK"},
-      {"(K\x01K\x02K\x03" "d.", "odd"},
+      {"(K\x01K\x02K\x03"
+       "d.",
+       "odd"},
       {".", "empty stack"},
       {"K\x01]K\x02s.", "only dicts"},
-      {"K\x01K\x02\x86K\x03" "a.", "only lists"},
+      {"K\x01K\x02\x86K\x03"
+       "a.",
+       "only lists"},
       {"I12x\n.", "not an integer"},
       {"F1.5.5\n.", "not a number"},
       {"Vabc", "no end of line"},
@@ -254,11 +283,11 @@ TEST(PickleHostile, MalformedStreams) {
 }
 
 TEST(PickleHostile, HugeLengthsAreCheckedBeforeAllocating) {
-  for (const std::string& p : {"\x80\x04\x8e\xff\xff\xff\xff\xff\xff\xff\x7f"s,
-                               "\x80\x04\x8d\xff\xff\xff\xff\xff\xff\xff\xff"s,
-                               "\x80\x05\x96\x00\x00\x00\x00\x01\x00\x00\x00"s,
-                               std::string("X\xff\xff\xff\xff"), std::string("T\xff\xff\xff\x7f"),
-                               std::string("\x8b\xff\xff\xff\x7f"), std::string("\x80\x04\x95\xff\xff\xff\xff\xff\xff\xff\xff")}) {
+  for (const std::string& p :
+       {"\x80\x04\x8e\xff\xff\xff\xff\xff\xff\xff\x7f"s, "\x80\x04\x8d\xff\xff\xff\xff\xff\xff\xff\xff"s,
+        "\x80\x05\x96\x00\x00\x00\x00\x01\x00\x00\x00"s, std::string("X\xff\xff\xff\xff"),
+        std::string("T\xff\xff\xff\x7f"), std::string("\x8b\xff\xff\xff\x7f"),
+        std::string("\x80\x04\x95\xff\xff\xff\xff\xff\xff\xff\xff")}) {
     const std::string msg = error_of(p);
     EXPECT_NE(msg.find("truncated pickle"), std::string::npos) << msg;
   }
@@ -281,7 +310,10 @@ TEST(PickleHostile, DeepNestingIsBounded) {
 
 TEST(PickleHostile, CyclesAreRefused) {
   // l = []; l.append(l)
-  EXPECT_NE(error_of("]q\x00h\x00" "a."s).find("already referred to"), std::string::npos);
+  EXPECT_NE(error_of("]q\x00h\x00"
+                     "a."s)
+                .find("already referred to"),
+            std::string::npos);
   EXPECT_NE(error_of("]2a.").find("already referred to"), std::string::npos);
   // d = {}; d['k'] = d
   EXPECT_NE(error_of("}q\x00K\x01h\x00s."s).find("already referred to"), std::string::npos);
@@ -289,21 +321,33 @@ TEST(PickleHostile, CyclesAreRefused) {
   const std::string object_dtype =
       "cnumpy\ndtype\nU\x02O8K\x00K\x01\x87R(K\x03U\x01|NNNJ\xff\xff\xff\xffJ\xff\xff\xff\xffK?tb"s;
   const std::string through_scalar =
-      "\x80\x02" "cnumpy.core.multiarray\nscalar\n" + object_dtype + "]\x86q\x07Rh\x07" "a.";
+      "\x80\x02"
+      "cnumpy.core.multiarray\nscalar\n" +
+      object_dtype +
+      "]\x86q\x07Rh\x07"
+      "a.";
   EXPECT_NE(error_of(through_scalar).find("already referred to"), std::string::npos) << error_of(through_scalar);
 }
 
 TEST(PickleHostile, ArrayStateMismatches) {
-  const std::string reconstruct = "\x80\x02" "cnumpy.core.multiarray\n_reconstruct\ncnumpy\nndarray\nK\x00\x85U\x01" "b\x87R"s;
-  const std::string f8 = "cnumpy\ndtype\nU\x02" "f8K\x00K\x01\x87R(K\x03U\x01<NNNJ\xff\xff\xff\xffJ\xff\xff\xff\xffK\x00tb"s;
+  const std::string reconstruct =
+      "\x80\x02"
+      "cnumpy.core.multiarray\n_reconstruct\ncnumpy\nndarray\nK\x00\x85U\x01"
+      "b\x87R"s;
+  const std::string f8 =
+      "cnumpy\ndtype\nU\x02"
+      "f8K\x00K\x01\x87R(K\x03U\x01<NNNJ\xff\xff\xff\xffJ\xff\xff\xff\xffK\x00tb"s;
   // shape (2,) needs 16 bytes; 8 given.
   const std::string short_data = reconstruct + "(K\x01K\x02\x85" + f8 + "\x89U\x08" + std::string(8, 'x') + "tb.";
   EXPECT_NE(error_of(short_data).find("8 bytes, shape needs 16"), std::string::npos) << error_of(short_data);
   // An array that never gets BUILD.
   EXPECT_NE(error_of(reconstruct + ".").find("never received"), std::string::npos);
   // A structured dtype.
-  const std::string structured = "cnumpy\ndtype\nU\x02V8K\x00K\x01\x87R(K\x03U\x01|N(U\x01" "at}K\x08K\x01K\x10tb."s;
-  EXPECT_NE(error_of("\x80\x02" + structured).find("structured"), std::string::npos) << error_of("\x80\x02" + structured);
+  const std::string structured =
+      "cnumpy\ndtype\nU\x02V8K\x00K\x01\x87R(K\x03U\x01|N(U\x01"
+      "at}K\x08K\x01K\x10tb."s;
+  EXPECT_NE(error_of("\x80\x02" + structured).find("structured"), std::string::npos)
+      << error_of("\x80\x02" + structured);
 }
 
 // ---- numpy-written object arrays, every protocol ----
@@ -387,7 +431,8 @@ TEST(PickleNumpyFixtures, ObjectArraysInEveryProtocol) {
   TempDir dir;
   const fs::path script = dir.path() / "make.py";
   std::ofstream(script) << kObjectScript;
-  ASSERT_EQ(std::system((std::string(kPython) + " '" + script.string() + "' '" + dir.path().string() + "'").c_str()), 0);
+  ASSERT_EQ(std::system((std::string(kPython) + " '" + script.string() + "' '" + dir.path().string() + "'").c_str()),
+            0);
   int max_protocol = 0;
   std::ifstream(dir.path() / "max_protocol.txt") >> max_protocol;
   EXPECT_GE(max_protocol, 4);

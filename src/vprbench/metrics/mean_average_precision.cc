@@ -16,8 +16,7 @@ MetricValue compute_map(const std::vector<QueryRanking>& rankings, const GroundT
                   " ground-truth ranks but the ground truth lists " + std::to_string(gt.refs[q].size()) + " refs");
     if (ranks.empty()) continue;  // a true negative has nothing to retrieve
     double ap = 0.0;
-    for (std::size_t j = 0; j < ranks.size(); ++j)
-      ap += static_cast<double>(j + 1) / static_cast<double>(ranks[j] + 1);
+    for (std::size_t j = 0; j < ranks.size(); ++j) ap += static_cast<double>(j + 1) / static_cast<double>(ranks[j] + 1);
     sum += ap / static_cast<double>(ranks.size());
     ++queries;
   }

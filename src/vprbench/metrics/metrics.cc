@@ -46,9 +46,9 @@ MetricValue accuracy_of(const std::vector<QueryOutcome>& queries, Protocol proto
   if (queries.empty()) return MetricValue::undefined("no queries");
   const auto correct = std::count_if(queries.begin(), queries.end(), [](const auto& q) { return q.correct; });
   // vprbench: sum(m) / Q. standard: correct top-1 over the queries that can be answered correctly.
-  const auto denominator = protocol == Protocol::kVprBench
-                               ? static_cast<std::ptrdiff_t>(queries.size())
-                               : std::count_if(queries.begin(), queries.end(), [](const auto& q) { return q.has_match; });
+  const auto denominator = protocol == Protocol::kVprBench ? static_cast<std::ptrdiff_t>(queries.size())
+                                                           : std::count_if(queries.begin(), queries.end(),
+                                                                           [](const auto& q) { return q.has_match; });
   if (denominator == 0) return MetricValue::undefined("no query has a match in the map");
   return MetricValue::of(static_cast<double>(correct) / static_cast<double>(denominator));
 }
@@ -77,9 +77,11 @@ Metrics compute_metrics(const std::vector<QueryRanking>& rankings, const GroundT
   if (m.num_nan_queries > 0)
     m.notes.push_back(std::to_string(m.num_nan_queries) + " queries have NaN scores (" + std::to_string(nan_pairs) +
                       " pairs): NaN ranks below every number, a query's top-1 is its best finite score, and " +
-                      std::to_string(no_answer) + " queries without any finite score count as wrong with confidence -inf");
+                      std::to_string(no_answer) +
+                      " queries without any finite score count as wrong with confidence -inf");
   else if (no_answer > 0)
-    m.notes.push_back(std::to_string(no_answer) + " queries have no top-1 answer: counted as wrong with confidence -inf");
+    m.notes.push_back(std::to_string(no_answer) +
+                      " queries have no top-1 answer: counted as wrong with confidence -inf");
 
   m.accuracy = accuracy_of(queries, protocol);
 

@@ -27,8 +27,8 @@ struct Curve {
 
 struct MetricsOptions {
   Protocol protocol = Protocol::kStandard;
-  std::vector<int> recall_at;    // empty = the protocol's default (standard 1..20, vprbench 1..19)
-  double incoming_fps = 10.0;    // RMF: frame rate of the camera feed
+  std::vector<int> recall_at;  // empty = the protocol's default (standard 1..20, vprbench 1..19)
+  double incoming_fps = 10.0;  // RMF: frame rate of the camera feed
 };
 
 struct Metrics {
@@ -38,11 +38,11 @@ struct Metrics {
   MetricValue pcu;  // filled by compute_pcu once every technique of the run is known
   MetricValue rmf, tmf;
   Curve pr, roc;
-  std::vector<int> tp_gaps;                        // gaps (in frames) between consecutive correct queries
-  std::map<int, int> tp_gap_histogram;             // gap -> count
-  std::vector<bool> correct;                       // per query: top-1 in the ground truth
+  std::vector<int> tp_gaps;             // gaps (in frames) between consecutive correct queries
+  std::map<int, int> tp_gap_histogram;  // gap -> count
+  std::vector<bool> correct;            // per query: top-1 in the ground truth
   std::size_t num_queries = 0, num_true_negatives = 0, num_nan_queries = 0;
-  std::vector<std::string> notes;                  // what the protocol did that a reader should know
+  std::vector<std::string> notes;  // what the protocol did that a reader should know
 };
 
 // Computes every per-technique metric from per-query rankings (search/query_ranking.h).

@@ -1,6 +1,7 @@
 // scikit-learn as an independent oracle: random cases (several seeds, with ties and true negatives) are
 // written to a file, /usr/bin/python3 computes the reference figures with sklearn/numpy, and ours must
-// agree to 1e-12 (and the vprbench PR / ROC curves point by point). Skips visibly when /usr/bin/python3 with scikit-learn is not installed.
+// agree to 1e-12 (and the vprbench PR / ROC curves point by point). Skips visibly when /usr/bin/python3 with
+// scikit-learn is not installed.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -107,7 +108,8 @@ TEST(MetricsSklearn, AgreesWithScikitLearnOnRandomCases) {
       }
     }
   }
-  const std::string command = std::string(kPython) + " " + script.string() + " " + input.string() + " " + output.string();
+  const std::string command =
+      std::string(kPython) + " " + script.string() + " " + input.string() + " " + output.string();
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
 
   std::vector<Metrics> vprbench, standard;
@@ -140,12 +142,30 @@ TEST(MetricsSklearn, AgreesWithScikitLearnOnRandomCases) {
         EXPECT_NEAR(ours_curve[i], values[i], 1e-12) << "seed " << seed << " " << name << " [" << i << "]";
       ++compared;
     };
-    if (name == "vprbench_pr_recall") { expect_curve(vprbench[seed].pr.x); continue; }
-    if (name == "vprbench_pr_precision") { expect_curve(vprbench[seed].pr.y); continue; }
-    if (name == "vprbench_pr_thresholds") { expect_curve(vprbench[seed].pr.thresholds); continue; }
-    if (name == "vprbench_roc_fpr") { expect_curve(vprbench[seed].roc.x); continue; }
-    if (name == "vprbench_roc_tpr") { expect_curve(vprbench[seed].roc.y); continue; }
-    if (name == "vprbench_roc_thresholds") { expect_curve(vprbench[seed].roc.thresholds); continue; }
+    if (name == "vprbench_pr_recall") {
+      expect_curve(vprbench[seed].pr.x);
+      continue;
+    }
+    if (name == "vprbench_pr_precision") {
+      expect_curve(vprbench[seed].pr.y);
+      continue;
+    }
+    if (name == "vprbench_pr_thresholds") {
+      expect_curve(vprbench[seed].pr.thresholds);
+      continue;
+    }
+    if (name == "vprbench_roc_fpr") {
+      expect_curve(vprbench[seed].roc.x);
+      continue;
+    }
+    if (name == "vprbench_roc_tpr") {
+      expect_curve(vprbench[seed].roc.y);
+      continue;
+    }
+    if (name == "vprbench_roc_thresholds") {
+      expect_curve(vprbench[seed].roc.thresholds);
+      continue;
+    }
     double ours = 0;
     if (name == "numpy_sum") {
       std::vector<double> scores;
@@ -154,12 +174,18 @@ TEST(MetricsSklearn, AgreesWithScikitLearnOnRandomCases) {
       ++compared;
       continue;
     }
-    if (name == "vprbench_auc_pr") ours = got(vprbench[seed].auc_pr);
-    else if (name == "vprbench_ep") ours = got(vprbench[seed].extended_precision);
-    else if (name == "vprbench_auc_roc") ours = got(vprbench[seed].auc_roc);
-    else if (name == "standard_auc_pr") ours = got(standard[seed].auc_pr);
-    else if (name == "standard_auc_roc") ours = got(standard[seed].auc_roc), ++roc_standard;
-    else ADD_FAILURE() << "unknown figure " << name;
+    if (name == "vprbench_auc_pr")
+      ours = got(vprbench[seed].auc_pr);
+    else if (name == "vprbench_ep")
+      ours = got(vprbench[seed].extended_precision);
+    else if (name == "vprbench_auc_roc")
+      ours = got(vprbench[seed].auc_roc);
+    else if (name == "standard_auc_pr")
+      ours = got(standard[seed].auc_pr);
+    else if (name == "standard_auc_roc")
+      ours = got(standard[seed].auc_roc), ++roc_standard;
+    else
+      ADD_FAILURE() << "unknown figure " << name;
     EXPECT_NEAR(ours, expected, 1e-12) << "seed " << seed << " " << name;
     ++compared;
   }

@@ -63,8 +63,8 @@ void expect_undefined(const MetricValue& m, const std::string& reason_part) {
 
 // Case A: five queries with a tie at 0.8 between a wrong and a correct query; no true negatives.
 //   thresholds 0.9 (TP 1, FP 0), 0.8 (2, 1), 0.5 (3, 1), 0.3 (3, 2); sum(m) = 3.
-const Case kCaseA({{0.9, Kind::kCorrect}, {0.8, Kind::kWrong}, {0.8, Kind::kCorrect}, {0.5, Kind::kCorrect},
-                   {0.3, Kind::kWrong}});
+const Case kCaseA(
+    {{0.9, Kind::kCorrect}, {0.8, Kind::kWrong}, {0.8, Kind::kCorrect}, {0.5, Kind::kCorrect}, {0.3, Kind::kWrong}});
 
 TEST(MetricsVprBench, TiesGroupedPrCurveAndArea) {
   const Metrics m = kCaseA.run(Protocol::kVprBench);
@@ -98,8 +98,12 @@ TEST(MetricsVprBench, RocNegativesAreAllWrongQueries) {
 
 // Case B: true negatives present. Has-match queries: q0, q2, q3, q4 (P = 4); q3 is wrong with its ground
 // truth at rank 2; q1 and q5 are new places.
-const Case kCaseB({{0.9, Kind::kCorrect}, {0.8, Kind::kNewPlace}, {0.8, Kind::kCorrect}, {0.6, Kind::kWrong, 2},
-                   {0.5, Kind::kCorrect}, {0.2, Kind::kNewPlace}});
+const Case kCaseB({{0.9, Kind::kCorrect},
+                   {0.8, Kind::kNewPlace},
+                   {0.8, Kind::kCorrect},
+                   {0.6, Kind::kWrong, 2},
+                   {0.5, Kind::kCorrect},
+                   {0.2, Kind::kNewPlace}});
 
 TEST(MetricsStandard, RecallOverQueriesWithAMatch) {
   const Metrics m = kCaseB.run(Protocol::kStandard);
@@ -148,7 +152,7 @@ TEST(MetricsRecallAtN, DenominatorsAndMapSizeLimit) {
   expect_undefined(standard.recall_at_n.at(5), "more than the 4 references");
 
   const Metrics vprbench = kCaseB.run(Protocol::kVprBench, {}, {1, 3});
-  EXPECT_NEAR(value(vprbench.recall_at_n.at(1)), 0.5, kEps);       // 3 of all 6 queries
+  EXPECT_NEAR(value(vprbench.recall_at_n.at(1)), 0.5, kEps);  // 3 of all 6 queries
   EXPECT_NEAR(value(vprbench.recall_at_n.at(3)), 4.0 / 6, kEps);
 }
 
@@ -164,9 +168,7 @@ TEST(MetricsRecallAtN, DefaultListsPerProtocol) {
   EXPECT_EQ(vprbench.recall_at_n.rbegin()->first, 19);
 }
 
-TEST(MetricsRecallAtN, RejectsNonPositiveN) {
-  EXPECT_THROW(kCaseA.run(Protocol::kStandard, {}, {0}), Error);
-}
+TEST(MetricsRecallAtN, RejectsNonPositiveN) { EXPECT_THROW(kCaseA.run(Protocol::kStandard, {}, {0}), Error); }
 
 TEST(MetricsMap, MeanOverQueriesWithAMatch) {
   // Case B: AP = 1 / (rank + 1) with one ground-truth ref: 1, 1, 1/3, 1 for q0, q2, q3, q4.

@@ -12,8 +12,8 @@ namespace {
 
 PrSummary all_undefined(const std::string& why) {
   PrSummary s;
-  for (MetricValue* m : {&s.auc, &s.recall_at_100_precision, &s.recall_at_reduced_precision,
-                         &s.extended_precision, &s.f1_max})
+  for (MetricValue* m :
+       {&s.auc, &s.recall_at_100_precision, &s.recall_at_reduced_precision, &s.extended_precision, &s.f1_max})
     *m = MetricValue::undefined(why);
   return s;
 }
@@ -24,8 +24,8 @@ double f1(double precision, double recall) {
 
 // Metrics shared by both protocols once the curve's real points (one per threshold) are known.
 // `p0` is the precision at the highest threshold.
-void read_off_curve(PrSummary& s, const std::vector<double>& recall, const std::vector<double>& precision,
-                    double p0, double reduced_precision) {
+void read_off_curve(PrSummary& s, const std::vector<double>& recall, const std::vector<double>& precision, double p0,
+                    double reduced_precision) {
   double r100 = 0.0, r_reduced = 0.0, best_f1 = 0.0;
   for (std::size_t i = 0; i < recall.size(); ++i) {
     if (precision[i] == 1.0) r100 = std::max(r100, recall[i]);

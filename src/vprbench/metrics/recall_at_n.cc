@@ -14,8 +14,7 @@ std::vector<int> default_recall_at(Protocol protocol) {
 }
 
 std::map<int, MetricValue> compute_recall_at_n(const std::vector<QueryRanking>& rankings, const GroundTruth& gt,
-                                               std::size_t num_refs, const std::vector<int>& ns,
-                                               Protocol protocol) {
+                                               std::size_t num_refs, const std::vector<int>& ns, Protocol protocol) {
   for (const int n : ns)
     if (n < 1) throw Error("--recall-at: N must be at least 1 (got " + std::to_string(n) + ")");
   // vprbench divides by every query, true negatives included (they can never be hits); standard by the

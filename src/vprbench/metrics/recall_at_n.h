@@ -15,7 +15,6 @@ std::vector<int> default_recall_at(Protocol protocol);
 
 // Throws vprbench::Error when an N is below 1. N > num_refs is undefined (the original crashes).
 std::map<int, MetricValue> compute_recall_at_n(const std::vector<QueryRanking>& rankings, const GroundTruth& gt,
-                                               std::size_t num_refs, const std::vector<int>& ns,
-                                               Protocol protocol);
+                                               std::size_t num_refs, const std::vector<int>& ns, Protocol protocol);
 
 }  // namespace vprbench::metrics_detail

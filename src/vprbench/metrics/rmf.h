@@ -4,8 +4,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "vprbench/metrics/metrics.h"
 #include "vprbench/core/timing.h"
+#include "vprbench/metrics/metrics.h"
 
 namespace vprbench::metrics_detail {
 

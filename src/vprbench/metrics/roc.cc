@@ -17,8 +17,7 @@ void drop_intermediate(ThresholdSweep& sweep) {
   if (sweep.size() <= 2) return;
   ThresholdSweep kept;
   for (std::size_t i = 0; i < sweep.size(); ++i) {
-    const bool corner = i == 0 || i + 1 == sweep.size() ||
-                        sweep.fp[i + 1] + sweep.fp[i - 1] != 2 * sweep.fp[i] ||
+    const bool corner = i == 0 || i + 1 == sweep.size() || sweep.fp[i + 1] + sweep.fp[i - 1] != 2 * sweep.fp[i] ||
                         sweep.tp[i + 1] + sweep.tp[i - 1] != 2 * sweep.tp[i];
     if (!corner) continue;
     kept.thresholds.push_back(sweep.thresholds[i]);
@@ -54,14 +53,15 @@ RocSummary vprbench_roc(std::span<const QueryOutcome> queries) {
   if (positives == queries.size()) {
     RocSummary s;
     s.auc = MetricValue::of(-1.0);
-    s.note = "auc_roc = -1: every top-1 is correct, so there is no negative; the original code returns -1 "
-             "for this case (the standard protocol reports it as undefined)";
+    s.note =
+        "auc_roc = -1: every top-1 is correct, so there is no negative; the original code returns -1 "
+        "for this case (the standard protocol reports it as undefined)";
     return s;
   }
   if (positives == 0) {
     RocSummary s;
-    s.auc = MetricValue::undefined(
-        "no query's top-1 is correct: one class only (the original crashes in roc_auc_score)");
+    s.auc =
+        MetricValue::undefined("no query's top-1 is correct: one class only (the original crashes in roc_auc_score)");
     return s;
   }
   ThresholdSweep sweep = sweep_thresholds(queries, sides);

@@ -15,7 +15,10 @@ ThresholdSweep sweep_thresholds(std::span<const QueryOutcome> queries, std::span
   ThresholdSweep sweep;
   std::size_t tp = 0, fp = 0;
   for (std::size_t k = 0; k < order.size(); ++k) {
-    if (sides[order[k]] == Side::kPositive) ++tp; else ++fp;
+    if (sides[order[k]] == Side::kPositive)
+      ++tp;
+    else
+      ++fp;
     const double confidence = queries[order[k]].confidence;
     const bool last_of_tie = k + 1 == order.size() || queries[order[k + 1]].confidence != confidence;
     if (!last_of_tie) continue;

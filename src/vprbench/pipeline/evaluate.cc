@@ -60,8 +60,8 @@ EvaluateSummary evaluate(const EvaluateOptions& options) {
   for (auto& dataset : prepared.datasets) {
     for (auto& technique : prepared.techniques) {
       const auto start = std::chrono::steady_clock::now();
-      pipeline::EvaluatedRun run =
-          pipeline::evaluate_one(dataset.dataset, *technique.technique, technique.spec_as_given, context, options.metrics);
+      pipeline::EvaluatedRun run = pipeline::evaluate_one(dataset.dataset, *technique.technique,
+                                                          technique.spec_as_given, context, options.metrics);
       results::RunRecord& record = run.record;
       record.dataset.name = dataset.name;
       record.technique.name = technique.name;

@@ -10,7 +10,8 @@ void EvaluateOptions::check() const {
   if (out.empty()) throw Error("eval: give an output folder with --out");
   for (int n : metrics.recall_at)
     if (n < 1) throw Error("eval: --recall-at values must be positive integers, got " + std::to_string(n));
-  if (threads < 0) throw Error("eval: --threads must be 0 (all cores) or a positive number, got " + std::to_string(threads));
+  if (threads < 0)
+    throw Error("eval: --threads must be 0 (all cores) or a positive number, got " + std::to_string(threads));
 }
 
 }  // namespace vprbench

@@ -72,7 +72,8 @@ TEST(PlaceMatching, ReproducesVprBenchCorridorMetricsExactly) {
     EXPECT_NEAR(m["auc_roc"].get<double>(), std::stod(row.at("auc_roc")), tol);
     EXPECT_NEAR(m["accuracy"].get<double>(), std::stod(row.at("accuracy_top1")), tol);
     for (const char* n : {"1", "5", "10", "19"})
-      EXPECT_NEAR(m["recall_at_n"][n].get<double>(), std::stod(row.at(std::string("recall_at_") + n)), tol) << "N=" << n;
+      EXPECT_NEAR(m["recall_at_n"][n].get<double>(), std::stod(row.at(std::string("recall_at_") + n)), tol)
+          << "N=" << n;
     EXPECT_NEAR(m["extended_precision"].get<double>(), std::stod(row.at("extended_precision")), tol);
     EXPECT_NEAR(run["timing"]["encode_s_per_image"].get<double>(), std::stod(row.at("enc_time_s")), tol);
     EXPECT_NEAR(run["timing"]["match_s_per_pair"].get<double>(), std::stod(row.at("match_time_s")), tol);
@@ -94,7 +95,8 @@ TEST(PlaceMatching, SimilarityMatrixAndVprBenchFileAgree) {
   testing::TempDir out;
   EvaluateOptions options;
   options.datasets = {corridor};
-  options.techniques = {"precomputed:" + hog.string(), "precomputed:" + (hog / "similarity.npy").string() + ",name=HOGmatrix"};
+  options.techniques = {"precomputed:" + hog.string(),
+                        "precomputed:" + (hog / "similarity.npy").string() + ",name=HOGmatrix"};
   options.out = out.path();
   options.save_scores = true;
   options.write_report = false;

@@ -52,8 +52,8 @@ cv::Mat tile_for(const std::map<int, std::filesystem::path>& images, int index, 
   }
   if (tile.empty()) {
     tile = cv::Mat(size, CV_8UC3, cv::Scalar(225, 225, 225));
-    cv::putText(tile, index < 0 ? "no match" : "missing", {6, size.height / 2}, cv::FONT_HERSHEY_SIMPLEX, kFontScale, kInk,
-                1, cv::LINE_AA);
+    cv::putText(tile, index < 0 ? "no match" : "missing", {6, size.height / 2}, cv::FONT_HERSHEY_SIMPLEX, kFontScale,
+                kInk, 1, cv::LINE_AA);
   }
   return tile;
 }
@@ -162,7 +162,8 @@ ExemplarResult write_exemplar_grid(const results::ResultsDocument& data, const s
     if (gt.empty()) {
       place(r, ncols - 1, tile_for(ref_images, -1, tile), kWhite, "new place");
     } else {
-      const int g = *std::min_element(gt.begin(), gt.end(), [q](int a, int b) { return std::abs(a - q) < std::abs(b - q); });
+      const int g =
+          *std::min_element(gt.begin(), gt.end(), [q](int a, int b) { return std::abs(a - q) < std::abs(b - q); });
       place(r, ncols - 1, tile_for(ref_images, g, tile), kWhite, "ref " + std::to_string(g));
     }
   }

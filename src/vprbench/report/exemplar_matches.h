@@ -15,7 +15,7 @@ namespace vprbench::report {
 struct ExemplarOptions {
   std::vector<int> queries;  // query indices to show; empty = `count` queries spread evenly over the dataset
   int count = 4;
-  int tile_height = 120;     // pixels of each image in the grid
+  int tile_height = 120;  // pixels of each image in the grid
 };
 
 struct ExemplarResult {

@@ -66,25 +66,29 @@ std::string info_row(const std::string& key, const std::string& value_html) {
 
 std::string provenance_html(const results::ResultsDocument& data) {
   std::string h = "<h2 id=\"provenance\">How these results were made</h2>\n<table class=\"info\">\n";
-  h += info_row("vprbench version (results)", html_escape(data.vprbench_version.empty() ? "unknown" : data.vprbench_version));
+  h += info_row("vprbench version (results)",
+                html_escape(data.vprbench_version.empty() ? "unknown" : data.vprbench_version));
   h += info_row("vprbench version (report)", html_escape(kVersion));
   h += info_row("Created (UTC)", html_escape(data.created_utc.empty() ? "unknown" : data.created_utc));
   h += info_row("Protocol", html_escape(data.protocol.empty() ? "unknown" : data.protocol));
-  h += info_row("Command", data.command.empty() ? "—" : "<span class=\"mono\">" + html_escape(data.command) + "</span>");
+  h +=
+      info_row("Command", data.command.empty() ? "—" : "<span class=\"mono\">" + html_escape(data.command) + "</span>");
   std::string machine;
   for (const auto& [key, value] : data.machine.items())
-    machine += html_escape(key) + ": " + html_escape(value.is_string() ? value.get<std::string>() : value.dump()) + "<br>";
+    machine +=
+        html_escape(key) + ": " + html_escape(value.is_string() ? value.get<std::string>() : value.dump()) + "<br>";
   h += info_row("Machine", machine.empty() ? "unknown" : machine);
   h += "</table>\n";
 
-  h += "<table class=\"info\"><caption>Datasets</caption>\n<thead><tr><th>Dataset</th><th>Path</th><th>Queries</th>"
-       "<th>References</th><th>True negatives</th><th>Ground truth</th><th>GT refs dropped</th></tr></thead>\n<tbody>\n";
+  h +=
+      "<table class=\"info\"><caption>Datasets</caption>\n<thead><tr><th>Dataset</th><th>Path</th><th>Queries</th>"
+      "<th>References</th><th>True negatives</th><th>Ground truth</th><th>GT refs dropped</th></tr></thead>\n<tbody>\n";
   for (const auto& name : data.datasets()) {
     const results::DatasetFacts& d = data.runs_of(name).front()->dataset;
     h += "<tr><th>" + html_escape(name) + "</th><td class=\"mono\">" + html_escape(d.path) + "</td><td>" +
          std::to_string(d.queries) + "</td><td>" + std::to_string(d.refs) + "</td><td>" +
-         std::to_string(d.true_negatives) + "</td><td class=\"mono\">" + html_escape(d.ground_truth_file) + "</td><td>" +
-         std::to_string(d.ground_truth_dropped_refs) + "</td></tr>\n";
+         std::to_string(d.true_negatives) + "</td><td class=\"mono\">" + html_escape(d.ground_truth_file) +
+         "</td><td>" + std::to_string(d.ground_truth_dropped_refs) + "</td></tr>\n";
   }
   h += "</tbody></table>\n";
 
@@ -98,9 +102,9 @@ std::string provenance_html(const results::ResultsDocument& data) {
     std::string notes;
     for (const auto& n : r.notes) notes += html_escape(n) + "<br>";
     h += "<tr><td>" + html_escape(r.dataset.name) + "</td><td>" + html_escape(r.technique.name) +
-         "</td><td class=\"mono\">" + html_escape(r.technique.spec) + "</td><td>" + html_escape(r.protocol) + "</td><td>" +
-         html_escape(r.timing.source.empty() ? "—" : r.timing.source) + "</td><td>" + html_escape(descriptor) +
-         "</td><td>" + notes + "</td></tr>\n";
+         "</td><td class=\"mono\">" + html_escape(r.technique.spec) + "</td><td>" + html_escape(r.protocol) +
+         "</td><td>" + html_escape(r.timing.source.empty() ? "—" : r.timing.source) + "</td><td>" +
+         html_escape(descriptor) + "</td><td>" + notes + "</td></tr>\n";
   }
   h += "</tbody></table>\n";
   return h;
@@ -110,11 +114,12 @@ std::string provenance_html(const results::ResultsDocument& data) {
 // (lines of techniques with equal timings overlap in the figure; the numbers do not).
 std::string max_speed_table_html(const results::ResultsDocument& data, const std::string& dataset,
                                  const ReportOptions& options) {
-  std::string h = "<p class=\"tabletitle\">Highest platform speed each technique keeps up with (m/s): FPS_VPR / K "
-                  "<span class=\"note\">K = " +
-                  html_escape(number_text(options.frames_per_metre)) +
-                  " frames per metre; speeds beyond the figure's range are listed too.</span></p>\n"
-                  "<table class=\"leaderboard speeds\">\n<thead><tr><th>Technique</th>";
+  std::string h =
+      "<p class=\"tabletitle\">Highest platform speed each technique keeps up with (m/s): FPS_VPR / K "
+      "<span class=\"note\">K = " +
+      html_escape(number_text(options.frames_per_metre)) +
+      " frames per metre; speeds beyond the figure's range are listed too.</span></p>\n"
+      "<table class=\"leaderboard speeds\">\n<thead><tr><th>Technique</th>";
   for (const double z : options.map_sizes) h += "<th>Z = " + html_escape(number_text(z)) + "</th>";
   h += "</tr></thead>\n<tbody>\n";
   for (const results::RunRecord* run : data.runs_of(dataset)) {
@@ -141,7 +146,8 @@ std::string max_speed_table_html(const results::ResultsDocument& data, const std
 
 void ReportOptions::check() const {
   report::plots::PlatformSpeedOptions{frames_per_metre, map_sizes, max_speed_mps}.check();
-  if (exemplar_count < 0) throw Error("report option exemplar count: must be >= 0, got " + std::to_string(exemplar_count));
+  if (exemplar_count < 0)
+    throw Error("report option exemplar count: must be >= 0, got " + std::to_string(exemplar_count));
 }
 
 ReportOutput write_report_files(const std::filesystem::path& outdir, const ReportOptions& options) {
@@ -157,7 +163,8 @@ ReportOutput write_report_files(const std::filesystem::path& outdir, const Repor
   std::string body;
   body += "<h1>VPR evaluation report</h1>\n<p class=\"meta\">" + std::to_string(datasets.size()) + " dataset(s) × " +
           std::to_string(techniques.size()) + " technique(s), protocol <b>" + html_escape(data.protocol) +
-          "</b>, created " + html_escape(data.created_utc) + " by vprbench " + html_escape(data.vprbench_version) + "</p>\n";
+          "</b>, created " + html_escape(data.created_utc) + " by vprbench " + html_escape(data.vprbench_version) +
+          "</p>\n";
   body += "<nav><a href=\"#leaderboards\">Leaderboards</a>";
   // File-name-safe stems double as anchor ids (a dataset name may hold spaces).
   UniqueFileNames used_slugs;
@@ -167,9 +174,10 @@ ReportOutput write_report_files(const std::filesystem::path& outdir, const Repor
     body += "<a href=\"#ds-" + slugs[i] + "\">Figures: " + html_escape(datasets[i]) + "</a>";
   body += "<a href=\"#provenance\">How these results were made</a></nav>\n";
 
-  body += "<h2 id=\"leaderboards\">Leaderboards</h2>\n<p>Datasets as rows, techniques as columns; the best value of "
-          "each row is <b>bold</b> (highest score; lowest time and size; ties all bold). “—” marks a value that "
-          "is undefined or was not measured; hover over it for the reason.</p>\n";
+  body +=
+      "<h2 id=\"leaderboards\">Leaderboards</h2>\n<p>Datasets as rows, techniques as columns; the best value of "
+      "each row is <b>bold</b> (highest score; lowest time and size; ties all bold). “—” marks a value that "
+      "is undefined or was not measured; hover over it for the reason.</p>\n";
   for (const auto& metric : results::leaderboard_columns())
     body += report::leaderboard_html(report::build_leaderboard(data, metric));
 
@@ -183,8 +191,8 @@ ReportOutput write_report_files(const std::filesystem::path& outdir, const Repor
       report::plots::render_figure(fig, stem);
       out.figures.push_back(stem.string() + ".png");
       out.figures.push_back(stem.string() + ".svg");
-      body += figure_html(stem.string() + ".png", fig.title, caption + " (SVG: figures/" +
-                                                                 html_escape(stem.filename().string()) + ".svg)");
+      body += figure_html(stem.string() + ".png", fig.title,
+                          caption + " (SVG: figures/" + html_escape(stem.filename().string()) + ".svg)");
     };
     const auto skipped = [&](const std::string& what, const std::string& why) {
       out.notes.push_back(dataset + ": " + what + " not drawn: " + why);
@@ -217,8 +225,7 @@ ReportOutput write_report_files(const std::filesystem::path& outdir, const Repor
     if (options.exemplars && (options.exemplar_count > 0 || !options.exemplar_queries.empty())) {
       const auto png = figures / (slug + "_exemplars.png");
       const auto ex = report::write_exemplar_grid(
-          data, dataset, outdir, png,
-          report::ExemplarOptions{options.exemplar_queries, options.exemplar_count, 120});
+          data, dataset, outdir, png, report::ExemplarOptions{options.exemplar_queries, options.exemplar_count, 120});
       if (ex.png) {
         out.figures.push_back(*ex.png);
         body += figure_html(*ex.png, dataset + ": exemplar matches",
@@ -233,10 +240,11 @@ ReportOutput write_report_files(const std::filesystem::path& outdir, const Repor
   }
   body += provenance_html(data);
 
-  const std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>vprbench "
-                           "report: " +
-                           html_escape(data.protocol) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n" +
-                           body + "</body>\n</html>\n";
+  const std::string html =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>vprbench "
+      "report: " +
+      html_escape(data.protocol) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n" + body +
+      "</body>\n</html>\n";
   write_file_atomically(out.html, html);
   return out;
 }

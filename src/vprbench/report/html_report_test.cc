@@ -37,12 +37,18 @@ std::string base64_decode(const std::string& text) {
   int buffer = 0, bits = 0;
   for (const char c : text) {
     int v;
-    if (c >= 'A' && c <= 'Z') v = c - 'A';
-    else if (c >= 'a' && c <= 'z') v = c - 'a' + 26;
-    else if (c >= '0' && c <= '9') v = c - '0' + 52;
-    else if (c == '+') v = 62;
-    else if (c == '/') v = 63;
-    else break;  // '='
+    if (c >= 'A' && c <= 'Z')
+      v = c - 'A';
+    else if (c >= 'a' && c <= 'z')
+      v = c - 'a' + 26;
+    else if (c >= '0' && c <= '9')
+      v = c - '0' + 52;
+    else if (c == '+')
+      v = 62;
+    else if (c == '/')
+      v = 63;
+    else
+      break;  // '='
     buffer = (buffer << 6) | v;
     bits += 6;
     if (bits >= 8) {
@@ -72,10 +78,8 @@ testing::TempDir* HtmlReport::dir_ = nullptr;
 const std::vector<std::string> kDatasets{"synthetic_corridor", "synthetic_tn"};
 
 TEST_F(HtmlReport, WritesEveryFigureAsValidPng) {
-  const std::map<std::string, cv::Size> expected{{"pr", {1200, 720}},
-                                                 {"recall_at_n", {1200, 720}},
-                                                 {"tp_gaps", {1200, 720}},
-                                                 {"platform_speed", {1500, 920}}};
+  const std::map<std::string, cv::Size> expected{
+      {"pr", {1200, 720}}, {"recall_at_n", {1200, 720}}, {"tp_gaps", {1200, 720}}, {"platform_speed", {1500, 920}}};
   for (const auto& ds : kDatasets) {
     for (const auto& [name, size] : expected) {
       const fs::path png = out() / "figures" / (ds + "_" + name + ".png");
@@ -176,8 +180,9 @@ TEST_F(HtmlReport, BoldCellsAreTheTrueBests) {
   const std::string html = slurp(out() / "report.html");
   std::set<Key> bold, missing;
   int cells = 0;
-  const std::regex cell("<td( class=\"(best|missing)\")? data-dataset=\"([^\"]*)\" data-technique=\"([^\"]*)\" "
-                        "data-metric=\"([^\"]*)\"[^>]*>(.*?)</td>");
+  const std::regex cell(
+      "<td( class=\"(best|missing)\")? data-dataset=\"([^\"]*)\" data-technique=\"([^\"]*)\" "
+      "data-metric=\"([^\"]*)\"[^>]*>(.*?)</td>");
   for (auto it = std::sregex_iterator(html.begin(), html.end(), cell); it != std::sregex_iterator(); ++it) {
     const std::smatch& m = *it;
     ++cells;

@@ -21,7 +21,7 @@ Leaderboard build_leaderboard(const results::ResultsDocument& data, const result
     for (const auto& cell : row) {
       if (!cell.value.value) continue;
       if (!best || (metric.direction == results::Direction::kHigherIsBetter ? *cell.value.value > *best->value.value
-                                                     : *cell.value.value < *best->value.value))
+                                                                            : *cell.value.value < *best->value.value))
         best = &cell;
     }
     if (best) {
@@ -35,8 +35,9 @@ Leaderboard build_leaderboard(const results::ResultsDocument& data, const result
 
 std::string leaderboard_html(const Leaderboard& board) {
   const results::MetricColumn& m = *board.metric;
-  std::string h = "<table class=\"leaderboard\" id=\"lb-" + html_escape(m.key) + "\">\n<caption>" + html_escape(m.label) +
-                  " <span class=\"note\">" + html_escape(m.description) + "</span></caption>\n<thead><tr><th>Dataset</th>";
+  std::string h = "<table class=\"leaderboard\" id=\"lb-" + html_escape(m.key) + "\">\n<caption>" +
+                  html_escape(m.label) + " <span class=\"note\">" + html_escape(m.description) +
+                  "</span></caption>\n<thead><tr><th>Dataset</th>";
   for (const auto& t : board.techniques) h += "<th>" + html_escape(t) + "</th>";
   h += "</tr></thead>\n<tbody>\n";
   for (std::size_t d = 0; d < board.datasets.size(); ++d) {

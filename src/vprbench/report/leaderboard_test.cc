@@ -8,7 +8,8 @@ namespace {
 using results::ResultsDocument;
 using results::RunRecord;
 
-RunRecord run(const std::string& dataset, const std::string& technique, std::optional<double> auc, std::optional<double> te) {
+RunRecord run(const std::string& dataset, const std::string& technique, std::optional<double> auc,
+              std::optional<double> te) {
   RunRecord r;
   r.dataset.name = dataset;
   r.technique.name = technique;
@@ -56,8 +57,9 @@ TEST(Leaderboard, LowestIsBestForTimes) {
 
 TEST(Leaderboard, HtmlShowsBoldBestAndReasonsForMissing) {
   const std::string h = leaderboard_html(build_leaderboard(example(), metric("auc_pr")));
-  EXPECT_NE(h.find("<td class=\"best\" data-dataset=\"a\" data-technique=\"Y\" data-metric=\"auc_pr\"><b>0.900</b></td>"),
-            std::string::npos)
+  EXPECT_NE(
+      h.find("<td class=\"best\" data-dataset=\"a\" data-technique=\"Y\" data-metric=\"auc_pr\"><b>0.900</b></td>"),
+      std::string::npos)
       << h;
   EXPECT_NE(h.find("<td data-dataset=\"a\" data-technique=\"X\" data-metric=\"auc_pr\">0.800</td>"), std::string::npos);
   EXPECT_NE(h.find("title=\"not run on this dataset\">—</td>"), std::string::npos);

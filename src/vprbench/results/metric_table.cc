@@ -6,7 +6,8 @@ namespace vprbench::results {
 
 namespace {
 
-MetricColumn stored(MetricId, std::string key, std::string label, std::string description, MetricValue Metrics::*field) {
+MetricColumn stored(MetricId, std::string key, std::string label, std::string description,
+                    MetricValue Metrics::*field) {
   MetricColumn c;
   c.key = std::move(key);
   c.label = std::move(label);
@@ -52,17 +53,19 @@ MetricColumn descriptor_bytes() {
 const std::vector<MetricColumn>& table() {
   static const std::vector<MetricColumn> rows = [] {
     std::vector<MetricColumn> t;
-    t.push_back(stored(MetricId::kAucPr, "auc_pr", "AUC-PR", "Area under the precision-recall curve (higher is better).",
-                       &Metrics::auc_pr));
+    t.push_back(stored(MetricId::kAucPr, "auc_pr", "AUC-PR",
+                       "Area under the precision-recall curve (higher is better).", &Metrics::auc_pr));
     t.push_back(stored(MetricId::kAucRoc, "auc_roc", "AUC-ROC", "Area under the ROC curve (higher is better).",
                        &Metrics::auc_roc));
     t.push_back(stored(MetricId::kAccuracy, "accuracy", "Accuracy (P@100%R)",
                        "Fraction of queries whose best match is correct; true negatives count as the protocol says.",
                        &Metrics::accuracy));
     t.push_back(stored(MetricId::kRecallAt100Precision, "recall_at_100_precision", "R@100%P",
-                       "Largest recall reached at 100% precision (higher is better).", &Metrics::recall_at_100_precision));
+                       "Largest recall reached at 100% precision (higher is better).",
+                       &Metrics::recall_at_100_precision));
     t.push_back(stored(MetricId::kRecallAt95Precision, "recall_at_95_precision", "R@95%P",
-                       "Largest recall reached at 95% precision (higher is better).", &Metrics::recall_at_95_precision));
+                       "Largest recall reached at 95% precision (higher is better).",
+                       &Metrics::recall_at_95_precision));
     t.push_back(stored(MetricId::kExtendedPrecision, "extended_precision", "Extended precision (EP)",
                        "(P@R0 + R@100P) / 2, Ferrarini et al. 2020 (higher is better).", &Metrics::extended_precision));
     t.push_back(stored(MetricId::kF1Max, "f1_max", "max F1", "Largest F1 score over all thresholds (higher is better).",
@@ -75,10 +78,11 @@ const std::vector<MetricColumn>& table() {
     t.push_back(stored(MetricId::kRmf, "rmf", "RMF",
                        "Correct matches a real-time system still makes at the camera's frame rate (higher is better).",
                        &Metrics::rmf));
-    t.push_back(stored(MetricId::kTmf, "tmf", "TMF", "Correct matches over all frames (higher is better).",
-                       &Metrics::tmf));
+    t.push_back(
+        stored(MetricId::kTmf, "tmf", "TMF", "Correct matches over all frames (higher is better).", &Metrics::tmf));
     t.push_back(timing("encode_s", "t_e: encoding time (ms per query image)",
-                       "Mean time to compute one query descriptor (lower is better).", &TechniqueTiming::encode_s_per_image));
+                       "Mean time to compute one query descriptor (lower is better).",
+                       &TechniqueTiming::encode_s_per_image));
     t.push_back(timing("match_s", "t_m: matching time (ms per query-reference pair)",
                        "Mean time to match one query against one reference (lower is better).",
                        &TechniqueTiming::match_s_per_pair));
@@ -122,12 +126,15 @@ MetricColumn recall_at_column(int n) {
 }
 
 const std::vector<MetricColumn>& leaderboard_columns() {
-  static const std::vector<MetricColumn> columns = {
-      metric_column(MetricId::kAucPr),       recall_at_column(1),
-      recall_at_column(5),                   recall_at_column(10),
-      metric_column(MetricId::kExtendedPrecision), metric_column(MetricId::kAucRoc),
-      metric_column(MetricId::kEncodeTime),  metric_column(MetricId::kMatchTime),
-      metric_column(MetricId::kDescriptorBytes)};
+  static const std::vector<MetricColumn> columns = {metric_column(MetricId::kAucPr),
+                                                    recall_at_column(1),
+                                                    recall_at_column(5),
+                                                    recall_at_column(10),
+                                                    metric_column(MetricId::kExtendedPrecision),
+                                                    metric_column(MetricId::kAucRoc),
+                                                    metric_column(MetricId::kEncodeTime),
+                                                    metric_column(MetricId::kMatchTime),
+                                                    metric_column(MetricId::kDescriptorBytes)};
   return columns;
 }
 

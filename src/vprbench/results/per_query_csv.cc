@@ -4,8 +4,8 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 #include <optional>
+#include <sstream>
 
 #include "vprbench/core/error.h"
 #include "vprbench/io/atomic_file.h"

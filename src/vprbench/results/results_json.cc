@@ -34,8 +34,8 @@ void put_metric(json& out, json& undefined, const std::string& key, const std::s
     return;
   }
   out[key] = nullptr;
-  undefined[undefined_key] = value.value ? "not a finite number"
-                                         : (value.undefined_reason.empty() ? "not computed" : value.undefined_reason);
+  undefined[undefined_key] =
+      value.value ? "not a finite number" : (value.undefined_reason.empty() ? "not computed" : value.undefined_reason);
 }
 
 json metrics_to_json(const Metrics& m) {
@@ -167,7 +167,8 @@ struct Reader {
   }
 
   Curve curve(const json& obj, const std::string& xkey, const std::string& ykey, const std::string& where) const {
-    Curve c{number_array(obj, xkey, where), number_array(obj, ykey, where), number_array(obj, "thresholds", where, true)};
+    Curve c{number_array(obj, xkey, where), number_array(obj, ykey, where),
+            number_array(obj, "thresholds", where, true)};
     if (c.x.size() != c.y.size())
       fail(where, "\"" + xkey + "\" and \"" + ykey + "\" differ in length (" + std::to_string(c.x.size()) + " vs " +
                       std::to_string(c.y.size()) + ")");
@@ -216,8 +217,8 @@ void read_metrics(const Reader& r, const json& m, const std::string& where, Metr
     if (!rn.is_object()) r.fail(where + "." + rkey, "expected an object {\"N\": value}");
     for (const auto& [key, value] : rn.items()) {
       const int n = r.index_key(key, where + "." + rkey, 1, "N >= 1");
-      out.recall_at_n[n] = metric_from(r.number_or_null(value, where + "." + rkey + "." + key),
-                                       undefined_reason(undefined, rkey, key));
+      out.recall_at_n[n] =
+          metric_from(r.number_or_null(value, where + "." + rkey + "." + key), undefined_reason(undefined, rkey, key));
     }
   }
 }

@@ -50,7 +50,9 @@ RunRecord full_run(const std::string& dataset, const std::string& technique) {
   for (const auto& column : stored_metrics()) m.*column.field = MetricValue::of(v += 0.01);
   m.auc_roc = MetricValue::undefined("no true negatives in the ground truth");
   m.pcu = MetricValue::of(std::numeric_limits<double>::quiet_NaN());
-  m.recall_at_n = {{1, MetricValue::of(0.5)}, {2, MetricValue::of(0.75)}, {10, MetricValue::of(1.0)},
+  m.recall_at_n = {{1, MetricValue::of(0.5)},
+                   {2, MetricValue::of(0.75)},
+                   {10, MetricValue::of(1.0)},
                    {200, MetricValue::undefined("N = 200 is more than the 112 references")}};
   m.pr = {{0, 0.5, 1}, {1, 0.75, 0.5}, {0.9, 0.25, -std::numeric_limits<double>::infinity()}};
   m.roc = {{0, 0.5, 1}, {0, 0.8, 1}, {2, 0.3, 0.1}};
@@ -85,8 +87,8 @@ TEST(MetricsJson, ValuesNullsAndReasons) {
   EXPECT_DOUBLE_EQ(j.at("recall_at_n").at("1").get<double>(), 0.47);
   EXPECT_TRUE(j.at("recall_at_n").at("25").is_null());
   EXPECT_NE(j.at("undefined").at("recall_at_n.25").get<std::string>().find("more than"), std::string::npos);
-  for (const char* key : {"accuracy", "recall_at_100_precision", "recall_at_95_precision", "extended_precision",
-                          "f1_max", "rmf", "tmf"})
+  for (const char* key :
+       {"accuracy", "recall_at_100_precision", "recall_at_95_precision", "extended_precision", "f1_max", "rmf", "tmf"})
     EXPECT_TRUE(j.at(key).is_number()) << key;
   EXPECT_TRUE(j.at("map").is_null());
   EXPECT_TRUE(j.at("undefined").contains("map"));
@@ -223,19 +225,20 @@ TEST(ResultsJson, RoundTripKeepsEveryField) {
 // ---- the reader on documents written by hand ----
 
 json minimal_run(const std::string& dataset, const std::string& technique) {
-  return {{"dataset", {{"name", dataset}, {"path", "/d/" + dataset}, {"queries", 3}, {"refs", 4}, {"true_negatives", 1}}},
-          {"technique", {{"name", technique}, {"spec", "precomputed:/x/" + technique}}},
-          {"protocol", "standard"},
-          {"metrics",
-           {{"auc_pr", 0.5},
-            {"auc_roc", nullptr},
-            {"recall_at_n", {{"1", 0.25}, {"5", nullptr}}},
-            {"undefined", {{"auc_roc", "no true negatives in the ground truth"}, {"recall_at_n", {{"5", "R < N"}}}}}}},
-          {"timing", {{"encode_s_per_image", 0.01}, {"match_s_per_pair", nullptr}, {"source", "precomputed file"}}},
-          {"curves",
-           {{"pr", {{"recall", {0.0, 1.0}}, {"precision", {1.0, 0.5}}, {"thresholds", {0.9}}}},
-            {"tp_gaps", {{"gaps", {1, 1, 3}}, {"histogram", {{"1", 2}, {"3", 1}}}}}}},
-          {"per_query_csv", "per_query/" + dataset + "/" + technique + ".csv"}};
+  return {
+      {"dataset", {{"name", dataset}, {"path", "/d/" + dataset}, {"queries", 3}, {"refs", 4}, {"true_negatives", 1}}},
+      {"technique", {{"name", technique}, {"spec", "precomputed:/x/" + technique}}},
+      {"protocol", "standard"},
+      {"metrics",
+       {{"auc_pr", 0.5},
+        {"auc_roc", nullptr},
+        {"recall_at_n", {{"1", 0.25}, {"5", nullptr}}},
+        {"undefined", {{"auc_roc", "no true negatives in the ground truth"}, {"recall_at_n", {{"5", "R < N"}}}}}}},
+      {"timing", {{"encode_s_per_image", 0.01}, {"match_s_per_pair", nullptr}, {"source", "precomputed file"}}},
+      {"curves",
+       {{"pr", {{"recall", {0.0, 1.0}}, {"precision", {1.0, 0.5}}, {"thresholds", {0.9}}}},
+        {"tp_gaps", {{"gaps", {1, 1, 3}}, {"histogram", {{"1", 2}, {"3", 1}}}}}}},
+      {"per_query_csv", "per_query/" + dataset + "/" + technique + ".csv"}};
 }
 
 json document(std::vector<json> runs) {

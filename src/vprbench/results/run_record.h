@@ -46,7 +46,7 @@ struct RunRecord {
 struct ResultsDocument {
   std::string vprbench_version, created_utc, command, protocol;
   nlohmann::json machine = nlohmann::json::object();  // free-form: hostname, cpu, cores, os
-  bool complete = false;  // false while runs are still being added, or when a run failed
+  bool complete = false;                              // false while runs are still being added, or when a run failed
   std::vector<RunRecord> runs;
 
   // Names in order of first appearance in `runs` (the order the runs were made).

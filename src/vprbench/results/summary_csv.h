@@ -11,8 +11,8 @@
 namespace vprbench::results {
 
 struct SummaryTable {
-  std::vector<std::string> techniques;  // column order
-  std::vector<std::string> datasets;    // row order
+  std::vector<std::string> techniques;                     // column order
+  std::vector<std::string> datasets;                       // row order
   std::vector<std::vector<std::optional<double>>> auc_pr;  // [dataset][technique]
 };
 

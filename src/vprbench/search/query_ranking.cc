@@ -53,8 +53,8 @@ QueryRanking rank_row(const double* row, std::size_t num_refs, const std::vector
   ranking.gt_ranks.reserve(gt_refs.size());
   for (const int g : gt_refs) {
     if (g < 0 || static_cast<std::size_t>(g) >= num_refs)
-      throw Error("ground truth of query " + std::to_string(q) + " names ref " + std::to_string(g) +
-                  ", outside the " + std::to_string(num_refs) + " references of the score matrix");
+      throw Error("ground truth of query " + std::to_string(q) + " names ref " + std::to_string(g) + ", outside the " +
+                  std::to_string(num_refs) + " references of the score matrix");
     std::size_t rank = 0;
     for (std::size_t r = 0; r < num_refs; ++r)
       if (ranks_before(row, r, static_cast<std::size_t>(g))) ++rank;

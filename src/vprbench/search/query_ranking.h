@@ -16,7 +16,7 @@ struct QueryRanking {
   // 0-based rank of each ground-truth ref of this query in its full score row (rank = number of refs with
   // a strictly higher score, plus the number of equal-scoring refs before it by index), sorted ascending.
   std::vector<std::size_t> gt_ranks;
-  std::size_t num_nan = 0;    // NaN scores in the row (such a query is reported, never silently ranked)
+  std::size_t num_nan = 0;  // NaN scores in the row (such a query is reported, never silently ranked)
 };
 
 // Summarises every row of `scores` keeping the `k` best refs. `gt` gives the ground-truth refs whose

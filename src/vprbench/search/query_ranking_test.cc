@@ -44,8 +44,8 @@ TEST(RankQueries, TiesGoToTheLowerIndex) {
 }
 
 TEST(RankQueries, NanRanksBelowEveryNumberAndIsCounted) {
-  const auto rankings = rank_queries(matrix({{kNaN, -5.0, kNaN, -7.0}, {kNaN, kNaN, kNaN, kNaN}}),
-                                     truth({{0, 3}, {2}}), 4);
+  const auto rankings =
+      rank_queries(matrix({{kNaN, -5.0, kNaN, -7.0}, {kNaN, kNaN, kNaN, kNaN}}), truth({{0, 3}, {2}}), 4);
   EXPECT_EQ(rankings[0].top1_ref, 1);
   EXPECT_EQ(rankings[0].top1_score, -5.0);
   EXPECT_EQ(rankings[0].num_nan, 2u);

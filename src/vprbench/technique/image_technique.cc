@@ -15,9 +15,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // Images are decoded and encoded in chunks so that only one chunk of decoded pixels is in memory at a
 // time (a 10k-image map of 640x480 would otherwise hold 9 GB of pixels before the first encode).
@@ -53,8 +51,8 @@ std::vector<std::size_t> spread_order(std::size_t n) {
 
 // Mean over the timed queries of (time of match_one against the whole map) / R, on the calling thread.
 double time_match_one(const ImageTechnique& technique, const std::vector<Descriptor>& queries,
-                      const std::vector<Descriptor>& refs, Protocol protocol, double budget_s,
-                      std::size_t min_queries, const std::function<Descriptor(std::size_t)>& query_at) {
+                      const std::vector<Descriptor>& refs, Protocol protocol, double budget_s, std::size_t min_queries,
+                      const std::function<Descriptor(std::size_t)>& query_at) {
   std::vector<double> row(refs.size());
   double sum_per_pair = 0;
   std::size_t timed = 0;
@@ -72,10 +70,14 @@ double time_match_one(const ImageTechnique& technique, const std::vector<Descrip
 
 std::string depth_name(int depth) {
   switch (depth) {
-    case CV_8U: return "uint8";
-    case CV_32F: return "float32";
-    case CV_64F: return "float64";
-    default: return "cv-depth-" + std::to_string(depth);
+    case CV_8U:
+      return "uint8";
+    case CV_32F:
+      return "float32";
+    case CV_64F:
+      return "float64";
+    default:
+      return "cv-depth-" + std::to_string(depth);
   }
 }
 
@@ -159,9 +161,8 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
 
   {
     ScopedLibraryThreads single(1, 1);
-    output.timing.match_s_per_pair =
-        time_match_one(*this, queries, refs, context.protocol, kMatchTimingBudgetS, kMatchTimingMinQueries,
-                       [&](std::size_t q) { return queries[q]; });
+    output.timing.match_s_per_pair = time_match_one(*this, queries, refs, context.protocol, kMatchTimingBudgetS,
+                                                    kMatchTimingMinQueries, [&](std::size_t q) { return queries[q]; });
     if (!to_float64(queries.front()).values.empty()) {
       std::vector<Descriptor> refs64;
       refs64.reserve(refs.size());
@@ -172,9 +173,11 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
     }
   }
 
-  const double query_encode_sum = std::accumulate(encode_s.begin(), encode_s.begin() + static_cast<long>(num_queries), 0.0);
+  const double query_encode_sum =
+      std::accumulate(encode_s.begin(), encode_s.begin() + static_cast<long>(num_queries), 0.0);
   output.timing.encode_s_per_image = query_encode_sum / static_cast<double>(num_queries);
-  output.timing.decode_s_per_image = std::accumulate(decode_s.begin(), decode_s.end(), 0.0) / static_cast<double>(total);
+  output.timing.decode_s_per_image =
+      std::accumulate(decode_s.begin(), decode_s.end(), 0.0) / static_cast<double>(total);
   output.timing.encode_wall_s = encode_wall_s;
   output.timing.source = "measured";
   output.descriptor = describe(queries.front());

@@ -29,8 +29,8 @@ class ImageTechnique : public Technique {
   virtual void match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row,
                          Protocol protocol) const = 0;
   // Scores all queries against all refs. Default: match_one per query on all threads. Override to batch.
-  virtual void match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
-                         ScoreMatrix& out, int threads, Protocol protocol) const;
+  virtual void match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs, ScoreMatrix& out,
+                         int threads, Protocol protocol) const;
   // Size of one descriptor, for the descriptor-size analysis.
   virtual DescriptorInfo describe(const Descriptor& descriptor) const;
   // A float64 copy of a descriptor for the paper's float64 t_m row; return an empty Descriptor (the

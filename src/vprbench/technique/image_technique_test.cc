@@ -25,7 +25,8 @@ class MeanBlue : public ImageTechnique {
     d.values = (cv::Mat_<float>(1, 1) << static_cast<float>(cv::mean(bgr)[0]));
     return d;
   }
-  void match_one(const Descriptor& q, const std::vector<Descriptor>& refs, double* out, Protocol protocol) const override {
+  void match_one(const Descriptor& q, const std::vector<Descriptor>& refs, double* out,
+                 Protocol protocol) const override {
     ++match_ones;
     vprbench_matches += protocol == Protocol::kVprBench;
     for (std::size_t r = 0; r < refs.size(); ++r)
@@ -41,7 +42,8 @@ class MeanBlue : public ImageTechnique {
 
 // Handles float64 descriptors too (the float64 t_m run).
 class MeanBlue64 : public MeanBlue {
-  void match_one(const Descriptor& q, const std::vector<Descriptor>& refs, double* out, Protocol protocol) const override {
+  void match_one(const Descriptor& q, const std::vector<Descriptor>& refs, double* out,
+                 Protocol protocol) const override {
     ++match_ones;
     vprbench_matches += protocol == Protocol::kVprBench;
     auto value = [](const Descriptor& d) {
@@ -51,7 +53,8 @@ class MeanBlue64 : public MeanBlue {
   }
 };
 
-Dataset write_dataset(const testing::TempDir& dir, const std::vector<int>& query_blue, const std::vector<int>& ref_blue) {
+Dataset write_dataset(const testing::TempDir& dir, const std::vector<int>& query_blue,
+                      const std::vector<int>& ref_blue) {
   Dataset d;
   d.root = dir.path();
   std::filesystem::create_directories(dir.path() / "query");

@@ -61,8 +61,8 @@ TechniqueOutput load_vprbench_array(const NpyArray& array, const fs::path& file)
 // Form (b): a plain similarity (or distance) matrix.
 TechniqueOutput load_matrix_array(const NpyArray& array, const fs::path& file, bool distance) {
   if (array.shape.size() != 2 || !array.is_numeric())
-    throw Error(file.string() + ": expected a 2-d numeric (Q, R) score matrix, got dtype '" + array.descr +
-                "' with " + std::to_string(array.shape.size()) + " dimensions");
+    throw Error(file.string() + ": expected a 2-d numeric (Q, R) score matrix, got dtype '" + array.descr + "' with " +
+                std::to_string(array.shape.size()) + " dimensions");
   TechniqueOutput output;
   output.scores = ScoreMatrix(array.shape[0], array.shape[1]);
   output.scores.values = array.to_doubles();
@@ -79,8 +79,8 @@ std::vector<double> read_descriptors(const fs::path& file, std::size_t& rows, st
   const NpyArray array = read_npy(file, /*allow_objects=*/false);
   item_size = array.item_size;
   if (array.shape.size() != 2 || array.kind != NpyArray::Kind::kFloat)
-    throw Error(file.string() + ": expected a 2-d float32/float64 (N, D) descriptor matrix, got dtype '" +
-                array.descr + "' with " + std::to_string(array.shape.size()) + " dimensions");
+    throw Error(file.string() + ": expected a 2-d float32/float64 (N, D) descriptor matrix, got dtype '" + array.descr +
+                "' with " + std::to_string(array.shape.size()) + " dimensions");
   rows = array.shape[0];
   dims = array.shape[1];
   std::vector<double> values = array.to_doubles();
@@ -141,7 +141,8 @@ TechniqueOutput load_precomputed(const PrecomputedOptions& options, const std::s
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(path.string() + ": precomputed data not found");
   if (fs::is_directory(path, ec)) {
-    if (fs::exists(path / kVprBenchFile)) return load_vprbench_array(read_npy(path / kVprBenchFile), path / kVprBenchFile);
+    if (fs::exists(path / kVprBenchFile))
+      return load_vprbench_array(read_npy(path / kVprBenchFile), path / kVprBenchFile);
     const auto query = find_descriptor_file(path, {"query.npy", "queries.npy", "queries_descriptors.npy"});
     const auto ref = find_descriptor_file(path, {"ref.npy", "database.npy", "database_descriptors.npy"});
     if (!query.empty() && !ref.empty()) return load_descriptor_pair(query, ref);

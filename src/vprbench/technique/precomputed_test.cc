@@ -14,8 +14,8 @@ namespace {
 
 TEST(Precomputed, DescriptorPairIsMatchedByCosine) {
   testing::TempDir dir;
-  const float queries[] = {1, 0, 0, 2};        // (2, 2)
-  const double refs[] = {1, 1, 0, -3, 0, 0};   // (3, 2) float64; the last row is zero
+  const float queries[] = {1, 0, 0, 2};       // (2, 2)
+  const double refs[] = {1, 1, 0, -3, 0, 0};  // (3, 2) float64; the last row is zero
   write_npy(dir.path() / "query.npy", queries, {2, 2});
   write_npy(dir.path() / "ref.npy", refs, {3, 2});
   const auto output = load_precomputed({dir.path().string(), false, ""}, "any");

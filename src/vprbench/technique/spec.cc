@@ -73,7 +73,8 @@ bool SpecParams::get_bool(const std::string& key, bool fallback, const std::stri
 
 void SpecParams::reject_unknown() const {
   for (const auto& [key, value] : given_) {
-    const bool asked = std::any_of(known_.begin(), known_.end(), [&name = key](const Known& k) { return k.key == name; });
+    const bool asked =
+        std::any_of(known_.begin(), known_.end(), [&name = key](const Known& k) { return k.key == name; });
     if (asked) continue;
     std::string names;
     for (const auto& k : known_) names += (names.empty() ? "" : ", ") + k.key;
@@ -83,8 +84,7 @@ void SpecParams::reject_unknown() const {
 
 std::string SpecParams::canonical_spec() const {
   std::string out = technique_;
-  for (std::size_t i = 0; i < used_.size(); ++i)
-    out += (i == 0 ? ":" : ",") + used_[i].first + "=" + used_[i].second;
+  for (std::size_t i = 0; i < used_.size(); ++i) out += (i == 0 ? ":" : ",") + used_[i].first + "=" + used_[i].second;
   return out;
 }
 

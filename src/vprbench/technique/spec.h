@@ -9,9 +9,9 @@ namespace vprbench {
 // the colon is a path (kept whole in `argument`), not key=value pairs. Values may not contain ','.
 struct TechniqueSpec {
   std::string name;
-  std::string argument;                        // text after the first ':' (unparsed)
-  std::map<std::string, std::string> params;   // parsed key=value pairs (empty when argument is a path)
-  std::string text;                            // the spec as given
+  std::string argument;                       // text after the first ':' (unparsed)
+  std::map<std::string, std::string> params;  // parsed key=value pairs (empty when argument is a path)
+  std::string text;                           // the spec as given
 };
 
 // Parses `name:key=value,...`. Throws vprbench::Error naming the spec on a malformed pair.

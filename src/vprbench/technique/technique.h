@@ -24,8 +24,8 @@ struct TechniqueOutput {
 
 // Run-wide settings a technique may use.
 struct RunContext {
-  int threads = 0;            // 0 = all cores
-  bool show_progress = false; // progress lines on stderr
+  int threads = 0;                          // 0 = all cores
+  bool show_progress = false;               // progress lines on stderr
   Protocol protocol = Protocol::kStandard;  // some techniques score differently under vprbench (e.g. L1)
 };
 

@@ -44,7 +44,8 @@ void write_caffemodel(const std::filesystem::path& file, const std::vector<Caffe
     pb::Writer l;
     l.string_field(1, layer.name);
     for (const auto& blob : layer.blobs) {
-      if (count_of(blob.shape) != blob.values.size()) throw Error(file.string() + ": blob of " + layer.name + " has the wrong size");
+      if (count_of(blob.shape) != blob.values.size())
+        throw Error(file.string() + ": blob of " + layer.name + " has the wrong size");
       pb::Writer b, shape;
       shape.packed_varints(1, blob.shape);
       b.message_field(7, shape);
@@ -141,7 +142,9 @@ void write_onnx(const std::filesystem::path& file, const OnnxGraph& graph) {
 OnnxAttribute ints(const std::string& name, std::vector<std::int64_t> values) {
   return {name, OnnxAttribute::Kind::kInts, std::move(values), 0};
 }
-OnnxAttribute integer(const std::string& name, std::int64_t value) { return {name, OnnxAttribute::Kind::kInt, {value}, 0}; }
+OnnxAttribute integer(const std::string& name, std::int64_t value) {
+  return {name, OnnxAttribute::Kind::kInt, {value}, 0};
+}
 OnnxAttribute real(const std::string& name, float value) { return {name, OnnxAttribute::Kind::kFloat, {}, value}; }
 
 }  // namespace vprbench::testing::model_writer

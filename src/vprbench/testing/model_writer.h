@@ -43,7 +43,7 @@ struct OnnxGraph {
   std::vector<std::int64_t> input_shape;  // N, C, H, W
   std::vector<OnnxNode> nodes;
   std::map<std::string, Tensor> initializers;
-  std::vector<std::string> outputs;       // graph outputs (shape left unspecified)
+  std::vector<std::string> outputs;  // graph outputs (shape left unspecified)
 };
 void write_onnx(const std::filesystem::path& file, const OnnxGraph& graph);
 

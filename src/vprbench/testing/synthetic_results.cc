@@ -30,7 +30,8 @@ std::vector<int> truth_of(int q, int refs, bool true_negative) {
 }
 
 results::RunRecord synthetic_run(const SyntheticOptions::Dataset& ds, const std::string& technique, int index,
-                                 std::mt19937& rng, const std::string& dataset_root, std::vector<QueryResult>& queries) {
+                                 std::mt19937& rng, const std::string& dataset_root,
+                                 std::vector<QueryResult>& queries) {
   std::uniform_real_distribution<double> u(0, 1);
   const int nq = ds.queries, first_tn = ds.queries - ds.true_negatives;
   // Quality rises and falls across techniques so the best is not always the last column.
@@ -53,7 +54,8 @@ results::RunRecord synthetic_run(const SyntheticOptions::Dataset& ds, const std:
   std::vector<int> order(static_cast<std::size_t>(nq));
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) { return queries[a].score > queries[b].score; });
-  const int positives = static_cast<int>(std::count_if(queries.begin(), queries.end(), [](auto& r) { return r.correct; }));
+  const int positives =
+      static_cast<int>(std::count_if(queries.begin(), queries.end(), [](auto& r) { return r.correct; }));
   const int negatives_tn = ds.true_negatives;
   Curve roc{{0.0}, {0.0}, {2.0}};
   int tp = 0, fp = 0, tn_seen = 0;
@@ -117,9 +119,14 @@ results::RunRecord synthetic_run(const SyntheticOptions::Dataset& ds, const std:
     run.timing.match_s_per_pair = 3e-6 * std::pow(10.0, 3.2 * std::fmod(0.61 * index + 0.3, 1.0));
   }
   run.timing.source = untimed ? "precomputed file without timings" : "synthetic";
-  run.dataset = {ds.name, dataset_root + "/synthetic_datasets/" + ds.name, static_cast<std::size_t>(nq),
-                 static_cast<std::size_t>(ds.queries), static_cast<std::size_t>(ds.true_negatives), true,
-                 "ground_truth.csv", 0};
+  run.dataset = {ds.name,
+                 dataset_root + "/synthetic_datasets/" + ds.name,
+                 static_cast<std::size_t>(nq),
+                 static_cast<std::size_t>(ds.queries),
+                 static_cast<std::size_t>(ds.true_negatives),
+                 true,
+                 "ground_truth.csv",
+                 0};
   run.technique = {technique, "synthetic:" + technique + ",seed=" + std::to_string(index)};
   run.protocol = "standard";
   run.per_query_csv = "per_query/" + ds.name + "/" + technique + ".csv";
@@ -152,11 +159,12 @@ cv::Mat place_image(int index, bool query) {
 }  // namespace
 
 std::vector<std::string> synthetic_technique_names(int count) {
-  static const std::vector<std::string> paper{"HOG",     "CoHOG",   "AlexNet",    "AMOSNet", "HybridNet",
-                                              "CALC",    "NetVLAD", "RegionVLAD", "AP-GeM",  "DenseVLAD"};
+  static const std::vector<std::string> paper{"HOG",  "CoHOG",   "AlexNet",    "AMOSNet", "HybridNet",
+                                              "CALC", "NetVLAD", "RegionVLAD", "AP-GeM",  "DenseVLAD"};
   std::vector<std::string> names;
   for (int i = 0; i < count; ++i)
-    names.push_back(i < static_cast<int>(paper.size()) ? paper[static_cast<std::size_t>(i)] : "Technique" + std::to_string(i + 1));
+    names.push_back(i < static_cast<int>(paper.size()) ? paper[static_cast<std::size_t>(i)]
+                                                       : "Technique" + std::to_string(i + 1));
   return names;
 }
 
@@ -180,7 +188,6 @@ results::ResultsDocument synthetic_document(const SyntheticOptions& options, con
     }
   return doc;
 }
-
 
 nlohmann::json synthetic_results(const SyntheticOptions& options, const std::string& dataset_root) {
   return results::to_json(synthetic_document(options, dataset_root, {}));

@@ -34,7 +34,8 @@ results::ResultsDocument synthetic_document(const SyntheticOptions& options, con
 
 // The results.json document. Each run names per_query/<dataset>/<technique>.csv; dataset paths are
 // "synthetic_datasets/<name>" under `dataset_root` (not created here).
-nlohmann::json synthetic_results(const SyntheticOptions& options = {}, const std::string& dataset_root = "/nonexistent");
+nlohmann::json synthetic_results(const SyntheticOptions& options = {},
+                                 const std::string& dataset_root = "/nonexistent");
 
 // Writes a complete OUTDIR: results.json, the per-query CSVs, and with `images` a small image dataset per
 // dataset (OUTDIR/synthetic_datasets/<name>/{query,ref}/<i>.png) so the exemplar grid can be drawn.

@@ -23,10 +23,10 @@ inline std::optional<std::filesystem::path> shared_dir() {
 }
 
 // Skips the current test, visibly, when shared/ (or a path inside it) is missing.
-#define VPRBENCH_REQUIRE_SHARED(var, relative)                                                        \
-  const auto var##_root = ::vprbench::testing::shared_dir();                                          \
-  if (!var##_root) GTEST_SKIP() << "shared/ folder not found (set VPRBENCH_SHARED); skipping";       \
-  const std::filesystem::path var = *var##_root / (relative);                                         \
+#define VPRBENCH_REQUIRE_SHARED(var, relative)                                                 \
+  const auto var##_root = ::vprbench::testing::shared_dir();                                   \
+  if (!var##_root) GTEST_SKIP() << "shared/ folder not found (set VPRBENCH_SHARED); skipping"; \
+  const std::filesystem::path var = *var##_root / (relative);                                  \
   if (!std::filesystem::exists(var)) GTEST_SKIP() << var.string() << " not found; skipping"
 
 // A fresh temporary folder removed at the end of the test.

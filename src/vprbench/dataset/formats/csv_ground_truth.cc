@@ -36,12 +36,14 @@ GroundTruth read_csv(const GroundTruthFile& source, ListCleaner& cleaner) {
     const auto comma = text.find(',');
     if (comma == std::string_view::npos) fail_file(file, where + "expected 'query,refs'");
     const auto query = parse_integer(trim_field(text.substr(0, comma)));
-    if (!query) fail_file(file, where + "query '" + std::string(trim_field(text.substr(0, comma))) + "' is not an integer");
+    if (!query)
+      fail_file(file, where + "query '" + std::string(trim_field(text.substr(0, comma))) + "' is not an integer");
     if (*query != static_cast<std::int64_t>(gt.refs.size()))
       fail_file(file, where + "query " + std::to_string(*query) + " out of order (expected " +
-                     std::to_string(gt.refs.size()) + "; rows must list queries 0..Q-1 in order)");
+                          std::to_string(gt.refs.size()) + "; rows must list queries 0..Q-1 in order)");
     std::string_view refs = trim_field(text.substr(comma + 1));
-    if (refs.size() >= 2 && refs.front() == '"' && refs.back() == '"') refs = trim_field(refs.substr(1, refs.size() - 2));
+    if (refs.size() >= 2 && refs.front() == '"' && refs.back() == '"')
+      refs = trim_field(refs.substr(1, refs.size() - 2));
     std::vector<std::int64_t> raw;
     while (!refs.empty()) {
       const auto space = refs.find_first_of(" \t");
@@ -65,7 +67,9 @@ bool is_csv(const GroundTruthFile& file) { return file.extension() == ".csv"; }
 GroundTruthFormat csv_ground_truth() {
   return {"csv",
           "a header 'query,refs', then rows 'q,r1 r2 ...' for queries 0..Q-1 in order; '-1' or nothing: no match",
-          {"ground_truth.csv"}, is_csv, read_csv};
+          {"ground_truth.csv"},
+          is_csv,
+          read_csv};
 }
 
 }  // namespace vprbench

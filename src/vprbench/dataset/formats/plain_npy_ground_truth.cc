@@ -41,8 +41,11 @@ bool is_plain_npy(const GroundTruthFile& file) {
 }  // namespace
 
 GroundTruthFormat plain_npy_ground_truth() {
-  return {"plain-npy", "an integer array: (Q,) one ref per query, or (Q, K) padded with -1",
-          {"ground_truth_new.npy"}, is_plain_npy, read_numeric_array};
+  return {"plain-npy",
+          "an integer array: (Q,) one ref per query, or (Q, K) padded with -1",
+          {"ground_truth_new.npy"},
+          is_plain_npy,
+          read_numeric_array};
 }
 
 }  // namespace vprbench

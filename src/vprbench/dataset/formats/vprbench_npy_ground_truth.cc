@@ -16,7 +16,8 @@ namespace fs = std::filesystem;
 std::int64_t index_of(const PyValue& v, const fs::path& file, std::size_t row) {
   const auto where = "row " + std::to_string(row) + ": ";
   switch (v.type) {
-    case PyValue::Type::kInt: return v.integer;
+    case PyValue::Type::kInt:
+      return v.integer;
     case PyValue::Type::kFloat:
       if (std::isfinite(v.number) && v.number == std::floor(v.number) && std::fabs(v.number) < 9.007199254740992e15)
         return static_cast<std::int64_t>(v.number);
@@ -30,7 +31,8 @@ std::int64_t index_of(const PyValue& v, const fs::path& file, std::size_t row) {
         }
       }
       break;
-    default: break;
+    default:
+      break;
   }
   fail_file(file, where + "ground-truth list holds something other than integer ref indices");
 }
@@ -49,7 +51,8 @@ std::vector<std::int64_t> indices_of(const PyValue& v, const fs::path& file, std
   if (v.type == PyValue::Type::kArray && v.array && !v.array->shape.empty()) {
     const NpyArray& a = *v.array;
     if (a.shape.size() != 1) fail_file(file, "row " + std::to_string(row) + ": ref index array is not 1-d");
-    if (!a.is_numeric()) fail_file(file, "row " + std::to_string(row) + ": ref index array of dtype '" + a.descr + "' is not numeric");
+    if (!a.is_numeric())
+      fail_file(file, "row " + std::to_string(row) + ": ref index array of dtype '" + a.descr + "' is not numeric");
     for (std::size_t i = 0; i < a.size(); ++i) {
       try {
         out.push_back(a.as_int64(i));
@@ -68,13 +71,17 @@ GroundTruth read_object_array(const GroundTruthFile& source, ListCleaner& cleane
   const fs::path& file = source.path();
   // VPR-Bench: (Q, 2) rows [query index (unused), refs]. A (Q,) array of ref lists is accepted too.
   std::size_t stride = 0;
-  if (a.shape.size() == 2 && a.shape[1] == 2) stride = 2;
-  else if (a.shape.size() == 1) stride = 1;
-  else fail_file(file, "object array of shape " + [&] {
-         std::string s = "(";
-         for (auto d : a.shape) s += std::to_string(d) + ",";
-         return s + ")";
-       }() + " is not VPR-Bench ground truth (expected (Q, 2) rows [query, refs])");
+  if (a.shape.size() == 2 && a.shape[1] == 2)
+    stride = 2;
+  else if (a.shape.size() == 1)
+    stride = 1;
+  else
+    fail_file(
+        file, "object array of shape " + [&] {
+          std::string s = "(";
+          for (auto d : a.shape) s += std::to_string(d) + ",";
+          return s + ")";
+        }() + " is not VPR-Bench ground truth (expected (Q, 2) rows [query, refs])");
   GroundTruth gt;
   const std::size_t q = a.shape[0];
   if (a.objects.size() != q * stride) fail_file(file, "object array holds fewer items than its shape");
@@ -96,7 +103,9 @@ bool is_object_npy(const GroundTruthFile& file) {
 GroundTruthFormat vprbench_npy_ground_truth() {
   return {"vprbench-npy",
           "VPR-Bench's pickled (Q, 2) object array, rows [query, list of refs]; a (Q,) array of lists is read too",
-          {"ground_truth_new.npy"}, is_object_npy, read_object_array};
+          {"ground_truth_new.npy"},
+          is_object_npy,
+          read_object_array};
 }
 
 }  // namespace vprbench

@@ -44,8 +44,8 @@ void load(const fs::path& dir, const DatasetLoadOptions&, Dataset& dataset) {
 DatasetLayout vprbench_template_layout() {
   return {"vprbench-template",
           "VPR-Bench's template: images named by integer (any zero padding), matched to ground-truth rows by position",
-          "query/<i>.<ext> and ref/<j>.<ext> (jpg, jpeg, png, bmp) beside a ground-truth file",
-          has_an_image_folder, load};
+          "query/<i>.<ext> and ref/<j>.<ext> (jpg, jpeg, png, bmp) beside a ground-truth file", has_an_image_folder,
+          load};
 }
 
 }  // namespace vprbench

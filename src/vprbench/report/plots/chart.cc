@@ -62,11 +62,15 @@ int colour_slot(int colour) {
 // Past ten series the colours repeat, so the line style changes with each further block of ten.
 PLINT line_style(const Series& s) {
   LineStyle style = s.style;
-  if (style == LineStyle::kSolid && s.colour >= 10) style = (s.colour / 10) % 2 == 1 ? LineStyle::kDashed : LineStyle::kDotted;
+  if (style == LineStyle::kSolid && s.colour >= 10)
+    style = (s.colour / 10) % 2 == 1 ? LineStyle::kDashed : LineStyle::kDotted;
   switch (style) {
-    case LineStyle::kSolid: return 1;
-    case LineStyle::kDashed: return 3;
-    case LineStyle::kDotted: return 2;
+    case LineStyle::kSolid:
+      return 1;
+    case LineStyle::kDashed:
+      return 3;
+    case LineStyle::kDotted:
+      return 2;
   }
   return 1;
 }
@@ -204,8 +208,7 @@ void draw_legend(const Figure& figure, double vx0, double vx1, double vy0, doubl
            PL_POSITION_VIEWPORT | PL_POSITION_INSIDE | PL_POSITION_LEFT | PL_POSITION_TOP, 0.0, 0.0, 0.12,
            kBackgroundSlot, kInkSlot, 1, 0, 0, n, opts.data(), 0.6, 0.62, 2.0, 0.0, text_colours.data(),
            text_ptrs.data(), nullptr, nullptr, nullptr, nullptr, line_colours.data(), line_styles.data(),
-           line_widths.data(), symbol_colours.data(), symbol_scales.data(), symbol_numbers.data(),
-           symbol_ptrs.data());
+           line_widths.data(), symbol_colours.data(), symbol_scales.data(), symbol_numbers.data(), symbol_ptrs.data());
 }
 
 void draw(const Figure& figure) {

@@ -12,16 +12,16 @@ namespace vprbench::report::plots {
 enum class LineStyle { kSolid, kDashed, kDotted };
 
 struct Series {
-  std::string label;            // legend text; empty = not in the legend
-  std::vector<double> x, y;     // non-finite points are dropped (and on a log axis, points <= 0)
-  int colour = 0;               // palette index (plots/palette.h); kBlack/kGrey for reference lines
+  std::string label;         // legend text; empty = not in the legend
+  std::vector<double> x, y;  // non-finite points are dropped (and on a log axis, points <= 0)
+  int colour = 0;            // palette index (plots/palette.h); kBlack/kGrey for reference lines
   LineStyle style = LineStyle::kSolid;
-  bool markers = false;         // a dot at every point (sparse data: RecallRate@N, histograms)
+  bool markers = false;  // a dot at every point (sparse data: RecallRate@N, histograms)
   bool line = true;
 };
 
 struct Axis {
-  std::string label;  // with units, e.g. "Recall" or "Platform speed V (m/s)"
+  std::string label;               // with units, e.g. "Recall" or "Platform speed V (m/s)"
   std::optional<double> min, max;  // empty = from the data
   bool log = false;                // base-10 axis
 };
@@ -35,7 +35,7 @@ struct Panel {
 struct Figure {
   std::string title;
   std::vector<Panel> panels;
-  int columns = 1;                 // panels are laid out row by row
+  int columns = 1;  // panels are laid out row by row
   int width_px = 1200, height_px = 720;
   // The legend lists the series of the first panel (a multi-panel figure shows the same series in each).
   bool legend = true;

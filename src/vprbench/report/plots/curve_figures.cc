@@ -62,7 +62,8 @@ Figure recall_at_n_figure(const ResultsDocument& data, const std::string& datase
       s.y.push_back(*v.value);
       max_n = std::max(max_n, static_cast<double>(n));
     }
-    if (run->metrics.recall_at_n.count(1)) s.label += "  R@1 " + value_text(run->metrics.recall_at_n.at(1), results::Unit::kScore);
+    if (run->metrics.recall_at_n.count(1))
+      s.label += "  R@1 " + value_text(run->metrics.recall_at_n.at(1), results::Unit::kScore);
     panel.series.push_back(std::move(s));
   }
   panel.x.max = max_n + 0.5;
@@ -72,7 +73,8 @@ Figure recall_at_n_figure(const ResultsDocument& data, const std::string& datase
 
 std::optional<Figure> roc_figure(const ResultsDocument& data, const std::string& dataset) {
   const auto runs = data.runs_of(dataset);
-  if (std::none_of(runs.begin(), runs.end(), [](const RunRecord* r) { return !r->metrics.roc.x.empty(); })) return std::nullopt;
+  if (std::none_of(runs.begin(), runs.end(), [](const RunRecord* r) { return !r->metrics.roc.x.empty(); }))
+    return std::nullopt;
   Figure fig;
   fig.title = title_for(*runs.front(), "ROC curves");
   Panel panel;

@@ -12,15 +12,15 @@ struct Rgb {
 };
 
 inline constexpr std::array<Rgb, 10> kSeriesColours{{{31, 119, 180},
-                                                      {255, 127, 14},
-                                                      {44, 160, 44},
-                                                      {214, 39, 40},
-                                                      {148, 103, 189},
-                                                      {140, 86, 75},
-                                                      {227, 119, 194},
-                                                      {127, 127, 127},
-                                                      {188, 189, 34},
-                                                      {23, 190, 207}}};
+                                                     {255, 127, 14},
+                                                     {44, 160, 44},
+                                                     {214, 39, 40},
+                                                     {148, 103, 189},
+                                                     {140, 86, 75},
+                                                     {227, 119, 194},
+                                                     {127, 127, 127},
+                                                     {188, 189, 34},
+                                                     {23, 190, 207}}};
 
 // Special colours for reference lines (chance diagonal, required frame rate); not series colours.
 inline constexpr int kBlack = -1;

@@ -13,7 +13,8 @@ void PlatformSpeedOptions::check() const {
     throw Error("report option K (frames per metre): must be a positive number, got " + number_text(frames_per_metre));
   if (map_sizes.empty()) throw Error("report option Z (map sizes): give at least one map size");
   for (const double z : map_sizes)
-    if (!std::isfinite(z) || z < 1) throw Error("report option Z (map sizes): each must be >= 1, got " + number_text(z));
+    if (!std::isfinite(z) || z < 1)
+      throw Error("report option Z (map sizes): each must be >= 1, got " + number_text(z));
   if (!std::isfinite(max_speed_mps) || max_speed_mps <= 0)
     throw Error("report option max speed: must be a positive number of m/s, got " + number_text(max_speed_mps));
 }
@@ -36,8 +37,8 @@ std::optional<Figure> platform_speed_figure(const results::ResultsDocument& data
   const auto all = data.techniques();
 
   Figure fig;
-  fig.title = dataset + ": retrieval rate vs platform speed (K = " + number_text(options.frames_per_metre) +
-              " frames/m)";
+  fig.title =
+      dataset + ": retrieval rate vs platform speed (K = " + number_text(options.frames_per_metre) + " frames/m)";
   fig.columns = options.map_sizes.size() == 1 ? 1 : options.map_sizes.size() <= 4 ? 2 : 3;
   const int rows = static_cast<int>((options.map_sizes.size() + fig.columns - 1) / fig.columns);
   fig.width_px = fig.columns == 1 ? 1200 : 1500;

@@ -13,10 +13,10 @@
 namespace vprbench::report::plots {
 
 struct PlatformSpeedOptions {
-  double frames_per_metre = 0.5;                                  // K
-  std::vector<double> map_sizes{1, 10, 100, 500, 1000, 5000};     // Z, one panel each
-  double max_speed_mps = 95;                                      // V runs over 0..max
-  void check() const;  // throws vprbench::Error naming the bad option
+  double frames_per_metre = 0.5;                               // K
+  std::vector<double> map_sizes{1, 10, 100, 500, 1000, 5000};  // Z, one panel each
+  double max_speed_mps = 95;                                   // V runs over 0..max
+  void check() const;                                          // throws vprbench::Error naming the bad option
 };
 
 double retrieval_fps(double encode_s, double match_s_per_pair, double map_size);

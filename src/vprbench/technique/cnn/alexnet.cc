@@ -11,8 +11,11 @@ TechniqueEntry alexnet_entry() {
   return {"alexnet", "BVLC AlexNet conv3 (Caffe) + Gaussian random projection to 1064 dims, L2, dot product",
           [](const TechniqueSpec&, SpecParams& params) -> std::unique_ptr<Technique> {
             using namespace cnn;
-            CnnPipeline p = read_network_files(params, {.technique = "alexnet", .where = "BVLC model zoo: http://dl.caffe.berkeleyvision.org/bvlc_alexnet.caffemodel",
-                                                        .model = "models/alexnet/bvlc_alexnet.caffemodel", .config = "models/alexnet/deploy.prototxt"});
+            CnnPipeline p = read_network_files(
+                params, {.technique = "alexnet",
+                         .where = "BVLC model zoo: http://dl.caffe.berkeleyvision.org/bvlc_alexnet.caffemodel",
+                         .model = "models/alexnet/bvlc_alexnet.caffemodel",
+                         .config = "models/alexnet/deploy.prototxt"});
             p.output = params.get_string("layer", "conv3", "blob to read (after its in-place ReLU)");
             p.network.truncate_after_blob = p.output;
             p.project_dims = params.get_int("project", 1064, "random projection dims (0 = none)");

@@ -12,9 +12,13 @@ TechniqueEntry chen_entry(const std::string& name, const std::string& weights, c
                           const std::string& summary) {
   return {name, summary, [=](const TechniqueSpec&, SpecParams& params) -> std::unique_ptr<Technique> {
             using namespace cnn;
-            CnnPipeline p = read_network_files(params, {.technique = name, .where = "the authors' release (Chen et al. 2017), linked from VPR-Bench's must_downloads.txt",
-                                                        .model = "models/" + name + "/" + weights, .config = "models/" + name + "/deploy.prototxt"});
-            const std::string mean_file = params.get_string("mean", "models/" + name + "/" + mean, "mean .npy (3, 256, 256), BGR");
+            CnnPipeline p = read_network_files(
+                params, {.technique = name,
+                         .where = "the authors' release (Chen et al. 2017), linked from VPR-Bench's must_downloads.txt",
+                         .model = "models/" + name + "/" + weights,
+                         .config = "models/" + name + "/deploy.prototxt"});
+            const std::string mean_file =
+                params.get_string("mean", "models/" + name + "/" + mean, "mean .npy (3, 256, 256), BGR");
             p.output = params.get_string("layer", "conv5", "blob to read (after its in-place ReLU)");
             p.network.truncate_after_blob = p.output;
             finish_network_spec(params, p);

@@ -83,7 +83,8 @@ TEST(AlexNet, OriginalPrototxtWithRandomWeightsEndToEnd) {
   testing::TempDir tmp;
   const auto weights = tmp.path() / "alexnet.caffemodel";
   model_writer::write_caffemodel(weights, convs({{"conv1", 96, 3, 11}, {"conv2", 256, 48, 5}, {"conv3", 384, 256, 3}}));
-  const auto cnn = testing::create_as<CnnTechnique>("alexnet:model=" + weights.string() + ",config=" + defs.string() + ",project=64");
+  const auto cnn = testing::create_as<CnnTechnique>("alexnet:model=" + weights.string() + ",config=" + defs.string() +
+                                                    ",project=64");
   const cv::Mat bgr = read_image_bgr(img0);
 
   // Pre-processing: equalised, cubic 227 x 227 on 8 bits, RGB, /255, no mean.
@@ -149,13 +150,18 @@ void check_chen(const std::string& name, const std::string& mean_name) {
   if (!root) GTEST_SKIP() << "shared/ folder not found";
   const auto dir = *root / "models/vprbench_caffe_definitions" / name;
   const auto img0 = *root / "datasets/corridor/query/0.jpg", img1 = *root / "datasets/corridor/ref/5.jpg";
-  if (!std::filesystem::exists(dir / "deploy.prototxt") || !std::filesystem::exists(img0)) GTEST_SKIP() << dir << " missing";
+  if (!std::filesystem::exists(dir / "deploy.prototxt") || !std::filesystem::exists(img0))
+    GTEST_SKIP() << dir << " missing";
   testing::TempDir tmp;
   const auto weights = tmp.path() / "w.caffemodel";
-  model_writer::write_caffemodel(weights, convs({{"conv1", 96, 3, 11}, {"conv2", 256, 48, 5}, {"conv3", 384, 256, 3},
-                                                 {"conv4", 384, 192, 3}, {"conv5", 256, 192, 3}}));
-  const auto cnn = testing::create_as<CnnTechnique>(name + ":model=" + weights.string() + ",config=" + (dir / "deploy.prototxt").string() +
-                        ",mean=" + (dir / mean_name).string());
+  model_writer::write_caffemodel(weights, convs({{"conv1", 96, 3, 11},
+                                                 {"conv2", 256, 48, 5},
+                                                 {"conv3", 384, 256, 3},
+                                                 {"conv4", 384, 192, 3},
+                                                 {"conv5", 256, 192, 3}}));
+  const auto cnn = testing::create_as<CnnTechnique>(name + ":model=" + weights.string() +
+                                                    ",config=" + (dir / "deploy.prototxt").string() +
+                                                    ",mean=" + (dir / mean_name).string());
   const cv::Mat bgr = read_image_bgr(img0);
 
   // Pre-processing: float bilinear resize to 227, BGR 0..255, minus the (3, 256, 256) mean resized to 227.
@@ -177,8 +183,9 @@ void check_chen(const std::string& name, const std::string& mean_name) {
 
   // The layer: conv5 after relu5, 256 x 13 x 13.
   const cv::Mat conv5 = cnn->layer_output(blob);
-  const cv::Mat want = reference_forward(cut_before(dir / "deploy.prototxt", name == "amosnet" || name == "hybridnet" ? "conv6" : "pool5"),
-                                         weights, blob, "relu5");
+  const cv::Mat want = reference_forward(
+      cut_before(dir / "deploy.prototxt", name == "amosnet" || name == "hybridnet" ? "conv6" : "pool5"), weights, blob,
+      "relu5");
   ASSERT_EQ(conv5.total(), 256u * 13 * 13);
   EXPECT_LT(relative(conv5.reshape(1, 1), want.reshape(1, 1)), 1e-4);
 

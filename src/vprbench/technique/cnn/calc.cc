@@ -9,8 +9,11 @@ TechniqueEntry calc_entry() {
   return {"calc", "CALC convolutional auto-encoder (Caffe) 'descriptor' blob, 1064 dims, L2, dot product",
           [](const TechniqueSpec&, SpecParams& params) -> std::unique_ptr<Technique> {
             using namespace cnn;
-            CnnPipeline p = read_network_files(params, {.technique = "calc", .where = "the authors' release: http://udel.edu/~nmerrill/calc.tar.gz",
-                                                        .model = "models/calc/calc.caffemodel", .config = "models/calc/deploy.prototxt"});
+            CnnPipeline p =
+                read_network_files(params, {.technique = "calc",
+                                            .where = "the authors' release: http://udel.edu/~nmerrill/calc.tar.gz",
+                                            .model = "models/calc/calc.caffemodel",
+                                            .config = "models/calc/deploy.prototxt"});
             p.output = params.get_string("layer", "descriptor", "blob to read");
             p.network.truncate_after_blob = p.output;
             finish_network_spec(params, p);

@@ -21,18 +21,18 @@ enum class Score {
 
 // Everything a network-based technique does, from image to descriptor; the named techniques fill one in.
 struct CnnPipeline {
-  std::string name;         // for tables: "alexnet", "cnn", ...
-  std::string spec;         // canonical spec with every parameter
+  std::string name;  // for tables: "alexnet", "cnn", ...
+  std::string spec;  // canonical spec with every parameter
   NetworkOptions network;
   ModelSource source;
   Preprocess preprocess;
-  std::string output;       // layer (ONNX/TF) or blob (Caffe) to read; empty = the network's output
+  std::string output;  // layer (ONNX/TF) or blob (Caffe) to read; empty = the network's output
   Pooling pooling;
   std::string pca_file, pca_mean_file;  // optional linear map after pooling
-  int project_dims = 0;     // > 0: Gaussian random projection to this many dims (numpy's legacy randn)
+  int project_dims = 0;                 // > 0: Gaussian random projection to this many dims (numpy's legacy randn)
   std::uint32_t project_seed = 0;
-  int project_copies = 1;   // see gaussian_projection()
-  bool l2 = true;           // L2-normalise the final descriptor
+  int project_copies = 1;  // see gaussian_projection()
+  bool l2 = true;          // L2-normalise the final descriptor
   Score score = Score::kDot;
 };
 

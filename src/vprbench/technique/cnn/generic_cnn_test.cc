@@ -30,7 +30,8 @@ float nhwc(const std::vector<float>& v, int n, int h, int w, int c_count, int c,
 
 TEST(GenericCnn, MobileNetV2MatchesTfjsOnTestVectors) {
   VPRBENCH_REQUIRE_SHARED(dir, "models/mobilenet_v2_nsfwjs");
-  const auto cnn = testing::create_as<CnnTechnique>("cnn:model=" + (dir / "model.onnx").string() + ",layer=dense_3,pool=flatten,l2=false");
+  const auto cnn = testing::create_as<CnnTechnique>("cnn:model=" + (dir / "model.onnx").string() +
+                                                    ",layer=dense_3,pool=flatten,l2=false");
   const auto inputs = read_f32(dir / "test_vectors/inputs_nhwc_3x224x224x3.f32", 3 * 224 * 224 * 3);
   const int dims[] = {3, 3, 224, 224};
   cv::Mat blob(4, dims, CV_32F);
@@ -43,8 +44,8 @@ TEST(GenericCnn, MobileNetV2MatchesTfjsOnTestVectors) {
     std::string name;
     int c, h, w;
   };
-  const std::vector<Output> outputs = {{"block_10_project_BN", 96, 14, 14}, {"out_relu", 1280, 7, 7},
-                                       {"flatten_1", 1280, 1, 1},          {"dense_3", 5, 1, 1}};
+  const std::vector<Output> outputs = {
+      {"block_10_project_BN", 96, 14, 14}, {"out_relu", 1280, 7, 7}, {"flatten_1", 1280, 1, 1}, {"dense_3", 5, 1, 1}};
   std::vector<std::string> names;
   for (const auto& o : outputs) names.push_back(o.name);
   const auto results = cnn->network().forward(blob, names);
@@ -71,7 +72,8 @@ TEST(GenericCnn, MobileNetV2MatchesTfjsOnTestVectors) {
 TEST(GenericCnn, EncodeReproducesTestVectorPreprocessingAndOutput) {
   VPRBENCH_REQUIRE_SHARED(dir, "models/mobilenet_v2_nsfwjs");
   VPRBENCH_REQUIRE_SHARED(image, "datasets/corridor/query/0.jpg");
-  const auto cnn = testing::create_as<CnnTechnique>("cnn:model=" + (dir / "model.onnx").string() + ",layer=flatten_1,l2=false");
+  const auto cnn =
+      testing::create_as<CnnTechnique>("cnn:model=" + (dir / "model.onnx").string() + ",layer=flatten_1,l2=false");
   const cv::Mat bgr = read_image_bgr(image);
   const cv::Mat blob = cnn->input_blob(bgr);
   const auto inputs = read_f32(dir / "test_vectors/inputs_nhwc_3x224x224x3.f32", 224 * 224 * 3);
@@ -96,7 +98,8 @@ TEST(GenericCnn, PoolingsOfOutReluMatchIndependentValues) {
   const auto flat = read_f32(dir / "test_vectors/expected_flatten_1.f32", 1280);
   const cv::Mat bgr = read_image_bgr(image);
   for (const std::string pool : {"gap", "mac", "gem:p=3"}) {
-    const auto cnn = testing::create_as<CnnTechnique>("cnn:model=" + (dir / "model.onnx").string() + ",layer=out_relu,pool=" + pool);
+    const auto cnn =
+        testing::create_as<CnnTechnique>("cnn:model=" + (dir / "model.onnx").string() + ",layer=out_relu,pool=" + pool);
     std::vector<double> want(1280);
     for (int c = 0; c < 1280; ++c) {
       double acc = 0;

@@ -103,9 +103,9 @@ std::vector<PrototxtBlock> scan_prototxt(const std::string& text) {
 
 const std::map<std::string, int>& backend_names() {
   static const std::map<std::string, int> names = {
-      {"default", cv::dnn::DNN_BACKEND_DEFAULT},   {"opencv", cv::dnn::DNN_BACKEND_OPENCV},
-      {"halide", cv::dnn::DNN_BACKEND_HALIDE},     {"inference_engine", cv::dnn::DNN_BACKEND_INFERENCE_ENGINE},
-      {"vkcom", cv::dnn::DNN_BACKEND_VKCOM},       {"cuda", cv::dnn::DNN_BACKEND_CUDA},
+      {"default", cv::dnn::DNN_BACKEND_DEFAULT}, {"opencv", cv::dnn::DNN_BACKEND_OPENCV},
+      {"halide", cv::dnn::DNN_BACKEND_HALIDE},   {"inference_engine", cv::dnn::DNN_BACKEND_INFERENCE_ENGINE},
+      {"vkcom", cv::dnn::DNN_BACKEND_VKCOM},     {"cuda", cv::dnn::DNN_BACKEND_CUDA},
       {"webnn", cv::dnn::DNN_BACKEND_WEBNN},
   };
   return names;
@@ -113,10 +113,14 @@ const std::map<std::string, int>& backend_names() {
 
 const std::map<std::string, int>& target_names() {
   static const std::map<std::string, int> names = {
-      {"cpu", cv::dnn::DNN_TARGET_CPU},           {"opencl", cv::dnn::DNN_TARGET_OPENCL},
-      {"opencl_fp16", cv::dnn::DNN_TARGET_OPENCL_FP16}, {"myriad", cv::dnn::DNN_TARGET_MYRIAD},
-      {"vulkan", cv::dnn::DNN_TARGET_VULKAN},     {"fpga", cv::dnn::DNN_TARGET_FPGA},
-      {"cuda", cv::dnn::DNN_TARGET_CUDA},         {"cuda_fp16", cv::dnn::DNN_TARGET_CUDA_FP16},
+      {"cpu", cv::dnn::DNN_TARGET_CPU},
+      {"opencl", cv::dnn::DNN_TARGET_OPENCL},
+      {"opencl_fp16", cv::dnn::DNN_TARGET_OPENCL_FP16},
+      {"myriad", cv::dnn::DNN_TARGET_MYRIAD},
+      {"vulkan", cv::dnn::DNN_TARGET_VULKAN},
+      {"fpga", cv::dnn::DNN_TARGET_FPGA},
+      {"cuda", cv::dnn::DNN_TARGET_CUDA},
+      {"cuda_fp16", cv::dnn::DNN_TARGET_CUDA_FP16},
   };
   return names;
 }
@@ -205,16 +209,19 @@ Network::Network(const NetworkOptions& options, const ModelSource& source)
   } catch (const cv::Exception& e) {
     std::string what = e.what();
     std::replace(what.begin(), what.end(), '\n', ' ');
-    throw Error(options.model.string() + ": OpenCV cannot load this " + framework_ + " model for " +
-                source.technique + ": " + what);
+    throw Error(options.model.string() + ": OpenCV cannot load this " + framework_ + " model for " + source.technique +
+                ": " + what);
   }
 }
 
 std::unique_ptr<cv::dnn::Net> Network::build() const {
   std::unique_ptr<cv::dnn::Net> net;
-  if (framework_ == "onnx") net = std::make_unique<cv::dnn::Net>(cv::dnn::readNetFromONNX(model_bytes_));
-  else if (framework_ == "caffe") net = std::make_unique<cv::dnn::Net>(cv::dnn::readNetFromCaffe(config_bytes_, model_bytes_));
-  else net = std::make_unique<cv::dnn::Net>(cv::dnn::readNetFromTensorflow(model_bytes_, config_bytes_));
+  if (framework_ == "onnx")
+    net = std::make_unique<cv::dnn::Net>(cv::dnn::readNetFromONNX(model_bytes_));
+  else if (framework_ == "caffe")
+    net = std::make_unique<cv::dnn::Net>(cv::dnn::readNetFromCaffe(config_bytes_, model_bytes_));
+  else
+    net = std::make_unique<cv::dnn::Net>(cv::dnn::readNetFromTensorflow(model_bytes_, config_bytes_));
   if (net->empty()) throw Error(model_name_ + ": OpenCV built an empty network");
   net->setPreferableBackend(backend_);
   net->setPreferableTarget(target_);

@@ -26,8 +26,11 @@ void write_backbone(const std::filesystem::path& file, const std::string& name, 
   g.input_shape = {1, 3, 48, 64};
   g.initializers["w"] = mw::random_tensor({channels, 3, 3, 3}, 7, 0.5f);
   g.initializers["b"] = mw::random_tensor({channels}, 8, 0.1f);
-  g.nodes.push_back({"Conv", {"input", "w", "b"}, {"conv"},
-                     {mw::ints("kernel_shape", {3, 3}), mw::ints("strides", {16, 16}), mw::ints("pads", {1, 1, 1, 1})}});
+  g.nodes.push_back(
+      {"Conv",
+       {"input", "w", "b"},
+       {"conv"},
+       {mw::ints("kernel_shape", {3, 3}), mw::ints("strides", {16, 16}), mw::ints("pads", {1, 1, 1, 1})}});
   g.nodes.push_back({"Relu", {"conv"}, {name}, {}});
   g.outputs = {name};
   mw::write_onnx(file, g);
@@ -57,9 +60,9 @@ TEST(NetVlad, TinyConv53WithClusterAndPcaFiles) {
   write_npy(tmp.path() / "c.npy", centroids.values.data(), {64, 512});
   write_npy(tmp.path() / "a.npy", assign.values.data(), {64, 513});
   write_npy(tmp.path() / "p.npy", pca.values.data(), {16, 64 * 512 + 1});
-  const auto cnn = testing::create_as<CnnTechnique>("netvlad:model=" + model.string() + ",layer=conv5_3,size=64x48,clusters=" +
-                        (tmp.path() / "c.npy").string() + ",assign=" + (tmp.path() / "a.npy").string() +
-                        ",pca=" + (tmp.path() / "p.npy").string());
+  const auto cnn = testing::create_as<CnnTechnique>(
+      "netvlad:model=" + model.string() + ",layer=conv5_3,size=64x48,clusters=" + (tmp.path() / "c.npy").string() +
+      ",assign=" + (tmp.path() / "a.npy").string() + ",pca=" + (tmp.path() / "p.npy").string());
   const cv::Mat bgr = read_image_bgr(img);
   // Pre-processing: cubic resize, RGB (queries and refs alike), ImageNet mean/std.
   const cv::Mat want_in = normalized_rgb(bgr, {64, 48}, cv::INTER_CUBIC);
@@ -102,7 +105,8 @@ TEST(NetVlad, TinyConv53WithClusterAndPcaFiles) {
   double ynorm = 0;
   for (int r = 0; r < out; ++r) {
     y[r] = pca.values[static_cast<std::size_t>(r) * (k * c + 1) + k * c];
-    for (int i = 0; i < k * c; ++i) y[r] += pca.values[static_cast<std::size_t>(r) * (k * c + 1) + i] * vlad[i] / std::sqrt(double(k));
+    for (int i = 0; i < k * c; ++i)
+      y[r] += pca.values[static_cast<std::size_t>(r) * (k * c + 1) + i] * vlad[i] / std::sqrt(double(k));
     ynorm += y[r] * y[r];
   }
   const Descriptor d = cnn->encode(bgr);
@@ -115,7 +119,8 @@ TEST(ApGem, TinyResNetStageWithGem) {
   testing::TempDir tmp;
   const auto model = tmp.path() / "apgem.onnx";
   write_backbone(model, "layer4", 2048);
-  const auto cnn = testing::create_as<CnnTechnique>("apgem:model=" + model.string() + ",layer=layer4,pool=gem:p=3,size=64x48");
+  const auto cnn =
+      testing::create_as<CnnTechnique>("apgem:model=" + model.string() + ",layer=layer4,pool=gem:p=3,size=64x48");
   const cv::Mat bgr = read_image_bgr(img);
   const cv::Mat want_in = normalized_rgb(bgr, {64, 48}, cv::INTER_LINEAR);
   const cv::Mat blob = cnn->input_blob(bgr);

@@ -10,18 +10,24 @@ namespace vprbench::cnn {
 
 std::string Pooling::name() const {
   switch (kind) {
-    case Kind::kFlatten: return "flatten";
-    case Kind::kAverage: return "gap";
-    case Kind::kMax: return "mac";
+    case Kind::kFlatten:
+      return "flatten";
+    case Kind::kAverage:
+      return "gap";
+    case Kind::kMax:
+      return "mac";
     case Kind::kGem: {
       std::string text = std::to_string(p);
       text.erase(text.find_last_not_of('0') + 1);
       if (text.back() == '.') text.pop_back();
       return "gem:p=" + text;
     }
-    case Kind::kRmac: return "rmac";
-    case Kind::kSpp: return "spp";
-    case Kind::kNetVlad: return "netvlad";
+    case Kind::kRmac:
+      return "rmac";
+    case Kind::kSpp:
+      return "spp";
+    case Kind::kNetVlad:
+      return "netvlad";
   }
   return "?";
 }
@@ -29,13 +35,20 @@ std::string Pooling::name() const {
 Pooling parse_pooling(const std::string& text, const std::string& technique) {
   Pooling pooling;
   const std::string head = text.substr(0, text.find(':'));
-  if (head == "flatten" || head == "none") pooling.kind = Pooling::Kind::kFlatten;
-  else if (head == "gap" || head == "spoc" || head == "avg") pooling.kind = Pooling::Kind::kAverage;
-  else if (head == "mac" || head == "max") pooling.kind = Pooling::Kind::kMax;
-  else if (head == "gem") pooling.kind = Pooling::Kind::kGem;
-  else if (head == "rmac") pooling.kind = Pooling::Kind::kRmac;
-  else if (head == "spp") pooling.kind = Pooling::Kind::kSpp;
-  else if (head == "netvlad") pooling.kind = Pooling::Kind::kNetVlad;
+  if (head == "flatten" || head == "none")
+    pooling.kind = Pooling::Kind::kFlatten;
+  else if (head == "gap" || head == "spoc" || head == "avg")
+    pooling.kind = Pooling::Kind::kAverage;
+  else if (head == "mac" || head == "max")
+    pooling.kind = Pooling::Kind::kMax;
+  else if (head == "gem")
+    pooling.kind = Pooling::Kind::kGem;
+  else if (head == "rmac")
+    pooling.kind = Pooling::Kind::kRmac;
+  else if (head == "spp")
+    pooling.kind = Pooling::Kind::kSpp;
+  else if (head == "netvlad")
+    pooling.kind = Pooling::Kind::kNetVlad;
   else
     throw Error(technique + ": parameter 'pool' must be flatten, gap, mac, gem[:p=P], rmac, spp or netvlad, got '" +
                 text + "'");
@@ -124,7 +137,8 @@ cv::Mat pool_rmac(const cv::Mat& cxn, int h, int w, int levels) {
     int best_index = 0;
     for (int steps = 2; steps <= 7; ++steps) {
       const double b = static_cast<double>(std::max(h, w) - side) / (steps - 1);
-      const double err = std::abs((static_cast<double>(side) * side - side * b) / (static_cast<double>(side) * side) - kOverlap);
+      const double err =
+          std::abs((static_cast<double>(side) * side - side * b) / (static_cast<double>(side) * side) - kOverlap);
       if (err < best) {
         best = err;
         best_index = steps - 2;
@@ -200,7 +214,8 @@ cv::Mat pool_netvlad(const cv::Mat& cxn, const cv::Mat& centroids, const cv::Mat
     for (int j = 0; j < k; ++j) top = std::max<double>(top, logits.at<float>(j, i));
     double total = 0;
     for (int j = 0; j < k; ++j) total += std::exp(logits.at<float>(j, i) - top);
-    for (int j = 0; j < k; ++j) assign.at<float>(j, i) = static_cast<float>(std::exp(logits.at<float>(j, i) - top) / total);
+    for (int j = 0; j < k; ++j)
+      assign.at<float>(j, i) = static_cast<float>(std::exp(logits.at<float>(j, i) - top) / total);
   }
   cv::Mat vlad = assign * x.t();  // K x C: sum_n a_kn x_n
   cv::Mat mass;
@@ -220,13 +235,20 @@ cv::Mat Pooling::apply(const cv::Mat& features) const {
   int h = 0, w = 0;
   const cv::Mat cxn = channels_by_positions(features, h, w);
   switch (kind) {
-    case Kind::kFlatten: return cv::Mat(1, static_cast<int>(features.total()), CV_32F, const_cast<uchar*>(features.ptr())).clone();
-    case Kind::kAverage: return pool_average(cxn);
-    case Kind::kMax: return pool_max(cxn);
-    case Kind::kGem: return pool_gem(cxn, p);
-    case Kind::kRmac: return pool_rmac(cxn, h, w, rmac_levels);
-    case Kind::kSpp: return pool_spp(cxn, h, w);
-    case Kind::kNetVlad: return pool_netvlad(cxn, centroids, assign_weights, assign_bias);
+    case Kind::kFlatten:
+      return cv::Mat(1, static_cast<int>(features.total()), CV_32F, const_cast<uchar*>(features.ptr())).clone();
+    case Kind::kAverage:
+      return pool_average(cxn);
+    case Kind::kMax:
+      return pool_max(cxn);
+    case Kind::kGem:
+      return pool_gem(cxn, p);
+    case Kind::kRmac:
+      return pool_rmac(cxn, h, w, rmac_levels);
+    case Kind::kSpp:
+      return pool_spp(cxn, h, w);
+    case Kind::kNetVlad:
+      return pool_netvlad(cxn, centroids, assign_weights, assign_bias);
   }
   return {};
 }

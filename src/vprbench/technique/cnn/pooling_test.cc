@@ -87,7 +87,7 @@ TEST(Pooling, SppOnOtherSizesSplitsEvenly) {
   EXPECT_FLOAT_EQ(got.at<float>(0, 2), 13);
   EXPECT_FLOAT_EQ(got.at<float>(0, 3), 31);
   EXPECT_FLOAT_EQ(got.at<float>(0, 4), 33);
-  EXPECT_FLOAT_EQ(got.at<float>(0, 14), 0);   // level 4: single cells
+  EXPECT_FLOAT_EQ(got.at<float>(0, 14), 0);  // level 4: single cells
   EXPECT_FLOAT_EQ(got.at<float>(0, 29), 33);
 }
 

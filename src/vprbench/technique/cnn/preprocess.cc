@@ -59,7 +59,10 @@ cv::Mat Preprocess::blob(const cv::Mat& bgr) const {
         continue;
       }
       // Caffe's Transformer resizes a mean of another size bilinearly to the input.
-      if (m.size() != size) cv::resize(m, mr, size, 0, 0, cv::INTER_LINEAR); else mr = m;
+      if (m.size() != size)
+        cv::resize(m, mr, size, 0, 0, cv::INTER_LINEAR);
+      else
+        mr = m;
       plane -= mr;
     }
   }
@@ -84,7 +87,8 @@ cv::Scalar parse_triple(const std::string& text, const std::string& key, const s
   double v = 0;
   while (in >> v) values.push_back(v);
   if (!in.eof() || (values.size() != 1 && values.size() != 3))
-    throw Error(technique + ": parameter '" + key + "' must be one number or three separated by '/', got '" + text + "'");
+    throw Error(technique + ": parameter '" + key + "' must be one number or three separated by '/', got '" + text +
+                "'");
   if (values.size() == 1) return cv::Scalar(values[0], values[0], values[0], values[0]);
   return cv::Scalar(values[0], values[1], values[2], 0);
 }

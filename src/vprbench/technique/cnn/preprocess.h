@@ -15,15 +15,15 @@ namespace vprbench::cnn {
 //      per-pixel mean image (AMOSNet's 3 x 256 x 256 mean, resized bilinearly to `size`, as Caffe does).
 struct Preprocess {
   cv::Size size{224, 224};
-  int interpolation = 1;        // cv::INTER_LINEAR; cv::INTER_CUBIC = 2
-  bool resize_float = false;    // resize after converting to float (caffe.io.Transformer) instead of on uint8
+  int interpolation = 1;      // cv::INTER_LINEAR; cv::INTER_CUBIC = 2
+  bool resize_float = false;  // resize after converting to float (caffe.io.Transformer) instead of on uint8
   bool equalize_y = false;
   bool gray = false;
-  bool rgb = false;             // feed channels as R, G, B (false: B, G, R as decoded)
+  bool rgb = false;  // feed channels as R, G, B (false: B, G, R as decoded)
   double scale = 1.0;
   cv::Scalar mean{0, 0, 0, 0};  // in the network's channel order, after scaling
   cv::Scalar std{1, 1, 1, 1};
-  cv::Mat mean_image;           // optional: C x H x W float32 (any H x W; resized to `size`)
+  cv::Mat mean_image;  // optional: C x H x W float32 (any H x W; resized to `size`)
 
   int channels() const { return gray ? 1 : 3; }
   // The 1 x C x H x W float32 blob for one image.

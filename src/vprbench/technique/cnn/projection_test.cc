@@ -41,7 +41,8 @@ TEST(GaussianProjection, IsNumpysMatrixAndSumsCopies) {
     for (int c = 0; c < 30; ++c) {
       EXPECT_FLOAT_EQ(one.matrix.at<float>(r, c), static_cast<float>(wide->as_double(r * 30 + c)));
       if (c < 10) {
-        const double sum = wide->as_double(r * 30 + c) + wide->as_double(r * 30 + c + 10) + wide->as_double(r * 30 + c + 20);
+        const double sum =
+            wide->as_double(r * 30 + c) + wide->as_double(r * 30 + c + 10) + wide->as_double(r * 30 + c + 20);
         EXPECT_FLOAT_EQ(three.matrix.at<float>(r, c), static_cast<float>(sum));
       }
     }

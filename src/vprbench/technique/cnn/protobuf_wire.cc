@@ -87,7 +87,8 @@ std::vector<Field> parse_fields(std::span<const std::uint8_t> message, const std
       case 5: {
         const std::size_t width = field.wire_type == 1 ? 8 : 4;
         if (message.size() - pos < width) throw Error(name + ": malformed protobuf (truncated fixed value)");
-        for (std::size_t i = 0; i < width; ++i) field.number_value |= static_cast<std::uint64_t>(message[pos + i]) << (8 * i);
+        for (std::size_t i = 0; i < width; ++i)
+          field.number_value |= static_cast<std::uint64_t>(message[pos + i]) << (8 * i);
         pos += width;
         break;
       }

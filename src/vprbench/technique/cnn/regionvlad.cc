@@ -117,11 +117,16 @@ cv::Mat regionvlad_vlad(const cv::Mat& rois, const cv::Mat& centers) {
 
 RegionVladSetup regionvlad_setup(SpecParams& params) {
   RegionVladSetup setup;
-  setup.pipeline = read_network_files(params, {.technique = "regionvlad", .where = "Places365: http://places2.csail.mit.edu/models_places365/alexnet_places365.caffemodel",
-                                               .model = "models/regionvlad/alexnet_places365.caffemodel", .config = "models/regionvlad/deploy_alexnet_places365.prototxt"});
+  setup.pipeline = read_network_files(
+      params, {.technique = "regionvlad",
+               .where = "Places365: http://places2.csail.mit.edu/models_places365/alexnet_places365.caffemodel",
+               .model = "models/regionvlad/alexnet_places365.caffemodel",
+               .config = "models/regionvlad/deploy_alexnet_places365.prototxt"});
   CnnPipeline& p = setup.pipeline;
-  const std::string mean_file = params.get_string("mean", "models/regionvlad/places365CNN_mean.binaryproto", "Caffe mean BlobProto");
-  setup.vocabulary_file = params.get_string("vocabulary", "models/regionvlad/vocabulary_400_256_conv3.npy", "words .npy (256, 384)");
+  const std::string mean_file =
+      params.get_string("mean", "models/regionvlad/places365CNN_mean.binaryproto", "Caffe mean BlobProto");
+  setup.vocabulary_file =
+      params.get_string("vocabulary", "models/regionvlad/vocabulary_400_256_conv3.npy", "words .npy (256, 384)");
   p.output = params.get_string("layer", "conv3", "blob to read (after its in-place ReLU)");
   setup.regions = params.get_int("regions", 400, "number of regions kept");
   finish_network_spec(params, p);
@@ -136,7 +141,8 @@ RegionVladSetup regionvlad_setup(SpecParams& params) {
   p.preprocess.rgb = true;
   p.preprocess.scale = 1.0;
   if (!std::filesystem::is_regular_file(mean_file))
-    throw Error(mean_file + ": mean file not found for regionvlad (the Places365 release ships it; see docs/models.md)");
+    throw Error(mean_file +
+                ": mean file not found for regionvlad (the Places365 release ships it; see docs/models.md)");
   const cv::Mat mean = read_mean_file(mean_file);
   for (int c = 0; c < 3 && c < mean.size[0]; ++c) {
     const cv::Mat plane(mean.size[1], mean.size[2], CV_32F, const_cast<float*>(mean.ptr<float>(c)));
@@ -148,14 +154,16 @@ RegionVladSetup regionvlad_setup(SpecParams& params) {
 cv::Mat read_regionvlad_vocabulary(const std::filesystem::path& file) {
   const std::string name = file.string();
   if (!std::filesystem::is_regular_file(file))
-    throw Error(name + ": vocabulary not found for regionvlad (convert the original's pickle or "
+    throw Error(name +
+                ": vocabulary not found for regionvlad (convert the original's pickle or "
                 "train one with `vprbench train-regionvlad-vocabulary`; see docs/models.md)");
   const NpyArray words = read_npy(file, false);
   if (!words.is_numeric() || words.shape.size() != 2 || words.shape[0] == 0)
     throw Error(name + ": a vocabulary must be a 2-d numeric array (words, dims)");
   const auto values = words.to_floats();
   return cv::Mat(static_cast<int>(words.shape[0]), static_cast<int>(words.shape[1]), CV_32F,
-                 const_cast<float*>(values.data())).clone();
+                 const_cast<float*>(values.data()))
+      .clone();
 }
 
 namespace {

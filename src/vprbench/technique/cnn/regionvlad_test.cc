@@ -29,7 +29,10 @@ int find(std::vector<int>& parent, int i) {
 // by their first pixel in raster order.
 std::vector<std::vector<double>> oracle_rois(const cv::Mat& f, int count) {
   const int c_count = f.size[1], h = f.size[2], w = f.size[3];
-  struct R { double energy; int r0, c0, r1, c1; };
+  struct R {
+    double energy;
+    int r0, c0, r1, c1;
+  };
   std::vector<R> regions;
   for (int c = 0; c < c_count; ++c) {
     const float* m = f.ptr<float>(0, c);
@@ -43,7 +46,8 @@ std::vector<std::vector<double>> oracle_rois(const cv::Mat& f, int count) {
       }
     std::vector<int> roots;
     for (int p = 0; p < h * w; ++p)
-      if (int(m[p]) != 0 && std::find(roots.begin(), roots.end(), find(parent, p)) == roots.end()) roots.push_back(find(parent, p));
+      if (int(m[p]) != 0 && std::find(roots.begin(), roots.end(), find(parent, p)) == roots.end())
+        roots.push_back(find(parent, p));
     for (int root : roots) {
       R r{0, h, w, 0, 0};
       int n = 0;
@@ -51,8 +55,10 @@ std::vector<std::vector<double>> oracle_rois(const cv::Mat& f, int count) {
         if (int(m[p]) != 0 && find(parent, p) == root) {
           r.energy += m[p];
           ++n;
-          r.r0 = std::min(r.r0, p / w); r.c0 = std::min(r.c0, p % w);
-          r.r1 = std::max(r.r1, p / w + 1); r.c1 = std::max(r.c1, p % w + 1);
+          r.r0 = std::min(r.r0, p / w);
+          r.c0 = std::min(r.c0, p % w);
+          r.r1 = std::max(r.r1, p / w + 1);
+          r.c1 = std::max(r.c1, p % w + 1);
         }
       r.energy /= n;
       regions.push_back(r);
@@ -78,15 +84,16 @@ TEST(RegionVlad, OriginalPrototxtAndMeanWithRandomWeightsEndToEnd) {
   testing::TempDir tmp;
   const auto weights = tmp.path() / "places.caffemodel";
   // Weights scaled so that conv3 activations span several integers (regions of equal truncated value).
-  mw::write_caffemodel(weights, {{"conv1", {mw::random_tensor({96, 3, 11, 11}, 1, 0.01f), mw::random_tensor({96}, 2, 0.1f)}},
-                                 {"conv2", {mw::random_tensor({256, 48, 5, 5}, 3, 0.02f), mw::random_tensor({256}, 4, 0.1f)}},
-                                 {"conv3", {mw::random_tensor({384, 256, 3, 3}, 5, 0.05f), mw::random_tensor({384}, 6, 0.5f)}}});
+  mw::write_caffemodel(weights,
+                       {{"conv1", {mw::random_tensor({96, 3, 11, 11}, 1, 0.01f), mw::random_tensor({96}, 2, 0.1f)}},
+                        {"conv2", {mw::random_tensor({256, 48, 5, 5}, 3, 0.02f), mw::random_tensor({256}, 4, 0.1f)}},
+                        {"conv3", {mw::random_tensor({384, 256, 3, 3}, 5, 0.05f), mw::random_tensor({384}, 6, 0.5f)}}});
   const auto words = mw::random_tensor({256, 384}, 9, 20.0f);
   write_npy(tmp.path() / "vocab.npy", words.values.data(), {256, 384});
-  auto technique = create_technique("regionvlad:model=" + weights.string() + ",config=" +
-                                    (dir / "deploy_alexnet_places365.prototxt").string() + ",mean=" +
-                                    (dir / "places365CNN_mean.binaryproto").string() + ",vocabulary=" +
-                                    (tmp.path() / "vocab.npy").string());
+  auto technique = create_technique("regionvlad:model=" + weights.string() +
+                                    ",config=" + (dir / "deploy_alexnet_places365.prototxt").string() +
+                                    ",mean=" + (dir / "places365CNN_mean.binaryproto").string() +
+                                    ",vocabulary=" + (tmp.path() / "vocab.npy").string());
   auto* cnn = dynamic_cast<CnnTechnique*>(technique.get());
   ASSERT_NE(cnn, nullptr);
   const cv::Mat bgr = read_image_bgr(img);
@@ -102,7 +109,8 @@ TEST(RegionVlad, OriginalPrototxtAndMeanWithRandomWeightsEndToEnd) {
   const cv::Mat blob = cnn->input_blob(bgr);
   for (int y = 0; y < 227; y += 19)
     for (int x = 0; x < 227; x += 13)
-      for (int c = 0; c < 3; ++c) ASSERT_NEAR(blob.ptr<float>(0, c, y)[x], small.at<cv::Vec3f>(y, x)[2 - c] - mean[c], 1e-3);
+      for (int c = 0; c < 3; ++c)
+        ASSERT_NEAR(blob.ptr<float>(0, c, y)[x], small.at<cv::Vec3f>(y, x)[2 - c] - mean[c], 1e-3);
   const cv::Mat conv3 = cnn->layer_output(blob);
   ASSERT_EQ(conv3.total(), 384u * 13 * 13);
   const auto rois = oracle_rois(conv3, 400);
@@ -122,16 +130,23 @@ TEST(RegionVlad, OriginalPrototxtAndMeanWithRandomWeightsEndToEnd) {
     for (int j = 0; j < 256; ++j) {
       double d = 0;
       for (int c = 0; c < 384; ++c) d += std::pow(rois[k][c] - words.values[j * 384 + c], 2);
-      if (d < best_d) { best_d = d; best = j; }
+      if (d < best_d) {
+        best_d = d;
+        best = j;
+      }
     }
     for (int c = 0; c < 384; ++c) v[best * 384 + c] += rois[k][c] - words.values[best * 384 + c];
   }
   double norm = 0;
-  for (double& x : v) { x = (x > 0 ? 1 : -1) * std::sqrt(std::abs(x)); norm += x * x; }
+  for (double& x : v) {
+    x = (x > 0 ? 1 : -1) * std::sqrt(std::abs(x));
+    norm += x * x;
+  }
   const Descriptor d = cnn->encode(bgr);
   ASSERT_EQ(d.values.total(), 256u * 384);
   double worst = 0;
-  for (int i = 0; i < 256 * 384; ++i) worst = std::max(worst, std::abs(d.values.ptr<float>()[i] - v[i] / std::sqrt(norm)));
+  for (int i = 0; i < 256 * 384; ++i)
+    worst = std::max(worst, std::abs(d.values.ptr<float>()[i] - v[i] / std::sqrt(norm)));
   EXPECT_LT(worst, 1e-4);
   double row[1];
   cnn->match_one(d, {d}, row, Protocol::kStandard);

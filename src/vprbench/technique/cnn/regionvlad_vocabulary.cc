@@ -71,7 +71,8 @@ cv::Mat kmeans_lloyd(const cv::Mat& points, int words, std::uint32_t seed, int m
   const int n = points.rows, dims = points.cols;
   if (n < words)
     throw Error("train-regionvlad-vocabulary: " + std::to_string(n) + " region descriptors for " +
-                std::to_string(words) + " words (need at least as many regions as words: more images or fewer --words)");
+                std::to_string(words) +
+                " words (need at least as many regions as words: more images or fewer --words)");
   std::mt19937 rng(seed);
   std::vector<double> centers(static_cast<std::size_t>(words) * dims);
   auto set_center = [&](int k, int point) {
@@ -85,7 +86,8 @@ cv::Mat kmeans_lloyd(const cv::Mat& points, int words, std::uint32_t seed, int m
   for (int k = 1; k < words; ++k) {
     double total = 0;
     for (int i = 0; i < n; ++i) {
-      nearest[i] = std::min(nearest[i], squared_distance(points.ptr<float>(i), &centers[(k - 1) * std::size_t(dims)], dims));
+      nearest[i] =
+          std::min(nearest[i], squared_distance(points.ptr<float>(i), &centers[(k - 1) * std::size_t(dims)], dims));
       total += nearest[i];
     }
     if (!(total > 0))
@@ -174,9 +176,8 @@ RegionVladVocabularyResult train_regionvlad_vocabulary(const RegionVladVocabular
   // With a cap, every image gives the same share of its regions, drawn by a generator of its own (seeded
   // from the seed and the image's index), so that the result does not depend on the order of the work.
   const std::size_t share =
-      options.max_regions > 0
-          ? std::max<std::size_t>(1, static_cast<std::size_t>(options.max_regions) / images.size())
-          : std::numeric_limits<std::size_t>::max();
+      options.max_regions > 0 ? std::max<std::size_t>(1, static_cast<std::size_t>(options.max_regions) / images.size())
+                              : std::numeric_limits<std::size_t>::max();
   std::vector<cv::Mat> kept;
   for (std::size_t i = 0; i < images.size(); ++i) {
     const cv::Mat rois = regionvlad_rois(network.layer_output(network.input_blob(read_image_bgr(images[i]))), regions);
@@ -213,7 +214,8 @@ RegionVladVocabularyResult train_regionvlad_vocabulary(const RegionVladVocabular
 
 void write_regionvlad_vocabulary(const std::filesystem::path& file, const cv::Mat& centers) {
   CV_Assert(centers.type() == CV_32F && centers.isContinuous());
-  write_npy(file, centers.ptr<float>(), {static_cast<std::size_t>(centers.rows), static_cast<std::size_t>(centers.cols)});
+  write_npy(file, centers.ptr<float>(),
+            {static_cast<std::size_t>(centers.rows), static_cast<std::size_t>(centers.cols)});
 }
 
 }  // namespace vprbench::cnn

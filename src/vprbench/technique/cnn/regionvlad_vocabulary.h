@@ -24,12 +24,12 @@ struct RegionVladVocabularyOptions {
 };
 
 struct RegionVladVocabularyResult {
-  cv::Mat centers;                 // words x dims float32
+  cv::Mat centers;  // words x dims float32
   std::size_t images = 0;
-  std::size_t regions_found = 0;   // real regions over all images (padding rows of regionvlad_rois excluded)
-  std::size_t regions_used = 0;    // after sampling down to max_regions
+  std::size_t regions_found = 0;  // real regions over all images (padding rows of regionvlad_rois excluded)
+  std::size_t regions_used = 0;   // after sampling down to max_regions
   int iterations = 0;
-  bool converged = false;          // the last iteration moved no region
+  bool converged = false;  // the last iteration moved no region
   std::vector<std::string> notes;
 };
 

@@ -5,12 +5,12 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <sstream>
-#include <algorithm>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <stdexcept>
 
 #include <opencv2/imgcodecs.hpp>
@@ -48,11 +48,12 @@ struct Fixture {
                                "  convolution_param { num_output: 6 kernel_size: 11 stride: 16 } }\n"
                                "layer { name: \"relu1\" type: \"ReLU\" bottom: \"conv1\" top: \"conv1\" }\n";
     const fs::path weights = tmp.path() / "tiny.caffemodel";
-    mw::write_caffemodel(weights, {{"conv1", {mw::random_tensor({6, 3, 11, 11}, 11, 0.01f), mw::random_tensor({6}, 12, 1.0f)}}});
+    mw::write_caffemodel(weights,
+                         {{"conv1", {mw::random_tensor({6, 3, 11, 11}, 11, 0.01f), mw::random_tensor({6}, 12, 1.0f)}}});
     const float mean[3] = {100.0f, 110.0f, 120.0f};
     write_npy(tmp.path() / "mean.npy", mean, {3});
-    spec = "regionvlad:model=" + weights.string() + ",config=" + prototxt.string() + ",mean=" +
-           (tmp.path() / "mean.npy").string() + ",layer=conv1,regions=20";
+    spec = "regionvlad:model=" + weights.string() + ",config=" + prototxt.string() +
+           ",mean=" + (tmp.path() / "mean.npy").string() + ",layer=conv1,regions=20";
     cv::RNG rng(5);
     for (const char* part : {"query", "ref"}) {
       fs::create_directories(dataset / part);
@@ -117,7 +118,10 @@ TEST(RegionVladVocabulary, WordsAreMeansOfTheirRegionsAndTheTechniqueReadsThem) 
         for (int k = 0; k < 4; ++k) {
           double d = 0;
           for (int c = 0; c < 6; ++c) d += std::pow(double(rois.at<float>(r, c)) - words.at<float>(k, c), 2);
-          if (d < best_d) { best_d = d; best = k; }
+          if (d < best_d) {
+            best_d = d;
+            best = k;
+          }
         }
         ++counts[best];
         for (int c = 0; c < 6; ++c) sums[best][c] += rois.at<float>(r, c);
@@ -183,8 +187,8 @@ TEST(RegionVladVocabulary, ClearErrors) {
   };
   expect_error(f.options(100000), "at least as many regions as words");
   auto o = f.options(4);
-  o.technique = "regionvlad:model=" + (f.tmp.path() / "absent.caffemodel").string() + ",mean=" +
-                (f.tmp.path() / "mean.npy").string();
+  o.technique = "regionvlad:model=" + (f.tmp.path() / "absent.caffemodel").string() +
+                ",mean=" + (f.tmp.path() / "mean.npy").string();
   expect_error(o, "absent.caffemodel: model file not found");
   o = f.options(4);
   fs::create_directories(f.tmp.path() / "empty" / "query");
@@ -206,8 +210,9 @@ TEST(RegionVladVocabulary, CommandLine) {
   const fs::path out = f.tmp.path() / "cli.npy", err = f.tmp.path() / "stderr.txt";
   auto run = [&](const std::string& technique) {
     const std::string command = testing::vprbench_binary() + " train-regionvlad-vocabulary --dataset " +
-                                f.dataset.string() + " --out " + out.string() + " --words 4 --seed 7 --max-regions 0 --technique " +
-                                technique + " 2> " + err.string() + " > /dev/null";
+                                f.dataset.string() + " --out " + out.string() +
+                                " --words 4 --seed 7 --max-regions 0 --technique " + technique + " 2> " + err.string() +
+                                " > /dev/null";
     const int raw = std::system(command.c_str());
     return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   };
@@ -215,8 +220,9 @@ TEST(RegionVladVocabulary, CommandLine) {
   const fs::path expected = f.tmp.path() / "lib.npy";
   write_regionvlad_vocabulary(expected, train_regionvlad_vocabulary(f.options(4)).centers);
   EXPECT_EQ(file_bytes(out), file_bytes(expected));
-  EXPECT_NE(run("regionvlad:model=" + (f.tmp.path() / "absent.caffemodel").string() + ",mean=" +
-                (f.tmp.path() / "mean.npy").string()), 0);
+  EXPECT_NE(run("regionvlad:model=" + (f.tmp.path() / "absent.caffemodel").string() +
+                ",mean=" + (f.tmp.path() / "mean.npy").string()),
+            0);
   const std::string message = file_bytes(err);
   EXPECT_NE(message.find("absent.caffemodel: model file not found"), std::string::npos) << message;
   EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;

@@ -59,7 +59,8 @@ CnnPipeline read_network_files(SpecParams& params, const NetworkFiles& files) {
 
 void finish_network_spec(SpecParams& params, CnnPipeline& p) {
   p.network.backend = params.get_string("backend", "default", "OpenCV DNN backend: default, opencv, cuda, vkcom, ...");
-  p.network.target = params.get_string("target", "cpu", "OpenCV DNN target: cpu, opencl, opencl_fp16, cuda, cuda_fp16, ...");
+  p.network.target =
+      params.get_string("target", "cpu", "OpenCV DNN target: cpu, opencl, opencl_fp16, cuda, cuda_fp16, ...");
   params.reject_unknown();
   p.spec = params.canonical_spec();
 }
@@ -81,7 +82,8 @@ void read_netvlad_clusters(const std::string& centroids_file, const std::string&
   // NetVLAD's initialisation: w_k = 2 alpha c_k, b_k = -alpha |c_k|^2 (softmax of -alpha |x - c_k|^2).
   weights = centroids * (2.0 * alpha);
   bias = cv::Mat(1, k, CV_32F);
-  for (int i = 0; i < k; ++i) bias.at<float>(0, i) = static_cast<float>(-alpha * centroids.row(i).dot(centroids.row(i)));
+  for (int i = 0; i < k; ++i)
+    bias.at<float>(0, i) = static_cast<float>(-alpha * centroids.row(i).dot(centroids.row(i)));
 }
 
 }  // namespace vprbench::cnn

@@ -11,9 +11,9 @@ namespace vprbench::cnn {
 // A network technique's model files (the defaults of its model= and config=) and where the published
 // ones come from, named in the error when a file is missing.
 struct NetworkFiles {
-  std::string technique;    // "alexnet": also the pipeline's name
+  std::string technique;  // "alexnet": also the pipeline's name
   std::string where;
-  std::string model = "";   // default of model= ("": none, the user names the file)
+  std::string model = "";  // default of model= ("": none, the user names the file)
   std::string model_help = "Caffe weights";
   bool has_config = true;   // false for an ONNX export (one file): no config= parameter
   std::string config = "";  // default of config=

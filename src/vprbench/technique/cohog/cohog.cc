@@ -12,7 +12,8 @@ namespace vprbench {
 void CohogParams::check() const {
   auto fail = [](const std::string& what) { throw Error("cohog: " + what); };
   if (size < 8 || size > 8192) fail("parameter 'size' must be between 8 and 8192, got " + std::to_string(size));
-  if (cell < 1 || size / cell < 2) fail("parameter 'cell' must leave at least 2 cells per side, got " + std::to_string(cell));
+  if (cell < 1 || size / cell < 2)
+    fail("parameter 'cell' must leave at least 2 cells per side, got " + std::to_string(cell));
   if (bins < 1 || bins > 64 || 360 % bins != 0)
     fail("parameter 'bins' must divide 360 and be at most 64, got " + std::to_string(bins));
   if (!(threshold >= 0 && threshold <= 1)) fail("parameter 'et' must be between 0 and 1");

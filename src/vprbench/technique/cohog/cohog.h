@@ -11,12 +11,12 @@ namespace vprbench {
 // CoHOG (Zaffar et al., RA-L 2020) as VPR-Bench runs it (VPR_Techniques/CoHOG_Python): entropy-rich
 // regions described by regional HOG, matched convolutionally. Defaults are the original's.
 struct CohogParams {
-  int size = 512;               // grey image resized to size x size (bilinear)
-  int cell = 16;                // HOG cell side; blocks are 2 x 2 cells at a stride of one cell
-  int bins = 8;                 // orientation bins over 0..360 degrees
-  double threshold = 0.4;       // ET: a block is kept when its mean entropy / 8 bits is >= this
-  int entropy_size = 100;       // the entropy map is computed on the grey image resized to this
-  int entropy_radius = 5;       // disk footprint of the rank entropy filter
+  int size = 512;          // grey image resized to size x size (bilinear)
+  int cell = 16;           // HOG cell side; blocks are 2 x 2 cells at a stride of one cell
+  int bins = 8;            // orientation bins over 0..360 degrees
+  double threshold = 0.4;  // ET: a block is kept when its mean entropy / 8 bits is >= this
+  int entropy_size = 100;  // the entropy map is computed on the grey image resized to this
+  int entropy_radius = 5;  // disk footprint of the rank entropy filter
   static CohogParams from_spec(SpecParams& params);
   void check() const;  // throws vprbench::Error naming the bad parameter
   int blocks_per_side() const { return size / cell - 1; }

@@ -56,7 +56,8 @@ TEST(CohogTechnique, BlankImageScoresNaN) {
   auto* cohog = dynamic_cast<CohogTechnique*>(technique.get());
   cv::Mat textured(120, 160, CV_8UC3);
   cv::randu(textured, 0, 256);
-  const std::vector<Descriptor> refs{cohog->encode(textured), cohog->encode(cv::Mat(120, 160, CV_8UC3, cv::Scalar(0, 0, 0)))};
+  const std::vector<Descriptor> refs{cohog->encode(textured),
+                                     cohog->encode(cv::Mat(120, 160, CV_8UC3, cv::Scalar(0, 0, 0)))};
   double row[2];
   cohog->match_one(refs[0], refs, row, Protocol::kStandard);
   EXPECT_NEAR(row[0], 1.0, 1e-6);  // an image against itself: every kept block finds itself

@@ -9,7 +9,8 @@
 namespace vprbench::cohog {
 
 RankEntropy::RankEntropy(int radius) : radius_(radius) {
-  if (radius < 0 || radius > 50) throw Error("cohog: entropy disk radius must be between 0 and 50, got " + std::to_string(radius));
+  if (radius < 0 || radius > 50)
+    throw Error("cohog: entropy disk radius must be between 0 and 50, got " + std::to_string(radius));
   for (int dy = -radius; dy <= radius; ++dy)
     for (int dx = -radius; dx <= radius; ++dx)
       if (dx * dx + dy * dy <= radius * radius) offsets_.emplace_back(dx, dy);

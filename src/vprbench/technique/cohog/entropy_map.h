@@ -20,11 +20,12 @@ class RankEntropy {
   int radius_;
   std::vector<cv::Point> offsets_;  // footprint offsets from the centre
   int population_max_;
-  std::vector<double> term_;        // term_[count * (population_max_ + 1) + pop] = p log p / ln 2
+  std::vector<double> term_;  // term_[count * (population_max_ + 1) + pop] = p log p / ln 2
 };
 
 // numpy's np.sum over a 2-D window of a float64 image (pairwise summation over the flattened window, as
-// numpy's buffered reduction does), so that a region whose mean entropy sits right at the threshold is decided as the original does.
+// numpy's buffered reduction does), so that a region whose mean entropy sits right at the threshold is decided as the
+// original does.
 double numpy_window_sum(const cv::Mat& image_f64, int row, int col, int height, int width);
 
 // CoHOG's region goodness: for block (a, b), the entropy summed over the 2 cell x 2 cell window at

@@ -61,14 +61,15 @@ TEST(RankEntropy, MatchesSkimageBitForBit) {
                            "from skimage.morphology import disk\n"
                            "img = np.load(sys.argv[1]).astype(np.uint8)\n"
                            "np.save(sys.argv[2], entropy(img, disk(5)))\n";
-  const std::string cmd = "/usr/bin/python3 " + script + " " + (dir.path() / "in.npy").string() + " " +
-                          (dir.path() / "out.npy").string();
+  const std::string cmd =
+      "/usr/bin/python3 " + script + " " + (dir.path() / "in.npy").string() + " " + (dir.path() / "out.npy").string();
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const std::vector<double> expected = read_npy(dir.path() / "out.npy").to_doubles();
   const cv::Mat ours = RankEntropy(5).apply(img);
   ASSERT_EQ(expected.size(), ours.total());
   std::size_t differ = 0;
-  for (int i = 0; i < 100 * 100; ++i) differ += expected[static_cast<std::size_t>(i)] != ours.at<double>(i / 100, i % 100);
+  for (int i = 0; i < 100 * 100; ++i)
+    differ += expected[static_cast<std::size_t>(i)] != ours.at<double>(i / 100, i % 100);
   EXPECT_EQ(differ, 0u);
 }
 

@@ -128,7 +128,9 @@ void match_range_typed(const std::vector<Descriptor>& queries, std::size_t q_beg
       const std::size_t padded = (total_rows + kRowsPerGroup - 1) / kRowsPerGroup * kRowsPerGroup;
       std::vector<T> at(padded * static_cast<std::size_t>(depth), T(0));
       for (std::size_t i = 0; i < total_rows; ++i)
-        for (int k = 0; k < depth; ++k) at[static_cast<std::size_t>(k) * padded + i] = rows[i * static_cast<std::size_t>(depth) + static_cast<std::size_t>(k)];
+        for (int k = 0; k < depth; ++k)
+          at[static_cast<std::size_t>(k) * padded + i] =
+              rows[i * static_cast<std::size_t>(depth) + static_cast<std::size_t>(k)];
       std::vector<T> best(padded);
       for (std::size_t r = 0; r < num_r; ++r) {
         if (ref_blank[r]) continue;

@@ -13,9 +13,9 @@ namespace vprbench::cohog {
 // over the query's blocks (i) and all the ref's blocks (j), rounded to float32 as the original's
 // confusion_vector is; NaN when the query keeps no block or either image is blank (NaN values).
 //
-// The products are GEMMs (see MatchKernel below for the fused float32 kernel): the kept blocks (g != 0) of a batch of queries are stacked into one matrix and
-// multiplied, one row tile at a time, by each ref's block matrix (sgemm, or dgemm for float64
-// descriptors); the row max and the weighted sum are taken on the tile while it is still in cache.
+// The products are GEMMs (see MatchKernel below for the fused float32 kernel): the kept blocks (g != 0) of a batch of
+// queries are stacked into one matrix and multiplied, one row tile at a time, by each ref's block matrix (sgemm, or
+// dgemm for float64 descriptors); the row max and the weighted sum are taken on the tile while it is still in cache.
 
 // Scores queries [q_begin, q_end) against every ref, on the calling thread, into
 // out[(q - q_begin) * out_stride + r].

@@ -43,7 +43,7 @@ TEST(CohogMatcher, NaNWhenNoBlockIsKeptOrAnImageIsBlank) {
   EXPECT_TRUE(std::isnan(out[0]) && std::isnan(out[1]));  // nothing kept: 0/0
   EXPECT_TRUE(std::isnan(out[2]) && std::isnan(out[3]));  // blank query
   EXPECT_EQ(out[4], 1.0);
-  EXPECT_TRUE(std::isnan(out[5]));                        // blank ref
+  EXPECT_TRUE(std::isnan(out[5]));  // blank ref
 }
 
 std::vector<Descriptor> random_set(std::size_t n, int blocks, int depth, unsigned seed, bool weights) {
@@ -59,7 +59,8 @@ std::vector<Descriptor> random_set(std::size_t n, int blocks, int depth, unsigne
         d.values.at<float>(i, k) = g(rng);
         sq += d.values.at<float>(i, k) * d.values.at<float>(i, k);
       }
-      for (int k = 0; k < depth; ++k) d.values.at<float>(i, k) = static_cast<float>(d.values.at<float>(i, k) / std::sqrt(sq));
+      for (int k = 0; k < depth; ++k)
+        d.values.at<float>(i, k) = static_cast<float>(d.values.at<float>(i, k) / std::sqrt(sq));
     }
     if (weights) {
       d.weights.create(1, blocks, CV_32F);
@@ -76,7 +77,8 @@ double naive_score(const Descriptor& q, const Descriptor& r) {
     double best = -1e300;
     for (int j = 0; j < r.values.rows; ++j) {
       double dot = 0;
-      for (int k = 0; k < q.values.cols; ++k) dot += static_cast<double>(q.values.at<float>(i, k)) * r.values.at<float>(j, k);
+      for (int k = 0; k < q.values.cols; ++k)
+        dot += static_cast<double>(q.values.at<float>(i, k)) * r.values.at<float>(j, k);
       best = std::max(best, dot);
     }
     num += q.weights.at<float>(0, i) * best;

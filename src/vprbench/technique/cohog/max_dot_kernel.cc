@@ -78,8 +78,8 @@ VPRBENCH_AVX512 void tail(const typename L::Scalar* at, int m_padded, int depth,
 constexpr int kRefsPerTile = 12;
 
 template <class L>
-VPRBENCH_AVX512 void max_dots_avx512(const typename L::Scalar* at, int m_padded, int depth,
-                                     const typename L::Scalar* b, int n, typename L::Scalar* best) {
+VPRBENCH_AVX512 void max_dots_avx512(const typename L::Scalar* at, int m_padded, int depth, const typename L::Scalar* b,
+                                     int n, typename L::Scalar* best) {
   constexpr int kGroup = 2 * L::kWidth;  // query rows per tile: float 32 (= kRowsPerGroup), double 16
   for (int i0 = 0; i0 < m_padded; i0 += kGroup) {
     typename L::Vector max0 = L::broadcast(L::minus_infinity()), max1 = max0;
@@ -87,7 +87,8 @@ VPRBENCH_AVX512 void max_dots_avx512(const typename L::Scalar* at, int m_padded,
     for (; j + kRefsPerTile <= n; j += kRefsPerTile)
       tile<L, kRefsPerTile>(at + i0, m_padded, depth, b + static_cast<std::ptrdiff_t>(j) * depth, max0, max1);
     if (j < n)
-      tail<L, kRefsPerTile - 1>(at + i0, m_padded, depth, b + static_cast<std::ptrdiff_t>(j) * depth, n - j, max0, max1);
+      tail<L, kRefsPerTile - 1>(at + i0, m_padded, depth, b + static_cast<std::ptrdiff_t>(j) * depth, n - j, max0,
+                                max1);
     L::store(best + i0, max0);
     L::store(best + i0 + L::kWidth, max1);
   }

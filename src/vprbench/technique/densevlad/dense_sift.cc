@@ -28,7 +28,8 @@ void DenseSiftOptions::check(const std::string& context) const {
   // The largest descriptor (4 bins) plus the vl_phow offset of the smallest scale must fit in the image.
   const int smallest = *std::min_element(bin_sizes.begin(), bin_sizes.end());
   const int offset = static_cast<int>(std::floor(1.5 * (largest - smallest)));
-  if (offset + 3 * smallest + 1 > std::min(image_width, image_height) || 3 * largest + 1 > std::min(image_width, image_height))
+  if (offset + 3 * smallest + 1 > std::min(image_width, image_height) ||
+      3 * largest + 1 > std::min(image_width, image_height))
     throw Error(context + ": SIFT bin size " + std::to_string(largest) + " does not fit a " +
                 std::to_string(image_width) + "x" + std::to_string(image_height) + " image");
 }
@@ -132,7 +133,8 @@ cv::Mat dense_sift_one_scale(const cv::Mat& grey, int bin_size, int max_bin_size
     // they do not add -c_k residuals to the VLAD vector.
     if (keypoints[i].norm < options.contrast_threshold) continue;
     float* row = out.ptr<float>(kept++);
-    std::copy(descriptors + static_cast<std::size_t>(i) * size, descriptors + static_cast<std::size_t>(i + 1) * size, row);
+    std::copy(descriptors + static_cast<std::size_t>(i) * size, descriptors + static_cast<std::size_t>(i + 1) * size,
+              row);
     if (options.root_sift) root_sift_in_place(row, size);
   }
   return out.rowRange(0, kept).clone();

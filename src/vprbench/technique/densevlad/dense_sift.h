@@ -16,10 +16,10 @@ struct DenseSiftOptions {
   int step = 2;                                // grid step in px, the same at every scale
   int image_width = 640;                       // the image is resized to this (aspect ignored) first
   int image_height = 480;
-  double magnif = 6.0;                   // vl_phow's smoothing factor (bin size / magnif)
-  double window_size = 1.5;              // vl_phow's Gaussian window, in bins
-  float contrast_threshold = 0.005f;     // descriptors whose pre-normalisation norm is lower are dropped
-  bool root_sift = true;                 // L1-normalise then square-root (Arandjelovic & Zisserman 2012)
+  double magnif = 6.0;                // vl_phow's smoothing factor (bin size / magnif)
+  double window_size = 1.5;           // vl_phow's Gaussian window, in bins
+  float contrast_threshold = 0.005f;  // descriptors whose pre-normalisation norm is lower are dropped
+  bool root_sift = true;              // L1-normalise then square-root (Arandjelovic & Zisserman 2012)
 
   // Throws vprbench::Error ("<context>: ...") when a value is out of range.
   void check(const std::string& context) const;

@@ -94,51 +94,52 @@ namespace vprbench {
 
 TechniqueEntry densevlad_entry() {
   using namespace densevlad;
-  return {"densevlad",
-          "DenseVLAD (Torii et al. 2015): dense RootSIFT at 4 scales, VLAD 128 words, PCA-whitening to 4096; "
-          "needs vocabulary=FILE from `vprbench train-vocabulary`",
-          [](const TechniqueSpec&, SpecParams& params) -> std::unique_ptr<Technique> {
-            const std::string vocabulary =
-                params.get_string("vocabulary", "", "vocabulary + PCA-whitening file (vprbench train-vocabulary)");
-            const std::string sizes = params.get_string(
-                "sizes", "trained", "SIFT bin sizes in px, '/'-separated, e.g. 4/6/8/10 (trained = as in the file)");
-            const std::string step =
-                params.get_string("step", "trained", "dense grid step in px, e.g. 2 (trained = as in the file)");
-            const double shrink = params.get_double(
-                "shrink", 1.0, "whitening shrinkage: each variance += shrink x their mean before whitening (0 = plain)");
-            params.reject_unknown();
-            if (vocabulary.empty())
-              throw Error(
-                  "densevlad: needs a vocabulary file, as densevlad:vocabulary=FILE; make one with `vprbench "
-                  "train-vocabulary --dataset DIR --out FILE`");
-            if (!(shrink >= 0)) throw Error("densevlad: parameter 'shrink' must be >= 0");
-            DenseVladModel loaded = read_vocabulary(vocabulary);
-            shrink_whitening(loaded.whitening, shrink);
-            auto model = std::make_shared<const DenseVladModel>(std::move(loaded));
-            DenseSiftOptions sift = model->sift;
-            if (sizes != "trained") sift.bin_sizes = parse_bin_sizes(sizes, "densevlad: parameter 'sizes'");
-            if (step != "trained") {
-              try {
-                std::size_t used = 0;
-                sift.step = std::stoi(step, &used);
-                if (used != step.size()) throw std::invalid_argument(step);
-              } catch (const std::exception&) {
-                throw Error("densevlad: parameter 'step' must be an integer or 'trained', got '" + step + "'");
-              }
-            }
-            sift.check("densevlad");
-            if (sift.bin_sizes != model->sift.bin_sizes || sift.step != model->sift.step)
-              std::fprintf(stderr,
-                           "densevlad: note: extracting with sizes %s step %d; %s was trained with sizes %s step %d\n",
-                           format_bin_sizes(sift.bin_sizes).c_str(), sift.step, vocabulary.c_str(),
-                           format_bin_sizes(model->sift.bin_sizes).c_str(), model->sift.step);
-            // The spec records the values actually used, not "trained".
-            std::ostringstream shrink_text;
-            shrink_text << shrink;
-            const std::string spec = "densevlad:vocabulary=" + vocabulary + ",sizes=" + format_bin_sizes(sift.bin_sizes) +
-                                     ",step=" + std::to_string(sift.step) + ",shrink=" + shrink_text.str();
-            return std::make_unique<DenseVladTechnique>(std::move(model), std::move(sift), spec);
-          }};
+  return {
+      "densevlad",
+      "DenseVLAD (Torii et al. 2015): dense RootSIFT at 4 scales, VLAD 128 words, PCA-whitening to 4096; "
+      "needs vocabulary=FILE from `vprbench train-vocabulary`",
+      [](const TechniqueSpec&, SpecParams& params) -> std::unique_ptr<Technique> {
+        const std::string vocabulary =
+            params.get_string("vocabulary", "", "vocabulary + PCA-whitening file (vprbench train-vocabulary)");
+        const std::string sizes = params.get_string(
+            "sizes", "trained", "SIFT bin sizes in px, '/'-separated, e.g. 4/6/8/10 (trained = as in the file)");
+        const std::string step =
+            params.get_string("step", "trained", "dense grid step in px, e.g. 2 (trained = as in the file)");
+        const double shrink = params.get_double(
+            "shrink", 1.0, "whitening shrinkage: each variance += shrink x their mean before whitening (0 = plain)");
+        params.reject_unknown();
+        if (vocabulary.empty())
+          throw Error(
+              "densevlad: needs a vocabulary file, as densevlad:vocabulary=FILE; make one with `vprbench "
+              "train-vocabulary --dataset DIR --out FILE`");
+        if (!(shrink >= 0)) throw Error("densevlad: parameter 'shrink' must be >= 0");
+        DenseVladModel loaded = read_vocabulary(vocabulary);
+        shrink_whitening(loaded.whitening, shrink);
+        auto model = std::make_shared<const DenseVladModel>(std::move(loaded));
+        DenseSiftOptions sift = model->sift;
+        if (sizes != "trained") sift.bin_sizes = parse_bin_sizes(sizes, "densevlad: parameter 'sizes'");
+        if (step != "trained") {
+          try {
+            std::size_t used = 0;
+            sift.step = std::stoi(step, &used);
+            if (used != step.size()) throw std::invalid_argument(step);
+          } catch (const std::exception&) {
+            throw Error("densevlad: parameter 'step' must be an integer or 'trained', got '" + step + "'");
+          }
+        }
+        sift.check("densevlad");
+        if (sift.bin_sizes != model->sift.bin_sizes || sift.step != model->sift.step)
+          std::fprintf(stderr,
+                       "densevlad: note: extracting with sizes %s step %d; %s was trained with sizes %s step %d\n",
+                       format_bin_sizes(sift.bin_sizes).c_str(), sift.step, vocabulary.c_str(),
+                       format_bin_sizes(model->sift.bin_sizes).c_str(), model->sift.step);
+        // The spec records the values actually used, not "trained".
+        std::ostringstream shrink_text;
+        shrink_text << shrink;
+        const std::string spec = "densevlad:vocabulary=" + vocabulary + ",sizes=" + format_bin_sizes(sift.bin_sizes) +
+                                 ",step=" + std::to_string(sift.step) + ",shrink=" + shrink_text.str();
+        return std::make_unique<DenseVladTechnique>(std::move(model), std::move(sift), spec);
+      }};
 }
 
 }  // namespace vprbench

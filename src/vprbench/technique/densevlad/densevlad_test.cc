@@ -70,8 +70,8 @@ class TinyModel : public ::testing::Test {
     cv::Mat img(48, 64, CV_8UC3, cv::Scalar(100, 100, 100));
     cv::RNG rng(static_cast<uint64_t>(seed) + 17);
     for (int k = 0; k < 20; ++k)
-      cv::circle(img, {rng.uniform(0, 64), rng.uniform(0, 48)}, rng.uniform(2, 8),
-                 cv::Scalar::all(rng.uniform(0, 255)), cv::FILLED);
+      cv::circle(img, {rng.uniform(0, 64), rng.uniform(0, 48)}, rng.uniform(2, 8), cv::Scalar::all(rng.uniform(0, 255)),
+                 cv::FILLED);
     return img;
   }
   static std::string vocabulary() { return (dir_->path() / "v.dvlad").string(); }

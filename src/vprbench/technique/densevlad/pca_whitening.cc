@@ -16,7 +16,8 @@ cv::Mat PcaWhitening::apply(const cv::Mat& row) const {
   cblas_sgemv(CblasRowMajor, CblasNoTrans, components.rows, components.cols, 1.0f, components.ptr<float>(),
               components.cols, centred.ptr<float>(), 1, 0.0f, out.ptr<float>(), 1);
   float* y = out.ptr<float>();
-  for (int i = 0; i < output_dims(); ++i) y[i] = static_cast<float>(y[i] / std::sqrt(static_cast<double>(eigenvalues[i])));
+  for (int i = 0; i < output_dims(); ++i)
+    y[i] = static_cast<float>(y[i] / std::sqrt(static_cast<double>(eigenvalues[i])));
   return out;
 }
 
@@ -47,9 +48,10 @@ PcaFitResult fit_pca_whitening(const cv::Mat& samples, int max_dims) {
 
   PcaFitResult result;
   if (kept < max_dims) {
-    result.note = "kept " + std::to_string(kept) + " of the " + std::to_string(max_dims) + " PCA dims asked for: " +
-                  (kept == n - 1 && kept < d ? std::to_string(n) + " training vectors span at most " + std::to_string(n - 1)
-                                             : std::string("the other directions have no variance in the training set"));
+    result.note =
+        "kept " + std::to_string(kept) + " of the " + std::to_string(max_dims) + " PCA dims asked for: " +
+        (kept == n - 1 && kept < d ? std::to_string(n) + " training vectors span at most " + std::to_string(n - 1)
+                                   : std::string("the other directions have no variance in the training set"));
   }
 
   // U = diag(1 / sqrt(mu)) V_kept X: unit rows.

@@ -25,7 +25,8 @@ namespace vprbench::densevlad {
 
 void TrainVocabularyOptions::check() const {
   if (datasets.empty()) throw Error("train-vocabulary: give at least one --dataset");
-  if (words < 2 || words > 65536) throw Error("train-vocabulary: --words must be in 2..65536, got " + std::to_string(words));
+  if (words < 2 || words > 65536)
+    throw Error("train-vocabulary: --words must be in 2..65536, got " + std::to_string(words));
   if (dims < 0) throw Error("train-vocabulary: --dims must be >= 0 (0 = no whitening), got " + std::to_string(dims));
   if (max_descriptors < words)
     throw Error("train-vocabulary: --max-descriptors (" + std::to_string(max_descriptors) +
@@ -114,7 +115,8 @@ TrainVocabularyResult train_vocabulary(const TrainVocabularyOptions& options) {
       const cv::Mat grey = prepare_grey_image(read_image_bgr(images[i]), options.sift);
       std::mt19937 rng(options.seed * 1000003u + static_cast<std::uint32_t>(i));
       std::vector<cv::Mat> parts;
-      for_each_dense_sift_scale(grey, options.sift, [&](const cv::Mat& d) { parts.push_back(sample_rows(d, per_scale, rng)); });
+      for_each_dense_sift_scale(grey, options.sift,
+                                [&](const cv::Mat& d) { parts.push_back(sample_rows(d, per_scale, rng)); });
       cv::vconcat(parts, samples[i]);
       progress(options.show_progress, "train-vocabulary: sampling dense SIFT", ++done, n);
     });
@@ -123,8 +125,8 @@ TrainVocabularyResult train_vocabulary(const TrainVocabularyOptions& options) {
   cv::vconcat(samples, all);
   samples.clear();
   if (all.rows < options.words)
-    throw Error("train-vocabulary: only " + std::to_string(all.rows) + " dense SIFT descriptors in the images, fewer than --words " +
-                std::to_string(options.words));
+    throw Error("train-vocabulary: only " + std::to_string(all.rows) +
+                " dense SIFT descriptors in the images, fewer than --words " + std::to_string(options.words));
   result.descriptors_sampled = static_cast<std::size_t>(all.rows);
 
   // 2. The visual words.
@@ -147,8 +149,9 @@ TrainVocabularyResult train_vocabulary(const TrainVocabularyOptions& options) {
         progress(options.show_progress, "train-vocabulary: VLAD for the whitening", ++done, n);
       });
     }
-    if (n < 2) throw Error("train-vocabulary: PCA-whitening needs at least 2 images, got " + std::to_string(n) +
-                           " (use --dims 0 to skip it)");
+    if (n < 2)
+      throw Error("train-vocabulary: PCA-whitening needs at least 2 images, got " + std::to_string(n) +
+                  " (use --dims 0 to skip it)");
     PcaFitResult fit = fit_pca_whitening(vlads, options.dims);
     model.whitening = std::move(fit.whitening);
     kept_dims = model.whitening.output_dims();

@@ -43,7 +43,9 @@ std::vector<int> assign_to_nearest(const cv::Mat& descriptors, const cv::Mat& ce
 }
 
 VladAccumulator::VladAccumulator(const cv::Mat& centroids)
-    : centroids_(centroids), sums_(cv::Mat::zeros(centroids.rows, centroids.cols, CV_64F)), counts_(centroids.rows, 0) {}
+    : centroids_(centroids),
+      sums_(cv::Mat::zeros(centroids.rows, centroids.cols, CV_64F)),
+      counts_(centroids.rows, 0) {}
 
 void VladAccumulator::add(const cv::Mat& descriptors) {
   if (descriptors.rows == 0) return;

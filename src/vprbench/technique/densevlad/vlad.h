@@ -21,7 +21,7 @@ class VladAccumulator {
 
  private:
   cv::Mat centroids_;  // shares the caller's data (cv::Mat is reference-counted)
-  cv::Mat sums_;  // K x D CV_64F, sum of the descriptors assigned to each word
+  cv::Mat sums_;       // K x D CV_64F, sum of the descriptors assigned to each word
   std::vector<long> counts_;
 };
 

@@ -115,7 +115,8 @@ std::string model_bytes(const DenseVladModel& model) {
   if (!model.whitening.empty()) {
     CV_Assert(model.whitening.input_dims() == model.vlad_dims());
     w.put_floats(model.whitening.mean);
-    w.put_floats(cv::Mat(1, model.whitening.output_dims(), CV_32F, const_cast<float*>(model.whitening.eigenvalues.data())));
+    w.put_floats(
+        cv::Mat(1, model.whitening.output_dims(), CV_32F, const_cast<float*>(model.whitening.eigenvalues.data())));
     w.put_floats(model.whitening.components);
   }
   const std::uint64_t hash = fnv1a(w.str().data(), w.str().size());
@@ -129,7 +130,8 @@ void write_vocabulary(const std::filesystem::path& file, const DenseVladModel& m
 
 DenseVladModel parse_vocabulary(const std::string& bytes, const std::string& file_name) {
   Reader r(bytes, file_name);
-  if (bytes.size() < sizeof kVocabularyMagic || std::memcmp(bytes.data(), kVocabularyMagic, sizeof kVocabularyMagic) != 0)
+  if (bytes.size() < sizeof kVocabularyMagic ||
+      std::memcmp(bytes.data(), kVocabularyMagic, sizeof kVocabularyMagic) != 0)
     r.fail("not a DenseVLAD vocabulary file (bad magic; make one with `vprbench train-vocabulary`)");
   r.get_bytes(sizeof kVocabularyMagic, "magic");
   const auto version = r.get<std::uint32_t>("version");
@@ -150,7 +152,8 @@ DenseVladModel parse_vocabulary(const std::string& bytes, const std::string& fil
   s.image_height = static_cast<int>(r.get<std::uint32_t>("header"));
   s.step = static_cast<int>(r.get<std::uint32_t>("header"));
   const auto num_sizes = r.get<std::uint32_t>("header");
-  if (num_sizes < 1 || num_sizes > kMaxSizes) r.fail("SIFT scale count " + std::to_string(num_sizes) + " is outside 1..16");
+  if (num_sizes < 1 || num_sizes > kMaxSizes)
+    r.fail("SIFT scale count " + std::to_string(num_sizes) + " is outside 1..16");
   s.bin_sizes.clear();
   for (std::uint32_t i = 0; i < num_sizes; ++i) s.bin_sizes.push_back(static_cast<int>(r.get<std::uint32_t>("header")));
   s.magnif = r.get<float>("header");
@@ -168,7 +171,8 @@ DenseVladModel parse_vocabulary(const std::string& bytes, const std::string& fil
     r.fail(e.what());
   }
   const auto provenance_size = r.get<std::uint32_t>("header");
-  if (provenance_size > kMaxProvenance) r.fail("provenance block of " + std::to_string(provenance_size) + " bytes is too large");
+  if (provenance_size > kMaxProvenance)
+    r.fail("provenance block of " + std::to_string(provenance_size) + " bytes is too large");
 
   // Check the length before reading the (possibly large) arrays, so a damaged size field is reported
   // as such instead of as an allocation failure.
@@ -206,7 +210,9 @@ DenseVladModel read_vocabulary(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) {
     throw Error(file.string() + ": cannot open the DenseVLAD vocabulary file" +
-                (std::filesystem::exists(file) ? std::string() : std::string(" (it does not exist; make one with `vprbench train-vocabulary`)")));
+                (std::filesystem::exists(file)
+                     ? std::string()
+                     : std::string(" (it does not exist; make one with `vprbench train-vocabulary`)")));
   }
   std::ostringstream buffer;
   buffer << in.rdbuf();

@@ -53,10 +53,14 @@ DotNorm dot_norm_avx2(const float* a, const float* b, std::size_t n) {
   for (; i + 16 <= n; i += 16) {
     const __m256 a0 = _mm256_loadu_ps(a + i), b0 = _mm256_loadu_ps(b + i);
     const __m256 a1 = _mm256_loadu_ps(a + i + 8), b1 = _mm256_loadu_ps(b + i + 8);
-    const __m256d a00 = _mm256_cvtps_pd(_mm256_castps256_ps128(a0)), a01 = _mm256_cvtps_pd(_mm256_extractf128_ps(a0, 1));
-    const __m256d b00 = _mm256_cvtps_pd(_mm256_castps256_ps128(b0)), b01 = _mm256_cvtps_pd(_mm256_extractf128_ps(b0, 1));
-    const __m256d a10 = _mm256_cvtps_pd(_mm256_castps256_ps128(a1)), a11 = _mm256_cvtps_pd(_mm256_extractf128_ps(a1, 1));
-    const __m256d b10 = _mm256_cvtps_pd(_mm256_castps256_ps128(b1)), b11 = _mm256_cvtps_pd(_mm256_extractf128_ps(b1, 1));
+    const __m256d a00 = _mm256_cvtps_pd(_mm256_castps256_ps128(a0)),
+                  a01 = _mm256_cvtps_pd(_mm256_extractf128_ps(a0, 1));
+    const __m256d b00 = _mm256_cvtps_pd(_mm256_castps256_ps128(b0)),
+                  b01 = _mm256_cvtps_pd(_mm256_extractf128_ps(b0, 1));
+    const __m256d a10 = _mm256_cvtps_pd(_mm256_castps256_ps128(a1)),
+                  a11 = _mm256_cvtps_pd(_mm256_extractf128_ps(a1, 1));
+    const __m256d b10 = _mm256_cvtps_pd(_mm256_castps256_ps128(b1)),
+                  b11 = _mm256_cvtps_pd(_mm256_extractf128_ps(b1, 1));
     ab0 = _mm256_fmadd_pd(a00, b00, ab0);
     ab1 = _mm256_fmadd_pd(a01, b01, ab1);
     ab2 = _mm256_fmadd_pd(a10, b10, ab2);
@@ -146,7 +150,8 @@ void HogParams::check() const {
   if (block % cell != 0)
     fail("block (" + std::to_string(block) + ") must be a multiple of cell (" + std::to_string(cell) + ")");
   if ((size - block) % stride != 0)
-    fail("size - block (" + std::to_string(size - block) + ") must be a multiple of stride (" + std::to_string(stride) + ")");
+    fail("size - block (" + std::to_string(size - block) + ") must be a multiple of stride (" + std::to_string(stride) +
+         ")");
 }
 
 std::size_t HogParams::dims() const {

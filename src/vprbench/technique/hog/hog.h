@@ -14,11 +14,11 @@ namespace vprbench {
 // Defaults are the original code's (35,721 float32 values); the paper's text says block 32, which with
 // stride 16 gives its 34,596 dims (`hog:block=32,stride=16`).
 struct HogParams {
-  int size = 512;     // resize target and HOG window, in pixels
-  int block = 16;     // block side
-  int stride = 8;     // block stride
-  int cell = 16;      // cell side
-  int bins = 9;       // orientation bins (unsigned gradients, OpenCV default)
+  int size = 512;  // resize target and HOG window, in pixels
+  int block = 16;  // block side
+  int stride = 8;  // block stride
+  int cell = 16;   // cell side
+  int bins = 9;    // orientation bins (unsigned gradients, OpenCV default)
   // Reads every parameter from the spec (with the defaults above) and checks they fit together.
   static HogParams from_spec(SpecParams& params);
   void check() const;  // throws vprbench::Error naming the bad parameter

@@ -53,7 +53,7 @@ TEST(HogParams, BadParametersAreOneClearError) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("block (24) must be a multiple of cell (16)"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(create_technique("hog:stride=7"), Error);   // 496 is not a multiple of 7
+  EXPECT_THROW(create_technique("hog:stride=7"), Error);  // 496 is not a multiple of 7
   EXPECT_THROW(create_technique("hog:size=abc"), Error);
   EXPECT_THROW(create_technique("hog:block=1024"), Error);
 }
@@ -106,7 +106,8 @@ TEST(HogMatch, MatchOneAndMatchAllAgreeWithANaiveLoop) {
   std::vector<Descriptor> refs64;
   for (const auto& r : refs) refs64.push_back(hog->to_float64(r));
   hog->match_one(q64, refs64, row.data(), Protocol::kStandard);
-  for (std::size_t r = 0; r < refs.size(); ++r) EXPECT_NEAR(row[r], naive_cosine(queries[0].values, refs[r].values), 1e-13);
+  for (std::size_t r = 0; r < refs.size(); ++r)
+    EXPECT_NEAR(row[r], naive_cosine(queries[0].values, refs[r].values), 1e-13);
 }
 
 TEST(HogMatch, ZeroDescriptorScoresNaNAsTheOriginal) {
