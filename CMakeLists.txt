@@ -108,6 +108,9 @@ file(GLOB VPRBENCH_TESTING_SOURCES CONFIGURE_DEPENDS src/vprbench/testing/*.cc)
 list(FILTER VPRBENCH_TESTING_SOURCES EXCLUDE REGEX "_test\\.cc$")
 add_library(vprbench_testing STATIC ${VPRBENCH_TESTING_SOURCES})
 target_link_libraries(vprbench_testing PUBLIC vprbench_lib)
+# The shared/ folder beside the checkout, and the CLI binary that the end-to-end helpers run.
+target_compile_definitions(vprbench_testing PRIVATE VPRBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                   VPRBENCH_BINARY="$<TARGET_FILE:vprbench>")
 
 if(VPRBENCH_BUILD_TESTS)
   enable_testing()

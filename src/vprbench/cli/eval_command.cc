@@ -34,8 +34,9 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
   struct Args {
     std::vector<std::string> datasets, techniques;
     std::string protocol = "standard", recall_at, out;
-    bool save_scores = false, no_report = false;
+    bool save_scores = false, no_report = false, resume = false, append = false;
     int threads = 0;
+    long long top_k = 0;
   };
   auto args = std::make_shared<Args>();
   sub->add_option("--dataset", args->datasets, "dataset folder in the VPR-Bench template (repeatable)")->required();
@@ -47,7 +48,16 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
   sub->add_option("--recall-at", args->recall_at, "RecallRate@N values, e.g. 1,5,10,20 (default: protocol's range)");
   sub->add_flag("--save-scores", args->save_scores, "also write scores/<dataset>/<technique>.npy (Q x R float32)");
   sub->add_flag("--no-report", args->no_report, "do not write report.html");
-  sub->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
+  sub->add_option("--top-k", args->top_k,
+                  "best refs per query saved in the per-query CSV (default: the largest RecallRate@N)");
+  sub->add_option("--threads", args->threads, "worker threads (0 = all cores)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  auto* resume =
+      sub->add_flag("--resume", args->resume,
+                    "finish an interrupted run in --out: evaluate only the missing dataset x technique pairs");
+  auto* append = sub->add_flag("--append", args->append, "add techniques or datasets to the complete results in --out");
+  resume->excludes(append);
   sub->add_option("--out", args->out, "output folder")->required();
   actions.emplace_back(sub, [args] {
     EvaluateOptions options;
@@ -58,6 +68,9 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
     options.save_scores = args->save_scores;
     options.write_report = !args->no_report;
     options.threads = args->threads;
+    if (args->top_k < 0) throw Error("--top-k: expected a positive number of refs, got " + std::to_string(args->top_k));
+    options.top_k = static_cast<std::size_t>(args->top_k);
+    options.mode = args->resume ? OutputMode::kResume : args->append ? OutputMode::kAppend : OutputMode::kNew;
     options.out = args->out;
     options.command_line = invoked_command_line();
     options.show_progress = isatty(fileno(stderr));

@@ -23,7 +23,7 @@ results::DatasetFacts facts_of(const Dataset& d) {
 }
 
 EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::string& spec_as_given,
-                          const RunContext& context, const MetricsOptions& metrics) {
+                          const RunContext& context, const MetricsOptions& metrics, std::size_t depth) {
   TechniqueOutput output = technique.evaluate(dataset, context);
   if (dataset.num_refs == 0) {
     // Ground truth alone: the map size comes from the first technique's scores; reload so that
@@ -37,7 +37,7 @@ EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::str
                 std::to_string(dataset.num_queries) + " queries x " + std::to_string(dataset.num_refs) + " refs");
   }
   EvaluatedRun run;
-  run.rankings = rank_queries(output.scores, dataset.ground_truth, ranking_depth(metrics));
+  run.rankings = rank_queries(output.scores, dataset.ground_truth, std::max(depth, ranking_depth(metrics)));
   run.record.metrics = compute_metrics(run.rankings, dataset.ground_truth, dataset.num_refs, output.timing, metrics);
   run.record.dataset = facts_of(dataset);
   run.record.technique.spec = technique.spec();

@@ -21,10 +21,11 @@ struct EvaluatedRun {
 // How many top references each query keeps: the largest RecallRate@N asked for (or the protocol's default).
 std::size_t ranking_depth(const MetricsOptions& options);
 
-// Runs `technique` on `dataset`. A dataset with ground truth alone takes its map size from the scores and
-// is reloaded against it. Throws vprbench::Error when the scores' size does not match the dataset.
+// Runs `technique` on `dataset`, keeping the `depth` best refs of each query (at least the largest
+// RecallRate@N). A dataset with ground truth alone takes its map size from the scores and is reloaded
+// against it. Throws vprbench::Error when the scores' size does not match the dataset.
 EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::string& spec_as_given,
-                          const RunContext& context, const MetricsOptions& metrics);
+                          const RunContext& context, const MetricsOptions& metrics, std::size_t depth);
 
 results::DatasetFacts facts_of(const Dataset& dataset);
 

@@ -7,6 +7,10 @@
 
 namespace vprbench {
 
+// How the output folder is opened: a new run (the folder must be empty), --resume (finish an interrupted run:
+// only the missing dataset x technique pairs are evaluated) or --append (add pairs to complete results).
+enum class OutputMode { kNew, kResume, kAppend };
+
 // What `vprbench eval` asks for: every technique on every dataset, every metric, written to an output
 // folder (results.json, summary.csv, per_query/, optional scores/, and the HTML report).
 struct EvaluateOptions {
@@ -14,7 +18,9 @@ struct EvaluateOptions {
   std::vector<std::string> techniques;  // spec strings
   MetricsOptions metrics;
   bool save_scores = false;
-  bool write_report = true;  // OUTDIR/report.html and OUTDIR/figures/ (report/html_report.h)
+  std::size_t top_k = 0;               // refs per query kept in the per-query CSV; 0 = the largest RecallRate@N
+  OutputMode mode = OutputMode::kNew;  // --resume, --append
+  bool write_report = true;            // OUTDIR/report.html and OUTDIR/figures/ (report/html_report.h)
   std::filesystem::path out;
   int threads = 0;  // 0 = all cores
   bool show_progress = false;

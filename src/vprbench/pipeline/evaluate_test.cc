@@ -40,6 +40,14 @@ nlohmann::json read_json(const std::filesystem::path& file) {
   return nlohmann::json::parse(in);
 }
 
+// RecallRate@N from a results.json "metrics" object, where it is a list of {"n", "value"}.
+double recall_at(const nlohmann::json& metrics, int n) {
+  for (const auto& entry : metrics["recall_at_n"])
+    if (entry["n"] == n) return entry["value"].get<double>();
+  ADD_FAILURE() << "no RecallRate@" << n;
+  return -1;
+}
+
 TEST(PlaceMatching, ReproducesVprBenchCorridorMetricsExactly) {
   VPRBENCH_REQUIRE_SHARED(corridor, "datasets/corridor");
   VPRBENCH_REQUIRE_SHARED(precomputed, "reference_outputs/vprbench_precomputed");
@@ -72,14 +80,13 @@ TEST(PlaceMatching, ReproducesVprBenchCorridorMetricsExactly) {
     EXPECT_NEAR(m["auc_roc"].get<double>(), std::stod(row.at("auc_roc")), tol);
     EXPECT_NEAR(m["accuracy"].get<double>(), std::stod(row.at("accuracy_top1")), tol);
     for (const char* n : {"1", "5", "10", "19"})
-      EXPECT_NEAR(m["recall_at_n"][n].get<double>(), std::stod(row.at(std::string("recall_at_") + n)), tol)
-          << "N=" << n;
+      EXPECT_NEAR(recall_at(m, std::stoi(n)), std::stod(row.at(std::string("recall_at_") + n)), tol) << "N=" << n;
     EXPECT_NEAR(m["extended_precision"].get<double>(), std::stod(row.at("extended_precision")), tol);
     EXPECT_NEAR(run["timing"]["encode_s_per_image"].get<double>(), std::stod(row.at("enc_time_s")), tol);
     EXPECT_NEAR(run["timing"]["match_s_per_pair"].get<double>(), std::stod(row.at("match_time_s")), tol);
   }
   // The paper's table layout: one row per dataset, one column per technique.
-  std::ifstream summary(out.path() / "summary.csv");
+  std::ifstream summary(out.path() / "summary_auc_pr.csv");
   std::string header, line;
   std::getline(summary, header);
   std::getline(summary, line);

@@ -130,6 +130,13 @@ TEST_F(HtmlReport, WritesEveryFigureAsWellFormedSvg) {
   EXPECT_EQ(std::system(cmd.c_str()), 0);
 }
 
+// RecallRate@N of a results.json run: "recall_at_n" is a list of {"n", "value"}.
+json recall_at(const json& run, int n) {
+  for (const auto& entry : run["metrics"]["recall_at_n"])
+    if (entry["n"] == n) return entry["value"];
+  return nullptr;
+}
+
 // The bold cells of every leaderboard are exactly the row maxima (minima for times and sizes), computed here
 // from the raw results.json.
 TEST_F(HtmlReport, BoldCellsAreTheTrueBests) {
@@ -141,9 +148,9 @@ TEST_F(HtmlReport, BoldCellsAreTheTrueBests) {
   };
   const std::vector<MetricDef> metrics{
       {"auc_pr", true, [](const json& r) { return r["metrics"]["auc_pr"]; }},
-      {"recall_at_1", true, [](const json& r) { return r["metrics"]["recall_at_n"]["1"]; }},
-      {"recall_at_5", true, [](const json& r) { return r["metrics"]["recall_at_n"]["5"]; }},
-      {"recall_at_10", true, [](const json& r) { return r["metrics"]["recall_at_n"]["10"]; }},
+      {"recall_at_1", true, [](const json& r) { return recall_at(r, 1); }},
+      {"recall_at_5", true, [](const json& r) { return recall_at(r, 5); }},
+      {"recall_at_10", true, [](const json& r) { return recall_at(r, 10); }},
       {"extended_precision", true, [](const json& r) { return r["metrics"]["extended_precision"]; }},
       {"auc_roc", true, [](const json& r) { return r["metrics"]["auc_roc"]; }},
       {"encode_s", false, [](const json& r) { return r["timing"]["encode_s_per_image"]; }},

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <type_traits>
 
 #include "vprbench/core/error.h"
 #include "vprbench/io/atomic_file.h"
@@ -15,17 +16,41 @@ namespace vprbench::results {
 
 namespace {
 
-const char* const kHeader = "query,top1_ref,score,correct,ground_truth";
+const char* const kHeader = "query,top1_ref,score,correct,ground_truth,top_refs,top_scores";
+
+void put_score(std::ostream& out, double v) {
+  if (std::isfinite(v))
+    out << v;
+  else
+    out << (std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf");
+}
+
+template <class T>
+void put_list(std::ostream& out, const std::vector<T>& values) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i) out << ' ';
+    if constexpr (std::is_floating_point_v<T>)
+      put_score(out, values[i]);
+    else
+      out << values[i];
+  }
+}
 
 }  // namespace
 
-std::vector<PerQueryRow> per_query_rows(const std::vector<QueryRanking>& rankings, const GroundTruth& gt) {
+std::vector<PerQueryRow> per_query_rows(const std::vector<QueryRanking>& rankings, const GroundTruth& gt,
+                                        std::size_t top_k) {
   std::vector<PerQueryRow> rows;
   rows.reserve(rankings.size());
   for (std::size_t q = 0; q < rankings.size(); ++q) {
     const auto& r = rankings[q];
-    rows.push_back({q, r.top1_ref, std::isfinite(r.top1_score) ? r.top1_score : std::nan(""),
-                    r.top1_ref >= 0 && gt.contains(q, r.top1_ref), gt.refs[q]});
+    const std::size_t k = std::min(top_k, r.top_refs.size());
+    rows.push_back(
+        {q, r.top1_ref, std::isfinite(r.top1_score) ? r.top1_score : std::nan(""),
+         r.top1_ref >= 0 && gt.contains(q, r.top1_ref), gt.refs[q],
+         std::vector<int>(r.top_refs.begin(), r.top_refs.begin() + static_cast<std::ptrdiff_t>(k)),
+         std::vector<double>(r.top_scores.begin(),
+                             r.top_scores.begin() + static_cast<std::ptrdiff_t>(std::min(k, r.top_scores.size())))});
   }
   return rows;
 }
@@ -36,12 +61,13 @@ void write_per_query_csv(const std::filesystem::path& file, const std::vector<Pe
   out << kHeader << '\n';
   for (const auto& row : rows) {
     out << row.query << ',' << row.top1_ref << ',';
-    if (std::isfinite(row.score))
-      out << row.score;
-    else
-      out << "nan";
+    put_score(out, std::isfinite(row.score) ? row.score : std::nan(""));
     out << ',' << (row.correct ? 1 : 0) << ',';
-    for (std::size_t i = 0; i < row.ground_truth.size(); ++i) out << (i ? " " : "") << row.ground_truth[i];
+    put_list(out, row.ground_truth);
+    out << ',';
+    put_list(out, row.top_refs);
+    out << ',';
+    put_list(out, row.top_scores);
     out << '\n';
   }
   write_file_atomically(file, out.str());
@@ -90,6 +116,25 @@ std::vector<PerQueryRow> read_per_query_csv(const std::filesystem::path& file) {
         if (!(v = parse_integer(r)) || *v > INT32_MAX) throw bad("ground_truth entry \"" + r + "\" is not an index");
         if (*v >= 0) row.ground_truth.push_back(static_cast<int>(*v));  // -1 = a true negative
       }
+    }
+    if (fields.size() > 5) {
+      std::stringstream refs(fields[5]);
+      for (std::string r; refs >> r;) {
+        if (!(v = parse_integer(r)) || *v < 0 || *v > INT32_MAX)
+          throw bad("top_refs entry \"" + r + "\" is not an index");
+        row.top_refs.push_back(static_cast<int>(*v));
+      }
+    }
+    if (fields.size() > 6) {
+      std::stringstream scores(fields[6]);
+      for (std::string t; scores >> t;) {
+        const auto number = parse_number(t);
+        if (!number) throw bad("top_scores entry \"" + t + "\" is not a number");
+        row.top_scores.push_back(*number);
+      }
+      if (row.top_scores.size() != row.top_refs.size())
+        throw bad("top_refs and top_scores differ in length (" + std::to_string(row.top_refs.size()) + " vs " +
+                  std::to_string(row.top_scores.size()) + ")");
     }
     rows.push_back(std::move(row));
   }

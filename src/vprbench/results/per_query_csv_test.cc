@@ -17,16 +17,20 @@ TEST(PerQueryCsv, RowsFromRankingsAndRoundTrip) {
   std::vector<QueryRanking> rankings(3);
   rankings[0].top1_ref = 1;
   rankings[0].top1_score = 0.123456789012345678;
+  rankings[0].top_refs = {1, 0, 2};
+  rankings[0].top_scores = {0.123456789012345678, 0.1, -std::numeric_limits<double>::infinity()};
   rankings[1].top1_ref = 0;
   rankings[1].top1_score = 0.5;
   rankings[2].top1_ref = -1;  // no finite score
   rankings[2].top1_score = -std::numeric_limits<double>::infinity();
-  const auto rows = per_query_rows(rankings, gt);
+  const auto rows = per_query_rows(rankings, gt, 2);  // keep the 2 best
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_TRUE(rows[0].correct);
   EXPECT_FALSE(rows[1].correct);  // a true negative is never correct
   EXPECT_FALSE(rows[2].correct);
   EXPECT_TRUE(std::isnan(rows[2].score));
+  EXPECT_EQ(rows[0].top_refs, (std::vector<int>{1, 0}));
+  EXPECT_EQ(rows[0].top_scores.size(), 2u);
 
   testing::TempDir dir;
   const auto file = dir.path() / "q.csv";
@@ -35,8 +39,8 @@ TEST(PerQueryCsv, RowsFromRankingsAndRoundTrip) {
   std::string header, first;
   std::getline(in, header);
   std::getline(in, first);
-  EXPECT_EQ(header, "query,top1_ref,score,correct,ground_truth");
-  EXPECT_EQ(first, "0,1,0.12345678901234568,1,0 1");
+  EXPECT_EQ(header, "query,top1_ref,score,correct,ground_truth,top_refs,top_scores");
+  EXPECT_EQ(first, "0,1,0.12345678901234568,1,0 1,1 0,0.12345678901234568 0.10000000000000001");
   const auto back = read_per_query_csv(file);
   ASSERT_EQ(back.size(), rows.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -45,7 +49,21 @@ TEST(PerQueryCsv, RowsFromRankingsAndRoundTrip) {
     EXPECT_TRUE(back[i].score == rows[i].score || (std::isnan(back[i].score) && std::isnan(rows[i].score)));
     EXPECT_EQ(back[i].correct, rows[i].correct);
     EXPECT_EQ(back[i].ground_truth, rows[i].ground_truth);
+    EXPECT_EQ(back[i].top_refs, rows[i].top_refs);
+    EXPECT_EQ(back[i].top_scores, rows[i].top_scores);
   }
+}
+
+TEST(PerQueryCsv, ReadsFilesOfTheFirstFiveColumns) {
+  testing::TempDir dir;
+  const auto file = dir.path() / "old.csv";
+  std::ofstream(file) << "query,top1_ref,score,correct,ground_truth\n0,3,0.5,1,2 3\n1,-1,nan,0,\n";
+  const auto rows = read_per_query_csv(file);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].ground_truth, (std::vector<int>{2, 3}));
+  EXPECT_TRUE(rows[0].top_refs.empty());
+  EXPECT_EQ(rows[1].top1_ref, -1);
+  EXPECT_TRUE(std::isnan(rows[1].score));
 }
 
 TEST(PerQueryCsv, MalformedLinesNameFileAndLine) {

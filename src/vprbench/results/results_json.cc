@@ -42,11 +42,13 @@ json metrics_to_json(const Metrics& m) {
   json out = json::object();
   json undefined = json::object();
   for (const auto& column : stored_metrics()) put_metric(out, undefined, column.key, column.key, m.*column.field);
-  // RecallRate@N as {"N": value}; an undefined one is named <key>.<N> under "undefined".
-  json recall = json::object();
+  // RecallRate@N as a list of {"n": N, "value": x} in increasing N (pandas and JSON tools keep list order,
+  // not key order); an undefined one is null, named <key>.<N> under "undefined".
+  json recall = json::array();
   for (const auto& [n, value] : m.recall_at_n) {
-    const std::string text = std::to_string(n);
-    put_metric(recall, undefined, text, recall_at_n_key() + "." + text, value);
+    json entry = {{"n", n}};
+    put_metric(entry, undefined, "value", recall_at_n_key() + "." + std::to_string(n), value);
+    recall.push_back(std::move(entry));
   }
   out[recall_at_n_key()] = recall;
   if (!undefined.empty()) out["undefined"] = undefined;
@@ -214,11 +216,27 @@ void read_metrics(const Reader& r, const json& m, const std::string& where, Metr
   const std::string& rkey = recall_at_n_key();
   if (m.contains(rkey) && !m.at(rkey).is_null()) {
     const json& rn = m.at(rkey);
-    if (!rn.is_object()) r.fail(where + "." + rkey, "expected an object {\"N\": value}");
-    for (const auto& [key, value] : rn.items()) {
-      const int n = r.index_key(key, where + "." + rkey, 1, "N >= 1");
-      out.recall_at_n[n] =
-          metric_from(r.number_or_null(value, where + "." + rkey + "." + key), undefined_reason(undefined, rkey, key));
+    const std::string rw = where + "." + rkey;
+    if (rn.is_array()) {
+      for (std::size_t i = 0; i < rn.size(); ++i) {
+        const std::string ew = rw + "[" + std::to_string(i) + "]";
+        if (!rn[i].is_object() || !rn[i].contains("n")) r.fail(ew, "expected {\"n\": N, \"value\": x}");
+        const auto n = r.number_or_null(rn[i].at("n"), ew + ".n");
+        if (!n || *n < 1 || *n != std::floor(*n) || *n > 1e9) r.fail(ew + ".n", "expected an integer N >= 1");
+        const int count = static_cast<int>(*n);
+        const std::string text = std::to_string(count);
+        if (out.recall_at_n.count(count)) r.fail(ew, "N = " + text + " appears twice");
+        out.recall_at_n[count] =
+            metric_from(r.optional_number(rn[i], "value", ew), undefined_reason(undefined, rkey, text));
+      }
+    } else if (rn.is_object()) {  // results.json of vprbench 0.1: {"N": value}
+      for (const auto& [key, value] : rn.items()) {
+        const int n = r.index_key(key, rw, 1, "N >= 1");
+        out.recall_at_n[n] =
+            metric_from(r.number_or_null(value, rw + "." + key), undefined_reason(undefined, rkey, key));
+      }
+    } else {
+      r.fail(rw, "expected a list of {\"n\": N, \"value\": x}");
     }
   }
 }
@@ -327,6 +345,10 @@ json to_json(const ResultsDocument& document) {
           {"machine", document.machine},
           {"protocol", document.protocol},
           {"complete", document.complete},
+          {"interrupted", document.interrupted ? json{{"dataset", document.interrupted->dataset},
+                                                      {"technique", document.interrupted->technique},
+                                                      {"signal", document.interrupted->signal}}
+                                               : json(nullptr)},
           {"runs", std::move(runs)}};
 }
 
@@ -340,6 +362,10 @@ ResultsDocument results_from_json(const json& root, const std::string& source) {
   out.protocol = r.string_or(root, "protocol", "top level");
   out.complete = r.bool_or(root, "complete", "top level", false);
   if (const json* machine = r.optional_object(root, "machine", "top level")) out.machine = *machine;
+  if (const json* stop = r.optional_object(root, "interrupted", "top level"))
+    out.interrupted =
+        Interruption{r.string_or(*stop, "dataset", "interrupted"), r.string_or(*stop, "technique", "interrupted"),
+                     r.string_or(*stop, "signal", "interrupted")};
   if (!root.contains("runs")) r.fail("top level", "missing \"runs\"");
   const json& runs = root.at("runs");
   if (!runs.is_array()) r.fail("runs", "expected an array");

@@ -84,8 +84,12 @@ TEST(MetricsJson, ValuesNullsAndReasons) {
   EXPECT_DOUBLE_EQ(j.at("auc_pr").get<double>(), 0.69);
   EXPECT_TRUE(j.at("auc_roc").is_null());
   EXPECT_EQ(j.at("undefined").at("auc_roc"), "no true negatives in the ground truth");
-  EXPECT_DOUBLE_EQ(j.at("recall_at_n").at("1").get<double>(), 0.47);
-  EXPECT_TRUE(j.at("recall_at_n").at("25").is_null());
+  // RecallRate@N is a list in increasing N.
+  ASSERT_EQ(j.at("recall_at_n").size(), 2u);
+  EXPECT_EQ(j.at("recall_at_n").at(0).at("n"), 1);
+  EXPECT_DOUBLE_EQ(j.at("recall_at_n").at(0).at("value").get<double>(), 0.47);
+  EXPECT_EQ(j.at("recall_at_n").at(1).at("n"), 25);
+  EXPECT_TRUE(j.at("recall_at_n").at(1).at("value").is_null());
   EXPECT_NE(j.at("undefined").at("recall_at_n.25").get<std::string>().find("more than"), std::string::npos);
   for (const char* key :
        {"accuracy", "recall_at_100_precision", "recall_at_95_precision", "extended_precision", "f1_max", "rmf", "tmf"})
@@ -149,7 +153,8 @@ TEST(ResultsJson, RoundTripKeepsEveryField) {
   doc.command = "vprbench eval --dataset a --technique hog";
   doc.protocol = "vprbench";
   doc.machine = {{"hostname", "h"}, {"cores", 2}};
-  doc.complete = true;
+  doc.complete = false;
+  doc.interrupted = Interruption{"gardens", "cohog", "SIGTERM"};
   doc.runs = {full_run("corridor", "hog"), full_run("corridor", "cohog"), full_run("gardens", "hog")};
   doc.runs[2].descriptor.reset();
   doc.runs[2].scores_npy.clear();
@@ -166,6 +171,10 @@ TEST(ResultsJson, RoundTripKeepsEveryField) {
   EXPECT_EQ(back.protocol, doc.protocol);
   EXPECT_EQ(back.machine, doc.machine);
   EXPECT_EQ(back.complete, doc.complete);
+  ASSERT_TRUE(back.interrupted);
+  EXPECT_EQ(back.interrupted->dataset, "gardens");
+  EXPECT_EQ(back.interrupted->technique, "cohog");
+  EXPECT_EQ(back.interrupted->signal, "SIGTERM");
   ASSERT_EQ(back.runs.size(), doc.runs.size());
   for (std::size_t i = 0; i < doc.runs.size(); ++i) {
     SCOPED_TRACE("run " + std::to_string(i));
@@ -302,6 +311,10 @@ TEST(ResultsJson, BadDocumentsNameTheFileAndThePlace) {
   run = minimal_run("a", "HOG");
   run["metrics"]["recall_at_n"] = {{"zero", 1.0}};
   expect_error(document({run}), "recall_at_n");
+  run["metrics"]["recall_at_n"] = json::array({{{"n", 0}, {"value", 1.0}}});
+  expect_error(document({run}), "runs[0].metrics.recall_at_n[0].n");
+  run["metrics"]["recall_at_n"] = json::array({{{"n", 2}, {"value", 1.0}}, {{"n", 2}, {"value", 1.0}}});
+  expect_error(document({run}), "appears twice");
   run = minimal_run("a", "HOG");
   run["notes"] = {1, 2};
   expect_error(document({run}), "runs[0].notes");

@@ -43,10 +43,17 @@ struct RunRecord {
   std::vector<std::string> notes;
 };
 
+// The run that was in progress when a signal stopped the evaluation.
+struct Interruption {
+  std::string dataset, technique;  // empty when between runs
+  std::string signal;              // "SIGINT", "SIGTERM"
+};
+
 struct ResultsDocument {
   std::string vprbench_version, created_utc, command, protocol;
   nlohmann::json machine = nlohmann::json::object();  // free-form: hostname, cpu, cores, os
   bool complete = false;                              // false while runs are still being added, or when a run failed
+  std::optional<Interruption> interrupted;            // set when a signal stopped the run (complete is then false)
   std::vector<RunRecord> runs;
 
   // Names in order of first appearance in `runs` (the order the runs were made).

@@ -1,6 +1,7 @@
 #include "vprbench/results/summary_csv.h"
 
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "vprbench/core/error.h"
@@ -10,76 +11,116 @@
 
 namespace vprbench::results {
 
-SummaryTable summary_of(const ResultsDocument& document) {
-  SummaryTable table;
-  table.techniques = document.techniques();
-  table.datasets = document.datasets();
-  const MetricColumn& auc_pr = metric_column(MetricId::kAucPr);
-  for (const auto& dataset : table.datasets) {
-    std::vector<std::optional<double>> row;
-    for (const auto& technique : table.techniques) {
-      const RunRecord* run = document.find(dataset, technique);
-      row.push_back(run ? auc_pr.get(*run).value : std::nullopt);
-    }
-    table.auc_pr.push_back(std::move(row));
-  }
-  return table;
+namespace {
+
+const std::vector<std::string> kNameColumns{"dataset", "technique", "protocol"};
+
+// A name cell: quoted when it holds a comma or a quote (RFC 4180), as pandas expects.
+std::string name_cell(const std::string& name) {
+  if (name.find_first_of(",\"\n") == std::string::npos) return name;
+  std::string out = "\"";
+  for (const char c : name) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
 }
 
-void write_summary_csv(const std::filesystem::path& file, const SummaryTable& table) {
+// Splits one CSV line, honouring double-quoted cells.
+std::vector<std::string> split_quoted(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      fields.back() += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+}  // namespace
+
+Summary summary_of(const ResultsDocument& document) {
+  std::vector<MetricColumn> columns = stored_metrics();
+  std::set<int> ns;
+  for (const auto& run : document.runs)
+    for (const auto& [n, value] : run.metrics.recall_at_n) ns.insert(n);
+  for (const int n : ns) columns.push_back(recall_at_column(n));
+  for (const MetricId id : {MetricId::kEncodeTime, MetricId::kMatchTime, MetricId::kDescriptorBytes})
+    columns.push_back(metric_column(id));
+
+  Summary summary;
+  for (const auto& column : columns) summary.value_columns.push_back(column.key);
+  for (const auto& run : document.runs) {
+    SummaryRow row{run.dataset.name, run.technique.name, run.protocol, {}};
+    for (const auto& column : columns) row.values[column.key] = column.get(run).value;
+    summary.rows.push_back(std::move(row));
+  }
+  return summary;
+}
+
+void write_summary_csv(const std::filesystem::path& file, const Summary& summary) {
   std::ostringstream out;
-  out.precision(10);
-  out << "dataset";
-  for (const auto& t : table.techniques) out << ',' << t;
+  out.precision(17);
+  for (const auto& name : kNameColumns) out << (name == kNameColumns.front() ? "" : ",") << name;
+  for (const auto& key : summary.value_columns) out << ',' << key;
   out << '\n';
-  for (std::size_t d = 0; d < table.datasets.size(); ++d) {
-    out << table.datasets[d];
-    for (const auto& cell : table.auc_pr[d]) {
+  for (const auto& row : summary.rows) {
+    out << name_cell(row.dataset) << ',' << name_cell(row.technique) << ',' << name_cell(row.protocol);
+    for (const auto& key : summary.value_columns) {
       out << ',';
-      if (cell) out << *cell;
+      const auto it = row.values.find(key);
+      if (it != row.values.end() && it->second) out << *it->second;
     }
     out << '\n';
   }
   write_file_atomically(file, out.str());
 }
 
-SummaryTable read_summary_csv(const std::filesystem::path& file) {
+Summary read_summary_csv(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw Error(file.string() + ": cannot open");
-  SummaryTable table;
+  Summary summary;
   std::string line;
   std::size_t line_no = 0;
   while (std::getline(in, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    const auto fields = split_fields(line);
     const auto bad = [&](const std::string& what) {
       return Error(file.string() + ": line " + std::to_string(line_no) + ": " + what);
     };
+    const auto fields = split_quoted(line);
     if (line_no == 1) {
-      if (fields.empty() || fields[0] != "dataset") throw bad("expected a header starting with \"dataset\"");
-      table.techniques.assign(fields.begin() + 1, fields.end());
+      if (fields.size() < kNameColumns.size() ||
+          !std::equal(kNameColumns.begin(), kNameColumns.end(), fields.begin()))
+        throw bad("expected a header starting with dataset,technique,protocol");
+      summary.value_columns.assign(fields.begin() + static_cast<std::ptrdiff_t>(kNameColumns.size()), fields.end());
       continue;
     }
     if (line.empty()) continue;
-    if (fields.size() != table.techniques.size() + 1)
-      throw bad("expected " + std::to_string(table.techniques.size() + 1) + " fields, got " +
+    if (fields.size() != kNameColumns.size() + summary.value_columns.size())
+      throw bad("expected " + std::to_string(kNameColumns.size() + summary.value_columns.size()) + " fields, got " +
                 std::to_string(fields.size()));
-    table.datasets.push_back(fields[0]);
-    std::vector<std::optional<double>> row;
-    for (std::size_t i = 1; i < fields.size(); ++i) {
-      if (fields[i].empty()) {
-        row.emplace_back();
+    SummaryRow row{fields[0], fields[1], fields[2], {}};
+    for (std::size_t i = 0; i < summary.value_columns.size(); ++i) {
+      const std::string& cell = fields[kNameColumns.size() + i];
+      if (cell.empty()) {
+        row.values[summary.value_columns[i]] = std::nullopt;
         continue;
       }
-      const auto v = parse_number(fields[i]);
-      if (!v) throw bad("\"" + fields[i] + "\" is not a number");
-      row.push_back(*v);
+      const auto v = parse_number(cell);
+      if (!v) throw bad(summary.value_columns[i] + " \"" + cell + "\" is not a number");
+      row.values[summary.value_columns[i]] = *v;
     }
-    table.auc_pr.push_back(std::move(row));
+    summary.rows.push_back(std::move(row));
   }
   if (line_no == 0) throw Error(file.string() + ": empty file");
-  return table;
+  return summary;
 }
 
 }  // namespace vprbench::results

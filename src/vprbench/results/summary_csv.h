@@ -1,7 +1,10 @@
 #pragma once
-// OUTDIR/summary.csv: the paper's table, AUC-PR of every technique (columns) on every dataset (rows); an
-// empty cell is an undefined AUC-PR or a run that was not made. The writer and its reader live together.
+// OUTDIR/summary.csv: tidy, one row per dataset x technique, with every scalar metric of the metric table as
+// a column (the stored metrics, RecallRate@N for every N of the runs, t_e, t_m, descriptor bytes), so that
+// pandas.read_csv gives a table to group and pivot. An empty cell is an undefined value. The writer and its
+// reader live together.
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,15 +13,19 @@
 
 namespace vprbench::results {
 
-struct SummaryTable {
-  std::vector<std::string> techniques;                     // column order
-  std::vector<std::string> datasets;                       // row order
-  std::vector<std::vector<std::optional<double>>> auc_pr;  // [dataset][technique]
+struct SummaryRow {
+  std::string dataset, technique, protocol;
+  std::map<std::string, std::optional<double>> values;  // by column key
 };
 
-SummaryTable summary_of(const ResultsDocument& document);
-void write_summary_csv(const std::filesystem::path& file, const SummaryTable& table);
+struct Summary {
+  std::vector<std::string> value_columns;  // column keys after dataset,technique,protocol, in order
+  std::vector<SummaryRow> rows;
+};
+
+Summary summary_of(const ResultsDocument& document);
+void write_summary_csv(const std::filesystem::path& file, const Summary& summary);
 // Throws vprbench::Error naming the file and the line on anything malformed.
-SummaryTable read_summary_csv(const std::filesystem::path& file);
+Summary read_summary_csv(const std::filesystem::path& file);
 
 }  // namespace vprbench::results

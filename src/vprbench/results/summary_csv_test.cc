@@ -10,29 +10,45 @@
 namespace vprbench::results {
 namespace {
 
-RunRecord run(const std::string& dataset, const std::string& technique, MetricValue auc_pr) {
+RunRecord run(const std::string& dataset, const std::string& technique, double auc_pr) {
   RunRecord r;
   r.dataset.name = dataset;
   r.technique.name = technique;
-  r.metrics.auc_pr = auc_pr;
+  r.protocol = "standard";
+  r.metrics.auc_pr = MetricValue::of(auc_pr);
+  r.metrics.recall_at_n = {{1, MetricValue::of(0.5)}, {10, MetricValue::undefined("R < N")}};
+  r.timing.encode_s_per_image = 0.25;
   return r;
 }
 
-TEST(SummaryCsv, PivotOfAucPrWithEmptyCellsAndRoundTrip) {
+TEST(SummaryCsv, OneRowPerRunEveryScalarMetricAColumn) {
   ResultsDocument doc;
-  doc.runs = {run("a", "HOG", MetricValue::of(0.6546600000)), run("a", "CoHOG", MetricValue::undefined("x")),
-              run("b", "CoHOG", MetricValue::of(0.25))};  // HOG was not run on b
-  const SummaryTable table = summary_of(doc);
+  doc.runs = {run("a", "HOG", 0.65), run("b, with comma", "Co\"HOG", 0.25)};
+  doc.runs[1].metrics.recall_at_n[2] = MetricValue::of(0.75);
+  const Summary summary = summary_of(doc);
   testing::TempDir dir;
-  write_summary_csv(dir.path() / "summary.csv", table);
+  write_summary_csv(dir.path() / "summary.csv", summary);
   std::ifstream in(dir.path() / "summary.csv");
-  std::stringstream text;
-  text << in.rdbuf();
-  EXPECT_EQ(text.str(), "dataset,HOG,CoHOG\na,0.65466,\nb,,0.25\n");
-  const SummaryTable back = read_summary_csv(dir.path() / "summary.csv");
-  EXPECT_EQ(back.techniques, table.techniques);
-  EXPECT_EQ(back.datasets, table.datasets);
-  EXPECT_EQ(back.auc_pr, table.auc_pr);
+  std::string header, first, second;
+  std::getline(in, header);
+  std::getline(in, first);
+  std::getline(in, second);
+  EXPECT_EQ(header,
+            "dataset,technique,protocol,auc_pr,auc_roc,accuracy,recall_at_100_precision,recall_at_95_precision,"
+            "extended_precision,f1_max,map,pcu,rmf,tmf,recall_at_1,recall_at_2,recall_at_10,encode_s,match_s,"
+            "descriptor_bytes");
+  EXPECT_EQ(first, "a,HOG,standard,0.65000000000000002,,,,,,,,,,,0.5,,,0.25,,");
+  EXPECT_EQ(second.rfind("\"b, with comma\",\"Co\"\"HOG\",standard,", 0), 0u) << second;
+
+  const Summary back = read_summary_csv(dir.path() / "summary.csv");
+  EXPECT_EQ(back.value_columns, summary.value_columns);
+  ASSERT_EQ(back.rows.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(back.rows[i].dataset, summary.rows[i].dataset);
+    EXPECT_EQ(back.rows[i].technique, summary.rows[i].technique);
+    EXPECT_EQ(back.rows[i].protocol, summary.rows[i].protocol);
+    EXPECT_EQ(back.rows[i].values, summary.rows[i].values);
+  }
 }
 
 }  // namespace

@@ -46,6 +46,8 @@ QueryRanking rank_row(const double* row, std::size_t num_refs, const std::vector
     const auto before = [row](std::size_t a, std::size_t b) { return ranks_before(row, a, b); };
     std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(keep), order.end(), before);
     ranking.top_refs.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(keep));
+    ranking.top_scores.reserve(keep);
+    for (const int r : ranking.top_refs) ranking.top_scores.push_back(row[r]);
   }
 
   // Rank of each ground-truth ref = number of refs that rank before it; one pass over the row per ref is

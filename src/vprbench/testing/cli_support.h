@@ -1,0 +1,25 @@
+#pragma once
+// Running the real `vprbench` binary from tests, and the small datasets those tests feed it.
+#include <cstddef>
+#include <filesystem>
+#include <string>
+
+namespace vprbench::testing {
+
+struct CliResult {
+  int status;       // exit status; -1 when killed by a signal
+  std::string err;  // everything written to stderr
+};
+
+// Runs `vprbench ARGS` (ARGS is shell syntax), stdout discarded, stderr captured through a file in `scratch`.
+CliResult run_cli(const std::string& args, const std::filesystem::path& scratch);
+
+void write_text(const std::filesystem::path& file, const std::string& text);
+
+// A tiny dataset of n queries and n refs (plain 8x8 images), ground truth q -> q, in ground_truth.csv.
+std::filesystem::path make_dataset(const std::filesystem::path& root, int n, bool with_images = true);
+
+// A q x r float64 similarity matrix with the diagonal best (1.0); `nan_at` puts a NaN at that flat index.
+std::filesystem::path write_scores(const std::filesystem::path& file, std::size_t q, std::size_t r, double nan_at = -1);
+
+}  // namespace vprbench::testing
