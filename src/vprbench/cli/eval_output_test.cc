@@ -68,7 +68,8 @@ class EvalOutput : public ::testing::Test {
 
 // Issue 9.1: names that collide once made file-safe get files of their own, and results.json says which.
 TEST_F(EvalOutput, NamesThatCollideAfterSanitisingGetTheirOwnFiles) {
-  const auto r = run_cli(eval(technique(a, "x y") + " " + technique(b, "x_y"), "--save-scores --no-report"), dir.path());
+  const auto r =
+      run_cli(eval(technique(a, "x y") + " " + technique(b, "x_y"), "--save-scores --no-report"), dir.path());
   ASSERT_EQ(r.status, 0) << r.err;
   const json results = read_json(out / "results.json");
   ASSERT_EQ(results["runs"].size(), 2u);
@@ -191,10 +192,17 @@ TEST_F(EvalOutput, InterruptedRunsRecordWhatCompletedAndResume) {
     const fs::path fifo = dir.path() / "blocked.npy";
     fs::remove(fifo);
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
-    const std::vector<std::string> args{"eval", "--dataset", dataset.string(), "--technique",
-                                        "precomputed:" + a.string() + ",name=A", "--technique",
-                                        "precomputed:" + fifo.string() + ",name=B", "--technique",
-                                        "precomputed:" + c.string() + ",name=C", "--out", out.string()};
+    const std::vector<std::string> args{"eval",
+                                        "--dataset",
+                                        dataset.string(),
+                                        "--technique",
+                                        "precomputed:" + a.string() + ",name=A",
+                                        "--technique",
+                                        "precomputed:" + fifo.string() + ",name=B",
+                                        "--technique",
+                                        "precomputed:" + c.string() + ",name=C",
+                                        "--out",
+                                        out.string()};
     const pid_t pid = spawn_cli(args, dir.path() / "interrupted.err");
     ASSERT_GT(pid, 0);
     ASSERT_TRUE(wait_for_runs(out / "results.json", 1)) << slurp(dir.path() / "interrupted.err");
@@ -237,7 +245,8 @@ TEST_F(EvalOutput, InterruptedRunsRecordWhatCompletedAndResume) {
     std::string whole_command = "eval ";
     for (std::size_t i = 1; i < whole_args.size(); ++i) whole_command += "'" + whole_args[i] + "' ";
     ASSERT_EQ(run_cli(whole_command, dir.path()).status, 0);
-    EXPECT_EQ(comparable(read_json(out / "results.json")).dump(1), comparable(read_json(whole / "results.json")).dump(1));
+    EXPECT_EQ(comparable(read_json(out / "results.json")).dump(1),
+              comparable(read_json(whole / "results.json")).dump(1));
     EXPECT_EQ(slurp(out / "summary.csv"), slurp(whole / "summary.csv"));
     EXPECT_EQ(slurp(out / "summary_auc_pr.csv"), slurp(whole / "summary_auc_pr.csv"));
     for (const char* t : {"A", "B", "C"})

@@ -22,9 +22,7 @@ std::string short_label(const std::string& label) {
   return label.rfind(long_form, 0) == 0 ? "R@" + label.substr(long_form.size()) : label;
 }
 
-std::string value_or_dash(const MetricValue& v, int decimals) {
-  return v.value ? fixed_text(*v.value, decimals) : "—";
-}
+std::string value_or_dash(const MetricValue& v, int decimals) { return v.value ? fixed_text(*v.value, decimals) : "—"; }
 
 // Code points, not bytes, so that "—" pads like one character.
 std::size_t shown_width(const std::string& text) {

@@ -34,7 +34,8 @@ const char* signal_name(int signal) {
 }
 
 InterruptWatch::InterruptWatch(std::function<void(int)> on_signal) {
-  if (::pipe2(g_pipe, O_CLOEXEC) != 0) throw Error(std::string("cannot create the signal pipe: ") + std::strerror(errno));
+  if (::pipe2(g_pipe, O_CLOEXEC) != 0)
+    throw Error(std::string("cannot create the signal pipe: ") + std::strerror(errno));
   g_signals = 0;
   watcher_ = std::thread([on_signal = std::move(on_signal)] {
     unsigned char byte = 0;

@@ -20,7 +20,8 @@ class InterruptWatch {
 
  private:
   std::thread watcher_;
-  struct sigaction old_int_{}, old_term_{};
+  struct sigaction old_int_ {
+  }, old_term_{};
 };
 
 // "SIGINT", "SIGTERM", or "signal N".

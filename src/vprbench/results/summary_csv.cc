@@ -96,8 +96,7 @@ Summary read_summary_csv(const std::filesystem::path& file) {
     };
     const auto fields = split_quoted(line);
     if (line_no == 1) {
-      if (fields.size() < kNameColumns.size() ||
-          !std::equal(kNameColumns.begin(), kNameColumns.end(), fields.begin()))
+      if (fields.size() < kNameColumns.size() || !std::equal(kNameColumns.begin(), kNameColumns.end(), fields.begin()))
         throw bad("expected a header starting with dataset,technique,protocol");
       summary.value_columns.assign(fields.begin() + static_cast<std::ptrdiff_t>(kNameColumns.size()), fields.end());
       continue;
