@@ -158,6 +158,30 @@ TEST_F(EvalBadInput, NanScoresAreReportedNotRanked) {
   EXPECT_EQ(line.find(",1,1"), std::string::npos) << line;
 }
 
+// Before: a query whose refs were all out of range silently became a new place. Now the warning names it
+// and results.json lists it, whether the map size is known up front (images) or only from the scores.
+TEST_F(EvalBadInput, QueryWhoseRefsAreAllOutOfRangeIsNamed) {
+  for (const bool with_images : {true, false}) {
+    SCOPED_TRACE(with_images ? "with images" : "ground truth alone");
+    fs::remove_all(dir.path() / "out");
+    const auto dataset = make_dataset(dir.path() / (with_images ? "ds" : "gt_only"), 4, with_images);
+    write_text(dataset / "ground_truth.csv", "query,refs\n0,0\n1,7 9\n2,2 8\n3,3\n");
+    const auto scores = write_scores(dir.path() / "s.npy", 4, 4);
+    const auto result = run_cli(eval(dataset, "precomputed:" + scores.string()), dir.path());
+    EXPECT_EQ(result.status, 0) << result.err;
+    EXPECT_NE(result.err.find("vprbench: warning: " + (dataset / "ground_truth.csv").string() +
+                              ": dropped 3 ground-truth ref indices outside 0..3; 1 query lost every ref and now "
+                              "counts as a true negative (new place): 1\n"),
+              std::string::npos)
+        << result.err;
+    std::ifstream in(dir.path() / "out" / "results.json");
+    const auto facts = nlohmann::json::parse(in)["runs"][0]["dataset"];
+    EXPECT_EQ(facts["ground_truth_emptied_queries"], nlohmann::json::array({1})) << facts;
+    EXPECT_EQ(facts["ground_truth_dropped_refs"].get<int>(), 3);
+    EXPECT_EQ(facts["true_negatives"].get<int>(), 1);
+  }
+}
+
 TEST_F(EvalBadInput, GroundTruthOnlyDatasetRunsPrecomputed) {
   const auto dataset = make_dataset(dir.path() / "ds", 3, /*with_images=*/false);
   const auto scores = write_scores(dir.path() / "s.npy", 3, 3);

@@ -32,6 +32,24 @@ GroundTruth load_ground_truth_file(const fs::path& file, std::size_t num_refs, G
   return gt;
 }
 
+std::string ground_truth_cleaning_warning(const GroundTruthLoadReport& report, std::size_t num_refs) {
+  if (report.dropped_out_of_range == 0) return "";
+  std::string text = report.file.string() + ": dropped " + std::to_string(report.dropped_out_of_range) +
+                     " ground-truth ref indices " +
+                     (num_refs ? "outside 0.." + std::to_string(num_refs - 1) : std::string("below 0"));
+  const auto& emptied = report.emptied_queries;
+  if (emptied.empty()) return text;
+  // The first few by index, then the count: enough to find them in the file without flooding the console.
+  constexpr std::size_t kNamed = 5;
+  const bool one = emptied.size() == 1;
+  text += "; " + std::to_string(emptied.size()) + (one ? " query" : " queries") + " lost every ref and now " +
+          (one ? "counts as a true negative (new place): " : "count as true negatives (new places): ");
+  for (std::size_t i = 0; i < std::min(emptied.size(), kNamed); ++i)
+    text += (i ? ", " : "") + std::to_string(emptied[i]);
+  if (emptied.size() > kNamed) text += ", ... (" + std::to_string(emptied.size()) + " in all)";
+  return text;
+}
+
 fs::path find_ground_truth_file(const fs::path& dataset_dir) {
   fs::path found = ground_truth_file_in(dataset_dir);
   if (!found.empty()) return found;

@@ -22,7 +22,15 @@ struct GroundTruthLoadReport {
   std::filesystem::path file;
   std::size_t dropped_out_of_range = 0;  // ref indices outside 0..R-1, removed
   std::size_t reordered_lists = 0;       // lists that were unsorted or had duplicates
+  // Queries whose every listed ref was out of range: dropping them turned the query into a true negative
+  // (a new place), which changes the metrics, so the caller names them rather than let it pass silently.
+  std::vector<std::size_t> emptied_queries;
 };
+
+// The one warning line (without "vprbench: warning: ") for what cleaning did, or "" when no ref was dropped:
+// "FILE: dropped N ground-truth ref indices outside 0..R-1; K queries lost every ref and now count as true
+// negatives (new places): 3, 7, ... (K in all)". `num_refs` 0 means the map size is not known yet.
+std::string ground_truth_cleaning_warning(const GroundTruthLoadReport& report, std::size_t num_refs);
 
 // Reads a ground-truth file in any format of the table (dataset/ground_truth_formats.h: VPR-Bench's object
 // array .npy, a plain integer .npy, ground_truth.csv), the format picked from the file itself.

@@ -18,7 +18,8 @@ class ListCleaner {
 
   // A list of only -1 is VPR-Bench's "no match" marker ([-1]): a true negative. With `minus_one_is_padding`
   // (the fill of a (Q, K) array) other -1 entries are skipped without being counted as out of range.
-  std::vector<int> clean(const std::vector<std::int64_t>& raw, bool minus_one_is_padding);
+  // `query` is the row's query index: a list that loses every ref is recorded under it (emptied_queries).
+  std::vector<int> clean(std::size_t query, const std::vector<std::int64_t>& raw, bool minus_one_is_padding);
 
  private:
   std::size_t num_refs_;  // 0 = unknown: only negative indices can be recognised as wrong

@@ -175,12 +175,40 @@ TEST(GroundTruthCsv, ListsTrueNegativesAndCleaning) {
   EXPECT_TRUE(gt.is_true_negative(2));
   EXPECT_EQ(gt.refs[3], (std::vector<int>{9}));
   EXPECT_EQ(gt.num_true_negatives(), 2u);
-  EXPECT_EQ(report.dropped_out_of_range, 2u);  // 12 and -4
-  EXPECT_EQ(report.reordered_lists, 1u);       // "3 1 3"
+  EXPECT_EQ(report.dropped_out_of_range, 2u);   // 12 and -4
+  EXPECT_EQ(report.reordered_lists, 1u);        // "3 1 3"
+  EXPECT_TRUE(report.emptied_queries.empty());  // query 3 keeps 9
   // R unknown: only the negative is recognised as wrong.
   const GroundTruth unknown = load_ground_truth_file(file, 0, &report);
   EXPECT_EQ(unknown.refs[3], (std::vector<int>{9, 12}));
   EXPECT_EQ(report.dropped_out_of_range, 1u);
+}
+
+// A query whose every ref is out of range becomes a true negative; that changes the metrics, so the
+// report names it (and the warning says so), unlike a list that merely loses some refs or says -1.
+TEST(GroundTruthCsv, QueriesThatLoseEveryRefAreNamed) {
+  TempDir dir;
+  const fs::path file = dir.path() / "ground_truth.csv";
+  write_text(file, "query,refs\n0,0\n1,5 6\n2,-1\n3,\n4,1 9\n5,-3\n6,7\n7,8\n8,9\n9,10\n10,11\n");
+  GroundTruthLoadReport report;
+  const GroundTruth gt = load_ground_truth_file(file, 4, &report);
+  EXPECT_TRUE(gt.is_true_negative(1));
+  EXPECT_EQ(report.dropped_out_of_range, 9u);  // 5 6, 9, -3, and 7..11
+  EXPECT_EQ(report.emptied_queries, (std::vector<std::size_t>{1, 5, 6, 7, 8, 9, 10}));
+  EXPECT_EQ(ground_truth_cleaning_warning(report, 4),
+            file.string() +
+                ": dropped 9 ground-truth ref indices outside 0..3; 7 queries lost every ref and now count as true "
+                "negatives (new places): 1, 5, 6, 7, 8, ... (7 in all)");
+  // One query, and R not known yet: only the negative is dropped.
+  load_ground_truth_file(file, 0, &report);
+  EXPECT_EQ(report.emptied_queries, (std::vector<std::size_t>{5}));
+  EXPECT_EQ(ground_truth_cleaning_warning(report, 0),
+            file.string() +
+                ": dropped 1 ground-truth ref indices below 0; 1 query lost every ref and now counts as a true "
+                "negative (new place): 5");
+  write_text(file, "query,refs\n0,0\n1,-1\n");
+  load_ground_truth_file(file, 4, &report);
+  EXPECT_EQ(ground_truth_cleaning_warning(report, 4), "");
 }
 
 TEST(GroundTruthCsv, BadFilesNameTheFileAndTheProblem) {
@@ -219,6 +247,7 @@ TEST(GroundTruthNpy, PlainIntegerArrays) {
   EXPECT_TRUE(a.is_true_negative(1));
   EXPECT_TRUE(a.is_true_negative(2));  // 7 >= R: dropped, counted
   EXPECT_EQ(report.dropped_out_of_range, 1u);
+  EXPECT_EQ(report.emptied_queries, (std::vector<std::size_t>{2}));
   EXPECT_EQ(a.refs[3], (std::vector<int>{0}));
 
   // (Q, K) with -1 padding, as int32.
@@ -274,6 +303,7 @@ TEST(GroundTruthNpy, ObjectArraysWithListsTuplesAndNdarrays) {
   EXPECT_EQ(gt.refs[4], (std::vector<int>{5, 6}));
   EXPECT_EQ(report.dropped_out_of_range, 1u);
   EXPECT_EQ(report.reordered_lists, 1u);  // [2, 1, 2]; [7, 3] keeps only 3, which is in order
+  EXPECT_TRUE(report.emptied_queries.empty());
   EXPECT_NE(error_of(dir.path() / "bad_shape.npy").find("not VPR-Bench ground truth"), std::string::npos);
   EXPECT_NE(error_of(dir.path() / "strings.npy").find("row 0: ground-truth list holds something other"),
             std::string::npos)

@@ -1,6 +1,7 @@
 #include "vprbench/pipeline/evaluate_one.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "vprbench/core/error.h"
 
@@ -19,7 +20,8 @@ results::DatasetFacts facts_of(const Dataset& d) {
           d.ground_truth.num_true_negatives(),
           d.has_images(),
           d.ground_truth_report.file.string(),
-          d.ground_truth_report.dropped_out_of_range};
+          d.ground_truth_report.dropped_out_of_range,
+          d.ground_truth_report.emptied_queries};
 }
 
 EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::string& spec_as_given,
@@ -31,6 +33,8 @@ EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::str
     DatasetLoadOptions load_options;
     load_options.num_refs_hint = output.scores.cols;
     dataset = load_dataset(dataset.root, load_options);
+    const std::string warning = ground_truth_cleaning_warning(dataset.ground_truth_report, dataset.num_refs);
+    if (!warning.empty()) std::fprintf(stderr, "vprbench: warning: %s\n", warning.c_str());
   } else if (output.scores.rows != dataset.num_queries || output.scores.cols != dataset.num_refs) {
     throw Error("technique '" + spec_as_given + "' produced " + std::to_string(output.scores.rows) + " x " +
                 std::to_string(output.scores.cols) + " scores for dataset '" + dataset.name + "' of " +

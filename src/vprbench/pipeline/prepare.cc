@@ -52,9 +52,9 @@ Prepared prepare(const EvaluateOptions& options) {
   for (const auto& dir : options.datasets) {
     PreparedDataset p{load_dataset(dir), {}, {}};
     const Dataset& d = p.dataset;
-    if (d.ground_truth_report.dropped_out_of_range)
-      std::fprintf(stderr, "vprbench: warning: %s: dropped %zu ground-truth ref indices outside 0..%zu\n",
-                   d.ground_truth_report.file.c_str(), d.ground_truth_report.dropped_out_of_range, d.num_refs - 1);
+    // A ground-truth-only dataset learns its map size from the first scores: evaluate_one warns then.
+    const std::string warning = ground_truth_cleaning_warning(d.ground_truth_report, d.num_refs);
+    if (!warning.empty() && d.num_refs != 0) std::fprintf(stderr, "vprbench: warning: %s\n", warning.c_str());
     if (!d.has_images())
       for (const auto& t : prepared.techniques)
         if (t.technique->needs_images())

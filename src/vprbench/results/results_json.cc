@@ -83,7 +83,8 @@ json dataset_to_json(const DatasetFacts& d) {
           {"true_negatives", d.true_negatives},
           {"has_images", d.has_images},
           {"ground_truth_file", d.ground_truth_file},
-          {"ground_truth_dropped_refs", d.ground_truth_dropped_refs}};
+          {"ground_truth_dropped_refs", d.ground_truth_dropped_refs},
+          {"ground_truth_emptied_queries", d.ground_truth_emptied_queries}};
 }
 
 // ---- reading ----
@@ -255,6 +256,10 @@ RunRecord read_run(const Reader& r, const json& run, const std::string& where, c
   out.dataset.has_images = r.bool_or(ds, "has_images", dw, false);
   out.dataset.ground_truth_file = r.string_or(ds, "ground_truth_file", dw);
   out.dataset.ground_truth_dropped_refs = r.count_or_zero(ds, "ground_truth_dropped_refs", dw);
+  for (const double q : r.number_array(ds, "ground_truth_emptied_queries", dw)) {
+    if (q < 0 || q != std::floor(q)) r.fail(dw + ".ground_truth_emptied_queries", "expected query indices >= 0");
+    out.dataset.ground_truth_emptied_queries.push_back(static_cast<std::size_t>(q));
+  }
 
   const json& tech = r.object_at(run, "technique", where);
   out.technique.name = r.required_string(tech, "name", where + ".technique");

@@ -42,7 +42,8 @@ Metrics sample() {
 
 RunRecord full_run(const std::string& dataset, const std::string& technique) {
   RunRecord r;
-  r.dataset = {dataset, "/data/" + dataset, 111, 112, 3, true, "/data/" + dataset + "/ground_truth_new.npy", 2};
+  r.dataset = {dataset, "/data/" + dataset, 111, 112, 3, true, "/data/" + dataset + "/ground_truth_new.npy", 2,
+               {7, 40}};
   r.technique = {technique, technique + ":block=32,stride=16"};
   r.protocol = "vprbench";
   Metrics& m = r.metrics;
@@ -179,6 +180,7 @@ TEST(ResultsJson, RoundTripKeepsEveryField) {
     EXPECT_EQ(r.dataset.has_images, w.dataset.has_images);
     EXPECT_EQ(r.dataset.ground_truth_file, w.dataset.ground_truth_file);
     EXPECT_EQ(r.dataset.ground_truth_dropped_refs, w.dataset.ground_truth_dropped_refs);
+    EXPECT_EQ(r.dataset.ground_truth_emptied_queries, w.dataset.ground_truth_emptied_queries);
     EXPECT_EQ(r.technique.name, w.technique.name);
     EXPECT_EQ(r.technique.spec, w.technique.spec);
     EXPECT_EQ(r.protocol, w.protocol);

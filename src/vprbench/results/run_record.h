@@ -22,6 +22,8 @@ struct DatasetFacts {
   bool has_images = false;
   std::string ground_truth_file;
   std::size_t ground_truth_dropped_refs = 0;
+  // Queries whose every ground-truth ref was out of range and dropped: they now count as true negatives.
+  std::vector<std::size_t> ground_truth_emptied_queries;
 };
 
 struct TechniqueFacts {

@@ -126,7 +126,8 @@ results::RunRecord synthetic_run(const SyntheticOptions::Dataset& ds, const std:
                  static_cast<std::size_t>(ds.true_negatives),
                  true,
                  "ground_truth.csv",
-                 0};
+                 0,
+                 {}};
   run.technique = {technique, "synthetic:" + technique + ",seed=" + std::to_string(index)};
   run.protocol = "standard";
   run.per_query_csv = "per_query/" + ds.name + "/" + technique + ".csv";

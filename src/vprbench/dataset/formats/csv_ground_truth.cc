@@ -53,7 +53,7 @@ GroundTruth read_csv(const GroundTruthFile& source, ListCleaner& cleaner) {
       raw.push_back(*v);
       refs = space == std::string_view::npos ? std::string_view() : trim_field(refs.substr(space));
     }
-    gt.refs.push_back(cleaner.clean(raw, /*minus_one_is_padding=*/false));
+    gt.refs.push_back(cleaner.clean(static_cast<std::size_t>(*query), raw, /*minus_one_is_padding=*/false));
   }
   if (in.bad()) fail_file(file, "read error");
   if (!header_seen) fail_file(file, "empty file (expected the header 'query,refs')");

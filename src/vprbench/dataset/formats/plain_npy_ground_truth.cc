@@ -28,7 +28,7 @@ GroundTruth read_numeric_array(const GroundTruthFile& source, ListCleaner& clean
         fail_file(file, "row " + std::to_string(i) + ": " + e.what());
       }
     }
-    gt.refs.push_back(cleaner.clean(row, /*minus_one_is_padding=*/true));
+    gt.refs.push_back(cleaner.clean(i, row, /*minus_one_is_padding=*/true));
   }
   return gt;
 }

@@ -89,7 +89,7 @@ GroundTruth read_object_array(const GroundTruthFile& source, ListCleaner& cleane
   for (std::size_t i = 0; i < q; ++i) {
     const auto& value = a.objects[i * stride + stride - 1];
     if (!value) fail_file(file, "row " + std::to_string(i) + ": missing refs");
-    gt.refs.push_back(cleaner.clean(indices_of(*value, file, i), /*minus_one_is_padding=*/false));
+    gt.refs.push_back(cleaner.clean(i, indices_of(*value, file, i), /*minus_one_is_padding=*/false));
   }
   return gt;
 }
