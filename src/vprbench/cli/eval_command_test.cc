@@ -182,6 +182,17 @@ TEST_F(EvalBadInput, QueryWhoseRefsAreAllOutOfRangeIsNamed) {
   }
 }
 
+TEST_F(EvalBadInput, RepeatedGroundTruthRowIsNamedWithBothLines) {
+  const auto dataset = make_dataset(dir.path() / "ds", 3);
+  write_text(dataset / "ground_truth.csv", "query,refs\n0,0\n1,1\n1,2\n");
+  const auto scores = write_scores(dir.path() / "s.npy", 3, 3);
+  expect_one_line_error(run_cli(eval(dataset, "precomputed:" + scores.string()), dir.path()),
+                        (dataset / "ground_truth.csv").string() + ": query 1 appears twice (lines 3 and 4)");
+  write_text(dataset / "ground_truth.csv", "query,refs\n0,0\n2,2\n");
+  expect_one_line_error(run_cli(eval(dataset, "precomputed:" + scores.string()), dir.path()),
+                        ": query 1 missing (line 3 has query 2");
+}
+
 TEST_F(EvalBadInput, GroundTruthOnlyDatasetRunsPrecomputed) {
   const auto dataset = make_dataset(dir.path() / "ds", 3, /*with_images=*/false);
   const auto scores = write_scores(dir.path() / "s.npy", 3, 3);

@@ -216,8 +216,12 @@ TEST(GroundTruthCsv, BadFilesNameTheFileAndTheProblem) {
   const std::pair<const char*, const char*> cases[] = {
       {"q,refs\n0,1\n", "expected the header 'query,refs'"},
       {"", "empty file"},
-      {"query,refs\n1,1\n", "query 1 out of order (expected 0"},
-      {"query,refs\n0,1\n0,2\n", "query 0 out of order (expected 1"},
+      {"query,refs\n1,1\n", "query 0 missing (line 2 has query 1"},
+      {"query,refs\n0,1\n0,2\n", "query 0 appears twice (lines 2 and 3)"},
+      // Blank lines count: line numbers are the file's, as an editor shows them.
+      {"query,refs\n0,1\n1,2\n\n1,3\n", "query 1 appears twice (lines 3 and 5)"},
+      {"query,refs\n0,1\n1,2\n3,1\n", "query 2 missing (line 4 has query 3"},
+      {"query,refs\n-1,1\n", "line 2: query -1 is negative"},
       {"query,refs\n0,1 x\n", "ref 'x' is not an integer"},
       {"query,refs\nzero,1\n", "query 'zero' is not an integer"},
       {"query,refs\n0 1\n", "expected 'query,refs'"},

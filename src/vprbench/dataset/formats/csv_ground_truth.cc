@@ -3,6 +3,7 @@
 #include <fstream>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "vprbench/dataset/formats/entries.h"
 #include "vprbench/io/text_fields.h"
@@ -21,6 +22,7 @@ GroundTruth read_csv(const GroundTruthFile& source, ListCleaner& cleaner) {
   std::size_t line_no = 0;
   bool header_seen = false;
   GroundTruth gt;
+  std::vector<std::size_t> line_of_query;  // for naming both lines of a repeated query
   while (std::getline(in, line)) {
     ++line_no;
     const std::string_view text = trim_field(line);
@@ -38,9 +40,18 @@ GroundTruth read_csv(const GroundTruthFile& source, ListCleaner& cleaner) {
     const auto query = parse_integer(trim_field(text.substr(0, comma)));
     if (!query)
       fail_file(file, where + "query '" + std::string(trim_field(text.substr(0, comma))) + "' is not an integer");
-    if (*query != static_cast<std::int64_t>(gt.refs.size()))
-      fail_file(file, where + "query " + std::to_string(*query) + " out of order (expected " +
-                          std::to_string(gt.refs.size()) + "; rows must list queries 0..Q-1 in order)");
+    const auto expected = static_cast<std::int64_t>(gt.refs.size());
+    if (*query != expected) {
+      // Rows 0..expected-1 were in order, so a smaller index is a repeat and a larger one skipped some.
+      if (*query < 0) fail_file(file, where + "query " + std::to_string(*query) + " is negative");
+      if (*query < expected)
+        fail_file(file, "query " + std::to_string(*query) + " appears twice (lines " +
+                            std::to_string(line_of_query[static_cast<std::size_t>(*query)]) + " and " +
+                            std::to_string(line_no) + ")");
+      fail_file(file, "query " + std::to_string(expected) + " missing (line " + std::to_string(line_no) +
+                          " has query " + std::to_string(*query) + "; rows list queries 0..Q-1 in order)");
+    }
+    line_of_query.push_back(line_no);
     std::string_view refs = trim_field(text.substr(comma + 1));
     if (refs.size() >= 2 && refs.front() == '"' && refs.back() == '"')
       refs = trim_field(refs.substr(1, refs.size() - 2));
