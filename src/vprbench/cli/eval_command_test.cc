@@ -193,6 +193,14 @@ TEST_F(EvalBadInput, RepeatedGroundTruthRowIsNamedWithBothLines) {
                         ": query 1 missing (line 3 has query 2");
 }
 
+TEST_F(EvalBadInput, UnknownPrecomputedKeyIsNamedNotTakenAsPath) {
+  const auto dataset = make_dataset(dir.path() / "ds", 3);
+  const auto scores = write_scores(dir.path() / "s.npy", 3, 3);
+  const auto result = run_cli(eval(dataset, "precomputed:" + scores.string() + ",foo=1"), dir.path());
+  expect_one_line_error(result, "precomputed: unknown parameter 'foo' (known: path, distance, name)");
+  EXPECT_EQ(result.err.find("not found"), std::string::npos) << result.err;
+}
+
 TEST_F(EvalBadInput, GroundTruthOnlyDatasetRunsPrecomputed) {
   const auto dataset = make_dataset(dir.path() / "ds", 3, /*with_images=*/false);
   const auto scores = write_scores(dir.path() / "s.npy", 3, 3);

@@ -1,8 +1,12 @@
 #include "vprbench/technique/precomputed.h"
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <sstream>
+#include <string_view>
 
 #include <cblas.h>
 
@@ -188,27 +192,61 @@ TechniqueOutput PrecomputedTechnique::evaluate(const Dataset& dataset, const Run
 
 namespace {
 
-// `precomputed:PATH[,distance=true][,name=NAME]`: the path runs to the first ",key=" of a known key.
-PrecomputedOptions parse_precomputed_argument(const std::string& spec_text, const std::string& argument) {
-  PrecomputedOptions options;
+// A spec parameter's name: what `,KEY=` after the path must look like to be read as a parameter.
+bool is_parameter_name(std::string_view text) {
+  if (text.empty() || !(std::isalpha(static_cast<unsigned char>(text[0])) || text[0] == '_')) return false;
+  return std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-'; });
+}
+
+struct PrecomputedArgument {
+  std::string path;
+  std::map<std::string, std::string> params;  // the ",key=value" parts after the path
+};
+
+// `precomputed:PATH[,key=value]...`: a path may hold ',' and '=' itself, so the parameters are read from
+// the end: each trailing ",KEY=VALUE" whose KEY looks like a parameter name is one, when KEY is a known
+// key or VALUE holds no '/' (so "/data/run,lr=0.1/x.npy" stays a path). Unknown keys are then refused
+// with the known ones named, as every technique does, instead of becoming part of a path that is "not found".
+PrecomputedArgument split_precomputed_argument(const std::string& spec_text, const std::string& argument,
+                                               const std::vector<SpecParams::Known>& known) {
+  PrecomputedArgument out;
   std::string rest = argument;
-  for (const std::string key : {",distance=", ",name="}) {
-    const auto pos = rest.find(key);
-    if (pos == std::string::npos) continue;
-    std::string value = rest.substr(pos + key.size());
-    value = value.substr(0, value.find(','));
-    if (key == ",distance=") {
-      if (value != "true" && value != "false")
-        throw Error("technique spec '" + spec_text + "': distance must be true or false");
-      options.distance = value == "true";
-    } else {
-      options.name = value;
-    }
+  for (auto comma = rest.rfind(','); comma != std::string::npos; comma = rest.rfind(',')) {
+    const std::string part = rest.substr(comma + 1);
+    const auto eq = part.find('=');
+    if (eq == std::string::npos || !is_parameter_name(std::string_view(part).substr(0, eq))) break;
+    const std::string key = part.substr(0, eq), value = part.substr(eq + 1);
+    const bool known_key =
+        std::any_of(known.begin(), known.end(), [&key](const SpecParams::Known& k) { return k.key == key; });
+    if (!known_key && value.find('/') != std::string::npos) break;
+    if (!out.params.emplace(key, value).second)
+      throw Error("technique spec '" + spec_text + "': parameter '" + key + "' given twice");
+    rest.resize(comma);
   }
-  const auto first_key = std::min(rest.find(",distance="), rest.find(",name="));
-  options.path = rest.substr(0, first_key);
+  out.path = rest;
+  return out;
+}
+
+PrecomputedOptions precomputed_options(const std::string& spec_text, const std::string& argument,
+                                       const SpecParams& params) {
+  const PrecomputedArgument parsed = split_precomputed_argument(spec_text, argument, params.known());
+  // The given keys checked against the ones the entry asked for: the same "unknown parameter ... (known: ...)"
+  // line as every other technique.
+  SpecParams given("precomputed", parsed.params);
+  for (const auto& k : params.known()) given.get_string(k.key, k.default_value, k.help);
+  given.reject_unknown();
+  if (parsed.params.count("path"))
+    throw Error("technique spec '" + spec_text + "': give the path as precomputed:PATH, not as path=");
+  PrecomputedOptions options;
+  options.path = parsed.path;
   if (options.path.empty())
     throw Error("technique spec '" + spec_text + "': precomputed needs a path (precomputed:PATH)");
+  if (const auto it = parsed.params.find("distance"); it != parsed.params.end()) {
+    if (it->second != "true" && it->second != "false")
+      throw Error("technique spec '" + spec_text + "': distance must be true or false");
+    options.distance = it->second == "true";
+  }
+  if (const auto it = parsed.params.find("name"); it != parsed.params.end()) options.name = it->second;
   return options;
 }
 
@@ -223,7 +261,7 @@ TechniqueEntry precomputed_entry() {
             params.get_string("path", "", "file or folder (the text after 'precomputed:')");
             params.get_bool("distance", false, "the matrix holds distances (lower = more similar)");
             params.get_string("name", "", "technique name in tables (default: the folder's name)");
-            return std::make_unique<PrecomputedTechnique>(parse_precomputed_argument(spec.text, spec.argument));
+            return std::make_unique<PrecomputedTechnique>(precomputed_options(spec.text, spec.argument, params));
           }};
 }
 

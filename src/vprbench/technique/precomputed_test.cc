@@ -67,6 +67,25 @@ TEST(Precomputed, NameComesFromTheFolder) {
   EXPECT_THROW(create_technique("precomputed:/a,distance=maybe"), Error);
 }
 
+// An unknown key after the path is refused by name with the known keys, as other techniques do, instead of
+// becoming part of the path ("DIR,foo=1: precomputed data not found"). A path holding ',' and '=' stays one.
+TEST(Precomputed, UnknownParameterIsNamedWithTheKnownOnes) {
+  try {
+    create_technique("precomputed:/a/scores,foo=1");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), "precomputed: unknown parameter 'foo' (known: path, distance, name)");
+  }
+  EXPECT_THROW(create_technique("precomputed:/a,name=X,distance=true,typo=2"), Error);
+  EXPECT_THROW(create_technique("precomputed:/a,name=X,name=Y"), Error);
+  EXPECT_THROW(create_technique("precomputed:/a,path=/b"), Error);
+  const auto both = create_technique("precomputed:/a/HOG,name=Mine,distance=true");
+  EXPECT_EQ(both->name(), "Mine");
+  EXPECT_EQ(both->spec(), "precomputed:/a/HOG,distance=true,name=Mine");
+  EXPECT_EQ(create_technique("precomputed:/runs/lr=0.1,bs=8/x.npy")->name(), "x");
+  EXPECT_EQ(create_technique("precomputed:/runs/a,b/x.npy,distance=false")->spec(), "precomputed:/runs/a,b/x.npy");
+}
+
 TEST(Precomputed, MissingFolderContentIsAClearError) {
   testing::TempDir dir;
   try {
