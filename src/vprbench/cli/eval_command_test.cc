@@ -55,11 +55,13 @@ fs::path make_dataset(const fs::path& root, int n, bool with_images = true) {
   return root;
 }
 
-fs::path write_scores(const fs::path& file, std::size_t q, std::size_t r, double nan_at = -1) {
+// Scores q x r, best on the diagonal; the value at flat index `nan_at` (when >= 0) replaced by `special`.
+fs::path write_scores(const fs::path& file, std::size_t q, std::size_t r, double nan_at = -1,
+                      double special = std::nan("")) {
   std::vector<double> values(q * r);
   for (std::size_t i = 0; i < q; ++i)
     for (std::size_t j = 0; j < r; ++j) values[i * r + j] = i == j ? 1.0 : 0.1 * static_cast<double>((i + j) % 5);
-  if (nan_at >= 0) values[static_cast<std::size_t>(nan_at)] = std::nan("");
+  if (nan_at >= 0) values[static_cast<std::size_t>(nan_at)] = special;
   write_npy(file, values.data(), {q, r});
   return file;
 }
@@ -156,6 +158,21 @@ TEST_F(EvalBadInput, NanScoresAreReportedNotRanked) {
   std::getline(csv, line);
   EXPECT_EQ(line.rfind("1,", 0), 0u) << line;
   EXPECT_EQ(line.find(",1,1"), std::string::npos) << line;
+}
+
+// Before: +inf was a query's top-1 without a word. Now it ranks like NaN (below every finite score) and is
+// warned about and noted, counted as infinite.
+TEST_F(EvalBadInput, InfiniteScoresAreReportedLikeNaN) {
+  const auto dataset = make_dataset(dir.path() / "ds", 4, /*with_images=*/false);
+  const auto scores = write_scores(dir.path() / "s.npy", 4, 4, /*nan_at=*/6, HUGE_VAL);  // query 1, ref 2
+  const auto result = run_cli(eval(dataset, "precomputed:" + scores.string()), dir.path());
+  EXPECT_EQ(result.status, 0) << result.err;
+  EXPECT_NE(result.err.find("1 queries have non-finite scores (0 NaN, 1 infinite"), std::string::npos) << result.err;
+  std::ifstream in(dir.path() / "out" / "results.json");
+  const auto run = nlohmann::json::parse(in)["runs"][0];
+  ASSERT_FALSE(run["notes"].empty());
+  EXPECT_NE(run["notes"][0].get<std::string>().find("1 infinite pairs"), std::string::npos) << run["notes"];
+  EXPECT_DOUBLE_EQ(run["metrics"]["accuracy"].get<double>(), 1.0);  // query 1's top-1 is its finite best, ref 1
 }
 
 // Before: a query whose refs were all out of range silently became a new place. Now the warning names it

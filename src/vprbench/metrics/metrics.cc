@@ -24,8 +24,8 @@ bool in_ground_truth(const std::vector<int>& refs, int ref) {
   return ref >= 0 && std::find(refs.begin(), refs.end(), ref) != refs.end();
 }
 
-// Per query: confidence, correctness, whether it has a match. A query whose scores are all NaN (or whose
-// producer gave a NaN top-1 score) has no answer: it is wrong, with confidence -inf, i.e. it is accepted
+// Per query: confidence, correctness, whether it has a match. A query whose scores are all non-finite (or
+// whose producer gave a non-finite top-1 score) has no answer: it is wrong, with confidence -inf, i.e. it is accepted
 // only at the lowest threshold of all.
 std::vector<QueryOutcome> outcomes(const std::vector<QueryRanking>& rankings, const GroundTruth& gt,
                                    std::size_t& no_answer) {
@@ -33,7 +33,7 @@ std::vector<QueryOutcome> outcomes(const std::vector<QueryRanking>& rankings, co
   no_answer = 0;
   for (std::size_t q = 0; q < rankings.size(); ++q) {
     const auto& r = rankings[q];
-    const bool answered = r.top1_ref >= 0 && !std::isnan(r.top1_score);
+    const bool answered = r.top1_ref >= 0 && std::isfinite(r.top1_score);
     no_answer += answered ? 0 : 1;
     out[q].confidence = answered ? r.top1_score : -std::numeric_limits<double>::infinity();
     out[q].correct = answered && in_ground_truth(gt.refs[q], r.top1_ref);
@@ -69,14 +69,16 @@ Metrics compute_metrics(const std::vector<QueryRanking>& rankings, const GroundT
     m.correct.push_back(q.correct);
     m.num_true_negatives += q.has_match ? 0 : 1;
   }
-  std::size_t nan_pairs = 0;
   for (const auto& r : rankings) {
-    m.num_nan_queries += r.num_nan > 0 ? 1 : 0;
-    nan_pairs += r.num_nan;
+    m.num_non_finite_queries += r.num_non_finite() > 0 ? 1 : 0;
+    m.num_nan_scores += r.num_nan;
+    m.num_infinite_scores += r.num_infinite;
   }
-  if (m.num_nan_queries > 0)
-    m.notes.push_back(std::to_string(m.num_nan_queries) + " queries have NaN scores (" + std::to_string(nan_pairs) +
-                      " pairs): NaN ranks below every number, a query's top-1 is its best finite score, and " +
+  if (m.num_non_finite_queries > 0)
+    m.notes.push_back(std::to_string(m.num_non_finite_queries) + " queries have non-finite scores (" +
+                      std::to_string(m.num_nan_scores) + " NaN, " + std::to_string(m.num_infinite_scores) +
+                      " infinite pairs): non-finite scores rank below every finite number, a query's top-1 is its "
+                      "best finite score, and " +
                       std::to_string(no_answer) +
                       " queries without any finite score count as wrong with confidence -inf");
   else if (no_answer > 0)

@@ -41,7 +41,9 @@ struct Metrics {
   std::vector<int> tp_gaps;             // gaps (in frames) between consecutive correct queries
   std::map<int, int> tp_gap_histogram;  // gap -> count
   std::vector<bool> correct;            // per query: top-1 in the ground truth
-  std::size_t num_queries = 0, num_true_negatives = 0, num_nan_queries = 0;
+  std::size_t num_queries = 0, num_true_negatives = 0;
+  // Queries with any NaN or +-inf score, and how many such scores there are of each kind.
+  std::size_t num_non_finite_queries = 0, num_nan_scores = 0, num_infinite_scores = 0;
   std::vector<std::string> notes;  // what the protocol did that a reader should know
 };
 

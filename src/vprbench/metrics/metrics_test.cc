@@ -253,7 +253,9 @@ TEST(MetricsNaN, QueriesWithoutFiniteScoreAreWrongAndReported) {
   c.rankings[2].top1_ref = -1;
   c.rankings[2].top1_score = -std::numeric_limits<double>::infinity();
   const Metrics m = c.run(Protocol::kVprBench);
-  EXPECT_EQ(m.num_nan_queries, 2u);
+  EXPECT_EQ(m.num_non_finite_queries, 2u);
+  EXPECT_EQ(m.num_nan_scores, 6u);
+  EXPECT_EQ(m.num_infinite_scores, 0u);
   EXPECT_EQ(m.correct, (std::vector<bool>{true, true, false}));
   ASSERT_FALSE(m.notes.empty());
   EXPECT_NE(m.notes.front().find("NaN"), std::string::npos);
@@ -261,6 +263,26 @@ TEST(MetricsNaN, QueriesWithoutFiniteScoreAreWrongAndReported) {
   EXPECT_NEAR(value(m.auc_pr), 1.0, kEps);
   EXPECT_NEAR(value(m.auc_roc), 1.0, kEps);
   EXPECT_TRUE(std::isinf(m.pr.thresholds.front()));
+}
+
+TEST(MetricsNaN, InfiniteScoresAreCountedAndNamedInTheNote) {
+  Case c({{0.9, Kind::kCorrect}, {0.8, Kind::kCorrect}, {0.1, Kind::kWrong}});
+  c.rankings[0].num_infinite = 1;
+  c.rankings[2].num_nan = 1;
+  c.rankings[2].num_infinite = 2;
+  const Metrics m = c.run(Protocol::kVprBench);
+  EXPECT_EQ(m.num_non_finite_queries, 2u);
+  EXPECT_EQ(m.num_nan_scores, 1u);
+  EXPECT_EQ(m.num_infinite_scores, 3u);
+  ASSERT_FALSE(m.notes.empty());
+  EXPECT_EQ(m.notes.front().rfind("2 queries have non-finite scores (1 NaN, 3 infinite pairs)", 0), 0u) << m.notes[0];
+}
+
+// A producer's +inf top-1 score is no answer either (rank_queries never gives one; a streaming search might).
+TEST(MetricsNaN, InfiniteTopScoreFromAProducerIsTreatedAsNoAnswer) {
+  Case c({{0.9, Kind::kCorrect}, {std::numeric_limits<double>::infinity(), Kind::kCorrect}});
+  const Metrics m = c.run(Protocol::kVprBench);
+  EXPECT_EQ(m.correct, (std::vector<bool>{true, false}));
 }
 
 TEST(MetricsNaN, NanTopScoreFromAProducerIsTreatedAsNoAnswer) {

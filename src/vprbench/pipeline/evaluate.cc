@@ -65,9 +65,12 @@ EvaluateSummary evaluate(const EvaluateOptions& options) {
       results::RunRecord& record = run.record;
       record.dataset.name = dataset.name;
       record.technique.name = technique.name;
-      if (record.metrics.num_nan_queries)
-        std::fprintf(stderr, "vprbench: warning: %s on %s: %zu queries have NaN scores (see results.json notes)\n",
-                     technique.name.c_str(), dataset.name.c_str(), record.metrics.num_nan_queries);
+      if (record.metrics.num_non_finite_queries)
+        std::fprintf(stderr,
+                     "vprbench: warning: %s on %s: %zu queries have non-finite scores (%zu NaN, %zu infinite; see "
+                     "results.json notes)\n",
+                     technique.name.c_str(), dataset.name.c_str(), record.metrics.num_non_finite_queries,
+                     record.metrics.num_nan_scores, record.metrics.num_infinite_scores);
 
       const std::string stem = dataset.file_stem + "/" + technique.file_stem;
       record.per_query_csv = "per_query/" + stem + ".csv";

@@ -12,13 +12,16 @@ namespace vprbench {
 
 namespace {
 
-// True when ref `a` ranks before ref `b` in `row`: higher score first, NaN below every number, and equal
-// scores (or two NaNs) in index order. This one order defines top1, top_refs and gt_ranks alike.
+// True when ref `a` ranks before ref `b` in `row`: higher score first, a non-finite score (NaN, +-inf)
+// below every finite one, and equal scores (or two non-finite ones) in index order. This one order
+// defines top1, top_refs and gt_ranks alike. +inf joins NaN at the bottom rather than ranking first: a
+// similarity of +inf is a producer's failure (a division by zero, an overflow), not a perfect match, and
+// letting it win would hand such a query a top-1 and a confidence above every real score.
 bool ranks_before(const double* row, std::size_t a, std::size_t b) {
   const double sa = row[a], sb = row[b];
-  const bool nan_a = std::isnan(sa), nan_b = std::isnan(sb);
-  if (nan_a != nan_b) return nan_b;
-  if (!nan_a && sa != sb) return sa > sb;
+  const bool bad_a = !std::isfinite(sa), bad_b = !std::isfinite(sb);
+  if (bad_a != bad_b) return bad_b;
+  if (!bad_a && sa != sb) return sa > sb;
   return a < b;
 }
 
@@ -28,8 +31,8 @@ QueryRanking rank_row(const double* row, std::size_t num_refs, const std::vector
   ranking.top1_score = -std::numeric_limits<double>::infinity();
   for (std::size_t r = 0; r < num_refs; ++r) {
     const double s = row[r];
-    if (std::isnan(s)) {
-      ++ranking.num_nan;
+    if (!std::isfinite(s)) {
+      ++(std::isnan(s) ? ranking.num_nan : ranking.num_infinite);
       continue;
     }
     // Strictly greater keeps the first index among equal best scores (numpy argmax).

@@ -16,11 +16,15 @@ struct QueryRanking {
   // 0-based rank of each ground-truth ref of this query in its full score row (rank = number of refs with
   // a strictly higher score, plus the number of equal-scoring refs before it by index), sorted ascending.
   std::vector<std::size_t> gt_ranks;
-  std::size_t num_nan = 0;  // NaN scores in the row (such a query is reported, never silently ranked)
+  // Non-finite scores in the row (such a query is reported, never silently ranked): NaN, and +-infinity,
+  // which no similarity should be and which rank exactly as NaN does (docs/metrics.md).
+  std::size_t num_nan = 0, num_infinite = 0;
+  std::size_t num_non_finite() const { return num_nan + num_infinite; }
 };
 
 // Summarises every row of `scores` keeping the `k` best refs. `gt` gives the ground-truth refs whose
-// ranks are recorded. Rows with NaN scores get num_nan > 0; NaNs are ranked below every number.
+// ranks are recorded. Rows with NaN or infinite scores get num_non_finite() > 0; such scores rank below
+// every finite number, among themselves by index, and are never a query's top-1.
 std::vector<QueryRanking> rank_queries(const ScoreMatrix& scores, const GroundTruth& gt, std::size_t k);
 
 }  // namespace vprbench

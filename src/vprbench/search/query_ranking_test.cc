@@ -1,4 +1,4 @@
-// rank_queries on hand-made rows: top-1 like numpy argmax, ties by index, NaN below every number.
+// rank_queries on hand-made rows: top-1 like numpy argmax, ties by index, NaN and +-inf below every number.
 #include "vprbench/search/query_ranking.h"
 
 #include <cmath>
@@ -56,6 +56,27 @@ TEST(RankQueries, NanRanksBelowEveryNumberAndIsCounted) {
   EXPECT_TRUE(std::isinf(rankings[1].top1_score) && rankings[1].top1_score < 0);
   EXPECT_EQ(rankings[1].num_nan, 4u);
   EXPECT_EQ(rankings[1].gt_ranks, (std::vector<std::size_t>{2}));
+}
+
+// +inf and -inf rank exactly as NaN does: below every finite score, among themselves by index, never a
+// top-1; they are counted apart from NaN. (Before, +inf was the query's top-1 and nothing was counted.)
+TEST(RankQueries, InfinitiesRankLikeNanAndAreCounted) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto rankings =
+      rank_queries(matrix({{inf, 0.5, -inf, kNaN, 0.7}, {-inf, inf, -inf, inf, kNaN}}), truth({{0, 4}, {1}}), 5);
+  EXPECT_EQ(rankings[0].top1_ref, 4);
+  EXPECT_EQ(rankings[0].top1_score, 0.7);
+  EXPECT_EQ(rankings[0].top_refs, (std::vector<int>{4, 1, 0, 2, 3}));
+  EXPECT_EQ(rankings[0].gt_ranks, (std::vector<std::size_t>{0, 2}));  // 0.7 first; +inf after both finite
+  EXPECT_EQ(rankings[0].num_nan, 1u);
+  EXPECT_EQ(rankings[0].num_infinite, 2u);
+  EXPECT_EQ(rankings[0].num_non_finite(), 3u);
+  // Nothing finite: no answer, as for a row of NaN.
+  EXPECT_EQ(rankings[1].top1_ref, -1);
+  EXPECT_TRUE(std::isinf(rankings[1].top1_score) && rankings[1].top1_score < 0);
+  EXPECT_EQ(rankings[1].top_refs, (std::vector<int>{0, 1, 2, 3, 4}));
+  EXPECT_EQ(rankings[1].gt_ranks, (std::vector<std::size_t>{1}));
+  EXPECT_EQ(rankings[1].num_infinite, 4u);
 }
 
 TEST(RankQueries, KLargerThanTheMapAndZero) {

@@ -6,7 +6,7 @@ namespace vprbench {
 
 // A dense Q x R matrix of similarity scores, row-major, higher = more similar. (Distances are turned
 // into similarities by the technique that produces them.) NaN marks a pair the technique could not
-// score; the metrics report such queries instead of ranking them.
+// score; +-inf is taken the same way. The metrics report such queries and rank those scores last.
 struct ScoreMatrix {
   std::size_t rows = 0;
   std::size_t cols = 0;
