@@ -182,6 +182,31 @@ std::size_t checked_count(const std::vector<std::size_t>& shape, std::size_t ite
   return count;
 }
 
+// IEEE 754 binary16 -> binary32, exactly (every half is a float): the bits are moved, not computed, so
+// subnormals, signed zeros, infinities and NaN payloads all survive. Halves arrive as PyTorch `.half()`.
+float half_to_float(std::uint16_t h) {
+  const std::uint32_t sign = static_cast<std::uint32_t>(h & 0x8000u) << 16;
+  const std::uint32_t exponent = (h >> 10) & 0x1fu;
+  std::uint32_t mantissa = h & 0x3ffu;
+  std::uint32_t bits = 0;
+  if (exponent == 0x1f) {
+    bits = sign | 0x7f800000u | (mantissa << 13);  // inf, or NaN with its payload
+  } else if (exponent != 0) {
+    bits = sign | ((exponent + 127 - 15) << 23) | (mantissa << 13);  // rebias the exponent
+  } else if (mantissa == 0) {
+    bits = sign;  // +-0
+  } else {
+    // Subnormal half (mantissa * 2^-24): normalise it, since binary32 represents it as a normal number.
+    int shift = 0;
+    while ((mantissa & 0x400u) == 0) {
+      mantissa <<= 1;
+      ++shift;
+    }
+    bits = sign | (static_cast<std::uint32_t>(127 - 14 - shift) << 23) | ((mantissa & 0x3ffu) << 13);
+  }
+  return std::bit_cast<float>(bits);
+}
+
 std::size_t parse_size(std::string_view text) {
   if (text.empty() || text.size() > 6 || text.find_first_not_of("0123456789") != std::string_view::npos) return 0;
   std::size_t v = 0;
@@ -223,7 +248,7 @@ NpyArray npy_array_of_dtype(const std::string& descr, const std::string& name) {
       break;
     case 'f':
       array.kind = NpyArray::Kind::kFloat;
-      if (size != 4 && size != 8) unsupported("only float32 and float64");
+      if (size != 2 && size != 4 && size != 8) unsupported("only float16, float32 and float64");
       break;
     case 'c':
       array.kind = NpyArray::Kind::kComplex;
@@ -295,6 +320,11 @@ double NpyArray::as_double(std::size_t i) const {
     case Kind::kBool:
       return *p ? 1.0 : 0.0;
     case Kind::kFloat:
+      if (item_size == 2) {
+        std::uint16_t v;
+        std::memcpy(&v, p, 2);
+        return half_to_float(v);
+      }
       if (item_size == 4) {
         float v;
         std::memcpy(&v, p, 4);

@@ -43,7 +43,8 @@ NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& name,
 
 // Shared by read_npy and the unpickler (io/pickle.cc), which rebuilds arrays from numpy's pickled state.
 // An empty array of the numpy dtype `descr` ("<f8", ">u2", "|b1", "|O", "|S5", "<U3", "<c16"); throws
-// vprbench::Error "<name>: unsupported dtype ..." for anything else (structured, datetime, f2, f16).
+// vprbench::Error "<name>: unsupported dtype ..." for anything else (structured, datetime, f16). float16
+// ("<f2") is kept as it is stored and widened exactly to float32 / float64 by as_double and to_floats.
 NpyArray npy_array_of_dtype(const std::string& descr, const std::string& name);
 // Sets `array.shape` and fills `array.data` from `raw` (exactly size() * item_size bytes, Fortran order when
 // `fortran_order`), converted to host byte order and C order. Not for object arrays. Throws on a size mismatch.

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -84,6 +86,11 @@ np.save(out + '/strings.npy', np.array([b'ab', b'cde']))
 np.save(out + '/unicode.npy', np.array(['ab', 'c']))
 np.save(out + '/complex.npy', np.array([1 + 2j, -3.5j]))
 np.save(out + '/half.npy', np.zeros(2, dtype='<f2'))
+every_half = np.arange(65536, dtype='<u2').view('<f2')
+np.save(out + '/half_all.npy', every_half)
+np.save(out + '/half_all_be.npy', every_half.astype('>f2'))
+with np.errstate(invalid='ignore'):
+    np.save(out + '/half_all_as_f4.npy', every_half.astype('<f4'))
 np.save(out + '/structured.npy', np.zeros(2, dtype=[('a', '<i4')]))
 np.save(out + '/datetime.npy', np.zeros(2, dtype='M8[s]'))
 np.save(out + '/object.npy', np.array([1, [2]], dtype=object), allow_pickle=True)
@@ -196,8 +203,32 @@ TEST_F(NpyNumpyFixtures, StringAndComplexAreStoredButNotNumeric) {
   EXPECT_THROW(c.to_doubles(), Error);
 }
 
+// numpy's own float16 -> float32 for every one of the 65536 halves, both byte orders: the same float, bit for
+// bit, except that a NaN need only stay a NaN of the same sign (hardware conversions may quiet a payload).
+TEST_F(NpyNumpyFixtures, Float16MatchesNumpysConversionForEveryHalf) {
+  const std::vector<float> expected = read_npy(file("half_all_as_f4.npy")).to_floats();
+  ASSERT_EQ(expected.size(), 65536u);
+  for (const char* name : {"half_all.npy", "half_all_be.npy"}) {
+    SCOPED_TRACE(name);
+    const NpyArray a = read_npy(file(name));
+    EXPECT_EQ(a.kind, NpyArray::Kind::kFloat);
+    EXPECT_EQ(a.item_size, 2u);
+    const std::vector<float> got = a.to_floats();
+    ASSERT_EQ(got.size(), expected.size());
+    int mismatches = 0;
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      const bool same = std::isnan(expected[i])
+                            ? std::isnan(got[i]) && std::signbit(got[i]) == std::signbit(expected[i])
+                            : std::bit_cast<std::uint32_t>(got[i]) == std::bit_cast<std::uint32_t>(expected[i]);
+      if (!same && ++mismatches <= 5)
+        ADD_FAILURE() << "half 0x" << std::hex << i << ": " << got[i] << " vs " << expected[i];
+    }
+    EXPECT_EQ(mismatches, 0);
+  }
+}
+
 TEST_F(NpyNumpyFixtures, UnsupportedDtypesAreRefusedByName) {
-  for (const char* name : {"half.npy", "structured.npy", "datetime.npy"}) {
+  for (const char* name : {"structured.npy", "datetime.npy"}) {
     SCOPED_TRACE(name);
     try {
       read_npy(file(name));
@@ -296,11 +327,54 @@ TEST(NpyMalformed, BadHeaders) {
 TEST(NpyMalformed, UnsupportedVersionAndDtypes) {
   EXPECT_NE(error_of(npy_bytes(kHeaderF8, std::string(16, '\0'), 4)).find("unsupported npy format version 4"),
             std::string::npos);
-  for (const char* descr : {"<f2", "<f16", "<V8", "<M8[s]", "xf8", "<i3", "|b2", "<", "|f8"}) {
+  for (const char* descr : {"<f16", "<V8", "<M8[s]", "xf8", "<i3", "|b2", "<", "|f8", "|f2"}) {
     const std::string header = std::string("{'descr': '") + descr + "', 'fortran_order': False, 'shape': (1,), }";
     const std::string msg = error_of(npy_bytes(header, std::string(16, '\0')));
     EXPECT_NE(msg.find("unsupported dtype"), std::string::npos) << descr << " -> " << msg;
   }
+}
+
+// Every half, decoded by an independent formula (sign * mantissa * 2^exponent in doubles), so this runs
+// without numpy: normals, subnormals, signed zeros, infinities, and NaNs that keep their sign and payload.
+TEST(NpyFloat16, EveryHalfWidensExactly) {
+  std::vector<std::uint16_t> halves(65536);
+  for (std::size_t i = 0; i < halves.size(); ++i) halves[i] = static_cast<std::uint16_t>(i);
+  std::string little(reinterpret_cast<const char*>(halves.data()), halves.size() * 2), big = little;
+  for (std::size_t i = 0; i < big.size(); i += 2) std::swap(big[i], big[i + 1]);
+  for (const auto& [descr, payload] : {std::pair<std::string, std::string>{"<f2", little}, {">f2", big}}) {
+    SCOPED_TRACE(descr);
+    const std::string header = "{'descr': '" + descr + "', 'fortran_order': False, 'shape': (65536,), }\n";
+    const NpyArray a = parse_npy(npy_bytes(header, payload), "half.npy");
+    const std::vector<float> floats = a.to_floats();
+    int mismatches = 0;
+    for (std::uint32_t h = 0; h < 65536; ++h) {
+      const int sign = (h & 0x8000) ? -1 : 1;
+      const int exponent = static_cast<int>((h >> 10) & 0x1f);
+      const int mantissa = static_cast<int>(h & 0x3ff);
+      const double got = a.as_double(h);
+      bool same;
+      if (exponent == 31 && mantissa != 0) {
+        // NaN: quiet or signalling, its sign and payload bits carried into the float's top mantissa bits.
+        const std::uint32_t bits = std::bit_cast<std::uint32_t>(floats[h]);
+        same = std::isnan(got) && (bits >> 31) == (h >> 15) && ((bits >> 13) & 0x1ff) == (h & 0x1ff);
+      } else {
+        const double want = exponent == 31  ? sign * HUGE_VAL
+                            : exponent == 0 ? sign * std::ldexp(mantissa, -24)
+                                            : sign * std::ldexp(1024 + mantissa, exponent - 25);
+        same = got == want && std::signbit(got) == std::signbit(want) && static_cast<double>(floats[h]) == want;
+      }
+      if (!same && ++mismatches <= 5) ADD_FAILURE() << "half 0x" << std::hex << h << " read as " << got;
+    }
+    EXPECT_EQ(mismatches, 0);
+  }
+  // Spot checks a reader can see at a glance: the smallest subnormal, the largest normal, -0.
+  const std::uint16_t spot[3] = {0x0001, 0x7bff, 0x8000};
+  const NpyArray s = parse_npy(npy_bytes("{'descr': '<f2', 'fortran_order': False, 'shape': (3,), }\n",
+                                         std::string(reinterpret_cast<const char*>(spot), sizeof(spot))),
+                               "spot.npy");
+  EXPECT_EQ(s.as_double(0), std::ldexp(1.0, -24));
+  EXPECT_EQ(s.as_double(1), 65504.0);
+  EXPECT_TRUE(s.as_double(2) == 0.0 && std::signbit(s.as_double(2)));
 }
 
 TEST(NpyMalformed, HugeShapeDoesNotAllocate) {
