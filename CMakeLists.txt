@@ -61,6 +61,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS cmake/modules.cma
 # pkg-config.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+# libarchive reads .npz files (zip archives of .npy, stored or deflated) for io/npz.cc.
+pkg_check_modules(LIBARCHIVE REQUIRED IMPORTED_TARGET libarchive)
 
 # vprbench_module(NAME [LIBS external...]): the module's sources (tests excluded) as vprbench_NAME, linked to
 # the modules it may use. A module without sources yet (analysis/) is an interface target.
@@ -83,7 +85,7 @@ function(vprbench_module name)
 endfunction()
 
 vprbench_module(core LIBS ${OpenCV_LIBS} Threads::Threads ${BLAS_LIBRARIES})
-vprbench_module(io LIBS ${OpenCV_LIBS})
+vprbench_module(io LIBS ${OpenCV_LIBS} PkgConfig::LIBARCHIVE)
 vprbench_module(dataset)
 vprbench_module(search)
 vprbench_module(metrics)

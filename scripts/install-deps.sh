@@ -6,7 +6,7 @@
 set -euo pipefail
 
 build_packages=(build-essential cmake ninja-build pkg-config libopencv-dev libopenblas-dev libvlfeat-dev
-  libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libplplot-dev plplot-driver-cairo)
+  libcli11-dev nlohmann-json3-dev libarchive-dev libgtest-dev libgmock-dev libbenchmark-dev libplplot-dev plplot-driver-cairo)
 test_packages=(python3-numpy python3-sklearn python3-skimage clang-14 libclang-rt-14-dev clang-format-14)
 
 wanted=("${build_packages[@]}")

@@ -1,6 +1,7 @@
 // Bad input through the real CLI: each case must end with one clear error line naming the file and the
 // problem (exit status 1), never a crash, and must not leave a complete-looking result behind.
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "vprbench/io/npy.h"
+#include "vprbench/testing/npz_writer.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench {
@@ -216,6 +218,24 @@ TEST_F(EvalBadInput, UnknownPrecomputedKeyIsNamedNotTakenAsPath) {
   const auto result = run_cli(eval(dataset, "precomputed:" + scores.string() + ",foo=1"), dir.path());
   expect_one_line_error(result, "precomputed: unknown parameter 'foo' (known: path, distance, name)");
   EXPECT_EQ(result.err.find("not found"), std::string::npos) << result.err;
+}
+
+// A PyTorch user's np.savez of `.half()` descriptors, written here byte for byte (no Python needed).
+TEST_F(EvalBadInput, NpzOfFloat16DescriptorsRuns) {
+  const auto dataset = make_dataset(dir.path() / "ds", 3, /*with_images=*/false);
+  const std::uint16_t eye[9] = {0x3c00, 0, 0, 0, 0x3c00, 0, 0, 0, 0x3c00};  // float16 identity, 3 x 3
+  const fs::path bundle = dir.path() / "mine.npz";
+  testing::write_npz(bundle,
+                     {{"query.npy", testing::npy_file_bytes("<f2", {3, 3}, eye, sizeof(eye))},
+                      {"ref.npy", testing::npy_file_bytes("<f2", {3, 3}, eye, sizeof(eye))}},
+                     /*compressed=*/true);
+  const auto result = run_cli(eval(dataset, "precomputed:" + bundle.string()), dir.path());
+  EXPECT_EQ(result.status, 0) << result.err;
+  std::ifstream in(dir.path() / "out" / "results.json");
+  const auto run = nlohmann::json::parse(in)["runs"][0];
+  EXPECT_EQ(run["technique"]["name"], "mine");
+  EXPECT_EQ(run["descriptor"]["dtype"], "float16");
+  EXPECT_DOUBLE_EQ(run["metrics"]["accuracy"].get<double>(), 1.0);
 }
 
 TEST_F(EvalBadInput, GroundTruthOnlyDatasetRunsPrecomputed) {

@@ -12,6 +12,7 @@
 
 #include "vprbench/core/error.h"
 #include "vprbench/io/npy.h"
+#include "vprbench/io/npz.h"
 #include "vprbench/io/pickle.h"
 #include "vprbench/technique/entries.h"
 
@@ -63,9 +64,9 @@ TechniqueOutput load_vprbench_array(const NpyArray& array, const fs::path& file)
 }
 
 // Form (b): a plain similarity (or distance) matrix.
-TechniqueOutput load_matrix_array(const NpyArray& array, const fs::path& file, bool distance) {
+TechniqueOutput load_matrix_array(const NpyArray& array, const std::string& name, bool distance) {
   if (array.shape.size() != 2 || !array.is_numeric())
-    throw Error(file.string() + ": expected a 2-d numeric (Q, R) score matrix, got dtype '" + array.descr + "' with " +
+    throw Error(name + ": expected a 2-d numeric (Q, R) score matrix, got dtype '" + array.descr + "' with " +
                 std::to_string(array.shape.size()) + " dimensions");
   TechniqueOutput output;
   output.scores = ScoreMatrix(array.shape[0], array.shape[1]);
@@ -76,32 +77,42 @@ TechniqueOutput load_matrix_array(const NpyArray& array, const fs::path& file, b
   return output;
 }
 
-// Reads an (N, D) float descriptor matrix into row-normalised doubles; zero rows stay zero (their
-// cosine is undefined and scored NaN).
-std::vector<double> read_descriptors(const fs::path& file, std::size_t& rows, std::size_t& dims,
-                                     std::vector<bool>& zero_row, std::size_t& item_size) {
-  const NpyArray array = read_npy(file, /*allow_objects=*/false);
-  item_size = array.item_size;
+// An (N, D) float descriptor matrix as row-normalised doubles; zero rows stay zero (their cosine is
+// undefined and scored NaN).
+struct Descriptors {
+  std::vector<double> values;
+  std::size_t rows = 0, dims = 0, item_size = 4;
+  std::vector<bool> zero_row;
+};
+
+// `name` names the array in messages: the file, or "FILE.npz: array 'query'".
+Descriptors normalised_descriptors(const NpyArray& array, const std::string& name) {
   if (array.shape.size() != 2 || array.kind != NpyArray::Kind::kFloat)
-    throw Error(file.string() + ": expected a 2-d float32/float64 (N, D) descriptor matrix, got dtype '" + array.descr +
+    throw Error(name + ": expected a 2-d float16/float32/float64 (N, D) descriptor matrix, got dtype '" + array.descr +
                 "' with " + std::to_string(array.shape.size()) + " dimensions");
-  rows = array.shape[0];
-  dims = array.shape[1];
-  std::vector<double> values = array.to_doubles();
-  zero_row.assign(rows, false);
-  for (std::size_t i = 0; i < rows; ++i) {
-    double* row = values.data() + i * dims;
+  Descriptors d;
+  d.item_size = array.item_size;
+  d.rows = array.shape[0];
+  d.dims = array.shape[1];
+  d.values = array.to_doubles();
+  d.zero_row.assign(d.rows, false);
+  for (std::size_t i = 0; i < d.rows; ++i) {
+    double* row = d.values.data() + i * d.dims;
     double norm = 0;
-    for (std::size_t d = 0; d < dims; ++d) norm += row[d] * row[d];
-    if (!std::isfinite(norm)) throw Error(file.string() + ": row " + std::to_string(i) + " holds NaN or infinity");
+    for (std::size_t k = 0; k < d.dims; ++k) norm += row[k] * row[k];
+    if (!std::isfinite(norm)) throw Error(name + ": row " + std::to_string(i) + " holds NaN or infinity");
     if (norm == 0) {
-      zero_row[i] = true;
+      d.zero_row[i] = true;
       continue;
     }
     const double inv = 1.0 / std::sqrt(norm);
-    for (std::size_t d = 0; d < dims; ++d) row[d] *= inv;
+    for (std::size_t k = 0; k < d.dims; ++k) row[k] *= inv;
   }
-  return values;
+  return d;
+}
+
+const char* float_dtype_name(std::size_t item_size) {
+  return item_size == 8 ? "float64" : item_size == 2 ? "float16" : "float32";
 }
 
 fs::path find_descriptor_file(const fs::path& dir, const std::vector<std::string>& names) {
@@ -110,32 +121,73 @@ fs::path find_descriptor_file(const fs::path& dir, const std::vector<std::string
   return {};
 }
 
-// Form (c): descriptors matched by cosine similarity.
-TechniqueOutput load_descriptor_pair(const fs::path& query_file, const fs::path& ref_file) {
-  std::size_t q = 0, r = 0, dq = 0, dr = 0;
-  std::size_t item_size = 4, ref_item_size = 4;
-  std::vector<bool> zero_q, zero_r;
-  const auto queries = read_descriptors(query_file, q, dq, zero_q, item_size);
-  const auto refs = read_descriptors(ref_file, r, dr, zero_r, ref_item_size);
-  if (dq != dr)
-    throw Error(query_file.string() + ": descriptors have " + std::to_string(dq) + " dims but " + ref_file.string() +
-                " has " + std::to_string(dr));
+// The names descriptor matrices go by, in the order they are looked for (a folder's files add ".npy").
+const std::vector<std::string> kQueryNames = {"query", "queries", "queries_descriptors"};
+const std::vector<std::string> kRefNames = {"ref", "database", "database_descriptors"};
+
+std::vector<std::string> with_npy(const std::vector<std::string>& names) {
+  std::vector<std::string> out;
+  for (const auto& name : names) out.push_back(name + ".npy");
+  return out;
+}
+
+// Form (c): descriptors matched by cosine similarity. `source` says where they came from (DescriptorInfo).
+TechniqueOutput match_descriptors(const Descriptors& queries, const std::string& query_name, const Descriptors& refs,
+                                  const std::string& ref_name, const std::string& source) {
+  const std::size_t q = queries.rows, r = refs.rows, dq = queries.dims;
+  if (dq != refs.dims)
+    throw Error(query_name + ": descriptors have " + std::to_string(dq) + " dims but " + ref_name + " has " +
+                std::to_string(refs.dims));
   TechniqueOutput output;
   output.scores = ScoreMatrix(q, r);
   const auto start = std::chrono::steady_clock::now();
   cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, static_cast<int>(q), static_cast<int>(r), static_cast<int>(dq),
-              1.0, queries.data(), static_cast<int>(dq), refs.data(), static_cast<int>(dq), 0.0,
+              1.0, queries.values.data(), static_cast<int>(dq), refs.values.data(), static_cast<int>(dq), 0.0,
               output.scores.values.data(), static_cast<int>(r));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (std::size_t i = 0; i < q; ++i)
     for (std::size_t j = 0; j < r; ++j)
-      if (zero_q[i] || zero_r[j]) output.scores.at(i, j) = std::nan("");
+      if (queries.zero_row[i] || refs.zero_row[j]) output.scores.at(i, j) = std::nan("");
   output.timing.match_s_per_pair = q * r != 0 ? seconds / static_cast<double>(q * r) : 0.0;
   output.timing.match_wall_s = seconds;
   output.timing.source = "matching measured here (cosine, float64 BLAS, all pairs at once); encoding unknown";
-  output.descriptor = DescriptorInfo{dq, dq * item_size, item_size == 8 ? "float64" : "float32",
-                                     "loaded from " + query_file.filename().string()};
+  output.descriptor =
+      DescriptorInfo{dq, dq * queries.item_size, float_dtype_name(queries.item_size), "loaded from " + source};
   return output;
+}
+
+TechniqueOutput load_descriptor_pair(const fs::path& query_file, const fs::path& ref_file) {
+  const Descriptors queries = normalised_descriptors(read_npy(query_file, false), query_file.string());
+  const Descriptors refs = normalised_descriptors(read_npy(ref_file, false), ref_file.string());
+  return match_descriptors(queries, query_file.string(), refs, ref_file.string(), query_file.filename().string());
+}
+
+// A .npz bundle (np.savez / np.savez_compressed): descriptor arrays under the names a folder's files have
+// (query/ref, queries/database, queries_descriptors/database_descriptors), or a `similarity` matrix.
+TechniqueOutput load_npz(const fs::path& file, bool distance) {
+  const auto wanted = [](const std::string& name) {
+    return name == "similarity" || std::find(kQueryNames.begin(), kQueryNames.end(), name) != kQueryNames.end() ||
+           std::find(kRefNames.begin(), kRefNames.end(), name) != kRefNames.end();
+  };
+  const NpzArchive npz = read_npz(file, wanted);
+  const auto first_of = [&npz](const std::vector<std::string>& names) -> std::string {
+    for (const auto& name : names)
+      if (npz.arrays.count(name)) return name;
+    return {};
+  };
+  const std::string query = first_of(kQueryNames), ref = first_of(kRefNames);
+  const auto array_name = [&file](const std::string& name) { return file.string() + ": array '" + name + "'"; };
+  if (!query.empty() && !ref.empty())
+    return match_descriptors(normalised_descriptors(npz.arrays.at(query), array_name(query)), array_name(query),
+                             normalised_descriptors(npz.arrays.at(ref), array_name(ref)), array_name(ref),
+                             file.filename().string() + " (" + query + ", " + ref + ")");
+  if (npz.arrays.count("similarity"))
+    return load_matrix_array(npz.arrays.at("similarity"), array_name("similarity"), distance);
+  std::string names;
+  for (const auto& name : npz.names) names += (names.empty() ? "'" : ", '") + name + "'";
+  throw Error(file.string() + ": .npz holds " + names +
+              "; expected descriptor arrays 'query' + 'ref' (or 'queries_descriptors' + 'database_descriptors') "
+              "or a 'similarity' matrix");
 }
 
 }  // namespace
@@ -147,18 +199,20 @@ TechniqueOutput load_precomputed(const PrecomputedOptions& options, const std::s
   if (fs::is_directory(path, ec)) {
     if (fs::exists(path / kVprBenchFile))
       return load_vprbench_array(read_npy(path / kVprBenchFile), path / kVprBenchFile);
-    const auto query = find_descriptor_file(path, {"query.npy", "queries.npy", "queries_descriptors.npy"});
-    const auto ref = find_descriptor_file(path, {"ref.npy", "database.npy", "database_descriptors.npy"});
+    const auto query = find_descriptor_file(path, with_npy(kQueryNames));
+    const auto ref = find_descriptor_file(path, with_npy(kRefNames));
     if (!query.empty() && !ref.empty()) return load_descriptor_pair(query, ref);
     if (fs::exists(path / "similarity.npy"))
-      return load_matrix_array(read_npy(path / "similarity.npy", false), path / "similarity.npy", options.distance);
+      return load_matrix_array(read_npy(path / "similarity.npy", false), (path / "similarity.npy").string(),
+                               options.distance);
     throw Error(path.string() + ": folder holds none of " + kVprBenchFile +
                 ", query.npy + ref.npy (descriptors), similarity.npy (score matrix)");
   }
+  if (path.extension() == ".npz") return load_npz(path, options.distance);
   // A single file: VPR-Bench's object array or a plain matrix, told apart by its dtype.
   const NpyArray array = read_npy(path, /*allow_objects=*/true);
   if (array.kind == NpyArray::Kind::kObject) return load_vprbench_array(array, path);
-  return load_matrix_array(array, path, options.distance);
+  return load_matrix_array(array, path.string(), options.distance);
 }
 
 PrecomputedTechnique::PrecomputedTechnique(PrecomputedOptions options) : options_(std::move(options)) {}
@@ -256,7 +310,8 @@ TechniqueEntry precomputed_entry() {
   return {"precomputed",
           "scores made elsewhere: precomputed:PATH (VPR-Bench precomputed_data_corrected.npy or its folder; a (Q,R) "
           "similarity .npy, add ,distance=true for lower-is-better; or a folder with query.npy + ref.npy descriptors "
-          "matched by cosine; {dataset} in PATH becomes the dataset name; ,name=NAME renames)",
+          "matched by cosine, or a .npz holding query + ref arrays; {dataset} in PATH becomes the dataset name; "
+          ",name=NAME renames)",
           [](const TechniqueSpec& spec, SpecParams& params) -> std::unique_ptr<Technique> {
             params.get_string("path", "", "file or folder (the text after 'precomputed:')");
             params.get_bool("distance", false, "the matrix holds distances (lower = more similar)");

@@ -11,7 +11,9 @@ namespace vprbench {
 //      top-1 refs, top-1 scores, Q x R scores, mean encoding time, mean matching time), or a folder
 //      holding one;
 //  (b) a plain (Q, R) float .npy similarity matrix (`distance=true`: lower is better, negated on load);
-//  (c) a folder with descriptor matrices query.npy (Q, D) and ref.npy (R, D), matched by cosine.
+//  (c) a folder with descriptor matrices query.npy (Q, D) and ref.npy (R, D), matched by cosine, or a
+//      .npz bundle (np.savez, np.savez_compressed) holding them as arrays `query` and `ref` (or a
+//      `similarity` matrix). Descriptors may be float16, float32 or float64.
 // A `{dataset}` in the path is replaced by the dataset's name, so one spec serves several datasets.
 struct PrecomputedOptions {
   std::string path;       // as given (may contain {dataset})

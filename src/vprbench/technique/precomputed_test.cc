@@ -1,16 +1,22 @@
 #include "vprbench/technique/precomputed.h"
 
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
 #include "vprbench/core/error.h"
 #include "vprbench/io/npy.h"
 #include "vprbench/technique/registry.h"
+#include "vprbench/testing/npz_writer.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench {
 namespace {
+
+namespace fs = std::filesystem;
 
 TEST(Precomputed, DescriptorPairIsMatchedByCosine) {
   testing::TempDir dir;
@@ -84,6 +90,80 @@ TEST(Precomputed, UnknownParameterIsNamedWithTheKnownOnes) {
   EXPECT_EQ(both->spec(), "precomputed:/a/HOG,distance=true,name=Mine");
   EXPECT_EQ(create_technique("precomputed:/runs/lr=0.1,bs=8/x.npy")->name(), "x");
   EXPECT_EQ(create_technique("precomputed:/runs/a,b/x.npy,distance=false")->spec(), "precomputed:/runs/a,b/x.npy");
+}
+
+// Descriptors with the same values as float16 in an .npz (stored and deflated) and as float32 in a folder of
+// .npy files score the same; the descriptor is reported as float16.
+TEST(Precomputed, NpzBundleOfFloat16DescriptorsMatchesTheFolderForm) {
+  testing::TempDir dir;
+  const float queries[] = {1, 0, 0, 2, 0.5f, -0.25f};  // (3, 2)
+  const std::uint16_t queries_f2[] = {0x3c00, 0, 0, 0x4000, 0x3800, 0xb400};
+  const float refs[] = {1, 1, 0, -3};  // (2, 2)
+  const std::uint16_t refs_f2[] = {0x3c00, 0x3c00, 0, 0xc200};
+  write_npy(dir.path() / "folder" / "query.npy", queries, {3, 2});
+  write_npy(dir.path() / "folder" / "ref.npy", refs, {2, 2});
+  const auto folder = load_precomputed({(dir.path() / "folder").string(), false, ""}, "any");
+  const std::vector<std::pair<std::string, std::string>> bundles[] = {
+      {{"query.npy", testing::npy_file_bytes("<f2", {3, 2}, queries_f2, sizeof(queries_f2))},
+       {"ref.npy", testing::npy_file_bytes("<f2", {2, 2}, refs_f2, sizeof(refs_f2))}},
+      {{"queries_descriptors.npy", testing::npy_file_bytes("<f2", {3, 2}, queries_f2, sizeof(queries_f2))},
+       {"database_descriptors.npy", testing::npy_file_bytes("<f2", {2, 2}, refs_f2, sizeof(refs_f2))}}};
+  for (const bool compressed : {false, true}) {
+    for (const auto& members : bundles) {
+      SCOPED_TRACE(members[0].first + (compressed ? " deflated" : " stored"));
+      const fs::path file = dir.path() / "bundle.npz";
+      testing::write_npz(file, members, compressed);
+      const auto npz = load_precomputed({file.string(), false, ""}, "any");
+      EXPECT_EQ(npz.scores.rows, 3u);
+      EXPECT_EQ(npz.scores.cols, 2u);
+      EXPECT_EQ(npz.scores.values, folder.scores.values);
+      ASSERT_TRUE(npz.descriptor);
+      EXPECT_EQ(npz.descriptor->dtype, "float16");
+      EXPECT_EQ(npz.descriptor->bytes, 4u);
+    }
+  }
+  EXPECT_EQ(create_technique("precomputed:" + (dir.path() / "bundle.npz").string())->name(), "bundle");
+  // Neither pair nor a similarity matrix: the error lists what the bundle holds.
+  testing::write_npz(dir.path() / "other.npz", {bundles[0][0]}, false);
+  try {
+    load_precomputed({(dir.path() / "other.npz").string(), false, ""}, "any");
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("other.npz: .npz holds 'query'; expected"), std::string::npos) << e.what();
+  }
+  const double similarity[] = {0.5, 2.0, 3.0, 0.25};
+  testing::write_npz(dir.path() / "sim.npz",
+                     {{"similarity.npy", testing::npy_file_bytes("<f8", {2, 2}, similarity, sizeof(similarity))}},
+                     true);
+  EXPECT_EQ(load_precomputed({(dir.path() / "sim.npz").string(), true, ""}, "any").scores.at(1, 0), -3.0);
+}
+
+// A PyTorch user's bundle: `.half()` descriptors saved with np.savez_compressed, read as numpy wrote them.
+TEST(Precomputed, NumpyWrittenNpzOfHalfDescriptors) {
+  if (!fs::exists("/usr/bin/python3") || std::system("/usr/bin/python3 -c 'import numpy' >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "/usr/bin/python3 with numpy not found; skipping numpy-written .npz files";
+  testing::TempDir dir;
+  const std::string script =
+      "import sys, numpy as np\n"
+      "d = sys.argv[1]\n"
+      "rng = np.random.default_rng(3)\n"
+      "q = rng.standard_normal((5, 16)).astype(np.float16)\n"
+      "r = rng.standard_normal((7, 16)).astype(np.float16)\n"
+      "np.savez_compressed(d + '/bundle.npz', query=q, ref=r)\n"
+      "np.savez(d + '/plain.npz', queries_descriptors=q, database_descriptors=r)\n"
+      "qn = q.astype(np.float64); qn /= np.linalg.norm(qn, axis=1, keepdims=True)\n"
+      "rn = r.astype(np.float64); rn /= np.linalg.norm(rn, axis=1, keepdims=True)\n"
+      "np.save(d + '/expected.npy', qn @ rn.T)\n";
+  std::ofstream(dir.path() / "make.py") << script;
+  ASSERT_EQ(std::system(("/usr/bin/python3 " + (dir.path() / "make.py").string() + " " + dir.path().string()).c_str()),
+            0);
+  const std::vector<double> expected = read_npy(dir.path() / "expected.npy").to_doubles();
+  for (const char* name : {"bundle.npz", "plain.npz"}) {
+    SCOPED_TRACE(name);
+    const auto output = load_precomputed({(dir.path() / name).string(), false, ""}, "any");
+    ASSERT_EQ(output.scores.values.size(), expected.size());
+    for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(output.scores.values[i], expected[i], 1e-12) << i;
+  }
 }
 
 TEST(Precomputed, MissingFolderContentIsAClearError) {
