@@ -1,11 +1,26 @@
 #!/bin/sh
-# Seeds fuzz/corpus/ (git-ignored) for npy_fuzz: small npy files and bare pickles written by numpy at
-# run time, plus copies of the smallest VPR-Bench ground-truth files from shared/ when it is present.
-# Nothing here is committed; rerun it to rebuild the folder.
+# Seeds the fuzz targets' corpora (git-ignored), one folder per target:
+#   fuzz/corpus/      npy_fuzz: small npy files and bare pickles written by numpy at run time, plus copies of
+#                     the smallest VPR-Bench ground-truth files from shared/ when it is present;
+#   fuzz/corpus-csv/  csv_ground_truth_fuzz: small ground_truth.csv files written here, plus copies of the
+#                     smallest VPR-Bench ground_truth.csv files from shared/ when it is present.
+# Usage: fuzz/make_corpus.sh [NPY_DIR [CSV_DIR]]. Nothing here is committed; rerun it to rebuild the folders.
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
 out="${1:-$here/corpus}"
-mkdir -p "$out"
+csv_out="${2:-$here/corpus-csv}"
+mkdir -p "$out" "$csv_out"
+
+# CSV ground truth: each seed shows the reader one thing it accepts or refuses.
+seed() { printf "$2" > "$csv_out/$1.csv"; }
+seed plain 'query,refs\n0,0 1\n1,1\n2,-1\n3,\n'
+seed crlf_bom '\357\273\277query,refs\r\n0,2 0 2\r\n1,"1 3"\r\n\r\n2,\t4\t5 \r\n'
+seed out_of_range 'query,refs\n0,9\n1,-4 3\n2,+1 99999999999\n3,-1 -1\n'
+seed repeated 'query,refs\n0,1\n1,2\n1,3\n'
+seed skipped 'query,refs\n0,1\n2,2\n'
+seed bad_fields 'query,refs\n0,1 x\nq,1\n0 1\n'
+seed header_only 'query,refs\n'
+seed no_header '0,1\n1,2\n'
 /usr/bin/python3 - "$out" <<'PY'
 import sys, pickle, numpy as np
 out = sys.argv[1]
@@ -40,4 +55,9 @@ for d in Living CrossSeason_CoHOG_Dataset ESSEX3IN1_dataset corridor GardensPoin
   f="$shared/reference_outputs/vprbench_ground_truth/$d/ground_truth_new.npy"
   if [ -f "$f" ]; then cp "$f" "$out/vprbench_gt_$d.npy"; chmod u+w "$out/vprbench_gt_$d.npy"; fi
 done
+for d in Living ESSEX3IN1_dataset corridor; do
+  f="$shared/reference_outputs/vprbench_ground_truth/$d/ground_truth.csv"
+  if [ -f "$f" ]; then cp "$f" "$csv_out/vprbench_gt_$d.csv"; chmod u+w "$csv_out/vprbench_gt_$d.csv"; fi
+done
 echo "$(ls "$out" | wc -l) seed files in $out"
+echo "$(ls "$csv_out" | wc -l) seed files in $csv_out"
