@@ -1,6 +1,7 @@
 // Bad input through the real CLI: each case must end with one clear error line naming the file and the
 // problem (exit status 1), never a crash, and must not leave a complete-looking result behind.
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -11,6 +12,7 @@
 
 #include "vprbench/io/npy.h"
 #include "vprbench/testing/cli_support.h"
+#include "vprbench/testing/npz_writer.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench {
@@ -116,6 +118,82 @@ TEST_F(EvalBadInput, NanScoresAreReportedNotRanked) {
   std::getline(csv, line);
   EXPECT_EQ(line.rfind("1,", 0), 0u) << line;
   EXPECT_EQ(line.find(",1,1"), std::string::npos) << line;
+}
+
+// Before: +inf was a query's top-1 without a word. Now it ranks like NaN (below every finite score) and is
+// warned about and noted, counted as infinite.
+TEST_F(EvalBadInput, InfiniteScoresAreReportedLikeNaN) {
+  const auto dataset = make_dataset(dir.path() / "ds", 4, /*with_images=*/false);
+  const auto scores = write_scores(dir.path() / "s.npy", 4, 4, /*nan_at=*/6, HUGE_VAL);  // query 1, ref 2
+  const auto result = run_cli(eval(dataset, "precomputed:" + scores.string()), dir.path());
+  EXPECT_EQ(result.status, 0) << result.err;
+  EXPECT_NE(result.err.find("1 queries have non-finite scores (0 NaN, 1 infinite"), std::string::npos) << result.err;
+  std::ifstream in(dir.path() / "out" / "results.json");
+  const auto run = nlohmann::json::parse(in)["runs"][0];
+  ASSERT_FALSE(run["notes"].empty());
+  EXPECT_NE(run["notes"][0].get<std::string>().find("1 infinite pairs"), std::string::npos) << run["notes"];
+  EXPECT_DOUBLE_EQ(run["metrics"]["accuracy"].get<double>(), 1.0);  // query 1's top-1 is its finite best, ref 1
+}
+
+// Before: a query whose refs were all out of range silently became a new place. Now the warning names it
+// and results.json lists it, whether the map size is known up front (images) or only from the scores.
+TEST_F(EvalBadInput, QueryWhoseRefsAreAllOutOfRangeIsNamed) {
+  for (const bool with_images : {true, false}) {
+    SCOPED_TRACE(with_images ? "with images" : "ground truth alone");
+    fs::remove_all(dir.path() / "out");
+    const auto dataset = make_dataset(dir.path() / (with_images ? "ds" : "gt_only"), 4, with_images);
+    write_text(dataset / "ground_truth.csv", "query,refs\n0,0\n1,7 9\n2,2 8\n3,3\n");
+    const auto scores = write_scores(dir.path() / "s.npy", 4, 4);
+    const auto result = run_cli(eval(dataset, "precomputed:" + scores.string()), dir.path());
+    EXPECT_EQ(result.status, 0) << result.err;
+    EXPECT_NE(result.err.find("vprbench: warning: " + (dataset / "ground_truth.csv").string() +
+                              ": dropped 3 ground-truth ref indices outside 0..3; 1 query lost every ref and now "
+                              "counts as a true negative (new place): 1\n"),
+              std::string::npos)
+        << result.err;
+    std::ifstream in(dir.path() / "out" / "results.json");
+    const auto facts = nlohmann::json::parse(in)["runs"][0]["dataset"];
+    EXPECT_EQ(facts["ground_truth_emptied_queries"], nlohmann::json::array({1})) << facts;
+    EXPECT_EQ(facts["ground_truth_dropped_refs"].get<int>(), 3);
+    EXPECT_EQ(facts["true_negatives"].get<int>(), 1);
+  }
+}
+
+TEST_F(EvalBadInput, RepeatedGroundTruthRowIsNamedWithBothLines) {
+  const auto dataset = make_dataset(dir.path() / "ds", 3);
+  write_text(dataset / "ground_truth.csv", "query,refs\n0,0\n1,1\n1,2\n");
+  const auto scores = write_scores(dir.path() / "s.npy", 3, 3);
+  expect_one_line_error(run_cli(eval(dataset, "precomputed:" + scores.string()), dir.path()),
+                        (dataset / "ground_truth.csv").string() + ": query 1 appears twice (lines 3 and 4)");
+  write_text(dataset / "ground_truth.csv", "query,refs\n0,0\n2,2\n");
+  expect_one_line_error(run_cli(eval(dataset, "precomputed:" + scores.string()), dir.path()),
+                        ": query 1 missing (line 3 has query 2");
+}
+
+TEST_F(EvalBadInput, UnknownPrecomputedKeyIsNamedNotTakenAsPath) {
+  const auto dataset = make_dataset(dir.path() / "ds", 3);
+  const auto scores = write_scores(dir.path() / "s.npy", 3, 3);
+  const auto result = run_cli(eval(dataset, "precomputed:" + scores.string() + ",foo=1"), dir.path());
+  expect_one_line_error(result, "precomputed: unknown parameter 'foo' (known: path, distance, name)");
+  EXPECT_EQ(result.err.find("not found"), std::string::npos) << result.err;
+}
+
+// A PyTorch user's np.savez of `.half()` descriptors, written here byte for byte (no Python needed).
+TEST_F(EvalBadInput, NpzOfFloat16DescriptorsRuns) {
+  const auto dataset = make_dataset(dir.path() / "ds", 3, /*with_images=*/false);
+  const std::uint16_t eye[9] = {0x3c00, 0, 0, 0, 0x3c00, 0, 0, 0, 0x3c00};  // float16 identity, 3 x 3
+  const fs::path bundle = dir.path() / "mine.npz";
+  testing::write_npz(bundle,
+                     {{"query.npy", testing::npy_file_bytes("<f2", {3, 3}, eye, sizeof(eye))},
+                      {"ref.npy", testing::npy_file_bytes("<f2", {3, 3}, eye, sizeof(eye))}},
+                     /*compressed=*/true);
+  const auto result = run_cli(eval(dataset, "precomputed:" + bundle.string()), dir.path());
+  EXPECT_EQ(result.status, 0) << result.err;
+  std::ifstream in(dir.path() / "out" / "results.json");
+  const auto run = nlohmann::json::parse(in)["runs"][0];
+  EXPECT_EQ(run["technique"]["name"], "mine");
+  EXPECT_EQ(run["descriptor"]["dtype"], "float16");
+  EXPECT_DOUBLE_EQ(run["metrics"]["accuracy"].get<double>(), 1.0);
 }
 
 TEST_F(EvalBadInput, GroundTruthOnlyDatasetRunsPrecomputed) {

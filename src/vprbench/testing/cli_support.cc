@@ -49,11 +49,11 @@ fs::path make_dataset(const fs::path& root, int n, bool with_images) {
   return root;
 }
 
-fs::path write_scores(const fs::path& file, std::size_t q, std::size_t r, double nan_at) {
+fs::path write_scores(const fs::path& file, std::size_t q, std::size_t r, double nan_at, double special) {
   std::vector<double> values(q * r);
   for (std::size_t i = 0; i < q; ++i)
     for (std::size_t j = 0; j < r; ++j) values[i * r + j] = i == j ? 1.0 : 0.1 * static_cast<double>((i + j) % 5);
-  if (nan_at >= 0) values[static_cast<std::size_t>(nan_at)] = std::nan("");
+  if (nan_at >= 0) values[static_cast<std::size_t>(nan_at)] = special;
   write_npy(file, values.data(), {q, r});
   return file;
 }
