@@ -169,5 +169,15 @@ TEST_F(EvalBadInput, GroundTruthOnlyDatasetRunsPrecomputed) {
   EXPECT_DOUBLE_EQ(results["runs"][0]["metrics"]["accuracy"].get<double>(), 1.0);
 }
 
+// The folder listing names the real fault of an entry named like an image.
+TEST_F(EvalBadInput, SymbolicLinkLoopInTheQueryFolderIsAnError) {
+  const auto dataset = make_dataset(dir.path() / "ds", 3);
+  fs::remove(dataset / "query" / "2.png");
+  fs::create_symlink("2.png", dataset / "query" / "2.png");
+  // Before: "vprbench: internal error: filesystem error: ..." and exit 2.
+  expect_one_line_error(run_cli(eval(dataset, "hog"), dir.path()),
+                        (dataset / "query" / "2.png").string() + ": cannot read: symbolic link loop");
+}
+
 }  // namespace
 }  // namespace vprbench

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "vprbench/core/error.h"
+#include "vprbench/core/file_error.h"
 #include "vprbench/dataset/dataset_layouts.h"
 
 namespace vprbench {
@@ -29,17 +30,35 @@ long long image_index(const std::filesystem::path& file) {
 }  // namespace
 
 std::vector<std::filesystem::path> list_images_by_index(const std::filesystem::path& folder) {
+  namespace fs = std::filesystem;
   std::error_code ec;
-  if (!std::filesystem::is_directory(folder, ec)) throw Error(folder.string() + ": folder does not exist");
-  std::map<long long, std::filesystem::path> by_index;
-  for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
-    if (!entry.is_regular_file() || !is_image_extension(entry.path().extension().string())) continue;
-    const long long index = image_index(entry.path());
-    const auto [it, inserted] = by_index.emplace(index, entry.path());
+  const fs::file_status folder_status = fs::status(folder, ec);
+  if (folder_status.type() == fs::file_type::not_found) throw Error(folder.string() + ": folder does not exist");
+  if (ec) throw Error(folder.string() + ": cannot open folder: " + describe_file_error(ec));
+  if (fs::is_regular_file(folder_status)) throw Error(folder.string() + ": is a file, not a folder of images");
+  if (!fs::is_directory(folder_status)) throw Error(folder.string() + ": is not a folder of images");
+  std::map<long long, fs::path> by_index;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::path& path = it->path();
+    if (!is_image_extension(path.extension().string())) continue;
+    // Anything named like an image must be one: skipping a directory "5.jpg" or a dangling link would
+    // report a gap in the numbering instead of the real fault.
+    std::error_code status_error;
+    const fs::file_status status = it->status(status_error);  // follows symbolic links
+    if (status_error) {
+      std::error_code link_error;
+      if (status.type() == fs::file_type::not_found && it->is_symlink(link_error))
+        throw Error(path.string() + ": broken symbolic link (its target does not exist)");
+      throw Error(path.string() + ": cannot read: " + describe_file_error(status_error));
+    }
+    if (fs::is_directory(status)) throw Error(path.string() + ": is a directory, not an image");
+    if (!fs::is_regular_file(status)) throw Error(path.string() + ": is not a regular file, not an image");
+    const long long index = image_index(path);
+    const auto [known, inserted] = by_index.emplace(index, path);
     if (!inserted)
-      throw Error(entry.path().string() + ": same image index " + std::to_string(index) + " as " + it->second.string());
+      throw Error(path.string() + ": same image index " + std::to_string(index) + " as " + known->second.string());
   }
-  if (ec) throw Error(folder.string() + ": cannot list folder (" + ec.message() + ")");
+  if (ec) throw Error(folder.string() + ": cannot list folder: " + describe_file_error(ec));
   // Ground-truth rows are matched to images by position, so a gap would shift every later image against
   // its row (the original's silent misalignment). Indices must run without gaps from the first one.
   long long expected = by_index.empty() ? 0 : by_index.begin()->first;
@@ -56,14 +75,29 @@ std::vector<std::filesystem::path> list_images_by_index(const std::filesystem::p
   return files;
 }
 
-Dataset load_dataset(const std::filesystem::path& dir, const DatasetLoadOptions& options) {
+bool entry_exists(const std::filesystem::path& path) {
   std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) throw Error(dir.string() + ": dataset folder does not exist");
+  return std::filesystem::symlink_status(path, ec).type() != std::filesystem::file_type::not_found;
+}
+
+Dataset load_dataset(const std::filesystem::path& dir, const DatasetLoadOptions& options) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(dir, ec);
+  if (status.type() == fs::file_type::not_found) throw Error(dir.string() + ": dataset folder does not exist");
+  if (ec) throw Error(dir.string() + ": cannot open dataset folder: " + describe_file_error(ec));
+  if (!fs::is_directory(status)) throw Error(dir.string() + ": is not a folder (a dataset is a folder)");
   Dataset dataset;
-  dataset.root = std::filesystem::absolute(dir).lexically_normal();
+  dataset.root = fs::absolute(dir).lexically_normal();
   dataset.name = dataset.root.filename().empty() ? dataset.root.parent_path().filename().string()
                                                  : dataset.root.filename().string();
-  detect_dataset_layout(dir).load(dir, options, dataset);
+  try {
+    detect_dataset_layout(dir).load(dir, options, dataset);
+  } catch (const fs::filesystem_error& e) {
+    // The throwing std::filesystem calls of the layouts and readers (a symbolic-link loop where a file
+    // is looked up): the path and the cause, not "internal error: filesystem error".
+    throw Error((e.path1().empty() ? dir : e.path1()).string() + ": " + describe_file_error(e.code()));
+  }
   return dataset;
 }
 

@@ -37,7 +37,13 @@ struct DatasetLoadOptions {
 Dataset load_dataset(const std::filesystem::path& dir, const DatasetLoadOptions& options = {});
 
 // Lists the images of one folder ordered by their integer names; throws on a non-integer name or two
-// files with the same integer. Accepts jpg/jpeg/png/bmp in any case; other files are ignored.
+// files with the same integer. Accepts jpg/jpeg/png/bmp in any case; other files are ignored. An entry
+// named like an image that is not a readable file (a directory, a dangling link, a link loop) is an error
+// naming it, and so is `folder` when it is not a folder.
 std::vector<std::filesystem::path> list_images_by_index(const std::filesystem::path& folder);
+
+// True when something of any kind (file, folder, dangling or looping link) has this name: what a layout's
+// detector asks before its loader says what is wrong with it.
+bool entry_exists(const std::filesystem::path& path);
 
 }  // namespace vprbench

@@ -10,9 +10,8 @@ namespace {
 namespace fs = std::filesystem;
 
 bool is_ground_truth_alone(const fs::path& dir) {
-  std::error_code ec;
-  // query/ or ref/ make the folder the template's (vprbench-template names what is wrong with it).
-  if (fs::is_directory(dir / "query", ec) || fs::is_directory(dir / "ref", ec)) return false;
+  // query/ or ref/, of any kind, make the folder the template's (vprbench-template names what is wrong).
+  if (entry_exists(dir / "query") || entry_exists(dir / "ref")) return false;
   return !ground_truth_file_in(dir).empty();
 }
 

@@ -9,18 +9,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A folder with query/ or ref/ is this layout, or a broken copy of it that load() names the fault of.
-bool has_an_image_folder(const fs::path& dir) {
-  std::error_code ec;
-  return fs::is_directory(dir / "query", ec) || fs::is_directory(dir / "ref", ec);
-}
+// A folder with query/ or ref/ is this layout, or a broken copy of it that load() names the fault of:
+// whatever the entry is (a file, a dangling link, a link loop), so that a `query` file is reported as
+// not a folder rather than as missing.
+bool has_an_image_folder(const fs::path& dir) { return entry_exists(dir / "query") || entry_exists(dir / "ref"); }
 
 void load(const fs::path& dir, const DatasetLoadOptions&, Dataset& dataset) {
-  std::error_code ec;
   const auto query_dir = dir / "query";
   const auto ref_dir = dir / "ref";
-  const bool has_query_dir = fs::is_directory(query_dir, ec);
-  const bool has_ref_dir = fs::is_directory(ref_dir, ec);
+  const bool has_query_dir = entry_exists(query_dir);
+  const bool has_ref_dir = entry_exists(ref_dir);
   if (has_query_dir) dataset.query_images = list_images_by_index(query_dir);
   if (has_ref_dir) dataset.ref_images = list_images_by_index(ref_dir);
   if (has_query_dir && dataset.query_images.empty())
