@@ -1,3 +1,4 @@
+#include <cstdint>
 #include <cstdio>
 #include <sstream>
 
@@ -36,6 +37,8 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
     std::string protocol = "standard", recall_at, out;
     bool save_scores = false, no_report = false;
     int threads = 0;
+    bool allow_damaged_images = false;
+    std::uint64_t max_image_pixels = kDefaultMaxImagePixels;
   };
   auto args = std::make_shared<Args>();
   sub->add_option("--dataset", args->datasets, "dataset folder in the VPR-Bench template (repeatable)")->required();
@@ -49,6 +52,11 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
   sub->add_flag("--no-report", args->no_report, "do not write report.html");
   sub->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
   sub->add_option("--out", args->out, "output folder")->required();
+  sub->add_flag("--allow-damaged-images", args->allow_damaged_images,
+                "decode truncated images anyway (counted in a warning and the run's notes) instead of refusing them");
+  sub->add_option("--max-image-pixels", args->max_image_pixels,
+                  "refuse images of more pixels than this (width x height, read before decoding)")
+      ->capture_default_str();
   actions.emplace_back(sub, [args] {
     EvaluateOptions options;
     for (const auto& d : args->datasets) options.datasets.emplace_back(d);
@@ -61,6 +69,8 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
     options.out = args->out;
     options.command_line = invoked_command_line();
     options.show_progress = isatty(fileno(stderr));
+    options.images.allow_damaged = args->allow_damaged_images;
+    options.images.max_pixels = args->max_image_pixels;
     const EvaluateSummary summary = evaluate(options);
     std::printf("%zu runs; results in %s\n", summary.runs, summary.results_json.c_str());
     if (options.write_report) std::printf("report: %s\n", (options.out / "report.html").c_str());

@@ -1,5 +1,9 @@
 // Bad input through the real CLI: each case must end with one clear error line naming the file and the
 // problem (exit status 1), never a crash, and must not leave a complete-looking result behind.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -10,6 +14,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "vprbench/io/npy.h"
+#include "vprbench/testing/blank_png.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench {
@@ -169,7 +174,88 @@ TEST_F(EvalBadInput, GroundTruthOnlyDatasetRunsPrecomputed) {
   EXPECT_DOUBLE_EQ(results["runs"][0]["metrics"]["accuracy"].get<double>(), 1.0);
 }
 
-// The folder listing names the real fault of an entry named like an image.
+// Images: a damaged or oversized image is one error naming it (or, when allowed, a counted warning),
+// the folder listing names the real fault.
+
+// A query image cut short, as an interrupted copy leaves it: `index`.jpg replacing `index`.png.
+fs::path truncate_query_image(const fs::path& dataset, int index, std::uintmax_t bytes) {
+  const fs::path file = dataset / "query" / (std::to_string(index) + ".jpg");
+  fs::remove(dataset / "query" / (std::to_string(index) + ".png"));
+  cv::Mat image(120, 160, CV_8UC3);
+  cv::randu(image, 0, 256);
+  cv::imwrite(file.string(), image);
+  fs::resize_file(file, bytes);
+  return file;
+}
+
+TEST_F(EvalBadInput, TruncatedJpegIsOneErrorNamingTheFile) {
+  const auto dataset = make_dataset(dir.path() / "ds", 3);
+  const fs::path file = truncate_query_image(dataset, 1, 700);
+  // Before: libjpeg's "Premature end of JPEG file" (no file name) and exit 0.
+  const auto result = run_cli(eval(dataset, "hog"), dir.path());
+  expect_one_line_error(result, file.string() + ": truncated JPEG: ");
+  EXPECT_EQ(result.err.find("Premature end"), std::string::npos) << result.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "out" / "results.json"));
+}
+
+TEST_F(EvalBadInput, AllowDamagedImagesDecodesThemAndCountsThem) {
+  const auto dataset = make_dataset(dir.path() / "ds", 3);
+  const fs::path file = truncate_query_image(dataset, 1, 700);
+  const auto result = run_cli(eval(dataset, "hog") + " --allow-damaged-images", dir.path());
+  EXPECT_EQ(result.status, 0) << result.err;
+  EXPECT_NE(result.err.find("vprbench: warning: hog on ds: 1 damaged image decoded anyway (--allow-damaged-images): " +
+                            file.string() + " (truncated JPEG: "),
+            std::string::npos)
+      << result.err;
+  EXPECT_EQ(result.err.find("Premature end"), std::string::npos) << result.err;
+  std::ifstream in(dir.path() / "out" / "results.json");
+  const auto notes = nlohmann::json::parse(in)["runs"][0]["notes"];
+  EXPECT_EQ(std::count_if(notes.begin(), notes.end(),
+                          [&](const auto& note) {
+                            return note.template get<std::string>().rfind(
+                                       "1 damaged image decoded anyway (--allow-damaged-images): " + file.string(),
+                                       0) == 0;
+                          }),
+            1)
+      << notes;
+}
+
+// run_cli that also measures the peak resident memory of the vprbench process (wait4 gives that one
+// child's rusage; the test process's own would include every earlier test).
+long run_cli_peak_rss_kb(const std::string& args, const fs::path& scratch, CliResult& result) {
+  const std::string command =
+      "exec " + testing::vprbench_binary() + " " + args + " 2> " + (scratch / "stderr.txt").string() + " > /dev/null";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int raw = 0;
+  rusage usage{};
+  wait4(pid, &raw, 0, &usage);
+  std::ifstream in(scratch / "stderr.txt");
+  std::stringstream text;
+  text << in.rdbuf();
+  result = {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text.str()};
+  return usage.ru_maxrss;
+}
+
+TEST_F(EvalBadInput, OversizedImageIsRefusedBeforeDecoding) {
+  const auto dataset = make_dataset(dir.path() / "ds", 3);
+  const fs::path file = dataset / "query" / "1.png";
+  testing::write_blank_png(file, 25000, 25000);  // ~500 KB on disk, 1.9 GB decoded
+  CliResult result;
+  const long peak_kb = run_cli_peak_rss_kb(eval(dataset, "hog"), dir.path(), result);
+  expect_one_line_error(result, file.string() +
+                                    ": image is 25000 x 25000 (625000000 pixels), over the limit of "
+                                    "100000000 pixels");
+  EXPECT_LT(peak_kb, 400 * 1024) << "the image was decoded before it was refused";
+  // The limit is the user's to raise or lower.
+  const auto lowered = run_cli(eval(dataset, "hog") + " --max-image-pixels 63", dir.path());
+  expect_one_line_error(lowered, (dataset / "query" / "0.png").string() + ": image is 8 x 8 (64 pixels)");
+  expect_one_line_error(run_cli(eval(dataset, "hog") + " --max-image-pixels 0", dir.path()), "--max-image-pixels");
+}
+
 TEST_F(EvalBadInput, SymbolicLinkLoopInTheQueryFolderIsAnError) {
   const auto dataset = make_dataset(dir.path() / "ds", 3);
   fs::remove(dataset / "query" / "2.png");

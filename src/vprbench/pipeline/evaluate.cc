@@ -54,6 +54,7 @@ EvaluateSummary evaluate(const EvaluateOptions& options) {
   RunContext context;
   context.threads = options.threads;
   context.show_progress = options.show_progress;
+  context.images = options.images;
   context.protocol = options.metrics.protocol;
 
   const std::size_t total = prepared.datasets.size() * prepared.techniques.size();

@@ -45,6 +45,7 @@ EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::str
   run.record.timing = output.timing;
   run.record.descriptor = output.descriptor;
   run.record.notes = run.record.metrics.notes;
+  run.record.notes.insert(run.record.notes.end(), output.notes.begin(), output.notes.end());
   run.scores = std::move(output.scores);
   return run;
 }

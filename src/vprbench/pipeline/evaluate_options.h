@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "vprbench/io/image_io.h"
 #include "vprbench/metrics/metrics.h"
 
 namespace vprbench {
@@ -18,6 +19,8 @@ struct EvaluateOptions {
   std::filesystem::path out;
   int threads = 0;  // 0 = all cores
   bool show_progress = false;
+  // Pixel cap and damaged images (--max-image-pixels, --allow-damaged-images), handed to the techniques.
+  ImageReadOptions images;
   std::string command_line;  // recorded in results.json as "command"
 
   // Throws vprbench::Error naming the first bad option.

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <functional>
 #include <numeric>
+#include <optional>
 
 #include "vprbench/core/error.h"
 #include "vprbench/core/parallel.h"
@@ -81,6 +82,23 @@ std::string depth_name(int depth) {
   }
 }
 
+// "2 damaged images decoded anyway (--allow-damaged-images): FILE (why), FILE (why)", naming the first
+// few; nothing when every image was whole.
+std::optional<std::string> damaged_images_note(
+    const std::vector<std::string>& damage, const std::function<const std::filesystem::path&(std::size_t)>& path_of) {
+  constexpr std::size_t kNamed = 3;
+  std::size_t count = 0;
+  std::string named;
+  for (std::size_t i = 0; i < damage.size(); ++i) {
+    if (damage[i].empty()) continue;
+    if (++count <= kNamed) named += (count > 1 ? ", " : "") + path_of(i).string() + " (" + damage[i] + ")";
+  }
+  if (count == 0) return std::nullopt;
+  if (count > kNamed) named += ", and " + std::to_string(count - kNamed) + " more";
+  return std::to_string(count) + (count == 1 ? " damaged image" : " damaged images") +
+         " decoded anyway (--allow-damaged-images): " + named;
+}
+
 }  // namespace
 
 void ImageTechnique::match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
@@ -120,6 +138,7 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
   // that the per-image encode timer is the paper's single-thread t_e.
   std::vector<Descriptor> descriptors(total);
   std::vector<double> decode_s(total), encode_s(total);
+  std::vector<std::string> damage(total);  // why an image decoded anyway is not whole (--allow-damaged-images)
   double encode_wall_s = 0;
   {
     ScopedLibraryThreads single(1, 1);
@@ -129,8 +148,10 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
       images.assign(count, cv::Mat());
       parallel_for_index(count, threads, [&](std::size_t k) {
         const auto t0 = Clock::now();
-        images[k] = read_image_bgr(path_of(begin + k));
+        DecodedImage image = read_image(path_of(begin + k), context.images);
         decode_s[begin + k] = seconds_since(t0);
+        images[k] = std::move(image.bgr);
+        damage[begin + k] = std::move(image.damage);
       });
       const auto wall0 = Clock::now();
       parallel_for_index(count, threads, [&](std::size_t k) {
@@ -144,13 +165,17 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
         std::fprintf(stderr, "%s: encoded %zu/%zu images\n", name().c_str(), begin + count, total);
     }
   }
+  TechniqueOutput output;
+  if (auto note = damaged_images_note(damage, path_of)) {
+    std::fprintf(stderr, "vprbench: warning: %s on %s: %s\n", name().c_str(), dataset.name.c_str(), note->c_str());
+    output.notes.push_back(std::move(*note));
+  }
   std::vector<Descriptor> queries(std::make_move_iterator(descriptors.begin()),
                                   std::make_move_iterator(descriptors.begin() + static_cast<long>(num_queries)));
   std::vector<Descriptor> refs(std::make_move_iterator(descriptors.begin() + static_cast<long>(num_queries)),
                                std::make_move_iterator(descriptors.end()));
   descriptors.clear();
 
-  TechniqueOutput output;
   output.scores = ScoreMatrix(num_queries, num_refs);
   const auto match0 = Clock::now();
   match_all(queries, refs, output.scores, threads, context.protocol);

@@ -11,6 +11,7 @@
 #include "vprbench/core/protocol.h"
 #include "vprbench/core/timing.h"
 #include "vprbench/dataset/dataset.h"
+#include "vprbench/io/image_io.h"
 #include "vprbench/search/score_matrix.h"
 
 namespace vprbench {
@@ -20,12 +21,14 @@ struct TechniqueOutput {
   ScoreMatrix scores;  // Q x R similarities, higher = better
   TechniqueTiming timing;
   std::optional<DescriptorInfo> descriptor;
+  std::vector<std::string> notes;  // for the run's notes in results.json (e.g. damaged images decoded anyway)
 };
 
 // Run-wide settings a technique may use.
 struct RunContext {
   int threads = 0;                          // 0 = all cores
   bool show_progress = false;               // progress lines on stderr
+  ImageReadOptions images;                  // pixel cap, damaged images refused or decoded and noted
   Protocol protocol = Protocol::kStandard;  // some techniques score differently under vprbench (e.g. L1)
 };
 
