@@ -73,7 +73,7 @@ void BM_CohogMatchAll(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   select_kernel(state.range(1));
   ScoreMatrix out(set.queries.size(), set.refs.size());
-  for (auto _ : state) technique().match_all(set.queries, set.refs, out, threads, Protocol::kStandard);
+  for (auto _ : state) technique().match_all(set.queries, set.refs, out, threads, Protocol::kStandard, nullptr);
   const double flops = cohog::match_flops(set.queries, set.refs);
   state.counters["GFLOPs"] =
       benchmark::Counter(flops * 1e-9 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);

@@ -58,7 +58,7 @@ void BM_HogMatchAll(benchmark::State& state) {
   const auto& set = corridor();
   ScoreMatrix out(set.queries.size(), set.refs.size());
   for (auto _ : state)
-    technique().match_all(set.queries, set.refs, out, static_cast<int>(state.range(0)), Protocol::kStandard);
+    technique().match_all(set.queries, set.refs, out, static_cast<int>(state.range(0)), Protocol::kStandard, nullptr);
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * set.queries.size() * set.refs.size()));
 }
 BENCHMARK(BM_HogMatchAll)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

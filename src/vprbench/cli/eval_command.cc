@@ -2,8 +2,6 @@
 #include <cstdio>
 #include <sstream>
 
-#include <unistd.h>
-
 #include "vprbench/cli/commands.h"
 #include "vprbench/core/error.h"
 #include "vprbench/pipeline/evaluate.h"
@@ -68,7 +66,8 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
     options.threads = args->threads;
     options.out = args->out;
     options.command_line = invoked_command_line();
-    options.show_progress = isatty(fileno(stderr));
+    // Always on: a terminal gets one line updated in place, a log gets a plain line every few seconds.
+    options.show_progress = true;
     options.images.allow_damaged = args->allow_damaged_images;
     options.images.max_pixels = args->max_image_pixels;
     const EvaluateSummary summary = evaluate(options);

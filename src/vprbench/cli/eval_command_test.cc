@@ -175,7 +175,7 @@ TEST_F(EvalBadInput, GroundTruthOnlyDatasetRunsPrecomputed) {
 }
 
 // Images: a damaged or oversized image is one error naming it (or, when allowed, a counted warning),
-// the folder listing names the real fault.
+// the folder listing names the real fault, and progress shows in a log.
 
 // A query image cut short, as an interrupted copy leaves it: `index`.jpg replacing `index`.png.
 fs::path truncate_query_image(const fs::path& dataset, int index, std::uintmax_t bytes) {
@@ -263,6 +263,20 @@ TEST_F(EvalBadInput, SymbolicLinkLoopInTheQueryFolderIsAnError) {
   // Before: "vprbench: internal error: filesystem error: ..." and exit 2.
   expect_one_line_error(run_cli(eval(dataset, "hog"), dir.path()),
                         (dataset / "query" / "2.png").string() + ": cannot read: symbolic link loop");
+}
+
+TEST_F(EvalBadInput, ProgressLinesInALogForEncodingAndMatching) {
+  const auto dataset = make_dataset(dir.path() / "ds", 3);
+  // Every step instead of every 5 s; stderr is a file here, so plain lines, no \r.
+  ::setenv("VPRBENCH_PROGRESS_INTERVAL_S", "0", 1);
+  const auto result = run_cli(eval(dataset, "hog"), dir.path());
+  ::unsetenv("VPRBENCH_PROGRESS_INTERVAL_S");
+  EXPECT_EQ(result.status, 0) << result.err;
+  EXPECT_NE(result.err.find("hog: encoding 1/6 images ("), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("hog: encoding done: 6 images in "), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("hog: matching 3 x 3 3/3 queries (100%"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("hog: matching 3 x 3 done: 3 queries in "), std::string::npos) << result.err;
+  EXPECT_EQ(result.err.find('\r'), std::string::npos) << result.err;
 }
 
 }  // namespace

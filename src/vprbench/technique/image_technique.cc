@@ -9,6 +9,7 @@
 
 #include "vprbench/core/error.h"
 #include "vprbench/core/parallel.h"
+#include "vprbench/core/progress.h"
 #include "vprbench/io/image_io.h"
 
 namespace vprbench {
@@ -102,10 +103,12 @@ std::optional<std::string> damaged_images_note(
 }  // namespace
 
 void ImageTechnique::match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
-                               ScoreMatrix& out, int threads, Protocol protocol) const {
+                               ScoreMatrix& out, int threads, Protocol protocol, Progress* progress) const {
   ScopedLibraryThreads single(1, 1);  // the queries are already spread over our threads
-  parallel_for_index(queries.size(), threads,
-                     [&](std::size_t q) { match_one(queries[q], refs, out.row(q), protocol); });
+  parallel_for_index(queries.size(), threads, [&](std::size_t q) {
+    match_one(queries[q], refs, out.row(q), protocol);
+    if (progress) progress->advance();
+  });
 }
 
 DescriptorInfo ImageTechnique::describe(const Descriptor& descriptor) const {
@@ -130,6 +133,7 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
   const std::size_t num_queries = dataset.query_images.size();
   const std::size_t num_refs = dataset.ref_images.size();
   const std::size_t total = num_queries + num_refs;
+  const ProgressStyle progress_style = ProgressStyle::for_stderr(context.show_progress);
   auto path_of = [&](std::size_t i) -> const std::filesystem::path& {
     return i < num_queries ? dataset.query_images[i] : dataset.ref_images[i - num_queries];
   };
@@ -142,6 +146,7 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
   double encode_wall_s = 0;
   {
     ScopedLibraryThreads single(1, 1);
+    Progress progress(name() + ": encoding", "images", total, progress_style);
     std::vector<cv::Mat> images;
     for (std::size_t begin = 0; begin < total; begin += kChunk) {
       const std::size_t count = std::min(kChunk, total - begin);
@@ -159,11 +164,11 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
         descriptors[begin + k] = encode(images[k]);
         encode_s[begin + k] = seconds_since(t0);
         images[k].release();
+        progress.advance();
       });
       encode_wall_s += seconds_since(wall0);
-      if (context.show_progress)
-        std::fprintf(stderr, "%s: encoded %zu/%zu images\n", name().c_str(), begin + count, total);
     }
+    progress.finish();
   }
   TechniqueOutput output;
   if (auto note = damaged_images_note(damage, path_of)) {
@@ -178,11 +183,13 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
 
   output.scores = ScoreMatrix(num_queries, num_refs);
   const auto match0 = Clock::now();
-  match_all(queries, refs, output.scores, threads, context.protocol);
+  {
+    Progress progress(name() + ": matching " + std::to_string(num_queries) + " x " + std::to_string(num_refs),
+                      "queries", num_queries, progress_style);
+    match_all(queries, refs, output.scores, threads, context.protocol, &progress);
+    progress.finish();
+  }
   output.timing.match_wall_s = seconds_since(match0);
-  if (context.show_progress)
-    std::fprintf(stderr, "%s: matched %zu x %zu in %.3f s\n", name().c_str(), num_queries, num_refs,
-                 *output.timing.match_wall_s);
 
   {
     ScopedLibraryThreads single(1, 1);

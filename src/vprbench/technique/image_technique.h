@@ -3,6 +3,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "vprbench/core/progress.h"
 #include "vprbench/technique/technique.h"
 
 namespace vprbench {
@@ -16,7 +17,8 @@ struct Descriptor {
 
 // Base of every technique that turns images into descriptors: the paper's three-function template
 // (compute_map_features = encode over the refs, compute_query_desc = encode, perform_VPR = match_one).
-// `evaluate` decodes every image, encodes on all threads, matches, and times it the paper's way:
+// `evaluate` decodes every image (RunContext::images: pixel cap, damaged images refused or noted), encodes
+// on all threads, matches (progress for both on stderr), and times it the paper's way:
 //   t_e = mean single-thread encode time of one query image (decode excluded, reported apart);
 //   t_m = mean over queries of (time of match_one against the whole map) / R.
 class ImageTechnique : public Technique {
@@ -29,8 +31,10 @@ class ImageTechnique : public Technique {
   virtual void match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row,
                          Protocol protocol) const = 0;
   // Scores all queries against all refs. Default: match_one per query on all threads. Override to batch.
+  // Reports query rows as they are done to `progress` (may be null; thread-safe), so that a long
+  // matching shows life.
   virtual void match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs, ScoreMatrix& out,
-                         int threads, Protocol protocol) const;
+                         int threads, Protocol protocol, Progress* progress) const;
   // Size of one descriptor, for the descriptor-size analysis.
   virtual DescriptorInfo describe(const Descriptor& descriptor) const;
   // A float64 copy of a descriptor for the paper's float64 t_m row; return an empty Descriptor (the

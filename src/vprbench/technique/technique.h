@@ -27,7 +27,7 @@ struct TechniqueOutput {
 // Run-wide settings a technique may use.
 struct RunContext {
   int threads = 0;                          // 0 = all cores
-  bool show_progress = false;               // progress lines on stderr
+  bool show_progress = false;               // progress on stderr (a line in place on a terminal, else lines)
   ImageReadOptions images;                  // pixel cap, damaged images refused or decoded and noted
   Protocol protocol = Protocol::kStandard;  // some techniques score differently under vprbench (e.g. L1)
 };

@@ -58,8 +58,9 @@ void CohogTechnique::match_one(const Descriptor& query, const std::vector<Descri
 }
 
 void CohogTechnique::match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
-                               ScoreMatrix& out, int threads, Protocol /*one score under both*/) const {
-  cohog::match_all_threads(queries, refs, out.values.data(), threads);
+                               ScoreMatrix& out, int threads, Protocol /*one score under both*/,
+                               Progress* progress) const {
+  cohog::match_all_threads(queries, refs, out.values.data(), threads, progress);
 }
 
 DescriptorInfo CohogTechnique::describe(const Descriptor& descriptor) const {

@@ -33,7 +33,7 @@ class CohogTechnique : public ImageTechnique {
   void match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row,
                  Protocol protocol) const override;
   void match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs, ScoreMatrix& out,
-                 int threads, Protocol protocol) const override;
+                 int threads, Protocol protocol, Progress* progress) const override;
   DescriptorInfo describe(const Descriptor& descriptor) const override;
   Descriptor to_float64(const Descriptor& descriptor) const override;
 

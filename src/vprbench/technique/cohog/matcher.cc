@@ -179,7 +179,7 @@ void match_range(const std::vector<Descriptor>& queries, std::size_t q_begin, st
 }
 
 void match_all_threads(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs, double* out,
-                       int threads) {
+                       int threads, Progress* progress) {
   // Batches of consecutive queries holding about kBatchRows kept blocks: large GEMM tiles, enough tasks
   // to keep every thread busy to the end.
   std::vector<std::size_t> starts{0};
@@ -195,6 +195,7 @@ void match_all_threads(const std::vector<Descriptor>& queries, const std::vector
   ScopedLibraryThreads single(1, 1);
   parallel_for_index(starts.size() - 1, threads, [&](std::size_t b) {
     match_range(queries, starts[b], starts[b + 1], refs, out + starts[b] * refs.size(), refs.size());
+    if (progress) progress->advance(starts[b + 1] - starts[b]);
   });
 }
 

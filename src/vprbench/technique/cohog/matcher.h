@@ -25,7 +25,7 @@ void match_range(const std::vector<Descriptor>& queries, std::size_t q_begin, st
 // Every query against every ref on `threads` threads (query batches of about kBatchRows kept blocks
 // each; BLAS single-threaded inside each).
 void match_all_threads(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs, double* out,
-                       int threads);
+                       int threads, Progress* progress = nullptr);
 
 // Floating-point operations the GEMMs of a full match perform (2 x kept query blocks x ref blocks x
 // depth, blank images excluded): the matcher's work, for its GFLOP/s.

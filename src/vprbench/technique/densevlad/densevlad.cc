@@ -59,7 +59,7 @@ void DenseVladTechnique::match_one(const Descriptor& query, const std::vector<De
 
 void DenseVladTechnique::match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
                                    ScoreMatrix& out, int /*threads: BLAS uses its own pool*/,
-                                   Protocol /*dot under both*/) const {
+                                   Protocol /*dot under both*/, Progress* progress) const {
   out = ScoreMatrix(queries.size(), refs.size());
   if (queries.empty() || refs.empty()) return;
   const int dims = queries.front().values.cols;
@@ -69,6 +69,7 @@ void DenseVladTechnique::match_all(const std::vector<Descriptor>& queries, const
               dims, 0.0f, scores.ptr<float>(), r.rows);
   for (int i = 0; i < q.rows; ++i)
     for (int j = 0; j < r.rows; ++j) out.at(i, j) = scores.at<float>(i, j);
+  if (progress) progress->advance(queries.size());  // one GEMM: all rows at once
 }
 
 DescriptorInfo DenseVladTechnique::describe(const Descriptor& descriptor) const {

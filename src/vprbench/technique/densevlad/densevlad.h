@@ -31,7 +31,7 @@ class DenseVladTechnique : public ImageTechnique {
                  Protocol protocol) const override;
   // One sgemm of the stacked query and ref descriptors.
   void match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs, ScoreMatrix& out,
-                 int threads, Protocol protocol) const override;
+                 int threads, Protocol protocol, Progress* progress) const override;
   DescriptorInfo describe(const Descriptor& descriptor) const override;
   Descriptor to_float64(const Descriptor& descriptor) const override;
 

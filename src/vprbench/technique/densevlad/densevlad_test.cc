@@ -100,7 +100,7 @@ TEST_F(TinyModel, MatchAllAgreesWithMatchOneAndSelfScoresOne) {
   for (int i = 0; i < 3; ++i) queries.push_back(dv.encode(blobs(200 + i)));
   for (int i = 0; i < 4; ++i) refs.push_back(dv.encode(blobs(200 + i)));
   ScoreMatrix all;
-  dv.match_all(queries, refs, all, 1, Protocol::kStandard);
+  dv.match_all(queries, refs, all, 1, Protocol::kStandard, nullptr);
   ASSERT_EQ(all.rows, 3u);
   ASSERT_EQ(all.cols, 4u);
   for (std::size_t q = 0; q < 3; ++q) {

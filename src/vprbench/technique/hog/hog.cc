@@ -201,7 +201,7 @@ void HogTechnique::match_one(const Descriptor& query, const std::vector<Descript
 }
 
 void HogTechnique::match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
-                             ScoreMatrix& out, int threads, Protocol /*cosine under both*/) const {
+                             ScoreMatrix& out, int threads, Protocol /*cosine under both*/, Progress* progress) const {
   if (queries.empty() || refs.empty()) return;
   const int dims = static_cast<int>(queries.front().values.total());
   ScopedLibraryThreads blas(1, threads);  // one big GEMM: let OpenBLAS use every thread
@@ -215,6 +215,7 @@ void HogTechnique::match_all(const std::vector<Descriptor>& queries, const std::
       cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, qn.rows, rn.rows, dims, 1.0, qn.ptr<double>(), dims,
                   rn.ptr<double>(), dims, 0.0, out.row(q0) + r0, static_cast<int>(out.cols));
     }
+    if (progress) progress->advance(q1 - q0);
   }
 }
 

@@ -36,7 +36,7 @@ class HogTechnique : public ImageTechnique {
                  Protocol protocol) const override;
   // One GEMM of L2-normalised float64 descriptors (tiled so that very large maps fit in memory).
   void match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs, ScoreMatrix& out,
-                 int threads, Protocol protocol) const override;
+                 int threads, Protocol protocol, Progress* progress) const override;
   Descriptor to_float64(const Descriptor& descriptor) const override;
 
  private:

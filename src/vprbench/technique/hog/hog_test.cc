@@ -91,7 +91,7 @@ TEST(HogMatch, MatchOneAndMatchAllAgreeWithANaiveLoop) {
   auto hog = testing::create_as<HogTechnique>("hog");
   const auto queries = random_descriptors(7, 1001, 1), refs = random_descriptors(9, 1001, 2);
   ScoreMatrix all(queries.size(), refs.size());
-  hog->match_all(queries, refs, all, 2, Protocol::kStandard);
+  hog->match_all(queries, refs, all, 2, Protocol::kStandard, nullptr);
   std::vector<double> row(refs.size());
   for (std::size_t q = 0; q < queries.size(); ++q) {
     hog->match_one(queries[q], refs, row.data(), Protocol::kStandard);
@@ -116,7 +116,7 @@ TEST(HogMatch, ZeroDescriptorScoresNaNAsTheOriginal) {
   const auto refs = random_descriptors(3, 40, 4);
   queries[1].values.setTo(0);
   ScoreMatrix all(2, 3);
-  hog->match_all(queries, refs, all, 1, Protocol::kStandard);
+  hog->match_all(queries, refs, all, 1, Protocol::kStandard, nullptr);
   EXPECT_FALSE(std::isnan(all.at(0, 0)));
   for (std::size_t r = 0; r < 3; ++r) EXPECT_TRUE(std::isnan(all.at(1, r)));
 }
