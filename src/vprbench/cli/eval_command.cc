@@ -1,7 +1,6 @@
+#include <cstdint>
 #include <cstdio>
 #include <sstream>
-
-#include <unistd.h>
 
 #include "vprbench/cli/commands.h"
 #include "vprbench/core/error.h"
@@ -37,6 +36,8 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
     bool save_scores = false, no_report = false, resume = false, append = false;
     int threads = 0;
     long long top_k = 0;
+    bool allow_damaged_images = false;
+    std::uint64_t max_image_pixels = kDefaultMaxImagePixels;
   };
   auto args = std::make_shared<Args>();
   sub->add_option("--dataset", args->datasets, "dataset folder in the VPR-Bench template (repeatable)")->required();
@@ -59,6 +60,11 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
   auto* append = sub->add_flag("--append", args->append, "add techniques or datasets to the complete results in --out");
   resume->excludes(append);
   sub->add_option("--out", args->out, "output folder")->required();
+  sub->add_flag("--allow-damaged-images", args->allow_damaged_images,
+                "decode truncated images anyway (counted in a warning and the run's notes) instead of refusing them");
+  sub->add_option("--max-image-pixels", args->max_image_pixels,
+                  "refuse images of more pixels than this (width x height, read before decoding)")
+      ->capture_default_str();
   actions.emplace_back(sub, [args] {
     EvaluateOptions options;
     for (const auto& d : args->datasets) options.datasets.emplace_back(d);
@@ -73,7 +79,10 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
     options.mode = args->resume ? OutputMode::kResume : args->append ? OutputMode::kAppend : OutputMode::kNew;
     options.out = args->out;
     options.command_line = invoked_command_line();
-    options.show_progress = isatty(fileno(stderr));
+    // Always on: a terminal gets one line updated in place, a log gets a plain line every few seconds.
+    options.show_progress = true;
+    options.images.allow_damaged = args->allow_damaged_images;
+    options.images.max_pixels = args->max_image_pixels;
     const EvaluateSummary summary = evaluate(options);
     std::printf("%zu runs; results in %s\n", summary.runs, summary.results_json.c_str());
     if (options.write_report) std::printf("report: %s\n", (options.out / "report.html").c_str());

@@ -184,6 +184,7 @@ EvaluateSummary evaluate(const EvaluateOptions& options) {
   RunContext context;
   context.threads = options.threads;
   context.show_progress = options.show_progress;
+  context.images = options.images;
   context.protocol = options.metrics.protocol;
   const std::size_t top_k = options.top_k ? options.top_k : pipeline::ranking_depth(options.metrics);
   MetricsOptions metrics = options.metrics;

@@ -5,9 +5,11 @@
 #include <cstdio>
 #include <functional>
 #include <numeric>
+#include <optional>
 
 #include "vprbench/core/error.h"
 #include "vprbench/core/parallel.h"
+#include "vprbench/core/progress.h"
 #include "vprbench/io/image_io.h"
 
 namespace vprbench {
@@ -81,13 +83,32 @@ std::string depth_name(int depth) {
   }
 }
 
+// "2 damaged images decoded anyway (--allow-damaged-images): FILE (why), FILE (why)", naming the first
+// few; nothing when every image was whole.
+std::optional<std::string> damaged_images_note(
+    const std::vector<std::string>& damage, const std::function<const std::filesystem::path&(std::size_t)>& path_of) {
+  constexpr std::size_t kNamed = 3;
+  std::size_t count = 0;
+  std::string named;
+  for (std::size_t i = 0; i < damage.size(); ++i) {
+    if (damage[i].empty()) continue;
+    if (++count <= kNamed) named += (count > 1 ? ", " : "") + path_of(i).string() + " (" + damage[i] + ")";
+  }
+  if (count == 0) return std::nullopt;
+  if (count > kNamed) named += ", and " + std::to_string(count - kNamed) + " more";
+  return std::to_string(count) + (count == 1 ? " damaged image" : " damaged images") +
+         " decoded anyway (--allow-damaged-images): " + named;
+}
+
 }  // namespace
 
 void ImageTechnique::match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
-                               ScoreMatrix& out, int threads, Protocol protocol) const {
+                               ScoreMatrix& out, int threads, Protocol protocol, Progress* progress) const {
   ScopedLibraryThreads single(1, 1);  // the queries are already spread over our threads
-  parallel_for_index(queries.size(), threads,
-                     [&](std::size_t q) { match_one(queries[q], refs, out.row(q), protocol); });
+  parallel_for_index(queries.size(), threads, [&](std::size_t q) {
+    match_one(queries[q], refs, out.row(q), protocol);
+    if (progress) progress->advance();
+  });
 }
 
 DescriptorInfo ImageTechnique::describe(const Descriptor& descriptor) const {
@@ -112,6 +133,7 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
   const std::size_t num_queries = dataset.query_images.size();
   const std::size_t num_refs = dataset.ref_images.size();
   const std::size_t total = num_queries + num_refs;
+  const ProgressStyle progress_style = ProgressStyle::for_stderr(context.show_progress);
   auto path_of = [&](std::size_t i) -> const std::filesystem::path& {
     return i < num_queries ? dataset.query_images[i] : dataset.ref_images[i - num_queries];
   };
@@ -120,17 +142,21 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
   // that the per-image encode timer is the paper's single-thread t_e.
   std::vector<Descriptor> descriptors(total);
   std::vector<double> decode_s(total), encode_s(total);
+  std::vector<std::string> damage(total);  // why an image decoded anyway is not whole (--allow-damaged-images)
   double encode_wall_s = 0;
   {
     ScopedLibraryThreads single(1, 1);
+    Progress progress(name() + ": encoding", "images", total, progress_style);
     std::vector<cv::Mat> images;
     for (std::size_t begin = 0; begin < total; begin += kChunk) {
       const std::size_t count = std::min(kChunk, total - begin);
       images.assign(count, cv::Mat());
       parallel_for_index(count, threads, [&](std::size_t k) {
         const auto t0 = Clock::now();
-        images[k] = read_image_bgr(path_of(begin + k));
+        DecodedImage image = read_image(path_of(begin + k), context.images);
         decode_s[begin + k] = seconds_since(t0);
+        images[k] = std::move(image.bgr);
+        damage[begin + k] = std::move(image.damage);
       });
       const auto wall0 = Clock::now();
       parallel_for_index(count, threads, [&](std::size_t k) {
@@ -138,11 +164,16 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
         descriptors[begin + k] = encode(images[k]);
         encode_s[begin + k] = seconds_since(t0);
         images[k].release();
+        progress.advance();
       });
       encode_wall_s += seconds_since(wall0);
-      if (context.show_progress)
-        std::fprintf(stderr, "%s: encoded %zu/%zu images\n", name().c_str(), begin + count, total);
     }
+    progress.finish();
+  }
+  TechniqueOutput output;
+  if (auto note = damaged_images_note(damage, path_of)) {
+    std::fprintf(stderr, "vprbench: warning: %s on %s: %s\n", name().c_str(), dataset.name.c_str(), note->c_str());
+    output.notes.push_back(std::move(*note));
   }
   std::vector<Descriptor> queries(std::make_move_iterator(descriptors.begin()),
                                   std::make_move_iterator(descriptors.begin() + static_cast<long>(num_queries)));
@@ -150,14 +181,15 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
                                std::make_move_iterator(descriptors.end()));
   descriptors.clear();
 
-  TechniqueOutput output;
   output.scores = ScoreMatrix(num_queries, num_refs);
   const auto match0 = Clock::now();
-  match_all(queries, refs, output.scores, threads, context.protocol);
+  {
+    Progress progress(name() + ": matching " + std::to_string(num_queries) + " x " + std::to_string(num_refs),
+                      "queries", num_queries, progress_style);
+    match_all(queries, refs, output.scores, threads, context.protocol, &progress);
+    progress.finish();
+  }
   output.timing.match_wall_s = seconds_since(match0);
-  if (context.show_progress)
-    std::fprintf(stderr, "%s: matched %zu x %zu in %.3f s\n", name().c_str(), num_queries, num_refs,
-                 *output.timing.match_wall_s);
 
   {
     ScopedLibraryThreads single(1, 1);
