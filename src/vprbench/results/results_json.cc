@@ -321,13 +321,18 @@ json run_to_json(const RunRecord& run) {
 json to_json(const ResultsDocument& document) {
   json runs = json::array();
   for (const auto& run : document.runs) runs.push_back(run_to_json(run));
-  return {{"vprbench_version", document.vprbench_version},
-          {"created_utc", document.created_utc},
-          {"command", document.command},
-          {"machine", document.machine},
-          {"protocol", document.protocol},
-          {"complete", document.complete},
-          {"runs", std::move(runs)}};
+  json out = {{"vprbench_version", document.vprbench_version},
+              {"created_utc", document.created_utc},
+              {"command", document.command},
+              {"machine", document.machine},
+              {"protocol", document.protocol},
+              {"complete", document.complete},
+              {"runs", std::move(runs)}};
+  if (document.interrupted)
+    out["interrupted"] = {{"dataset", document.interrupted->dataset},
+                          {"technique", document.interrupted->technique},
+                          {"signal", document.interrupted->signal}};
+  return out;
 }
 
 ResultsDocument results_from_json(const json& root, const std::string& source) {
@@ -340,6 +345,10 @@ ResultsDocument results_from_json(const json& root, const std::string& source) {
   out.protocol = r.string_or(root, "protocol", "top level");
   out.complete = r.bool_or(root, "complete", "top level", false);
   if (const json* machine = r.optional_object(root, "machine", "top level")) out.machine = *machine;
+  if (const json* stop = r.optional_object(root, "interrupted", "top level"))
+    out.interrupted =
+        Interruption{r.string_or(*stop, "dataset", "interrupted"), r.string_or(*stop, "technique", "interrupted"),
+                     r.string_or(*stop, "signal", "interrupted")};
   if (!root.contains("runs")) r.fail("top level", "missing \"runs\"");
   const json& runs = root.at("runs");
   if (!runs.is_array()) r.fail("runs", "expected an array");

@@ -149,7 +149,8 @@ TEST(ResultsJson, RoundTripKeepsEveryField) {
   doc.command = "vprbench eval --dataset a --technique hog";
   doc.protocol = "vprbench";
   doc.machine = {{"hostname", "h"}, {"cores", 2}};
-  doc.complete = true;
+  doc.complete = true;  // a real interrupted document says false; the round trip checks fields, not meaning
+  doc.interrupted = Interruption{"gardens", "cohog", "SIGTERM"};
   doc.runs = {full_run("corridor", "hog"), full_run("corridor", "cohog"), full_run("gardens", "hog")};
   doc.runs[2].descriptor.reset();
   doc.runs[2].scores_npy.clear();
@@ -166,6 +167,10 @@ TEST(ResultsJson, RoundTripKeepsEveryField) {
   EXPECT_EQ(back.protocol, doc.protocol);
   EXPECT_EQ(back.machine, doc.machine);
   EXPECT_EQ(back.complete, doc.complete);
+  ASSERT_TRUE(back.interrupted);
+  EXPECT_EQ(back.interrupted->dataset, "gardens");
+  EXPECT_EQ(back.interrupted->technique, "cohog");
+  EXPECT_EQ(back.interrupted->signal, "SIGTERM");
   ASSERT_EQ(back.runs.size(), doc.runs.size());
   for (std::size_t i = 0; i < doc.runs.size(); ++i) {
     SCOPED_TRACE("run " + std::to_string(i));
@@ -286,6 +291,21 @@ void expect_error(const json& doc, const std::string& fragment) {
   }
 }
 
+// "interrupted" is optional: absent when no signal stopped the run, and each of its fields may be missing
+// (a signal before any run started names no dataset or technique).
+TEST(ResultsJson, InterruptedIsOptional) {
+  ResultsDocument doc;
+  EXPECT_FALSE(to_json(doc).contains("interrupted"));
+  EXPECT_FALSE(results_from_json(document({minimal_run("a", "HOG")}), "results.json").interrupted);
+  json partial = document({});
+  partial["interrupted"] = {{"signal", "SIGINT"}};
+  const ResultsDocument read = results_from_json(partial, "results.json");
+  ASSERT_TRUE(read.interrupted);
+  EXPECT_EQ(read.interrupted->signal, "SIGINT");
+  EXPECT_EQ(read.interrupted->dataset, "");
+  EXPECT_EQ(read.interrupted->technique, "");
+}
+
 TEST(ResultsJson, BadDocumentsNameTheFileAndThePlace) {
   expect_error(json::array(), "expected a JSON object");
   expect_error(json{{"protocol", "standard"}}, "missing \"runs\"");
@@ -305,6 +325,11 @@ TEST(ResultsJson, BadDocumentsNameTheFileAndThePlace) {
   run = minimal_run("a", "HOG");
   run["notes"] = {1, 2};
   expect_error(document({run}), "runs[0].notes");
+  json stopped = document({minimal_run("a", "HOG")});
+  stopped["interrupted"] = "SIGINT";
+  expect_error(stopped, "top level.interrupted: expected an object");
+  stopped["interrupted"] = {{"signal", 2}};
+  expect_error(stopped, "interrupted.signal: expected a string");
 }
 
 TEST(ResultsJson, FileErrorsNameTheFile) {

@@ -43,10 +43,17 @@ struct RunRecord {
   std::vector<std::string> notes;
 };
 
+// Where an evaluation stopped on a signal: the run in progress (empty when none had started, e.g. while
+// loading) and the signal's name ("SIGINT", "SIGTERM"). Lets an incomplete results.json say what is missing.
+struct Interruption {
+  std::string dataset, technique, signal;
+};
+
 struct ResultsDocument {
   std::string vprbench_version, created_utc, command, protocol;
   nlohmann::json machine = nlohmann::json::object();  // free-form: hostname, cpu, cores, os
   bool complete = false;                              // false while runs are still being added, or when a run failed
+  std::optional<Interruption> interrupted;            // set when a signal stopped the evaluation
   std::vector<RunRecord> runs;
 
   // Names in order of first appearance in `runs` (the order the runs were made).
