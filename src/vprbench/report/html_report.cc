@@ -11,6 +11,7 @@
 #include "vprbench/io/atomic_file.h"
 #include "vprbench/report/exemplar_matches.h"
 #include "vprbench/report/html_text.h"
+#include "vprbench/report/incomplete_banner.h"
 #include "vprbench/report/leaderboard.h"
 #include "vprbench/report/plots/curve_figures.h"
 #include "vprbench/report/plots/platform_speed_figure.h"
@@ -47,6 +48,7 @@ figure { margin: 12px 0 26px; }
 figure img { max-width: 100%; height: auto; border: 1px solid #e4e4e4; }
 figcaption { color: #444; font-size: 14px; margin-top: 4px; }
 .notes { color: #7a4b00; }
+.banner { border: 2px solid #d08a00; background: #fff4dd; padding: 10px 14px; margin: 14px 0; }
 )";
 
 std::string read_binary(const std::filesystem::path& file) {
@@ -165,6 +167,7 @@ ReportOutput write_report_files(const std::filesystem::path& outdir, const Repor
           std::to_string(techniques.size()) + " technique(s), protocol <b>" + html_escape(data.protocol) +
           "</b>, created " + html_escape(data.created_utc) + " by vprbench " + html_escape(data.vprbench_version) +
           "</p>\n";
+  body += report::incomplete_banner_html(data);
   body += "<nav><a href=\"#leaderboards\">Leaderboards</a>";
   // File-name-safe stems double as anchor ids (a dataset name may hold spaces).
   UniqueFileNames used_slugs;

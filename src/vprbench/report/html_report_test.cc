@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -15,6 +16,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "vprbench/core/error.h"
+#include "vprbench/results/results_json.h"
 #include "vprbench/testing/synthetic_results.h"
 #include "vprbench/testing/test_support.h"
 
@@ -271,6 +273,44 @@ TEST_F(HtmlReport, ExemplarFramesAreGreenWhenCorrectAndRedWhenWrong) {
     EXPECT_GT(green, 0);
     EXPECT_GT(red, 0);
   }
+}
+
+TEST_F(HtmlReport, CompleteResultsShowNoIncompleteBanner) {
+  EXPECT_EQ(slurp(out() / "report.html").find("class=\"banner\""), std::string::npos);
+}
+
+// A report of an incomplete results.json ("complete": false, as after a signal or a failed run): the banner
+// at the top names the interrupted run and the runs missing from the grid.
+std::string report_of_incomplete(const std::optional<results::Interruption>& interrupted) {
+  testing::TempDir dir;
+  // 3 techniques x 2 datasets, stopped during CoHOG on b: a x {HOG, CoHOG, AlexNet} and b x HOG are done.
+  results::ResultsDocument doc = testing::synthetic_document({3, {{"a", 30, 0}, {"b", 30, 5}}, 3}, "/nonexistent");
+  doc.runs.resize(4);
+  doc.complete = false;
+  doc.interrupted = interrupted;
+  results::write_results_json(dir.path() / "results.json", doc);
+  ReportOptions options;
+  options.exemplars = false;
+  return slurp(write_report_files(dir.path(), options).html);
+}
+
+TEST(HtmlReportIncomplete, BannerNamesTheInterruptedRunAndTheMissingOnes) {
+  const std::string html = report_of_incomplete(results::Interruption{"b", "CoHOG", "SIGINT"});
+  const std::size_t banner = html.find("<div class=\"banner\" id=\"incomplete\"><b>Incomplete results.</b>");
+  ASSERT_NE(banner, std::string::npos) << html.substr(0, 3000);
+  EXPECT_LT(banner, html.find("id=\"leaderboards\""));  // above everything it qualifies
+  const std::string text = html.substr(banner, html.find("</div>", banner) - banner);
+  EXPECT_NE(text.find("Stopped by SIGINT while running technique “CoHOG” on dataset “b”"), std::string::npos) << text;
+  EXPECT_NE(text.find("Runs missing from results.json: on “b”: “CoHOG”, “AlexNet”."), std::string::npos) << text;
+}
+
+TEST(HtmlReportIncomplete, BannerWithoutInterruptionStillWarns) {
+  const std::string html = report_of_incomplete(std::nullopt);
+  const std::size_t banner = html.find("<div class=\"banner\" id=\"incomplete\">");
+  ASSERT_NE(banner, std::string::npos);
+  const std::string text = html.substr(banner, html.find("</div>", banner) - banner);
+  EXPECT_EQ(text.find("Stopped by"), std::string::npos) << text;
+  EXPECT_NE(text.find("on “b”: “CoHOG”, “AlexNet”."), std::string::npos) << text;
 }
 
 TEST(HtmlReportErrors, MissingResultsJsonNamesTheFileAndWritesNothing) {

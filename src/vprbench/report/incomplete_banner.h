@@ -1,0 +1,15 @@
+#pragma once
+// The warning at the top of a report drawn from an incomplete results.json ("complete": false: the evaluation
+// was stopped, a run failed, or it is still running), so a reader never takes a partial leaderboard for the
+// whole one. It names what it can tell is missing: the run a signal stopped ("interrupted") and the
+// dataset × technique pairs that other runs imply but results.json lacks.
+#include <string>
+
+#include "vprbench/results/run_record.h"
+
+namespace vprbench::report {
+
+// The banner as an HTML fragment (<div class="banner" id="incomplete">), or "" for a complete document.
+std::string incomplete_banner_html(const results::ResultsDocument& data);
+
+}  // namespace vprbench::report
