@@ -39,7 +39,22 @@ caption .note, p.tabletitle .note { font-weight: normal; color: #666; font-size:
 th, td { border: 1px solid #ccc; padding: 4px 8px; }
 thead th { background: #f0f0f0; }
 tbody th { text-align: left; background: #fafafa; font-weight: normal; }
-table.leaderboard td { text-align: right; font-variant-numeric: tabular-nums; min-width: 52px; }
+/* A table wider than the page (800 px: none; 600 px: the leaderboards, datasets and runs) scrolls inside its own
+   box, never the whole page. */
+.tablebox { overflow-x: auto; margin: 10px 0 22px; }
+.tablebox table { margin: 0; }
+table.metrics { width: 100%; }
+table.leaderboard td { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
+table.leaderboard thead th { vertical-align: bottom; font-size: 13px; line-height: 1.25; }
+table.leaderboard thead th .sub { font-weight: normal; color: #555; font-size: 12px; }
+table.leaderboard thead th .dir { color: #2a7a2a; font-weight: bold; }
+table.leaderboard tbody th { white-space: nowrap; }
+/* Chromium breaks at a <wbr> even in nowrap text; a hidden one offers no break. */
+table.leaderboard thead th .name, .nobr { white-space: nowrap; }
+table.leaderboard thead th .name wbr { display: none; }
+/* The technique names stay in view while a narrow page scrolls the table sideways. */
+table.leaderboard th:first-child { position: sticky; left: 0; z-index: 1; }
+table.leaderboard thead th:first-child { background: #f0f0f0; }
 td.best { background: #e3f2e3; }
 td.missing { color: #999; text-align: center; cursor: help; }
 table.info td { vertical-align: top; }
@@ -48,6 +63,22 @@ figure { margin: 12px 0 26px; }
 figure img { max-width: 100%; height: auto; border: 1px solid #e4e4e4; }
 figcaption { color: #444; font-size: 14px; margin-top: 4px; }
 .notes { color: #7a4b00; }
+dl.legend { font-size: 13px; color: #444; margin: -10px 0 22px; }
+dl.legend dt { display: inline; font-weight: bold; }
+dl.legend dt::after { content: ":"; }
+dl.legend dd { display: inline; margin: 0 0 0 4px; }
+dl.legend dd::after { content: ""; display: block; }
+/* A narrow window (800 px) keeps a whole leaderboard in view: smaller type, tighter cells, column heads that
+   break (where leaderboard.cc allows). */
+@media (max-width: 1100px) {
+  table.leaderboard thead th .name { white-space: normal; }
+  table.leaderboard thead th .name wbr { display: inline; }
+  body { padding: 0 8px; }
+  table.metrics { font-size: 13px; }
+  table.metrics th, table.metrics td { padding: 3px 4px; }
+  table.metrics thead th { font-size: 11.5px; }
+  table.metrics thead th .sub { font-size: 10.5px; }
+}
 .banner { border: 2px solid #d08a00; background: #fff4dd; padding: 10px 14px; margin: 14px 0; }
 )";
 
@@ -67,7 +98,8 @@ std::string info_row(const std::string& key, const std::string& value_html) {
 }
 
 std::string provenance_html(const results::ResultsDocument& data) {
-  std::string h = "<h2 id=\"provenance\">How these results were made</h2>\n<table class=\"info\">\n";
+  std::string h = "<h2 id=\"provenance\">How these results were made</h2>\n<div class=\"tablebox\">\n";
+  h += "<table class=\"info\">\n";
   h += info_row("vprbench version (results)",
                 html_escape(data.vprbench_version.empty() ? "unknown" : data.vprbench_version));
   h += info_row("vprbench version (report)", html_escape(kVersion));
@@ -80,8 +112,9 @@ std::string provenance_html(const results::ResultsDocument& data) {
     machine +=
         html_escape(key) + ": " + html_escape(value.is_string() ? value.get<std::string>() : value.dump()) + "<br>";
   h += info_row("Machine", machine.empty() ? "unknown" : machine);
-  h += "</table>\n";
+  h += "</table></div>\n";
 
+  h += "<div class=\"tablebox\">\n";
   h +=
       "<table class=\"info\"><caption>Datasets</caption>\n<thead><tr><th>Dataset</th><th>Path</th><th>Queries</th>"
       "<th>References</th><th>True negatives</th><th>Ground truth</th><th>GT refs dropped</th></tr></thead>\n<tbody>\n";
@@ -92,8 +125,9 @@ std::string provenance_html(const results::ResultsDocument& data) {
          std::to_string(d.true_negatives) + "</td><td class=\"mono\">" + html_escape(d.ground_truth_file) +
          "</td><td>" + std::to_string(d.ground_truth_dropped_refs) + "</td></tr>\n";
   }
-  h += "</tbody></table>\n";
+  h += "</tbody></table></div>\n";
 
+  h += "<div class=\"tablebox\">\n";
   h += "<table class=\"info\"><caption>Runs</caption>\n<thead><tr><th>Dataset</th><th>Technique</th><th>Spec</th>"
        "<th>Protocol</th><th>Timing source</th><th>Descriptor</th><th>Notes</th></tr></thead>\n<tbody>\n";
   for (const auto& r : data.runs) {
@@ -108,7 +142,7 @@ std::string provenance_html(const results::ResultsDocument& data) {
          "</td><td>" + html_escape(r.timing.source.empty() ? "—" : r.timing.source) + "</td><td>" +
          html_escape(descriptor) + "</td><td>" + notes + "</td></tr>\n";
   }
-  h += "</tbody></table>\n";
+  h += "</tbody></table></div>\n";
   return h;
 }
 
@@ -121,7 +155,7 @@ std::string max_speed_table_html(const results::ResultsDocument& data, const std
       "<span class=\"note\">K = " +
       html_escape(number_text(options.frames_per_metre)) +
       " frames per metre; speeds beyond the figure's range are listed too.</span></p>\n"
-      "<table class=\"leaderboard speeds\">\n<thead><tr><th>Technique</th>";
+      "<div class=\"tablebox\"><table class=\"leaderboard speeds\">\n<thead><tr><th>Technique</th>";
   for (const double z : options.map_sizes) h += "<th>Z = " + html_escape(number_text(z)) + "</th>";
   h += "</tr></thead>\n<tbody>\n";
   for (const results::RunRecord* run : data.runs_of(dataset)) {
@@ -141,7 +175,7 @@ std::string max_speed_table_html(const results::ResultsDocument& data, const std
     }
     h += "</tr>\n";
   }
-  return h + "</tbody></table>\n";
+  return h + "</tbody></table></div>\n";
 }
 
 }  // namespace
@@ -178,11 +212,13 @@ ReportOutput write_report_files(const std::filesystem::path& outdir, const Repor
   body += "<a href=\"#provenance\">How these results were made</a></nav>\n";
 
   body +=
-      "<h2 id=\"leaderboards\">Leaderboards</h2>\n<p>Datasets as rows, techniques as columns; the best value of "
-      "each row is <b>bold</b> (highest score; lowest time and size; ties all bold). “—” marks a value that "
-      "is undefined or was not measured; hover over it for the reason.</p>\n";
-  for (const auto& metric : results::leaderboard_columns())
-    body += report::leaderboard_html(report::build_leaderboard(data, metric));
+      "<h2 id=\"leaderboards\">Leaderboards</h2>\n<p>One table per dataset, techniques as rows, metrics as "
+      "columns; the best value of each column is <b>bold</b> on green (↑ highest is best, ↓ lowest is best; "
+      "ties all bold). “—” marks a value that is undefined or was not measured; hover over it for the reason, "
+      "over a column's head for what it measures.</p>\n";
+  for (std::size_t i = 0; i < datasets.size(); ++i)
+    body += report::leaderboard_html(report::build_leaderboard(data, datasets[i]), "lb-" + slugs[i]);
+  body += report::leaderboard_legend_html();
 
   body += "<h2 id=\"figures\">Figures</h2>\n";
   for (std::size_t di = 0; di < datasets.size(); ++di) {

@@ -1,65 +1,122 @@
 #include "vprbench/report/leaderboard.h"
 
+#include <algorithm>
+
+#include "vprbench/core/error.h"
 #include "vprbench/report/html_text.h"
 #include "vprbench/report/value_text.h"
 
 namespace vprbench::report {
 
-Leaderboard build_leaderboard(const results::ResultsDocument& data, const results::MetricColumn& metric) {
+namespace {
+
+bool better(results::Direction direction, double a, double b) {
+  return direction == results::Direction::kHigherIsBetter ? a > b : a < b;
+}
+
+// Marks the best cells of column `m`; exact ties (equal doubles) are all best.
+void mark_best(std::vector<std::vector<LeaderboardCell>>& cells, std::size_t m, results::Direction direction) {
+  const MetricValue* best = nullptr;
+  for (const auto& row : cells) {
+    const MetricValue& v = row[m].value;
+    if (v.value && (!best || better(direction, *v.value, *best->value))) best = &v;
+  }
+  if (!best) return;
+  const double target = *best->value;
+  for (auto& row : cells) row[m].best = row[m].value.value && *row[m].value.value == target;
+}
+
+// The short name of a column head, escaped, in a span that the style sheet keeps on one line in a wide
+// window. In a narrow one (800 px) it may break, at the chosen places only so nine columns still fit: never
+// after the hyphen of "AUC-PR" (a lone "AUC-" line reads badly), but after the "@" of "RecallRate@10" (the
+// widest head otherwise).
+std::string head_name(const std::string& name) {
+  std::string h;
+  std::size_t begin = 0;
+  while (begin <= name.size()) {
+    const std::size_t end = std::min(name.find(' ', begin), name.size());
+    std::string word = html_escape(name.substr(begin, end - begin));
+    if (const auto at = word.find('@'); at != std::string::npos) word.insert(at + 1, "<wbr>");
+    if (word.find('-') != std::string::npos) word = "<span class=\"nobr\">" + word + "</span>";
+    h += (begin ? " " : "") + word;
+    begin = end + 1;
+  }
+  return "<span class=\"name\">" + h + "</span>";
+}
+
+// A column head: the label's short name on the first line; below it, smaller, the direction arrow and the
+// rest of the label ("encoding time (ms per query image)" after "t_e: ", "(EP)" after "Extended
+// precision"). The description is its tooltip.
+std::string column_head(const results::MetricColumn& m) {
+  std::size_t cut = m.label.find(": "), skip = 2;
+  if (cut == std::string::npos) {
+    cut = m.label.find(" (");
+    skip = 1;
+  }
+  const std::string arrow = m.direction == results::Direction::kHigherIsBetter ? "↑" : "↓";
+  std::string h = "<th scope=\"col\" title=\"" + html_escape(m.description) + "\">" +
+                  head_name(m.label.substr(0, cut)) + "<br><span class=\"sub\"><span class=\"dir\">" + arrow +
+                  "</span>";
+  if (cut != std::string::npos) h += ' ' + html_escape(m.label.substr(cut + skip));
+  return h + "</span></th>";
+}
+
+std::string value_cell(const LeaderboardCell& cell, const std::string& attrs, results::Unit unit) {
+  if (!cell.value.value)
+    return "<td class=\"missing\"" + attrs + " title=\"" + html_escape(cell.value.undefined_reason) + "\">—</td>";
+  const std::string text = html_escape(value_text(*cell.value.value, unit));
+  if (cell.best) return "<td class=\"best\"" + attrs + "><b>" + text + "</b></td>";
+  return "<td" + attrs + ">" + text + "</td>";
+}
+
+}  // namespace
+
+Leaderboard build_leaderboard(const results::ResultsDocument& data, const std::string& dataset,
+                              const std::vector<results::MetricColumn>& metrics) {
+  const auto runs = data.runs_of(dataset);
+  if (runs.empty()) throw Error("leaderboard: no run on dataset \"" + dataset + "\"");
   Leaderboard board;
-  board.metric = &metric;
-  board.datasets = data.datasets();
+  board.dataset = runs.front()->dataset;
   board.techniques = data.techniques();
-  for (const auto& dataset : board.datasets) {
+  board.metrics = metrics;
+  for (const auto& technique : board.techniques) {
+    const results::RunRecord* run = data.find(dataset, technique);
     std::vector<LeaderboardCell> row;
-    for (const auto& technique : board.techniques) {
-      const results::RunRecord* run = data.find(dataset, technique);
-      row.push_back({run ? metric.get(*run) : MetricValue::undefined("not run on this dataset"), false});
-    }
-    // The best of the row; exact ties (equal doubles) are all best.
-    const LeaderboardCell* best = nullptr;
-    for (const auto& cell : row) {
-      if (!cell.value.value) continue;
-      if (!best || (metric.direction == results::Direction::kHigherIsBetter ? *cell.value.value > *best->value.value
-                                                                            : *cell.value.value < *best->value.value))
-        best = &cell;
-    }
-    if (best) {
-      const double target = *best->value.value;
-      for (auto& cell : row) cell.best = cell.value.value && *cell.value.value == target;
-    }
+    for (const auto& m : metrics)
+      row.push_back({run ? m.get(*run) : MetricValue::undefined("not run on this dataset"), false});
     board.cells.push_back(std::move(row));
   }
+  for (std::size_t m = 0; m < metrics.size(); ++m) mark_best(board.cells, m, metrics[m].direction);
   return board;
 }
 
-std::string leaderboard_html(const Leaderboard& board) {
-  const results::MetricColumn& m = *board.metric;
-  std::string h = "<table class=\"leaderboard\" id=\"lb-" + html_escape(m.key) + "\">\n<caption>" +
-                  html_escape(m.label) + " <span class=\"note\">" + html_escape(m.description) +
-                  "</span></caption>\n<thead><tr><th>Dataset</th>";
-  for (const auto& t : board.techniques) h += "<th>" + html_escape(t) + "</th>";
+std::string leaderboard_html(const Leaderboard& board, const std::string& id) {
+  const results::DatasetFacts& d = board.dataset;
+  std::string h = "<div class=\"tablebox\">\n<table class=\"leaderboard metrics\" id=\"" + html_escape(id) +
+                  "\">\n<caption>" + html_escape(d.name) + " <span class=\"note\">" + std::to_string(d.queries) +
+                  " queries, " + std::to_string(d.refs) + " references, " + std::to_string(d.true_negatives) +
+                  " true negatives</span></caption>\n<thead><tr><th scope=\"col\">Technique</th>";
+  for (const auto& m : board.metrics) h += column_head(m);
   h += "</tr></thead>\n<tbody>\n";
-  for (std::size_t d = 0; d < board.datasets.size(); ++d) {
-    h += "<tr><th>" + html_escape(board.datasets[d]) + "</th>";
-    for (std::size_t t = 0; t < board.techniques.size(); ++t) {
-      const LeaderboardCell& cell = board.cells[d][t];
-      std::string attrs = " data-dataset=\"" + html_escape(board.datasets[d]) + "\" data-technique=\"" +
-                          html_escape(board.techniques[t]) + "\" data-metric=\"" + html_escape(m.key) + "\"";
-      if (!cell.value.value) {
-        h += "<td class=\"missing\"" + attrs + " title=\"" + html_escape(cell.value.undefined_reason) + "\">—</td>";
-        continue;
-      }
-      const std::string text = html_escape(value_text(*cell.value.value, m.unit));
-      if (cell.best)
-        h += "<td class=\"best\"" + attrs + "><b>" + text + "</b></td>";
-      else
-        h += "<td" + attrs + ">" + text + "</td>";
-    }
+  const std::string dataset_attr = " data-dataset=\"" + html_escape(d.name) + "\"";
+  for (std::size_t t = 0; t < board.techniques.size(); ++t) {
+    const std::string technique = html_escape(board.techniques[t]);
+    h += "<tr><th scope=\"row\">" + technique + "</th>";
+    for (std::size_t m = 0; m < board.metrics.size(); ++m)
+      h += value_cell(board.cells[t][m],
+                      dataset_attr + " data-technique=\"" + technique + "\" data-metric=\"" +
+                          html_escape(board.metrics[m].key) + "\"",
+                      board.metrics[m].unit);
     h += "</tr>\n";
   }
-  h += "</tbody>\n</table>\n";
-  return h;
+  return h + "</tbody>\n</table>\n</div>\n";
+}
+
+std::string leaderboard_legend_html(const std::vector<results::MetricColumn>& metrics) {
+  std::string h = "<dl class=\"legend\">\n";
+  for (const auto& m : metrics)
+    h += "<dt>" + html_escape(m.label) + "</dt><dd>" + html_escape(m.description) + "</dd>\n";
+  return h + "</dl>\n";
 }
 
 }  // namespace vprbench::report

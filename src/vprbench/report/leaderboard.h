@@ -1,7 +1,8 @@
 #pragma once
-// The leaderboard tables: one per metric column of results/metric_table.h, datasets as rows, techniques as
-// columns, the best value of each row marked (by the column's direction; ties are all best; missing values
-// never are).
+// The leaderboard: one wide table per dataset, techniques as rows and the metrics of
+// results::leaderboard_columns() as columns, so a technique is read across its row and a metric down its
+// column (it replaced one narrow table per metric stacked down the page). The best value of each column is
+// marked by the column's direction; ties are all best; missing values never are.
 #include <string>
 #include <vector>
 
@@ -16,16 +17,24 @@ struct LeaderboardCell {
 };
 
 struct Leaderboard {
-  const results::MetricColumn* metric = nullptr;
-  std::vector<std::string> datasets, techniques;
-  std::vector<std::vector<LeaderboardCell>> cells;  // [dataset][technique]
+  results::DatasetFacts dataset;  // as the dataset's first run saw it
+  // Every technique of the document, in run order: one not run on this dataset keeps its row, all missing.
+  std::vector<std::string> techniques;
+  std::vector<results::MetricColumn> metrics;
+  std::vector<std::vector<LeaderboardCell>> cells;  // [technique][metric]
 };
 
-Leaderboard build_leaderboard(const results::ResultsDocument& data, const results::MetricColumn& metric);
+// `dataset` must be one of data.datasets().
+Leaderboard build_leaderboard(const results::ResultsDocument& data, const std::string& dataset,
+                              const std::vector<results::MetricColumn>& metrics = results::leaderboard_columns());
 
-// The table as an HTML fragment. Each value cell carries data-dataset, data-technique and data-metric
+// The table as an HTML fragment, in a box that scrolls sideways on its own when the page is narrower than
+// the table; `id` is the table's anchor. Each value cell carries data-dataset, data-technique and data-metric
 // attributes; the best cells have class "best" and their value in <b>; a missing value shows "—" with the
-// reason as its title (tooltip).
-std::string leaderboard_html(const Leaderboard& board);
+// reason as its title (tooltip). Column heads carry the metric's description as their title.
+std::string leaderboard_html(const Leaderboard& board, const std::string& id);
+
+// What each column means (label and description), once below all the tables.
+std::string leaderboard_legend_html(const std::vector<results::MetricColumn>& metrics = results::leaderboard_columns());
 
 }  // namespace vprbench::report

@@ -32,44 +32,97 @@ ResultsDocument example() {
   return d;
 }
 
+// One table per dataset now (techniques as rows, metrics as columns): the same hand-worked bests as when
+// each metric had its own table, read as cells[technique][metric].
 TEST(Leaderboard, HighestIsBestAndTiesAreAllBest) {
-  const Leaderboard b = build_leaderboard(example(), metric("auc_pr"));
-  ASSERT_EQ(b.datasets, (std::vector<std::string>{"a", "b"}));
-  ASSERT_EQ(b.techniques, (std::vector<std::string>{"X", "Y", "Z"}));
-  EXPECT_FALSE(b.cells[0][0].best);
-  EXPECT_TRUE(b.cells[0][1].best);
-  EXPECT_TRUE(b.cells[0][2].best);
-  EXPECT_FALSE(b.cells[1][0].best);  // missing is never best
-  EXPECT_TRUE(b.cells[1][1].best);   // the only value is the best
-  EXPECT_FALSE(b.cells[1][2].best);
-  EXPECT_EQ(b.cells[1][2].value.undefined_reason, "not run on this dataset");
-  EXPECT_EQ(b.cells[1][0].value.undefined_reason, "undefined: all queries wrong");
+  const Leaderboard a = build_leaderboard(example(), "a", {metric("auc_pr")});
+  EXPECT_EQ(a.dataset.name, "a");
+  ASSERT_EQ(a.techniques, (std::vector<std::string>{"X", "Y", "Z"}));
+  EXPECT_FALSE(a.cells[0][0].best);
+  EXPECT_TRUE(a.cells[1][0].best);
+  EXPECT_TRUE(a.cells[2][0].best);
+  const Leaderboard b = build_leaderboard(example(), "b", {metric("auc_pr")});
+  ASSERT_EQ(b.techniques, (std::vector<std::string>{"X", "Y", "Z"}));  // Z keeps its row, all missing
+  EXPECT_FALSE(b.cells[0][0].best);                                    // missing is never best
+  EXPECT_TRUE(b.cells[1][0].best);                                     // the only value is the best
+  EXPECT_FALSE(b.cells[2][0].best);
+  EXPECT_EQ(b.cells[2][0].value.undefined_reason, "not run on this dataset");
+  EXPECT_EQ(b.cells[0][0].value.undefined_reason, "undefined: all queries wrong");
 }
 
 TEST(Leaderboard, LowestIsBestForTimes) {
-  const Leaderboard b = build_leaderboard(example(), metric("encode_s"));
-  EXPECT_FALSE(b.cells[0][0].best);
-  EXPECT_TRUE(b.cells[0][1].best);
-  EXPECT_FALSE(b.cells[0][2].best);
-  EXPECT_TRUE(b.cells[1][0].best);  // 0.5 = 0.5: tie
-  EXPECT_TRUE(b.cells[1][1].best);
+  const Leaderboard a = build_leaderboard(example(), "a", {metric("encode_s")});
+  EXPECT_FALSE(a.cells[0][0].best);
+  EXPECT_TRUE(a.cells[1][0].best);
+  EXPECT_FALSE(a.cells[2][0].best);
+  const Leaderboard b = build_leaderboard(example(), "b", {metric("encode_s")});
+  EXPECT_TRUE(b.cells[0][0].best);  // 0.5 = 0.5: tie
+  EXPECT_TRUE(b.cells[1][0].best);
+}
+
+// Each column has its own best, by its own direction: Y is best on AUC-PR and t_e on dataset a, X on neither.
+TEST(Leaderboard, EachColumnIsJudgedByItsOwnDirection) {
+  const Leaderboard a = build_leaderboard(example(), "a");
+  ASSERT_EQ(a.metrics.size(), results::leaderboard_columns().size());
+  std::size_t auc = 0, te = 0;
+  for (std::size_t m = 0; m < a.metrics.size(); ++m) {
+    if (a.metrics[m].key == "auc_pr") auc = m;
+    if (a.metrics[m].key == "encode_s") te = m;
+  }
+  EXPECT_TRUE(a.cells[1][auc].best);
+  EXPECT_TRUE(a.cells[1][te].best);
+  EXPECT_FALSE(a.cells[0][auc].best);
+  EXPECT_FALSE(a.cells[0][te].best);
+  EXPECT_TRUE(a.cells[2][auc].best);
+  EXPECT_FALSE(a.cells[2][te].best);  // missing
 }
 
 TEST(Leaderboard, HtmlShowsBoldBestAndReasonsForMissing) {
-  const std::string h = leaderboard_html(build_leaderboard(example(), metric("auc_pr")));
+  const std::string a = leaderboard_html(build_leaderboard(example(), "a", {metric("auc_pr")}), "lb-a");
   EXPECT_NE(
-      h.find("<td class=\"best\" data-dataset=\"a\" data-technique=\"Y\" data-metric=\"auc_pr\"><b>0.900</b></td>"),
+      a.find("<td class=\"best\" data-dataset=\"a\" data-technique=\"Y\" data-metric=\"auc_pr\"><b>0.900</b></td>"),
       std::string::npos)
+      << a;
+  EXPECT_NE(a.find("<td data-dataset=\"a\" data-technique=\"X\" data-metric=\"auc_pr\">0.800</td>"), std::string::npos);
+  const std::string b = leaderboard_html(build_leaderboard(example(), "b", {metric("auc_pr")}), "lb-b");
+  EXPECT_NE(b.find("title=\"not run on this dataset\">—</td>"), std::string::npos);
+  EXPECT_NE(b.find("title=\"undefined: all queries wrong\">—</td>"), std::string::npos);
+}
+
+// The wide layout: one row per technique, one head per metric (with its description as tooltip), in a box
+// that scrolls on its own when the page is narrow.
+TEST(Leaderboard, HtmlIsOneWideTablePerDataset) {
+  const std::string h = leaderboard_html(build_leaderboard(example(), "a"), "lb-a");
+  EXPECT_EQ(h.rfind("<div class=\"tablebox\">", 0), 0u) << h;
+  EXPECT_NE(h.find("id=\"lb-a\""), std::string::npos);
+  std::size_t rows = 0, heads = 0;
+  for (auto at = h.find("<th scope=\"row\">"); at != std::string::npos; at = h.find("<th scope=\"row\">", at + 1))
+    ++rows;
+  for (auto at = h.find("<th scope=\"col\" title="); at != std::string::npos;
+       at = h.find("<th scope=\"col\" title=", at + 1))
+    ++heads;
+  EXPECT_EQ(rows, 3u);
+  EXPECT_EQ(heads, results::leaderboard_columns().size());
+  EXPECT_NE(h.find("title=\"Area under the precision-recall curve (higher is better).\"><span class=\"name\"><span "
+                   "class=\"nobr\">AUC-PR</span></span>"),
+            std::string::npos)
       << h;
-  EXPECT_NE(h.find("<td data-dataset=\"a\" data-technique=\"X\" data-metric=\"auc_pr\">0.800</td>"), std::string::npos);
-  EXPECT_NE(h.find("title=\"not run on this dataset\">—</td>"), std::string::npos);
-  EXPECT_NE(h.find("title=\"undefined: all queries wrong\">—</td>"), std::string::npos);
+  EXPECT_NE(h.find("><span class=\"name\">t_e</span><br><span class=\"sub\"><span class=\"dir\">↓</span> encoding time "
+                   "(ms per query image)</span></th>"),
+            std::string::npos)
+      << h;
+  EXPECT_NE(h.find("><span class=\"name\">RecallRate@<wbr>10</span><br><span class=\"sub\"><span "
+                   "class=\"dir\">↑</span></span></th>"),
+            std::string::npos)
+      << h;
+  EXPECT_EQ(h.find("data-dataset=\"b\""), std::string::npos);
 }
 
 TEST(Leaderboard, TimesShowInMilliseconds) {
-  const std::string h = leaderboard_html(build_leaderboard(example(), metric("encode_s")));
-  EXPECT_NE(h.find(">10.0</b>"), std::string::npos) << h;  // 0.010 s
-  EXPECT_NE(h.find(">500</b>"), std::string::npos) << h;   // 0.5 s
+  const std::string a = leaderboard_html(build_leaderboard(example(), "a", {metric("encode_s")}), "lb-a");
+  EXPECT_NE(a.find(">10.0</b>"), std::string::npos) << a;  // 0.010 s
+  const std::string b = leaderboard_html(build_leaderboard(example(), "b", {metric("encode_s")}), "lb-b");
+  EXPECT_NE(b.find(">500</b>"), std::string::npos) << b;  // 0.5 s
 }
 
 TEST(Leaderboard, HasTheMetricsTheIssueAsksFor) {
