@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Renders OUTDIR/report.html in headless Chromium and saves a full-length screenshot, to look at the report
-# the way a reader's browser shows it. Usage: scripts/screenshot_report.sh OUTDIR [SHOT.png] [WIDTHxHEIGHT]
+# the way a reader's browser shows it, then says whether the page fits the window's width (the report must
+# never scroll sideways as a whole; a table may scroll inside its own box, and the line names those that do).
+# Usage: scripts/screenshot_report.sh OUTDIR [SHOT.png] [WIDTHxHEIGHT]
 # Needs the Debian package chromium (apt-get install -y chromium).
 set -euo pipefail
 outdir=${1:?usage: $0 OUTDIR [SHOT.png] [WIDTHxHEIGHT]}
@@ -13,7 +15,23 @@ browser=$(command -v chromium || command -v chromium-browser || true)
 profile=$(mktemp -d)
 trap 'rm -rf "$profile"' EXIT
 # No network, no GPU, no first-run work: the report must render from the file alone.
-"$browser" --headless --no-sandbox --disable-gpu --disable-background-networking --disable-component-update \
-  --disable-sync --no-first-run --user-data-dir="$profile" --hide-scrollbars \
-  --screenshot="$(realpath -m "$shot")" --window-size="${size/x/,}" "file://$html" 2>/dev/null
+flags=(--headless --no-sandbox --disable-gpu --disable-background-networking --disable-component-update
+  --disable-sync --no-first-run --user-data-dir="$profile" --window-size="${size/x/,}")
+"$browser" "${flags[@]}" --hide-scrollbars --screenshot="$(realpath -m "$shot")" "file://$html" 2>/dev/null
 echo "$shot"
+
+# The widths, measured by a script in a copy of the report (the report itself has none), read back from the
+# DOM Chromium dumps. Scrollbars are shown here, as a reader's browser would.
+measure='<script>
+var r = ["page " + document.documentElement.scrollWidth + " px wide in a " + document.documentElement.clientWidth +
+         " px window"];
+document.querySelectorAll(".tablebox").forEach(function (b) {
+  var t = b.firstElementChild, name = t.id || (t.caption ? t.caption.textContent : t.className);
+  if (b.scrollWidth > b.clientWidth)
+    r.push("table " + name + " scrolls in its box (" + b.scrollWidth + " px in " + b.clientWidth + ")");
+});
+document.body.setAttribute("data-widths", r.join("; "));
+</script></body>'
+sed "s#</body>#$(printf '%s' "$measure" | tr '\n' ' ' | sed 's/[#&]/\\&/g')#" "$html" >"$profile/measure.html"
+"$browser" "${flags[@]}" --dump-dom "file://$profile/measure.html" 2>/dev/null |
+  grep -o 'data-widths="[^"]*"' | sed 's/^data-widths="//; s/"$//'
