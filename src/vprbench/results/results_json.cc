@@ -344,17 +344,18 @@ json run_to_json(const RunRecord& run) {
 json to_json(const ResultsDocument& document) {
   json runs = json::array();
   for (const auto& run : document.runs) runs.push_back(run_to_json(run));
-  return {{"vprbench_version", document.vprbench_version},
-          {"created_utc", document.created_utc},
-          {"command", document.command},
-          {"machine", document.machine},
-          {"protocol", document.protocol},
-          {"complete", document.complete},
-          {"interrupted", document.interrupted ? json{{"dataset", document.interrupted->dataset},
-                                                      {"technique", document.interrupted->technique},
-                                                      {"signal", document.interrupted->signal}}
-                                               : json(nullptr)},
-          {"runs", std::move(runs)}};
+  json out = {{"vprbench_version", document.vprbench_version},
+              {"created_utc", document.created_utc},
+              {"command", document.command},
+              {"machine", document.machine},
+              {"protocol", document.protocol},
+              {"complete", document.complete},
+              {"runs", std::move(runs)}};
+  if (document.interrupted)
+    out["interrupted"] = {{"dataset", document.interrupted->dataset},
+                          {"technique", document.interrupted->technique},
+                          {"signal", document.interrupted->signal}};
+  return out;
 }
 
 ResultsDocument results_from_json(const json& root, const std::string& source) {

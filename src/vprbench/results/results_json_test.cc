@@ -154,7 +154,7 @@ TEST(ResultsJson, RoundTripKeepsEveryField) {
   doc.command = "vprbench eval --dataset a --technique hog";
   doc.protocol = "vprbench";
   doc.machine = {{"hostname", "h"}, {"cores", 2}};
-  doc.complete = false;
+  doc.complete = true;  // a real interrupted document says false; the round trip checks fields, not meaning
   doc.interrupted = Interruption{"gardens", "cohog", "SIGTERM"};
   doc.runs = {full_run("corridor", "hog"), full_run("corridor", "cohog"), full_run("gardens", "hog")};
   doc.runs[2].descriptor.reset();
@@ -297,6 +297,21 @@ void expect_error(const json& doc, const std::string& fragment) {
   }
 }
 
+// "interrupted" is optional: absent when no signal stopped the run, and each of its fields may be missing
+// (a signal before any run started names no dataset or technique).
+TEST(ResultsJson, InterruptedIsOptional) {
+  ResultsDocument doc;
+  EXPECT_FALSE(to_json(doc).contains("interrupted"));
+  EXPECT_FALSE(results_from_json(document({minimal_run("a", "HOG")}), "results.json").interrupted);
+  json partial = document({});
+  partial["interrupted"] = {{"signal", "SIGINT"}};
+  const ResultsDocument read = results_from_json(partial, "results.json");
+  ASSERT_TRUE(read.interrupted);
+  EXPECT_EQ(read.interrupted->signal, "SIGINT");
+  EXPECT_EQ(read.interrupted->dataset, "");
+  EXPECT_EQ(read.interrupted->technique, "");
+}
+
 TEST(ResultsJson, BadDocumentsNameTheFileAndThePlace) {
   expect_error(json::array(), "expected a JSON object");
   expect_error(json{{"protocol", "standard"}}, "missing \"runs\"");
@@ -320,6 +335,11 @@ TEST(ResultsJson, BadDocumentsNameTheFileAndThePlace) {
   run = minimal_run("a", "HOG");
   run["notes"] = {1, 2};
   expect_error(document({run}), "runs[0].notes");
+  json stopped = document({minimal_run("a", "HOG")});
+  stopped["interrupted"] = "SIGINT";
+  expect_error(stopped, "top level.interrupted: expected an object");
+  stopped["interrupted"] = {{"signal", 2}};
+  expect_error(stopped, "interrupted.signal: expected a string");
 }
 
 TEST(ResultsJson, FileErrorsNameTheFile) {
