@@ -15,9 +15,9 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "vprbench/io/npy.h"
+#include "vprbench/testing/blank_png.h"
 #include "vprbench/testing/cli_support.h"
 #include "vprbench/testing/npz_writer.h"
-#include "vprbench/testing/blank_png.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench {
