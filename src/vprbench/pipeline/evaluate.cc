@@ -32,17 +32,13 @@ using results::ResultsDocument;
 using results::RunRecord;
 
 // PCU compares each technique's t_e with the slowest technique on the same dataset.
-void fill_pcu(std::vector<RunRecord>& runs) {
-  std::vector<std::string> datasets;
-  for (const auto& run : runs)
-    if (std::find(datasets.begin(), datasets.end(), run.dataset.name) == datasets.end())
-      datasets.push_back(run.dataset.name);
-  for (const auto& dataset : datasets) {
+void fill_pcu(ResultsDocument& document) {
+  for (const auto& dataset : document.datasets()) {
     std::optional<double> max_encode;
-    for (const auto& run : runs)
+    for (const auto& run : document.runs)
       if (run.dataset.name == dataset && run.timing.encode_s_per_image)
         max_encode = std::max(max_encode.value_or(0.0), *run.timing.encode_s_per_image);
-    for (auto& run : runs)
+    for (auto& run : document.runs)
       if (run.dataset.name == dataset)
         run.metrics.pcu = compute_pcu(run.metrics.accuracy, run.timing.encode_s_per_image, max_encode);
   }
@@ -187,8 +183,6 @@ EvaluateSummary evaluate(const EvaluateOptions& options) {
   context.images = options.images;
   context.protocol = options.metrics.protocol;
   const std::size_t top_k = options.top_k ? options.top_k : pipeline::ranking_depth(options.metrics);
-  MetricsOptions metrics = options.metrics;
-  const std::size_t depth = std::max(top_k, pipeline::ranking_depth(options.metrics));
 
   std::size_t index = 0;
   const std::size_t total = state.slots.size();
@@ -202,8 +196,8 @@ EvaluateSummary evaluate(const EvaluateOptions& options) {
     auto& dataset = *slot.dataset;
     auto& technique = *slot.technique;
     const auto start = std::chrono::steady_clock::now();
-    pipeline::EvaluatedRun run =
-        pipeline::evaluate_one(dataset.dataset, *technique.technique, technique.spec_as_given, context, metrics, depth);
+    pipeline::EvaluatedRun run = pipeline::evaluate_one(dataset.dataset, *technique.technique, technique.spec_as_given,
+                                                        context, options.metrics, top_k);
     RunRecord& record = run.record;
     record.dataset.name = dataset.name;
     record.technique.name = technique.name;
@@ -234,7 +228,7 @@ EvaluateSummary evaluate(const EvaluateOptions& options) {
 
   std::lock_guard lock(state.mutex);
   ResultsDocument doc = state.snapshot();
-  fill_pcu(doc.runs);
+  fill_pcu(doc);
   doc.complete = true;
   results::write_results_json(results_file, doc);
   write_summaries(options, doc);
