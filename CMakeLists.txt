@@ -20,6 +20,10 @@ option(VPRBENCH_BUILD_TESTS "Build the test suite" ON)
 option(VPRBENCH_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(VPRBENCH_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; instruments everything)" OFF)
 option(VPRBENCH_WERROR "Treat warnings as errors (CI sets it)" OFF)
+# A fresh build is mostly header parsing (OpenCV, nlohmann/json, GoogleTest) on few cores: unity batches for the
+# libraries and a precompiled header for the tests cut it by about a third. Turn off to find a missing include
+# or for the fastest one-file rebuilds.
+option(VPRBENCH_FAST_BUILD "Unity-build the libraries and precompile the tests' common headers" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(VPRBENCH_WERROR)
@@ -82,6 +86,9 @@ function(vprbench_module name)
     target_link_libraries(vprbench_${name} ${scope} vprbench_${dep})
   endforeach()
   target_link_libraries(vprbench_${name} ${scope} ${MODULE_LIBS})
+  if(sources AND VPRBENCH_FAST_BUILD)
+    set_target_properties(vprbench_${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
 endfunction()
 
 vprbench_module(core LIBS ${OpenCV_LIBS} Threads::Threads ${BLAS_LIBRARIES})
@@ -104,6 +111,9 @@ list(FILTER VPRBENCH_CLI_SOURCES EXCLUDE REGEX "_test\\.cc$")
 add_executable(vprbench ${VPRBENCH_CLI_SOURCES})
 target_link_libraries(vprbench PRIVATE vprbench_pipeline CLI11::CLI11)
 set_target_properties(vprbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+if(VPRBENCH_FAST_BUILD)
+  set_target_properties(vprbench PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+endif()
 
 # Test-only helpers (synthetic results, model writer, fidelity helpers): linked by tests and benchmarks only.
 file(GLOB VPRBENCH_TESTING_SOURCES CONFIGURE_DEPENDS src/vprbench/testing/*.cc)
@@ -124,6 +134,11 @@ if(VPRBENCH_BUILD_TESTS)
     VPRBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     VPRBENCH_BINARY="$<TARGET_FILE:vprbench>")
   add_dependencies(vprbench_tests vprbench)
+  if(VPRBENCH_FAST_BUILD)
+    # Test files are not unity-built: their file-local helpers share names (error_of, make, ...).
+    target_precompile_headers(vprbench_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <opencv2/core.hpp>
+                              <filesystem> <string> <vector>)
+  endif()
   include(GoogleTest)
   gtest_discover_tests(vprbench_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   # The layering check passes on this tree, and fails, naming the file and the rule, on a backward include.

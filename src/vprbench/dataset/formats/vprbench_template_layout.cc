@@ -14,7 +14,7 @@ namespace fs = std::filesystem;
 // not a folder rather than as missing.
 bool has_an_image_folder(const fs::path& dir) { return entry_exists(dir / "query") || entry_exists(dir / "ref"); }
 
-void load(const fs::path& dir, const DatasetLoadOptions&, Dataset& dataset) {
+void load_template(const fs::path& dir, const DatasetLoadOptions&, Dataset& dataset) {
   const auto query_dir = dir / "query";
   const auto ref_dir = dir / "ref";
   const bool has_query_dir = entry_exists(query_dir);
@@ -43,7 +43,7 @@ DatasetLayout vprbench_template_layout() {
   return {"vprbench-template",
           "VPR-Bench's template: images named by integer (any zero padding), matched to ground-truth rows by position",
           "query/<i>.<ext> and ref/<j>.<ext> (jpg, jpeg, png, bmp) beside a ground-truth file", has_an_image_folder,
-          load};
+          load_template};
 }
 
 }  // namespace vprbench
