@@ -65,7 +65,7 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 pkg_check_modules(LIBARCHIVE REQUIRED IMPORTED_TARGET libarchive)
 
 # vprbench_module(NAME [LIBS external...]): the module's sources (tests excluded) as vprbench_NAME, linked to
-# the modules it may use. A module without sources yet (analysis/) is an interface target.
+# the modules it may use. A module without sources yet is an interface target.
 function(vprbench_module name)
   cmake_parse_arguments(MODULE "" "" "LIBS" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS src/vprbench/${name}/*.cc)
@@ -86,7 +86,7 @@ endfunction()
 
 vprbench_module(core LIBS ${OpenCV_LIBS} Threads::Threads ${BLAS_LIBRARIES})
 vprbench_module(io LIBS ${OpenCV_LIBS} PkgConfig::LIBARCHIVE)
-vprbench_module(dataset)
+vprbench_module(dataset LIBS nlohmann_json::nlohmann_json)
 vprbench_module(search)
 vprbench_module(metrics)
 vprbench_module(technique LIBS ${OpenCV_LIBS} vl ${BLAS_LIBRARIES})

@@ -4,8 +4,8 @@
 // two curves are compared (metrics/invariance.h). docs/invariance.md describes it.
 #include <string>
 
-#include "vprbench/core/protocol.h"
 #include "vprbench/core/progress.h"
+#include "vprbench/core/protocol.h"
 #include "vprbench/dataset/variations/variation_set.h"
 #include "vprbench/io/image_io.h"
 #include "vprbench/results/invariance_record.h"

@@ -4,6 +4,7 @@
 #include "vprbench/cli/commands.h"
 #include "vprbench/dataset/dataset_layouts.h"
 #include "vprbench/dataset/ground_truth_formats.h"
+#include "vprbench/dataset/variations/variation_layouts.h"
 
 namespace vprbench::cli {
 
@@ -18,7 +19,8 @@ std::string comma_list(const std::vector<std::string>& items) {
 }  // namespace
 
 void add_formats_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions) {
-  auto* sub = app.add_subcommand("formats", "List the dataset layouts and ground-truth formats vprbench reads");
+  auto* sub = app.add_subcommand(
+      "formats", "List the dataset layouts, ground-truth formats and variation-set layouts vprbench reads");
   actions.emplace_back(sub, [] {
     std::printf("Dataset layouts (tried in this order; the first that fits a folder loads it):\n");
     for (const auto& layout : dataset_layouts())
@@ -29,6 +31,11 @@ void add_formats_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>
     for (const auto& format : ground_truth_formats())
       std::printf("%s\n    %s\n    files: %s\n", format.name.c_str(), format.description.c_str(),
                   comma_list(format.file_names).c_str());
+    std::printf(
+        "\nVariation-set layouts (vprbench invariance; exactly one must fit a folder, or name it with --layout):\n");
+    for (const auto& layout : variation_layouts())
+      std::printf("%s\n    %s\n    looks for: %s\n", layout.name.c_str(), layout.description.c_str(),
+                  layout.looks_for.c_str());
     return 0;
   });
 }

@@ -1,5 +1,5 @@
-// `vprbench formats` through the real binary: every dataset layout and ground-truth format of the tables,
-// in table order, with its description and what it looks for.
+// `vprbench formats` through the real binary: every dataset layout, ground-truth format and variation-set
+// layout of the tables, in table order, with its description and what it looks for.
 #include <cstdio>
 #include <string>
 
@@ -7,6 +7,7 @@
 
 #include "vprbench/dataset/dataset_layouts.h"
 #include "vprbench/dataset/ground_truth_formats.h"
+#include "vprbench/dataset/variations/variation_layouts.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench {
@@ -40,6 +41,12 @@ TEST(FormatsCommand, ListsEveryLayoutAndGroundTruthFormatInTableOrder) {
   for (const auto& format : ground_truth_formats()) {
     at = text.find(format.name + "\n    " + format.description + "\n    files: " + format.file_names.front(), at);
     ASSERT_NE(at, std::string::npos) << format.name << " missing or out of order in:\n" << text;
+  }
+  at = text.find("Variation-set layouts", at);
+  ASSERT_NE(at, std::string::npos) << text;
+  for (const auto& layout : variation_layouts()) {
+    at = text.find(layout.name + "\n    " + layout.description + "\n    looks for: " + layout.looks_for + "\n", at);
+    ASSERT_NE(at, std::string::npos) << layout.name << " missing or out of order in:\n" << text;
   }
 }
 

@@ -17,7 +17,9 @@ struct CurveSeparation {
   // same_i - max_j different_j: how far each same-place score stands above the best different-place score.
   std::vector<double> margins;
   // The first step i whose same-place score is at or below some different-place score (margin_i <= 0);
-  // empty when the technique separates the places at every step.
+  // empty when the technique separates the places at every step. A NaN score cannot separate: a NaN margin
+  // (a NaN same_i, or any NaN different_j, which makes every margin NaN) counts as the limit, and the area is
+  // then NaN.
   std::optional<std::size_t> limit;
   // Protocol::kVprBench only: the original's value, the unsigned shoelace area of the polygon
   // (x_i, same_i) for i = 0..n-1, then (x_i, different_i) for i = 0..n-1 in the same direction, closed at
