@@ -18,9 +18,9 @@ struct VariationLayout {
   std::string looks_for;    // what the folder holds, for `vprbench formats` and the no-layout error
   // Does `dir` (an existing folder) look like this layout? Cheap: names only, no file is read.
   std::function<bool(const std::filesystem::path& dir)> detect;
-  // Fills set.keyframe and set.axes (root, name and layout already set) from
-  // `dir`, as given, so that errors name the paths the user typed. Throws vprbench::Error naming the file and
-  // the problem. Image files need not exist (they score 0 later); load_variation_set checks the keyframe.
+  // Fills set.keyframe and set.axes (root, name and layout already set) from `dir`, as given, so that errors
+  // name the paths the user typed. Throws vprbench::Error naming the file and the problem. Image files need
+  // not exist (they score 0 later); load_variation_set checks the keyframe.
   std::function<void(const std::filesystem::path& dir, VariationSet& set)> load;
 };
 
