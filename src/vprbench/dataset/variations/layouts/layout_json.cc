@@ -21,7 +21,7 @@ constexpr const char* kFileName = "layout.json";
 constexpr const char* kFormat = "vprbench-variations";
 constexpr int kVersion = 1;
 
-bool detect(const fs::path& dir) { return entry_exists(dir / kFileName); }
+bool detect_layout_json(const fs::path& dir) { return entry_exists(dir / kFileName); }
 
 class Reader {
  public:
@@ -104,7 +104,7 @@ VariationAxis read_axis(const Reader& r, const json& value, const std::string& w
   return axis;
 }
 
-void load(const fs::path& dir, VariationSet& set) {
+void load_layout_json(const fs::path& dir, VariationSet& set) {
   const fs::path file = dir / kFileName;
   const Reader r(file);
   std::ifstream in(file, std::ios::binary);
@@ -150,7 +150,8 @@ VariationLayout layout_json_layout() {
   return {"layout.json",
           "any variation-quantified set: a keyframe and axes of (value, same-place image, different-place image) "
           "steps",
-          "a layout.json file (format \"vprbench-variations\", version 1; schema in docs/invariance.md)", detect, load};
+          "a layout.json file (format \"vprbench-variations\", version 1; schema in docs/invariance.md)",
+          detect_layout_json, load_layout_json};
 }
 
 }  // namespace vprbench

@@ -22,9 +22,9 @@ std::vector<std::string> rooms(const fs::path& dir) {
   return found;
 }
 
-bool detect(const fs::path& dir) { return !rooms(dir).empty(); }
+bool detect_mit_multiillum(const fs::path& dir) { return !rooms(dir).empty(); }
 
-void load(const fs::path& dir, VariationSet& set) {
+void load_mit_multiillum(const fs::path& dir, VariationSet& set) {
   const auto found = rooms(dir);
   if (found.size() < 2)
     throw Error(dir.string() + ": mit-multiillum needs two room folders holding " + kFirstImage + ", found " +
@@ -46,7 +46,7 @@ VariationLayout mit_multiillum_layout() {
   return {"mit-multiillum",
           "MIT multi-illumination: 25 flash directions of two rooms (the first two in name order); keyframe "
           "<room1>/dir_0_mip2.jpg",
-          "two folders of dir_{0..24}_mip2.jpg", detect, load};
+          "two folders of dir_{0..24}_mip2.jpg", detect_mit_multiillum, load_mit_multiillum};
 }
 
 }  // namespace vprbench

@@ -17,7 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kPositions = 119;
+constexpr int kPointFeaturesPositions = 119;
 constexpr int kLightStates = 19;
 const char* const kSameSet = "SET001";
 const char* const kOriginalOtherSet = "SET004";
@@ -32,7 +32,7 @@ std::string image_name(int position, int light) {
   return name.append(padded(position, 3)).append("_").append(padded(light, 2)).append(".bmp");
 }
 
-bool detect(const fs::path& dir) { return entry_exists(dir / kSameSet); }
+bool detect_pointfeatures(const fs::path& dir) { return entry_exists(dir / kSameSet); }
 
 std::string other_set(const fs::path& dir) {
   std::vector<std::string> sets;
@@ -46,7 +46,7 @@ std::string other_set(const fs::path& dir) {
   return after != sets.end() ? *after : sets.front();
 }
 
-void load(const fs::path& dir, VariationSet& set) {
+void load_pointfeatures(const fs::path& dir, VariationSet& set) {
   require_folder(dir, kSameSet, "is not a folder (pointfeatures: SET001/ holds the same place)");
   const std::string other = other_set(dir);
   const std::string same_prefix = std::string(kSameSet) + "/";
@@ -54,7 +54,7 @@ void load(const fs::path& dir, VariationSet& set) {
   set.keyframe = same_prefix + image_name(1, 1);
 
   VariationAxis viewpoint{"viewpoint", "position", {}};
-  for (int p = 1; p <= kPositions; ++p) {
+  for (int p = 1; p <= kPointFeaturesPositions; ++p) {
     const std::string image = image_name(p, 1);
     viewpoint.steps.push_back(
         {static_cast<double>(p), image.substr(0, image.size() - 4), same_prefix + image, other_prefix + image});
@@ -74,7 +74,7 @@ VariationLayout pointfeatures_layout() {
   return {"pointfeatures",
           "DTU Point Features: 119 positions and 19 light states; keyframe SET001/Img001_01.bmp, different place "
           "SET004 (else the next SET)",
-          "SET001/ and another SETnnn/ folder of Img{001..119}_{01..19}.bmp", detect, load};
+          "SET001/ and another SETnnn/ folder of Img{001..119}_{01..19}.bmp", detect_pointfeatures, load_pointfeatures};
 }
 
 }  // namespace vprbench
