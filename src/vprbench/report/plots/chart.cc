@@ -75,6 +75,8 @@ PLINT line_style(const Series& s) {
   return 1;
 }
 
+const char* marker_glyph(const Series& s) { return s.marker.empty() ? kMarker : s.marker.c_str(); }
+
 struct Range {
   double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
   bool empty() const { return !(lo <= hi); }
@@ -153,7 +155,12 @@ void draw_panel(const Panel& panel, double vx0, double vx1, double vy0, double v
     if (s.line && xs.size() > 1) plline(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
     if (s.markers || xs.size() == 1) {
       pllsty(1);
-      plstring(static_cast<PLINT>(xs.size()), xs.data(), ys.data(), kMarker);
+      PLFLT default_mm = 0, height_mm = 0;
+      plgchr(&default_mm, &height_mm);
+      const PLFLT text_scale = default_mm > 0 ? height_mm / default_mm : 1;
+      plschr(0, text_scale * s.marker_scale);
+      plstring(static_cast<PLINT>(xs.size()), xs.data(), ys.data(), marker_glyph(s));
+      plschr(0, text_scale);
     }
   }
   pllsty(1);
@@ -192,13 +199,14 @@ void draw_legend(const Figure& figure, double vx0, double vx1, double vy0, doubl
     line_styles.push_back(line_style(*s));
     line_widths.push_back(2.6);
     symbol_colours.push_back(colour_slot(s->colour));
-    symbol_scales.push_back(0.9);
+    // A large plot glyph would spill out of the legend box: capped there.
+    symbol_scales.push_back(0.9 * std::min(s->marker_scale, 1.3));
     symbol_numbers.push_back(1);
     texts.push_back(plot_text(s->label));
   }
-  for (const auto& t : texts) {
-    text_ptrs.push_back(t.c_str());
-    symbol_ptrs.push_back(kMarker);
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    text_ptrs.push_back(texts[i].c_str());
+    symbol_ptrs.push_back(marker_glyph(*entries[i]));
   }
   // The legend fills the strip right of the panels, from the top down, so it never hides a curve.
   plvpor(vx0, vx1, vy0, vy1);

@@ -18,6 +18,10 @@ struct Series {
   LineStyle style = LineStyle::kSolid;
   bool markers = false;  // a dot at every point (sparse data: RecallRate@N, histograms)
   bool line = true;
+  // The glyph drawn at each point when `markers` is set, in the plot and in the legend (empty = a bullet), and
+  // its size relative to the text: a larger, distinct glyph marks single points (an invariance limit).
+  std::string marker = {};
+  double marker_scale = 1;
 };
 
 struct Axis {
