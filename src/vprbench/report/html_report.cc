@@ -1,20 +1,20 @@
 #include "vprbench/report/html_report.h"
 
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 
 #include "vprbench/core/error.h"
 #include "vprbench/core/file_names.h"
 #include "vprbench/core/number_text.h"
-#include "vprbench/core/version.h"
 #include "vprbench/io/atomic_file.h"
 #include "vprbench/report/exemplar_matches.h"
 #include "vprbench/report/html_text.h"
 #include "vprbench/report/incomplete_banner.h"
+#include "vprbench/report/invariance_section.h"
 #include "vprbench/report/leaderboard.h"
 #include "vprbench/report/plots/curve_figures.h"
 #include "vprbench/report/plots/platform_speed_figure.h"
+#include "vprbench/report/provenance_table.h"
+#include "vprbench/results/invariance_json.h"
 #include "vprbench/results/metric_table.h"
 #include "vprbench/results/results_json.h"
 
@@ -80,40 +80,20 @@ dl.legend dd::after { content: ""; display: block; }
   table.metrics thead th .sub { font-size: 10.5px; }
 }
 .banner { border: 2px solid #d08a00; background: #fff4dd; padding: 10px 14px; margin: 14px 0; }
+/* The invariance leaderboard: an axis head over its columns, a footnote right under the table. */
+table.invariance thead th.axis { text-align: center; font-size: 14px; }
+table.invariance thead th { text-align: center; }
+table.invariance td { text-align: center; }
+p.footnote { font-size: 13px; color: #444; margin: -14px 0 22px; max-width: 1000px; }
 )";
 
-std::string read_binary(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(file.string() + ": cannot read back the figure just written");
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 std::string figure_html(const std::filesystem::path& png, const std::string& alt, const std::string& caption) {
-  return "<figure><img alt=\"" + html_escape(alt) + "\" src=\"data:image/png;base64," +
-         report::base64_encode(read_binary(png)) + "\"><figcaption>" + caption + "</figcaption></figure>\n";
-}
-
-std::string info_row(const std::string& key, const std::string& value_html) {
-  return "<tr><th>" + html_escape(key) + "</th><td>" + value_html + "</td></tr>\n";
+  return report::inline_png_figure_html(png, alt, caption);
 }
 
 std::string provenance_html(const results::ResultsDocument& data) {
-  std::string h = "<h2 id=\"provenance\">How these results were made</h2>\n<div class=\"tablebox\">\n";
-  h += "<table class=\"info\">\n";
-  h += info_row("vprbench version (results)",
-                html_escape(data.vprbench_version.empty() ? "unknown" : data.vprbench_version));
-  h += info_row("vprbench version (report)", html_escape(kVersion));
-  h += info_row("Created (UTC)", html_escape(data.created_utc.empty() ? "unknown" : data.created_utc));
-  h += info_row("Protocol", html_escape(data.protocol.empty() ? "unknown" : data.protocol));
-  h +=
-      info_row("Command", data.command.empty() ? "—" : "<span class=\"mono\">" + html_escape(data.command) + "</span>");
-  std::string machine;
-  for (const auto& [key, value] : data.machine.items())
-    machine +=
-        html_escape(key) + ": " + html_escape(value.is_string() ? value.get<std::string>() : value.dump()) + "<br>";
-  h += info_row("Machine", machine.empty() ? "unknown" : machine);
-  h += "</table></div>\n";
-
+  std::string h = report::provenance_table_html(
+      {"results", data.vprbench_version, data.created_utc, data.protocol, data.command, data.machine});
   h += "<div class=\"tablebox\">\n";
   h +=
       "<table class=\"info\"><caption>Datasets</caption>\n<thead><tr><th>Dataset</th><th>Path</th><th>Queries</th>"
@@ -186,31 +166,33 @@ void ReportOptions::check() const {
     throw Error("report option exemplar count: must be >= 0, got " + std::to_string(exemplar_count));
 }
 
-ReportOutput write_report_files(const std::filesystem::path& outdir, const ReportOptions& options) {
-  options.check();
-  const results::ResultsDocument data = results::read_results_json(outdir / "results.json");
-  ReportOutput out;
-  out.html = outdir / "report.html";
+namespace {
+
+// The evaluation's parts of the page, drawn from results.json.
+struct EvaluationParts {
+  std::string meta, banner, nav, body, provenance;
+};
+
+EvaluationParts evaluation_parts(const results::ResultsDocument& data, const std::filesystem::path& outdir,
+                                 const ReportOptions& options, ReportOutput& out) {
   const std::filesystem::path figures = outdir / "figures";
   const report::plots::PlatformSpeedOptions speed{options.frames_per_metre, options.map_sizes, options.max_speed_mps};
-
   const auto datasets = data.datasets();
   const auto techniques = data.techniques();
-  std::string body;
-  body += "<h1>VPR evaluation report</h1>\n<p class=\"meta\">" + std::to_string(datasets.size()) + " dataset(s) × " +
-          std::to_string(techniques.size()) + " technique(s), protocol <b>" + html_escape(data.protocol) +
-          "</b>, created " + html_escape(data.created_utc) + " by vprbench " + html_escape(data.vprbench_version) +
-          "</p>\n";
-  body += report::incomplete_banner_html(data);
-  body += "<nav><a href=\"#leaderboards\">Leaderboards</a>";
+  EvaluationParts parts;
+  parts.meta = std::to_string(datasets.size()) + " dataset(s) × " + std::to_string(techniques.size()) +
+               " technique(s), protocol <b>" + html_escape(data.protocol) + "</b>, created " +
+               html_escape(data.created_utc) + " by vprbench " + html_escape(data.vprbench_version);
+  parts.banner = report::incomplete_banner_html(data);
+  parts.nav = "<a href=\"#leaderboards\">Leaderboards</a>";
   // File-name-safe stems double as anchor ids (a dataset name may hold spaces).
   UniqueFileNames used_slugs;
   std::vector<std::string> slugs;
   for (const auto& d : datasets) slugs.push_back(used_slugs.claim(d));
   for (std::size_t i = 0; i < datasets.size(); ++i)
-    body += "<a href=\"#ds-" + slugs[i] + "\">Figures: " + html_escape(datasets[i]) + "</a>";
-  body += "<a href=\"#provenance\">How these results were made</a></nav>\n";
+    parts.nav += "<a href=\"#ds-" + slugs[i] + "\">Figures: " + html_escape(datasets[i]) + "</a>";
 
+  std::string& body = parts.body;
   body +=
       "<h2 id=\"leaderboards\">Leaderboards</h2>\n<p>One table per dataset, techniques as rows, metrics as "
       "columns; the best value of each column is <b>bold</b> on green (↑ highest is best, ↓ lowest is best; "
@@ -277,15 +259,64 @@ ReportOutput write_report_files(const std::filesystem::path& outdir, const Repor
       }
     }
   }
-  body += provenance_html(data);
+  parts.provenance = provenance_html(data);
+  return parts;
+}
 
+}  // namespace
+
+ReportOutput write_report(const ReportSources& sources, const std::filesystem::path& outdir,
+                          const ReportOptions& options) {
+  options.check();
+  if (!sources.results && !sources.invariance)
+    throw Error(outdir.string() + ": nothing to report (neither results.json nor invariance.json)");
+  ReportOutput out;
+  out.html = outdir / "report.html";
+  std::optional<EvaluationParts> eval;
+  if (sources.results) eval = evaluation_parts(*sources.results, outdir, options, out);
+  std::optional<report::InvarianceSection> inv;
+  if (sources.invariance) {
+    inv = report::build_invariance_section(*sources.invariance, outdir);
+    out.figures.insert(out.figures.end(), inv->figures.begin(), inv->figures.end());
+  }
+
+  std::string body = eval ? "<h1>VPR evaluation report</h1>\n" : "<h1>VPR invariance report</h1>\n";
+  if (eval) body += "<p class=\"meta\">" + eval->meta + "</p>\n";
+  if (inv) body += "<p class=\"meta\">" + inv->meta_html + "</p>\n";
+  if (eval) body += eval->banner;
+  if (inv) body += inv->banner_html;
+  body += "<nav>";
+  if (eval) body += eval->nav;
+  if (inv) body += inv->nav_html;
+  body += "<a href=\"#provenance\">How these results were made</a></nav>\n";
+  if (eval) body += eval->body;
+  if (inv) body += inv->body_html;
+  body += "<h2 id=\"provenance\">How these results were made</h2>\n";
+  // With both documents, each part says which file it describes.
+  if (eval && inv) body += "<h3 id=\"provenance-evaluation\">Evaluation (results.json)</h3>\n";
+  if (eval) body += eval->provenance;
+  if (eval && inv) body += "<h3 id=\"provenance-invariance\">Invariance analysis (invariance.json)</h3>\n";
+  if (inv) body += inv->provenance_html;
+
+  const std::string protocol = eval ? sources.results->protocol : sources.invariance->protocol;
   const std::string html =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>vprbench "
       "report: " +
-      html_escape(data.protocol) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n" + body +
+      html_escape(protocol) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n" + body +
       "</body>\n</html>\n";
   write_file_atomically(out.html, html);
   return out;
+}
+
+ReportOutput write_report_files(const std::filesystem::path& outdir, const ReportOptions& options) {
+  options.check();
+  const std::filesystem::path results_json = outdir / "results.json", invariance_json = outdir / "invariance.json";
+  ReportSources sources;
+  if (std::filesystem::exists(results_json)) sources.results = results::read_results_json(results_json);
+  if (std::filesystem::exists(invariance_json)) sources.invariance = results::read_invariance_json(invariance_json);
+  if (!sources.results && !sources.invariance)
+    throw Error(results_json.string() + ": not found, nor " + invariance_json.string() + ": nothing to report");
+  return write_report(sources, outdir, options);
 }
 
 }  // namespace vprbench

@@ -1,11 +1,17 @@
 #pragma once
-// The HTML report of an evaluation: OUTDIR/report.html, one self-contained file (figures inline as base64
-// PNG, no network, no JavaScript) with the leaderboards, the figures and how the results were made, built from
-// OUTDIR/results.json alone (plus the per-query CSVs and dataset images it names, for exemplar matches, when
-// they exist). The figures are also written as OUTDIR/figures/<dataset>_<figure>.png and .svg.
+// The HTML report of an output folder: OUTDIR/report.html, one self-contained file (figures inline as base64
+// PNG, no network, no JavaScript). From OUTDIR/results.json (an evaluation): the leaderboards, the figures and
+// how the results were made (plus the per-query CSVs and dataset images it names, for exemplar matches, when
+// they exist); from OUTDIR/invariance.json (an invariance analysis): the Invariance section and its provenance.
+// Either or both; a folder with only one gets a report with only its sections. The figures are also written
+// as OUTDIR/figures/<dataset>_<figure>.png and .svg, and OUTDIR/figures/invariance_<set>_<axis>.png and .svg.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "vprbench/results/invariance_record.h"
+#include "vprbench/results/run_record.h"
 
 namespace vprbench {
 
@@ -29,8 +35,20 @@ struct ReportOutput {
   std::vector<std::string> notes;              // figures skipped and why
 };
 
-// Reads OUTDIR/results.json and writes OUTDIR/report.html (atomically) and OUTDIR/figures/.
-// Throws vprbench::Error (naming the file and the problem) on a missing or malformed results.json.
+// The documents a report is drawn from: at least one.
+struct ReportSources {
+  std::optional<results::ResultsDocument> results;        // OUTDIR/results.json
+  std::optional<results::InvarianceDocument> invariance;  // OUTDIR/invariance.json
+};
+
+// Reads whichever of OUTDIR/results.json and OUTDIR/invariance.json exist and writes OUTDIR/report.html
+// (atomically) and OUTDIR/figures/. Throws vprbench::Error (naming the file and the problem) when neither
+// exists or one is malformed.
 ReportOutput write_report_files(const std::filesystem::path& outdir, const ReportOptions& options = {});
+
+// The same from documents in memory (the invariance command passes the document it has just written).
+// Throws vprbench::Error when `sources` holds neither document.
+ReportOutput write_report(const ReportSources& sources, const std::filesystem::path& outdir,
+                          const ReportOptions& options = {});
 
 }  // namespace vprbench

@@ -1,5 +1,10 @@
 #include "vprbench/report/html_text.h"
 
+#include <fstream>
+#include <iterator>
+
+#include "vprbench/core/error.h"
+
 namespace vprbench::report {
 
 std::string html_escape(std::string_view text) {
@@ -51,6 +56,15 @@ std::string base64_encode(std::string_view bytes) {
     out += '=';
   }
   return out;
+}
+
+std::string inline_png_figure_html(const std::filesystem::path& png, const std::string& alt,
+                                   const std::string& caption_html) {
+  std::ifstream in(png, std::ios::binary);
+  if (!in) throw Error(png.string() + ": cannot read back the figure just written");
+  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return "<figure><img alt=\"" + html_escape(alt) + "\" src=\"data:image/png;base64," + base64_encode(bytes) +
+         "\"><figcaption>" + caption_html + "</figcaption></figure>\n";
 }
 
 }  // namespace vprbench::report

@@ -1,6 +1,11 @@
 #include "vprbench/report/html_text.h"
 
+#include <fstream>
+
 #include <gtest/gtest.h>
+
+#include "vprbench/core/error.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench::report {
 namespace {
@@ -24,6 +29,20 @@ TEST(Base64, EncodesHighBytes) {
 TEST(HtmlEscape, EscapesMarkupAndQuotes) {
   EXPECT_EQ(html_escape("a<b>&\"c'"), "a&lt;b&gt;&amp;&quot;c&#39;");
   EXPECT_EQ(html_escape("plain — text"), "plain — text");
+}
+
+TEST(InlinePngFigure, EmbedsTheFileAndEscapesTheAltText) {
+  testing::TempDir dir;
+  std::ofstream(dir.path() / "f.png", std::ios::binary) << "foobar";
+  EXPECT_EQ(inline_png_figure_html(dir.path() / "f.png", "a<b", "<i>cap</i>"),
+            "<figure><img alt=\"a&lt;b\" src=\"data:image/png;base64,Zm9vYmFy\"><figcaption><i>cap</i></figcaption>"
+            "</figure>\n");
+  try {
+    (void)inline_png_figure_html(dir.path() / "absent.png", "", "");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find((dir.path() / "absent.png").string()), std::string::npos);
+  }
 }
 
 }  // namespace

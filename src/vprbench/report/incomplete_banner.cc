@@ -50,4 +50,22 @@ std::string incomplete_banner_html(const results::ResultsDocument& data) {
   return h + "</div>\n";
 }
 
+std::string incomplete_banner_html(const results::InvarianceDocument& data) {
+  if (data.complete) return "";
+  std::string h =
+      "<div class=\"banner\" id=\"incomplete-invariance\"><b>Incomplete invariance analysis.</b> invariance.json "
+      "says <span class=\"mono\">\"complete\": false</span>: the analysis was stopped, a run failed, or it is "
+      "still running, so runs may be missing below.";
+  std::string list;
+  for (const auto& set : data.sets) {
+    std::string techniques;
+    for (const auto& technique : data.techniques())
+      if (!data.find(set.name, technique)) techniques += (techniques.empty() ? "" : ", ") + quoted(technique);
+    if (!techniques.empty())
+      list += (list.empty() ? "" : "; ") + std::string("on ") + quoted(set.name) + ": " + techniques;
+  }
+  if (!list.empty()) h.append(" Runs missing from invariance.json: ").append(list).append(".");
+  return h + "</div>\n";
+}
+
 }  // namespace vprbench::report

@@ -5,11 +5,15 @@
 // dataset × technique pairs that other runs imply but results.json lacks.
 #include <string>
 
+#include "vprbench/results/invariance_record.h"
 #include "vprbench/results/run_record.h"
 
 namespace vprbench::report {
 
 // The banner as an HTML fragment (<div class="banner" id="incomplete">), or "" for a complete document.
 std::string incomplete_banner_html(const results::ResultsDocument& data);
+// The same for an incomplete invariance.json (<div class="banner" id="incomplete-invariance">): the
+// set × technique pairs that other runs imply but the document lacks.
+std::string incomplete_banner_html(const results::InvarianceDocument& data);
 
 }  // namespace vprbench::report
