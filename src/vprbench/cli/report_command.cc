@@ -8,14 +8,18 @@
 namespace vprbench::cli {
 
 void add_report_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions) {
-  auto* sub = app.add_subcommand("report", "Rebuild OUTDIR/report.html and OUTDIR/figures/ from OUTDIR/results.json");
+  auto* sub = app.add_subcommand(
+      "report",
+      "Rebuild OUTDIR/report.html and OUTDIR/figures/ from OUTDIR/results.json and/or OUTDIR/invariance.json");
   struct Args {
     std::string outdir;
     ReportOptions options;
     bool no_exemplars = false;
   };
   auto args = std::make_shared<Args>();
-  sub->add_option("outdir", args->outdir, "Output folder of `vprbench eval` (holds results.json)")->required();
+  sub->add_option("outdir", args->outdir,
+                  "Output folder of `vprbench eval` (results.json) and/or `vprbench invariance` (invariance.json)")
+      ->required();
   sub->add_option("--frames-per-metre,-K", args->options.frames_per_metre,
                   "Platform-speed figure: frames the application needs per metre (K)")
       ->capture_default_str();
@@ -33,6 +37,7 @@ void add_report_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>
   sub->add_flag("--no-exemplars", args->no_exemplars, "Skip the exemplar-matches image grid");
   actions.emplace_back(sub, [args] {
     args->options.exemplars = !args->no_exemplars;
+    // Draws whichever of results.json and invariance.json the folder holds (results::read_invariance_json).
     const ReportOutput out = write_report_files(args->outdir, args->options);
     for (const auto& note : out.notes) std::fprintf(stderr, "vprbench: note: %s\n", note.c_str());
     std::printf("%s (%zu figure files in %s)\n", out.html.string().c_str(), out.figures.size(),
