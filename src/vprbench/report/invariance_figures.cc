@@ -22,12 +22,6 @@ constexpr const char* kLimitGlyph = "\u25c6";    // black diamond
 constexpr const char* kMissingGlyph = "\u00d7";  // multiplication sign
 constexpr double kLimitScale = 1.7, kMissingScale = 1.4;
 
-const InvarianceAxisResult* axis_of(const results::InvarianceRun& run, const std::string& axis) {
-  for (const auto& a : run.axes)
-    if (a.axis == axis) return &a;
-  return nullptr;
-}
-
 // The step indices in order of their values: layout.json allows unsorted values, and a curve is drawn left to
 // right (the limit and the ABC keep step order).
 std::vector<std::size_t> by_value(const InvarianceAxisResult& a) {
@@ -86,7 +80,7 @@ plots::Figure invariance_figure(const InvarianceDocument& document, const std::s
   bool any_limit = false, any_missing = false;
   for (std::size_t t = 0; t < techniques.size(); ++t) {
     const results::InvarianceRun* run = document.find(set, techniques[t]);
-    const InvarianceAxisResult* a = run ? axis_of(*run, axis) : nullptr;
+    const InvarianceAxisResult* a = run ? run->find_axis(axis) : nullptr;
     if (!a || a->points.empty()) continue;
     const int colour = static_cast<int>(t);
     Series same{techniques[t] + "  ABC " + fixed_text(a->area_between, 2) + " / " + std::to_string(a->points.size()),

@@ -15,12 +15,6 @@ namespace {
 
 using results::InvarianceAxisResult;
 
-const InvarianceAxisResult* axis_of(const results::InvarianceRun& run, const std::string& axis) {
-  for (const auto& a : run.axes)
-    if (a.axis == axis) return &a;
-  return nullptr;
-}
-
 InvarianceCell missing_cell(const std::string& why) { return {"", why, true, false}; }
 
 // "21 deg", "-2 EV", "7" (no unit).
@@ -133,7 +127,7 @@ InvarianceLeaderboard build_invariance_leaderboard(const results::InvarianceDocu
     std::vector<InvarianceCell> row;
     std::vector<std::optional<double>> row_keys;
     for (const auto& column : board.columns) {
-      const InvarianceAxisResult* a = run ? axis_of(*run, column.axis) : nullptr;
+      const InvarianceAxisResult* a = run ? run->find_axis(column.axis) : nullptr;
       if (!run)
         row.push_back(missing_cell("not run on this set"));
       else if (!a)

@@ -4,6 +4,12 @@
 
 namespace vprbench::results {
 
+const InvarianceAxisResult* InvarianceRun::find_axis(const std::string& name) const {
+  for (const auto& a : axes)
+    if (a.axis == name) return &a;
+  return nullptr;
+}
+
 const InvarianceRun* InvarianceDocument::find(const std::string& set, const std::string& technique) const {
   for (const auto& run : runs)
     if (run.set == set && run.technique.name == technique) return &run;

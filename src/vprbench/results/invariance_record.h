@@ -52,6 +52,8 @@ struct InvarianceRun {
   std::vector<InvarianceAxisResult> axes;
   TechniqueTiming timing;  // t_e and t_m as measured here (single-image maps)
   std::vector<std::string> notes;
+
+  const InvarianceAxisResult* find_axis(const std::string& axis) const;  // nullptr when the run has none
 };
 
 struct InvarianceDocument {
