@@ -9,8 +9,9 @@
 namespace vprbench {
 
 // How the output folder is opened: a new run (the folder must be empty), --resume (finish an interrupted run:
-// only the missing dataset x technique pairs are evaluated) or --append (add pairs to complete results).
-enum class OutputMode { kNew, kResume, kAppend };
+// only the missing dataset x technique pairs are evaluated) or --append (add pairs to complete results); or,
+// for `vprbench invariance`, beside whatever the folder holds (an eval's results), nothing loaded.
+enum class OutputMode { kNew, kResume, kAppend, kBeside };
 
 // What `vprbench eval` asks for: every technique on every dataset, every metric, written to an output
 // folder (results.json, summary.csv, per_query/, optional scores/, and the HTML report).

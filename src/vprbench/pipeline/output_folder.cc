@@ -79,6 +79,8 @@ OutputFolder::OutputFolder(const fs::path& dir, OutputMode mode, const std::stri
       if (!earlier_->complete)
         throw Error(results_file.string() + ": the run there is incomplete; finish it with --resume first");
       break;
+    case OutputMode::kBeside:  // the command checks its own files
+      break;
   }
   // Nobody else writes here while we hold the lock: temporary files are leftovers of an interrupted run.
   remove_temporary_files(dir);

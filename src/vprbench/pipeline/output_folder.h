@@ -1,7 +1,8 @@
 #pragma once
 // The output folder of one `vprbench eval`: held under an exclusive lock for the whole run (a second run on
 // the same --out fails at once, naming the holder), and opened the way the user asked: a new folder (which
-// must be empty), --resume (finish an interrupted run) or --append (add runs to a complete one).
+// must be empty), --resume (finish an interrupted run) or --append (add runs to a complete one); `vprbench
+// invariance` opens it beside what it holds (kBeside), under the same lock.
 #include <filesystem>
 #include <optional>
 #include <string>
