@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "vprbench/core/number_text.h"
+#include "vprbench/core/text_table.h"
 #include "vprbench/results/metric_table.h"
 
 namespace vprbench::pipeline {
@@ -23,18 +24,6 @@ std::string short_label(const std::string& label) {
 }
 
 std::string value_or_dash(const MetricValue& v, int decimals) { return v.value ? fixed_text(*v.value, decimals) : "—"; }
-
-// Code points, not bytes, so that "—" pads like one character.
-std::size_t shown_width(const std::string& text) {
-  std::size_t shown = 0;
-  for (const unsigned char c : text) shown += (c & 0xC0) != 0x80;
-  return shown;
-}
-
-std::string padded(const std::string& text, std::size_t width) {
-  const std::size_t shown = shown_width(text);
-  return text + std::string(width > shown ? width - shown : 0, ' ');
-}
 
 }  // namespace
 
@@ -67,16 +56,7 @@ std::string final_table(const results::ResultsDocument& document) {
     row.push_back(te.value ? fixed_text(*te.value * 1e3, 2) : "—");
     rows.push_back(std::move(row));
   }
-  std::vector<std::size_t> widths(header.size(), 0);
-  for (const auto& row : rows)
-    for (std::size_t i = 0; i < row.size(); ++i) widths[i] = std::max(widths[i], shown_width(row[i]));
-  std::string out;
-  for (const auto& row : rows) {
-    for (std::size_t i = 0; i < row.size(); ++i) out += padded(row[i], widths[i] + 2);
-    while (!out.empty() && out.back() == ' ') out.pop_back();
-    out += '\n';
-  }
-  return out;
+  return text_table(rows);
 }
 
 }  // namespace vprbench::pipeline

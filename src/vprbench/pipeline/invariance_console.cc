@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "vprbench/core/number_text.h"
+#include "vprbench/core/text_table.h"
 
 namespace vprbench::pipeline {
 
@@ -29,13 +30,6 @@ std::string value_with_unit(double value, const std::string& unit) {
   std::string text = number_text(value);
   if (!unit.empty()) text.append(" ").append(one_line(unit));
   return text;
-}
-
-// Code points, not bytes, so that a name with accents pads like its letters.
-std::size_t shown_width(const std::string& text) {
-  std::size_t shown = 0;
-  for (const unsigned char c : text) shown += (c & 0xC0) != 0x80;
-  return shown;
 }
 
 }  // namespace
@@ -89,16 +83,7 @@ std::string invariance_table(const results::InvarianceDocument& document, const 
       if (shoelace) rows.back().push_back(axis.shoelace ? two_decimals(*axis.shoelace) : "—");
     }
   }
-  std::vector<std::size_t> widths(rows.front().size(), 0);
-  for (const auto& row : rows)
-    for (std::size_t i = 0; i < row.size(); ++i) widths[i] = std::max(widths[i], shown_width(row[i]));
-  for (const auto& row : rows) {
-    std::string line = "  ";
-    for (std::size_t i = 0; i < row.size(); ++i) line.append(row[i]).append(widths[i] + 2 - shown_width(row[i]), ' ');
-    while (!line.empty() && line.back() == ' ') line.pop_back();
-    out.append(line).append("\n");
-  }
-  return out;
+  return out.append(text_table(rows, "  "));
 }
 
 }  // namespace vprbench::pipeline

@@ -105,7 +105,8 @@ plots::Figure invariance_figure(const InvarianceDocument& document, const std::s
         lo = std::min(lo, y);
         hi = std::max(hi, y * 1.03);
       }
-      for (const auto& [is_missing, y] : {std::pair{p.same_missing, p.same}, std::pair{p.different_missing, p.different}}) {
+      for (const auto& [is_missing, y] :
+           {std::pair{p.same_missing, p.same}, std::pair{p.different_missing, p.different}}) {
         if (!is_missing) continue;
         gaps.x.push_back(p.value);
         gaps.y.push_back(y);
@@ -137,7 +138,8 @@ plots::Figure invariance_figure(const InvarianceDocument& document, const std::s
   panel.series.push_back(legend_entry("same place (A vs A varied)", LineStyle::kSolid, true));
   panel.series.push_back(legend_entry("different place (A vs B)", LineStyle::kDashed, true));
   if (any_limit)
-    panel.series.push_back(legend_entry("limit (A no longer wins)", LineStyle::kSolid, false, kLimitGlyph, kLimitScale));
+    panel.series.push_back(
+        legend_entry("limit (A no longer wins)", LineStyle::kSolid, false, kLimitGlyph, kLimitScale));
   if (any_missing)
     panel.series.push_back(
         legend_entry("missing image (scores 0)", LineStyle::kSolid, false, kMissingGlyph, kMissingScale));

@@ -154,9 +154,9 @@ std::string invariance_leaderboard_html(const InvarianceLeaderboard& board, cons
   const results::VariationSetFacts& s = board.set;
   std::string h = "<div class=\"tablebox\">\n<table class=\"leaderboard invariance\" id=\"" + html_escape(id) +
                   "\">\n<caption>Area between the curves and limit, per axis <span class=\"note\">" +
-                  html_escape(s.name) + ": " + std::to_string(s.images) +
-                  " images, " + std::to_string(s.missing_images) + " missing; layout " + html_escape(s.layout) +
-                  "; keyframe " + html_escape(s.keyframe) + "</span></caption>\n<thead>\n";
+                  html_escape(s.name) + ": " + std::to_string(s.images) + " images, " +
+                  std::to_string(s.missing_images) + " missing; layout " + html_escape(s.layout) + "; keyframe " +
+                  html_escape(s.keyframe) + "</span></caption>\n<thead>\n";
   // Row 1: one head per axis over its columns.
   h += "<tr><th scope=\"col\" rowspan=\"2\">Technique</th>";
   for (std::size_t c = 0; c < board.columns.size();) {
@@ -191,12 +191,11 @@ std::string invariance_leaderboard_html(const InvarianceLeaderboard& board, cons
   }
   h += "</tbody>\n</table>\n</div>\n";
   if (board.shoelace)
-    h +=
-        "<p class=\"footnote\"><sup>*</sup> The original's value, for comparison with its published numbers only: "
-        "VPR-Bench computes its “area between the curves” as the unsigned shoelace area of one polygon through the "
-        "same-place points followed by the different-place points in the same direction, not reversed. That "
-        "polygon crosses itself, so its area is not the area between the curves: two flat curves at 1 and 0 give "
-        "0, not n. ABC / n is the corrected value.</p>\n";
+    h += "<p class=\"footnote\"><sup>*</sup> The original's value, for comparison with its published numbers only: "
+         "VPR-Bench computes its “area between the curves” as the unsigned shoelace area of one polygon through the "
+         "same-place points followed by the different-place points in the same direction, not reversed. That "
+         "polygon crosses itself, so its area is not the area between the curves: two flat curves at 1 and 0 give "
+         "0, not n. ABC / n is the corrected value.</p>\n";
   return h;
 }
 

@@ -39,8 +39,7 @@ struct InvarianceLeaderboard {
 };
 
 // `set` must name one of document.sets.
-InvarianceLeaderboard build_invariance_leaderboard(const results::InvarianceDocument& document,
-                                                   const std::string& set);
+InvarianceLeaderboard build_invariance_leaderboard(const results::InvarianceDocument& document, const std::string& set);
 
 // The table as an HTML fragment in a sideways-scrolling box (as the evaluation leaderboard), a two-row head
 // (axis, then its columns), and, with the shoelace column, the footnote saying why the original's value

@@ -53,8 +53,8 @@ struct Cell {
 };
 Cell cell(const std::string& html, const std::string& set, const std::string& technique, const std::string& axis,
           const std::string& column) {
-  const std::string key = "data-set=\"" + set + "\" data-technique=\"" + escaped(technique) + "\" data-axis=\"" +
-                          axis + "\" data-column=\"" + column + "\"";
+  const std::string key = "data-set=\"" + set + "\" data-technique=\"" + escaped(technique) + "\" data-axis=\"" + axis +
+                          "\" data-column=\"" + column + "\"";
   const auto at = html.find(key);
   if (at == std::string::npos) return {};
   const auto open = html.rfind("<td", at);
@@ -83,7 +83,8 @@ int limit_of(const results::InvarianceAxisResult& a) {
 double shoelace_of(const results::InvarianceAxisResult& a) {
   std::vector<double> x, y;
   for (std::size_t i = 0; i < a.points.size(); ++i) x.push_back(static_cast<double>(i)), y.push_back(a.points[i].same);
-  for (std::size_t i = 0; i < a.points.size(); ++i) x.push_back(static_cast<double>(i)), y.push_back(a.points[i].different);
+  for (std::size_t i = 0; i < a.points.size(); ++i)
+    x.push_back(static_cast<double>(i)), y.push_back(a.points[i].different);
   double twice = 0;
   for (std::size_t k = 0; k < x.size(); ++k) twice += x[k] * y[(k + 1) % x.size()] - x[(k + 1) % x.size()] * y[k];
   return std::abs(twice) / 2;
@@ -279,8 +280,9 @@ TEST(InvarianceReportIncomplete, BannerNamesTheMissingRunAndItsRowIsEmpty) {
   EXPECT_LT(banner, html.find("id=\"invariance\""));
   EXPECT_NE(html.find("Runs missing from invariance.json: on “gardens variations”: “NetVLAD”.", banner),
             std::string::npos);
-  const std::string key = "data-set=\"gardens variations\" data-technique=\"NetVLAD\" data-axis=\"yaw\" "
-                          "data-column=\"abc\" title=\"not run on this set\">—</td>";
+  const std::string key =
+      "data-set=\"gardens variations\" data-technique=\"NetVLAD\" data-axis=\"yaw\" "
+      "data-column=\"abc\" title=\"not run on this set\">—</td>";
   EXPECT_NE(html.find(key), std::string::npos);
 }
 

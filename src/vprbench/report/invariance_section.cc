@@ -1,6 +1,5 @@
 #include "vprbench/report/invariance_section.h"
 
-
 #include "vprbench/core/file_names.h"
 #include "vprbench/core/number_text.h"
 #include "vprbench/report/html_text.h"
@@ -32,9 +31,8 @@ std::string ms(const std::optional<double>& seconds) {
 }
 
 std::string provenance_html(const results::InvarianceDocument& doc) {
-  std::string h =
-      provenance_table_html({"invariance.json", doc.vprbench_version, doc.created_utc, doc.protocol, doc.command,
-                             doc.machine});
+  std::string h = provenance_table_html(
+      {"invariance.json", doc.vprbench_version, doc.created_utc, doc.protocol, doc.command, doc.machine});
   h += "<div class=\"tablebox\">\n<table class=\"info\"><caption>Variation sets</caption>\n<thead><tr><th>Set</th>"
        "<th>Path</th><th>Layout</th><th>Keyframe</th><th>Images</th><th>Missing</th></tr></thead>\n<tbody>\n";
   for (const auto& s : doc.sets)
@@ -49,11 +47,10 @@ std::string provenance_html(const results::InvarianceDocument& doc) {
     std::string notes;
     for (const auto& n : r.notes) notes += html_escape(n) + "<br>";
     h += "<tr><td class=\"nobr\">" + html_escape(r.set) + "</td><td>" + html_escape(r.technique.name) +
-         "</td><td class=\"mono\">" +
-         html_escape(r.technique.spec) + "</td><td>" + html_escape(number_text(r.self_score)) + "</td><td>" +
-         html_escape(ms(r.timing.encode_s_per_image)) + "</td><td>" + html_escape(ms(r.timing.match_s_per_pair)) +
-         "</td><td>" + html_escape(r.timing.source.empty() ? "—" : r.timing.source) + "</td><td>" + notes +
-         "</td></tr>\n";
+         "</td><td class=\"mono\">" + html_escape(r.technique.spec) + "</td><td>" +
+         html_escape(number_text(r.self_score)) + "</td><td>" + html_escape(ms(r.timing.encode_s_per_image)) +
+         "</td><td>" + html_escape(ms(r.timing.match_s_per_pair)) + "</td><td>" +
+         html_escape(r.timing.source.empty() ? "—" : r.timing.source) + "</td><td>" + notes + "</td></tr>\n";
   }
   return h + "</tbody></table></div>\n";
 }
@@ -63,8 +60,7 @@ std::string caption_of(const InvarianceFigureFile& file, const InvarianceAxisKey
                   " steps. Solid: the keyframe against place A at each step; dashed: against place B; ◆: each "
                   "technique's limit";
   if (any_missing) c += "; ×: a missing image (scored 0)";
-  c += ". The legend gives each technique's ABC / n. (SVG: figures/" + html_escape(file.svg.filename().string()) +
-       ")";
+  c += ". The legend gives each technique's ABC / n. (SVG: figures/" + html_escape(file.svg.filename().string()) + ")";
   return c;
 }
 

@@ -16,9 +16,8 @@ std::string provenance_table_html(const ProvenanceFacts& facts) {
   h += info_row_html("vprbench version (report)", html_escape(kVersion));
   h += info_row_html("Created (UTC)", or_unknown(facts.created_utc));
   h += info_row_html("Protocol", or_unknown(facts.protocol));
-  h += info_row_html("Command", facts.command.empty()
-                                    ? "—"
-                                    : "<span class=\"mono\">" + html_escape(facts.command) + "</span>");
+  h += info_row_html("Command",
+                     facts.command.empty() ? "—" : "<span class=\"mono\">" + html_escape(facts.command) + "</span>");
   std::string machine;
   for (const auto& [key, value] : facts.machine.items())
     machine +=

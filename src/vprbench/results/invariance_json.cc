@@ -7,6 +7,7 @@
 
 #include "vprbench/core/error.h"
 #include "vprbench/io/atomic_file.h"
+#include "vprbench/results/json_values.h"
 
 namespace vprbench::results {
 
@@ -19,31 +20,16 @@ constexpr int kVersion = 1;
 
 // ---- writing ----
 
-// JSON has no NaN or infinity.
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-json optional_number(const std::optional<double>& v) { return v ? number(*v) : json(nullptr); }
-
-json timing_to_json(const TechniqueTiming& t) {
-  return {{"encode_s_per_image", optional_number(t.encode_s_per_image)},
-          {"match_s_per_pair", optional_number(t.match_s_per_pair)},
-          {"match_s_per_pair_float64", optional_number(t.match_s_per_pair_float64)},
-          {"decode_s_per_image", optional_number(t.decode_s_per_image)},
-          {"model_load_s", optional_number(t.model_load_s)},
-          {"encode_wall_s", optional_number(t.encode_wall_s)},
-          {"match_wall_s", optional_number(t.match_wall_s)},
-          {"source", t.source}};
-}
-
 json point_to_json(const InvariancePoint& p) {
-  return {{"value", number(p.value)},
+  return {{"value", json_number(p.value)},
           {"label", p.label},
           {"same_image", p.same_image},
           {"different_image", p.different_image},
-          {"same_raw", number(p.same_raw)},
-          {"different_raw", number(p.different_raw)},
-          {"same", number(p.same)},
-          {"different", number(p.different)},
-          {"margin", number(p.margin)},
+          {"same_raw", json_number(p.same_raw)},
+          {"different_raw", json_number(p.different_raw)},
+          {"same", json_number(p.same)},
+          {"different", json_number(p.different)},
+          {"margin", json_number(p.margin)},
           {"same_missing", p.same_missing},
           {"different_missing", p.different_missing}};
 }
@@ -54,14 +40,14 @@ json axis_to_json(const InvarianceAxisResult& a) {
   json out = {{"axis", a.axis},
               {"unit", a.unit},
               {"steps", a.points.size()},
-              {"area_between", number(a.area_between)},
+              {"area_between", json_number(a.area_between)},
               {"limit", a.limit ? json(*a.limit) : json(nullptr)},
               {"missing_images", a.missing_images},
               {"points", std::move(points)}};
   // For people and pandas: the step value at the limit (the reader recomputes it from `limit`).
-  if (a.limit && *a.limit < a.points.size()) out["limit_value"] = number(a.points[*a.limit].value);
+  if (a.limit && *a.limit < a.points.size()) out["limit_value"] = json_number(a.points[*a.limit].value);
   // Only under --protocol vprbench; null there means "not a finite number".
-  if (a.shoelace) out["shoelace"] = number(*a.shoelace);
+  if (a.shoelace) out["shoelace"] = json_number(*a.shoelace);
   return out;
 }
 
@@ -70,7 +56,7 @@ json run_to_json(const InvarianceRun& run) {
   for (const auto& a : run.axes) axes.push_back(axis_to_json(a));
   return {{"set", run.set},
           {"technique", {{"name", run.technique.name}, {"spec", run.technique.spec}}},
-          {"self_score", number(run.self_score)},
+          {"self_score", json_number(run.self_score)},
           {"timing", timing_to_json(run.timing)},
           {"notes", run.notes},
           {"axes", std::move(axes)}};
@@ -103,7 +89,7 @@ json to_json(const InvarianceDocument& d) {
 // Every key the writer writes is required (this format has had one version), except "shoelace", which is
 // present only under --protocol vprbench, and "limit_value", which is derived. Errors name the file and the
 // JSON path of the problem: "file: runs[0].axes[1].points[3].same: expected a number or null".
-struct Reader {
+struct InvarianceReader {
   const std::string& source;
 
   [[noreturn]] void fail(const std::string& where, const std::string& what) const {
@@ -181,7 +167,7 @@ struct Reader {
 
 std::string indexed(const std::string& where, std::size_t i) { return where + "[" + std::to_string(i) + "]"; }
 
-InvariancePoint read_point(const Reader& r, const json& p, const std::string& where) {
+InvariancePoint read_point(const InvarianceReader& r, const json& p, const std::string& where) {
   r.expect_object(p, where);
   InvariancePoint out;
   out.value = r.number(p, "value", where);
@@ -198,7 +184,7 @@ InvariancePoint read_point(const Reader& r, const json& p, const std::string& wh
   return out;
 }
 
-InvarianceAxisResult read_axis(const Reader& r, const json& a, const std::string& where) {
+InvarianceAxisResult read_axis(const InvarianceReader& r, const json& a, const std::string& where) {
   r.expect_object(a, where);
   InvarianceAxisResult out;
   out.axis = r.name(a, "axis", where);
@@ -222,7 +208,7 @@ InvarianceAxisResult read_axis(const Reader& r, const json& a, const std::string
   return out;
 }
 
-TechniqueTiming read_timing(const Reader& r, const json& t, const std::string& where) {
+TechniqueTiming read_timing(const InvarianceReader& r, const json& t, const std::string& where) {
   TechniqueTiming out;
   out.encode_s_per_image = r.optional_number(t, "encode_s_per_image", where);
   out.match_s_per_pair = r.optional_number(t, "match_s_per_pair", where);
@@ -235,7 +221,7 @@ TechniqueTiming read_timing(const Reader& r, const json& t, const std::string& w
   return out;
 }
 
-InvarianceRun read_run(const Reader& r, const json& run, const std::string& where) {
+InvarianceRun read_run(const InvarianceReader& r, const json& run, const std::string& where) {
   r.expect_object(run, where);
   InvarianceRun out;
   out.set = r.name(run, "set", where);
@@ -259,7 +245,7 @@ InvarianceRun read_run(const Reader& r, const json& run, const std::string& wher
   return out;
 }
 
-VariationSetFacts read_set(const Reader& r, const json& s, const std::string& where) {
+VariationSetFacts read_set(const InvarianceReader& r, const json& s, const std::string& where) {
   r.expect_object(s, where);
   VariationSetFacts out;
   out.name = r.name(s, "name", where);
@@ -272,7 +258,7 @@ VariationSetFacts read_set(const Reader& r, const json& s, const std::string& wh
 }
 
 InvarianceDocument from_json(const json& root, const std::string& source) {
-  const Reader r{source};
+  const InvarianceReader r{source};
   if (!root.is_object()) r.fail("top level", "expected a JSON object");
   const std::string format = r.string(root, "format", "");
   if (format != kFormat) r.fail("format", "\"" + format + "\" is not \"" + kFormat + "\"");

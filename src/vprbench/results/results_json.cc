@@ -6,6 +6,7 @@
 
 #include "vprbench/core/error.h"
 #include "vprbench/io/atomic_file.h"
+#include "vprbench/results/json_values.h"
 #include "vprbench/results/metric_table.h"
 
 namespace vprbench::results {
@@ -16,13 +17,9 @@ using nlohmann::json;
 
 // ---- writing ----
 
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
-json optional_number(const std::optional<double>& v) { return v ? number(*v) : json(nullptr); }
-
 json numbers(const std::vector<double>& values) {
   auto out = json::array();
-  for (const double v : values) out.push_back(number(v));
+  for (const double v : values) out.push_back(json_number(v));
   return out;
 }
 
@@ -64,17 +61,6 @@ json curves_to_json(const Metrics& m) {
   for (const auto& [gap, count] : m.tp_gap_histogram) histogram[std::to_string(gap)] = count;
   out["tp_gaps"] = {{"gaps", m.tp_gaps}, {"histogram", histogram}};
   return out;
-}
-
-json timing_to_json(const TechniqueTiming& t) {
-  return {{"encode_s_per_image", optional_number(t.encode_s_per_image)},
-          {"match_s_per_pair", optional_number(t.match_s_per_pair)},
-          {"match_s_per_pair_float64", optional_number(t.match_s_per_pair_float64)},
-          {"decode_s_per_image", optional_number(t.decode_s_per_image)},
-          {"model_load_s", optional_number(t.model_load_s)},
-          {"encode_wall_s", optional_number(t.encode_wall_s)},
-          {"match_wall_s", optional_number(t.match_wall_s)},
-          {"source", t.source}};
 }
 
 json dataset_to_json(const DatasetFacts& d) {

@@ -10,12 +10,12 @@ namespace {
 
 // How one technique's same-place score falls off along each axis, and where its different-place curve lies.
 struct Profile {
-  double yaw_width;       // same = exp(-(yaw / width)^2)
-  double exposure_k;      // same = 1 - k |EV|^1.5, darker steps 20 % worse
-  double view_width;      // same = floor + (1 - floor) exp(-d / width), d = distance from the keyframe's position
-  double view_floor;      //
-  double different;       // the different-place curve's level (a small ripple around it)
-  double self_score;      // the keyframe against itself on the technique's raw scale
+  double yaw_width;   // same = exp(-(yaw / width)^2)
+  double exposure_k;  // same = 1 - k |EV|^1.5, darker steps 20 % worse
+  double view_width;  // same = floor + (1 - floor) exp(-d / width), d = distance from the keyframe's position
+  double view_floor;  //
+  double different;   // the different-place curve's level (a small ripple around it)
+  double self_score;  // the keyframe against itself on the technique's raw scale
   const char* spec;
 };
 
@@ -61,8 +61,7 @@ std::vector<AxisDef> axes_of_set() {
   AxisDef viewpoint{"viewpoint", "position", {}, 0};
   for (int p = 1; p <= 119; ++p) {
     const std::string stem = "Img" + printed("%03.0f", p) + "_01.bmp";
-    viewpoint.steps.push_back({static_cast<double>(p), "Img" + printed("%03.0f", p) + "_01", "A/" + stem,
-                               "B/" + stem});
+    viewpoint.steps.push_back({static_cast<double>(p), "Img" + printed("%03.0f", p) + "_01", "A/" + stem, "B/" + stem});
   }
   axes.push_back(std::move(viewpoint));
   return axes;
@@ -154,8 +153,8 @@ results::InvarianceAxisResult axis_result(const AxisDef& axis, const Profile& pr
 }  // namespace
 
 std::vector<std::string> synthetic_invariance_technique_names(int count) {
-  static const std::vector<std::string> names{"HOG",     "CoHOG",      "NetVLAD", "AlexNet", "AMOSNet",
-                                              "HybridNet", "CALC",     "RegionVLAD", "AP-GeM",  "DenseVLAD"};
+  static const std::vector<std::string> names{"HOG",       "CoHOG", "NetVLAD",    "AlexNet", "AMOSNet",
+                                              "HybridNet", "CALC",  "RegionVLAD", "AP-GeM",  "DenseVLAD"};
   std::vector<std::string> out;
   for (int i = 0; i < count; ++i)
     out.push_back(i < static_cast<int>(names.size()) ? names[static_cast<std::size_t>(i)]
