@@ -86,7 +86,7 @@ endfunction()
 
 vprbench_module(core LIBS ${OpenCV_LIBS} Threads::Threads ${BLAS_LIBRARIES})
 vprbench_module(io LIBS ${OpenCV_LIBS} PkgConfig::LIBARCHIVE)
-vprbench_module(dataset)
+vprbench_module(dataset LIBS nlohmann_json::nlohmann_json)
 vprbench_module(search)
 vprbench_module(metrics)
 vprbench_module(technique LIBS ${OpenCV_LIBS} vl ${BLAS_LIBRARIES})
