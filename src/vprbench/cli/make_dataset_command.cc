@@ -85,7 +85,11 @@ void add_make_dataset_command(CLI::App& app, std::vector<std::pair<CLI::App*, Ac
                   "depth of the foreground plane, metres (0 = none)")
       ->capture_default_str();
   sub->add_option("--foreground-region", args->region,
-                  "the foreground plane's part of the image, X0,Y0,X1,Y1 fractions (default 0.3,0.5,0.7,1)");
+                  "the foreground plane's part of the image, X0,Y0,X1,Y1 fractions (default 0.3,0.5,0.7,1; not used by "
+                  "pointfeatures)");
+  sub->add_option("--foreground-feather", d.camera.foreground_feather,
+                  "the foreground's edges fade in over this fraction of the width")
+      ->capture_default_str();
   sub->add_option("--border", args->border, "what fills views outside the photograph: replicate or black")
       ->capture_default_str();
   sub->add_option("--surface-curvature", d.surface.curvature, "the lit surface's tunnel curvature")

@@ -16,7 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::size_t lines_of(const std::string& text) { return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')); }
+std::size_t lines_of(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
 
 class MakeDatasetCommand : public ::testing::Test {
  protected:
@@ -33,8 +35,8 @@ class MakeDatasetCommand : public ::testing::Test {
 
 TEST_F(MakeDatasetCommand, WritesAVariationSet) {
   const fs::path out = dir.path() / "set";
-  const auto result = testing::run_cli("make-dataset variations --from " + source.string() + " --out " +
-                                           out.string() + " --axes yaw,noise --range yaw=0:10:5 --seed 3",
+  const auto result = testing::run_cli("make-dataset variations --from " + source.string() + " --out " + out.string() +
+                                           " --axes yaw,noise --range yaw=0:10:5 --seed 3",
                                        dir.path());
   ASSERT_EQ(result.status, 0) << result.err;
   EXPECT_TRUE(fs::is_regular_file(out / "layout.json"));
@@ -52,9 +54,9 @@ TEST_F(MakeDatasetCommand, MissingFromIsAUsageError) {
 TEST_F(MakeDatasetCommand, ASourceThatIsNotADatasetIsOneLine) {
   fs::create_directories(dir.path() / "empty");
   testing::write_text(dir.path() / "empty" / "notes.txt", "not a dataset\n");
-  const auto result = testing::run_cli("make-dataset variations --from " + (dir.path() / "empty").string() +
-                                           " --out " + (dir.path() / "set").string(),
-                                       dir.path());
+  const auto result = testing::run_cli(
+      "make-dataset variations --from " + (dir.path() / "empty").string() + " --out " + (dir.path() / "set").string(),
+      dir.path());
   EXPECT_EQ(result.status, 1);
   EXPECT_EQ(lines_of(result.err), 1u) << result.err;
   EXPECT_EQ(result.err.rfind("vprbench: error: ", 0), 0u) << result.err;

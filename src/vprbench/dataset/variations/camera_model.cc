@@ -1,5 +1,6 @@
 #include "vprbench/dataset/variations/camera_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -26,13 +27,22 @@ cv::Rect foreground_pixels(const CameraModel& camera, cv::Size size) {
 }
 
 // The background as it would look without the foreground plane: inside the region, each row blends
-// linearly from the pixel just left of it to the pixel just right of it (one side alone at an image edge).
+// linearly from the pixels just left of it to those just right of it (one side alone at an image edge), each
+// side's colour the mean of 5 rows about that row, so that the fill does not streak with the texture.
 cv::Mat fill_behind_foreground(const cv::Mat& bgr, const cv::Rect& region) {
   cv::Mat filled = bgr.clone();
   const bool has_left = region.x > 0, has_right = region.x + region.width < bgr.cols;
+  const int left_x = has_left ? region.x - 1 : region.x + region.width;
+  const int right_x = has_right ? region.x + region.width : region.x - 1;
+  auto side = [&](int x, int y) {
+    cv::Vec3d sum(0, 0, 0);
+    int n = 0;
+    for (int yy = std::max(0, y - 2); yy <= std::min(bgr.rows - 1, y + 2); ++yy, ++n)
+      sum += cv::Vec3d(bgr.at<cv::Vec3b>(yy, x));
+    return sum / n;
+  };
   for (int y = region.y; y < region.y + region.height; ++y) {
-    const cv::Vec3b left = bgr.at<cv::Vec3b>(y, has_left ? region.x - 1 : region.x + region.width);
-    const cv::Vec3b right = bgr.at<cv::Vec3b>(y, has_right ? region.x + region.width : region.x - 1);
+    const cv::Vec3d left = side(left_x, y), right = side(right_x, y);
     for (int x = region.x; x < region.x + region.width; ++x) {
       const double t = static_cast<double>(x - region.x + 1) / (region.width + 1);
       cv::Vec3b& out = filled.at<cv::Vec3b>(y, x);
@@ -40,6 +50,23 @@ cv::Mat fill_behind_foreground(const cv::Mat& bgr, const cv::Rect& region) {
     }
   }
   return filled;
+}
+
+// 1 inside the foreground region, fading linearly to 0 over `feather_px` towards each of its edges that lies
+// inside the image; 0 outside.
+cv::Mat foreground_mask(cv::Size size, const cv::Rect& region, double feather_px) {
+  cv::Mat mask = cv::Mat::zeros(size, CV_32F);
+  auto fade = [feather_px](double distance) { return feather_px <= 0 ? 1.0 : std::min(1.0, distance / feather_px); };
+  for (int y = region.y; y < region.y + region.height; ++y)
+    for (int x = region.x; x < region.x + region.width; ++x) {
+      double w = 1.0;
+      if (region.x > 0) w = std::min(w, fade(x - region.x + 0.5));
+      if (region.x + region.width < size.width) w = std::min(w, fade(region.x + region.width - x - 0.5));
+      if (region.y > 0) w = std::min(w, fade(y - region.y + 0.5));
+      if (region.y + region.height < size.height) w = std::min(w, fade(region.y + region.height - y - 0.5));
+      mask.at<float>(y, x) = static_cast<float>(w);
+    }
+  return mask;
 }
 
 // Every ray of the new view through a corner must meet the plane in front of the camera: then the inverse
@@ -76,6 +103,8 @@ void CameraModel::check() const {
     need(r.x >= 0 && r.y >= 0 && r.width > 0 && r.height > 0 && r.x + r.width <= 1 && r.y + r.height <= 1,
          "--foreground-region must be X0,Y0,X1,Y1 fractions with 0 <= X0 < X1 <= 1 and 0 <= Y0 < Y1 <= 1");
     need(r.x > 0 || r.x + r.width < 1, "--foreground-region must leave the image's left or right edge uncovered");
+    need(foreground_feather >= 0 && foreground_feather <= 0.5,
+         "the foreground's feather must be within 0..0.5 of the width, got " + number_text(foreground_feather));
   }
 }
 
@@ -148,8 +177,7 @@ cv::Mat render_view(const cv::Mat& bgr, const CameraModel& camera, const CameraP
   cv::warpPerspective(fill_behind_foreground(bgr, region), background, cv::Mat(background_h), size, cv::INTER_LINEAR,
                       border_mode(camera.border));
   cv::warpPerspective(bgr, foreground, cv::Mat(foreground_h), size, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-  cv::Mat mask = cv::Mat::zeros(size, CV_32F);
-  mask(region).setTo(1.0f);
+  const cv::Mat mask = foreground_mask(size, region, camera.foreground_feather * size.width);
   cv::warpPerspective(mask, coverage, cv::Mat(foreground_h), size, cv::INTER_LINEAR, cv::BORDER_CONSTANT, 0);
 
   cv::Mat out(size, CV_8UC3);

@@ -17,14 +17,17 @@ enum class BorderFill {
 };
 
 struct CameraModel {
-  double hfov_deg = 60.0;            // horizontal field of view
-  double scene_depth_m = 20.0;       // d: the background plane, and the plane forward motion zooms
-  double foreground_depth_m = 8.0;   // Zf: the foreground plane (0 = no foreground layer)
+  double hfov_deg = 60.0;                     // horizontal field of view
+  double scene_depth_m = 20.0;                // d: the background plane, and the plane forward motion zooms
+  double foreground_depth_m = 10.0;           // Zf: the foreground plane (0 = no foreground layer)
   cv::Rect2d foreground{0.3, 0.5, 0.4, 0.5};  // the foreground region, in fractions of width and height
+  // The foreground's edges inside the image fade in over this fraction of the width, so that the cut is not
+  // a hard rectangle (edges on the image's border do not fade: the plane goes on beyond the frame).
+  double foreground_feather = 0.05;
   BorderFill border = BorderFill::kReplicate;
 
   // Throws vprbench::Error naming the bad value (depths > 0, Zf < d, a region inside the image that
-  // leaves a column on its left or right, 1 < hfov < 170).
+  // leaves a column on its left or right, feather in 0..0.5, 1 < hfov < 170).
   void check() const;
 };
 
@@ -67,9 +70,9 @@ CameraPose orbit_pose(double scene_depth_m, double radius_m, double angle_deg);
 // Renders the keyframe photograph (8-bit BGR) from `pose`: the background plane (the whole photograph,
 // with the foreground region filled by a horizontal linear blend of the pixels just left and right of it)
 // through layer_homography(d), then, when the camera translates sideways and a foreground plane is set, the
-// foreground region through layer_homography(Zf), pasted over it (its edges blended by the warped region's
-// coverage). Bilinear sampling. The identity pose returns a copy. Throws when the pose sees past a plane
-// (a corner's ray misses it).
+// foreground region through layer_homography(Zf), pasted over it with the warped region's coverage, which
+// fades in over `foreground_feather` at the region's edges inside the image. Bilinear sampling. The identity pose
+// returns a copy. Throws when the pose sees past a plane (a corner's ray misses it).
 cv::Mat render_view(const cv::Mat& bgr, const CameraModel& camera, const CameraPose& pose);
 
 }  // namespace vprbench

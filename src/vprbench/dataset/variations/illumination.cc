@@ -26,25 +26,51 @@ void need_bgr8(const cv::Mat& bgr, const char* what) {
 template <typename F>
 cv::Mat apply_table(const cv::Mat& bgr, F f) {
   cv::Mat table(1, 256, CV_8U);
-  for (int i = 0; i < 256; ++i) table.at<uchar>(i) = cv::saturate_cast<uchar>(255.0 * std::clamp(f(i / 255.0), 0.0, 1.0));
+  for (int i = 0; i < 256; ++i)
+    table.at<uchar>(i) = cv::saturate_cast<uchar>(255.0 * std::clamp(f(i / 255.0), 0.0, 1.0));
   cv::Mat out;
   cv::LUT(bgr, table, out);
   return out;
 }
 
+// Encodes linear light to 8 bits: round(255 * linear_to_srgb(x)) for x clipped to [0, 1], without a pow()
+// per pixel. `steps_[k - 1]` is the linear value where that rounding steps up to k (the transfer function is
+// monotonic); a table over [0, 1] gives a guess that one or two comparisons with the steps make exact.
+class LinearTo8Bit {
+ public:
+  LinearTo8Bit() {
+    for (int k = 1; k < 256; ++k) steps_[static_cast<std::size_t>(k - 1)] = srgb_to_linear((k - 0.5) / 255.0);
+    for (std::size_t i = 0; i < guess_.size(); ++i) {
+      const double x = static_cast<double>(i) / (guess_.size() - 1);
+      guess_[i] = static_cast<uchar>(std::upper_bound(steps_.begin(), steps_.end(), x) - steps_.begin());
+    }
+  }
+  uchar operator()(double linear) const {
+    const double x = std::clamp(linear, 0.0, 1.0);
+    int k = guess_[static_cast<std::size_t>(x * (guess_.size() - 1))];
+    while (k < 255 && x >= steps_[static_cast<std::size_t>(k)]) ++k;
+    while (k > 0 && x < steps_[static_cast<std::size_t>(k - 1)]) --k;
+    return static_cast<uchar>(k);
+  }
+
+ private:
+  std::array<double, 255> steps_{};
+  std::array<uchar, 16384> guess_{};
+};
+
 // Multiplies each pixel's linear intensity by gains(x, y) (per channel) and re-encodes.
 template <typename G>
 cv::Mat scale_linear(const cv::Mat& bgr, G gains) {
   std::array<double, 256> linear{};
-  for (int i = 0; i < 256; ++i) linear[i] = srgb_to_linear(i / 255.0);
+  for (int i = 0; i < 256; ++i) linear[static_cast<std::size_t>(i)] = srgb_to_linear(i / 255.0);
+  static const LinearTo8Bit encode;
   cv::Mat out(bgr.size(), CV_8UC3);
   for (int y = 0; y < bgr.rows; ++y)
     for (int x = 0; x < bgr.cols; ++x) {
       const cv::Vec3b in = bgr.at<cv::Vec3b>(y, x);
       const cv::Vec3d g = gains(x, y);
       cv::Vec3b& o = out.at<cv::Vec3b>(y, x);
-      for (int c = 0; c < 3; ++c)
-        o[c] = cv::saturate_cast<uchar>(255.0 * linear_to_srgb(std::clamp(linear[in[c]] * g[c], 0.0, 1.0)));
+      for (int c = 0; c < 3; ++c) o[c] = encode(linear[in[c]] * g[c]);
     }
   return out;
 }
@@ -68,7 +94,8 @@ double linear_to_srgb(double v) { return v <= 0.0031308 ? 12.92 * v : 1.055 * st
 
 cv::Mat apply_exposure(const cv::Mat& bgr, double ev) {
   need_bgr8(bgr, "exposure");
-  if (!std::isfinite(ev) || std::abs(ev) > 20) throw Error("exposure: EV must be within -20..20, got " + number_text(ev));
+  if (!std::isfinite(ev) || std::abs(ev) > 20)
+    throw Error("exposure: EV must be within -20..20, got " + number_text(ev));
   const double gain = std::exp2(ev);
   return apply_table(bgr, [gain](double v) { return linear_to_srgb(std::min(1.0, srgb_to_linear(v) * gain)); });
 }
@@ -135,7 +162,8 @@ cv::Vec3d colour_temperature_gains(double kelvin) {
   auto rgb = [](double t) {
     const cv::Vec2d xy = planckian_chromaticity(t);
     const double big_x = xy[0] / xy[1], big_y = 1.0, big_z = (1 - xy[0] - xy[1]) / xy[1];
-    return cv::Vec3d(3.2406 * big_x - 1.5372 * big_y - 0.4986 * big_z, -0.9689 * big_x + 1.8758 * big_y + 0.0415 * big_z,
+    return cv::Vec3d(3.2406 * big_x - 1.5372 * big_y - 0.4986 * big_z,
+                     -0.9689 * big_x + 1.8758 * big_y + 0.0415 * big_z,
                      0.0557 * big_x - 0.2040 * big_y + 1.0570 * big_z);
   };
   const cv::Vec3d at = rgb(kelvin), white = rgb(6500);

@@ -136,14 +136,15 @@ const char* border_name(BorderFill border) { return border == BorderFill::kBlack
 Json provenance(const MakeVariationsOptions& options, const Dataset& source, const MakeVariationsSummary& summary,
                 std::size_t images) {
   const CameraModel& c = options.camera;
-  Json camera = {{"hfov_deg", c.hfov_deg},
-                 {"focal_px", focal_length_px(summary.width, c.hfov_deg)},
-                 {"scene_depth_m", c.scene_depth_m},
-                 {"foreground_depth_m", c.foreground_depth_m},
-                 {"foreground_region",
-                  {c.foreground.x, c.foreground.y, c.foreground.x + c.foreground.width,
-                   c.foreground.y + c.foreground.height}},
-                 {"border", border_name(c.border)}};
+  Json camera = {
+      {"hfov_deg", c.hfov_deg},
+      {"focal_px", focal_length_px(summary.width, c.hfov_deg)},
+      {"scene_depth_m", c.scene_depth_m},
+      {"foreground_depth_m", c.foreground_depth_m},
+      {"foreground_feather", c.foreground_feather},
+      {"foreground_region",
+       {c.foreground.x, c.foreground.y, c.foreground.x + c.foreground.width, c.foreground.y + c.foreground.height}},
+      {"border", border_name(c.border)}};
   Json surface = {{"curvature", options.surface.curvature},
                   {"relief", options.surface.relief},
                   {"ambient", options.surface.ambient}};
@@ -175,12 +176,14 @@ Json layout_json(const VariationPlan& plan, const std::string& name, Json source
   for (const auto& axis : plan.axes) {
     Json steps = Json::array();
     for (const auto& step : axis.steps)
-      steps.push_back(
-          {{"value", step.value}, {"label", step.label}, {"same", step.same_image}, {"different", step.different_image}});
+      steps.push_back({{"value", step.value},
+                       {"label", step.label},
+                       {"same", step.same_image},
+                       {"different", step.different_image}});
     axes.push_back({{"name", axis.name}, {"unit", axis.unit}, {"steps", steps}});
   }
-  return {{"format", "vprbench-variations"}, {"version", 1},      {"name", name},
-          {"keyframe", plan.keyframe},       {"axes", axes},      {"source", std::move(source)}};
+  return {{"format", "vprbench-variations"}, {"version", 1}, {"name", name},
+          {"keyframe", plan.keyframe},       {"axes", axes}, {"source", std::move(source)}};
 }
 
 void write_bytes(const fs::path& file, const std::string& bytes) {
@@ -211,6 +214,9 @@ MakeVariationsSummary make_variations(const MakeVariationsOptions& options) {
   VariationPlanOptions plan_options = options.plan;
   plan_options.scene_depth_m = options.camera.scene_depth_m;
   const VariationPlan plan = plan_variations(plan_options);
+  MakeVariationsOptions effective = options;  // what the images are rendered with, and the provenance says
+  if (plan.single_plane) effective.camera.foreground_depth_m = 0;
+  const CameraModel& camera = effective.camera;
 
   const Dataset source = load_dataset(options.from);
   const std::size_t refs = source.ref_images.size();
@@ -255,23 +261,23 @@ MakeVariationsSummary make_variations(const MakeVariationsOptions& options) {
                       ProgressStyle::for_stderr(options.show_progress));
     parallel_for_index(plan.images.size(), threads, [&](std::size_t i) {
       const PlannedImage& image = plan.images[i];
-      const cv::Mat rendered = render_variation(image.place == "A" ? photo_a : photo_b, image.variation,
-                                                options.camera, options.surface,
-                                                image_noise_seed(options.seed, image.file));
+      const cv::Mat rendered = render_variation(image.place == "A" ? photo_a : photo_b, image.variation, camera,
+                                                options.surface, image_noise_seed(options.seed, image.file));
       write_bytes(partial.path() / image.file, encode_variation_image(rendered, image.file));
       progress.advance();
     });
     progress.finish();
   }
   std::string csv = csv_header();
-  for (const auto& image : plan.images) csv += csv_row(image, options.camera, options.seed);
+  for (const auto& image : plan.images) csv += csv_row(image, camera, options.seed);
   write_file_atomically(partial.path() / "variations.csv", csv);
-  Json source_json = provenance(options, source, summary, plan.images.size());
+  Json source_json = provenance(effective, source, summary, plan.images.size());
   if (options.plan.naming == VariationNaming::kLayoutJson) {
     write_file_atomically(partial.path() / "layout.json",
                           layout_json(plan, summary.name, std::move(source_json)).dump(1) + "\n");
   } else {
-    const Json about = {{"format", "vprbench-variations-provenance"}, {"version", 1},
+    const Json about = {{"format", "vprbench-variations-provenance"},
+                        {"version", 1},
                         {"name", summary.name},
                         {"naming", variation_naming_name(options.plan.naming)},
                         {"keyframe", plan.keyframe},

@@ -168,7 +168,8 @@ TEST_F(MakeVariations, PointFeaturesNamingWritesTheAxesImages) {
   EXPECT_FALSE(fs::exists(dir.path() / "pf" / "SET001/Img002_02.bmp"));
   EXPECT_FALSE(fs::exists(dir.path() / "pf" / "layout.json"));
   std::size_t bmps = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(dir.path() / "pf")) bmps += entry.path().extension() == ".bmp";
+  for (const auto& entry : fs::recursive_directory_iterator(dir.path() / "pf"))
+    bmps += entry.path().extension() == ".bmp";
   EXPECT_EQ(bmps, 2u * 137);
   std::ifstream in(dir.path() / "pf" / "variations.json");
   const auto about = nlohmann::json::parse(in);

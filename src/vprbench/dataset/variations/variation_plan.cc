@@ -21,8 +21,8 @@ constexpr std::size_t kMaxSteps = 1000;
 struct AxisDefinition {
   std::string name, unit;
   AxisRange range;
-  double zero;                   // the range value of the unvaried photograph
-  bool always_prepend_zero;      // noise: its range is an SNR, and "no noise" is not one of its values
+  double zero;               // the range value of the unvaried photograph
+  bool always_prepend_zero;  // noise: its range is an SNR, and "no noise" is not one of its values
   std::function<void(double, ImageVariation&)> apply;
   std::function<std::string(double)> label;
   std::function<double(double)> axis_value;  // range value -> layout value (identity but for noise)
@@ -36,25 +36,79 @@ double noise_ratio(double snr_db) { return std::round(std::pow(10.0, -snr_db / 2
 const std::vector<AxisDefinition>& axis_definitions() {
   const auto identity = [](double v) { return v; };
   static const std::vector<AxisDefinition> axes = {
-      {"yaw", "deg", {0, 30, 2}, 0, false, [](double v, ImageVariation& x) { x.pose.yaw_deg = v; },
-       [](double v) { return "yaw" + signed_text(v); }, identity},
-      {"pitch", "deg", {0, 20, 2}, 0, false, [](double v, ImageVariation& x) { x.pose.pitch_deg = v; },
-       [](double v) { return "pitch" + signed_text(v); }, identity},
-      {"forward", "m", {0, 5, 0.5}, 0, false, [](double v, ImageVariation& x) { x.pose.forward_m = v; },
-       [](double v) { return "forward" + signed_text(v) + "m"; }, identity},
-      {"lateral", "m", {0, 2, 0.2}, 0, false, [](double v, ImageVariation& x) { x.pose.lateral_m = v; },
-       [](double v) { return "lateral" + signed_text(v) + "m"; }, identity},
-      {"exposure", "EV", {0, -4, -0.5}, 0, false, [](double v, ImageVariation& x) { x.ev = v; },
-       [](double v) { return "ev" + signed_text(v); }, identity},
-      {"gamma", "gamma", {1, 3, 0.25}, 1, false, [](double v, ImageVariation& x) { x.gamma = v; },
-       [](double v) { return "gamma" + number_text(v); }, identity},
-      // The angle between the light and the optical axis: 0 is the photograph's own light (from the camera).
-      {"light", "deg", {0, 80, 10}, 0, false, nullptr, [](double v) { return "light" + number_text(v) + "deg"; },
+      {"yaw",
+       "deg",
+       {0, 30, 2},
+       0,
+       false,
+       [](double v, ImageVariation& x) { x.pose.yaw_deg = v; },
+       [](double v) { return "yaw" + signed_text(v); },
        identity},
-      {"colour-temperature", "K", {6500, 2500, -500}, 6500, false, [](double v, ImageVariation& x) { x.kelvin = v; },
-       [](double v) { return number_text(v) + "K"; }, identity},
-      {"noise", "noise/signal rms", {40, 10, -5}, 0, true, [](double v, ImageVariation& x) { x.snr_db = v; },
-       [](double v) { return "snr" + number_text(v) + "dB"; }, noise_ratio},
+      {"pitch",
+       "deg",
+       {0, 20, 2},
+       0,
+       false,
+       [](double v, ImageVariation& x) { x.pose.pitch_deg = v; },
+       [](double v) { return "pitch" + signed_text(v); },
+       identity},
+      {"forward",
+       "m",
+       {0, 5, 0.5},
+       0,
+       false,
+       [](double v, ImageVariation& x) { x.pose.forward_m = v; },
+       [](double v) { return "forward" + signed_text(v) + "m"; },
+       identity},
+      {"lateral",
+       "m",
+       {0, 2, 0.2},
+       0,
+       false,
+       [](double v, ImageVariation& x) { x.pose.lateral_m = v; },
+       [](double v) { return "lateral" + signed_text(v) + "m"; },
+       identity},
+      {"exposure",
+       "EV",
+       {0, -4, -0.5},
+       0,
+       false,
+       [](double v, ImageVariation& x) { x.ev = v; },
+       [](double v) { return "ev" + signed_text(v); },
+       identity},
+      {"gamma",
+       "gamma",
+       {1, 3, 0.25},
+       1,
+       false,
+       [](double v, ImageVariation& x) { x.gamma = v; },
+       [](double v) { return "gamma" + number_text(v); },
+       identity},
+      // The angle between the light and the optical axis: 0 is the photograph's own light (from the camera).
+      {"light",
+       "deg",
+       {0, 80, 10},
+       0,
+       false,
+       nullptr,
+       [](double v) { return "light" + number_text(v) + "deg"; },
+       identity},
+      {"colour-temperature",
+       "K",
+       {6500, 2500, -500},
+       6500,
+       false,
+       [](double v, ImageVariation& x) { x.kelvin = v; },
+       [](double v) { return number_text(v) + "K"; },
+       identity},
+      {"noise",
+       "noise/signal rms",
+       {40, 10, -5},
+       0,
+       true,
+       [](double v, ImageVariation& x) { x.snr_db = v; },
+       [](double v) { return "snr" + number_text(v) + "dB"; },
+       noise_ratio},
   };
   return axes;
 }
@@ -69,8 +123,8 @@ const AxisDefinition& axis_definition(const std::string& name) {
 
 // The range's values, each rounded to 1e-9 so that 0.2 * 3 is written 0.6.
 std::vector<double> range_values(const AxisRange& r, const std::string& axis) {
-  const std::string what = "--range " + axis + "=" + number_text(r.start) + ":" + number_text(r.stop) + ":" +
-                           number_text(r.step);
+  const std::string what =
+      "--range " + axis + "=" + number_text(r.start) + ":" + number_text(r.stop) + ":" + number_text(r.step);
   if (!std::isfinite(r.start) || !std::isfinite(r.stop) || !std::isfinite(r.step) || r.step == 0)
     throw Error(what + ": the step must be a non-zero number");
   const double span = (r.stop - r.start) / r.step;
@@ -112,8 +166,8 @@ VariationPlan plan_layout_json(const VariationPlanOptions& options) {
     const bool zero_first = !def.always_prepend_zero && values.front() == def.zero;
     VariationAxis axis{def.name, def.unit, {}};
     // Step 0 is the unvaried photograph of each place: the keyframe itself for place A.
-    axis.steps.push_back({def.always_prepend_zero ? 0.0 : def.axis_value(def.zero), def.always_prepend_zero ? "none" : def.label(def.zero),
-                          "A/base.png", "B/base.png"});
+    axis.steps.push_back({def.always_prepend_zero ? 0.0 : def.axis_value(def.zero),
+                          def.always_prepend_zero ? "none" : def.label(def.zero), "A/base.png", "B/base.png"});
     const std::size_t count = values.size() + (zero_first ? 0 : 1);
     for (std::size_t i = zero_first ? 1 : 0; i < values.size(); ++i) {
       const double v = values[i];
@@ -148,21 +202,23 @@ std::string pointfeatures_file(const std::string& set, int position, int state) 
 VariationPlan plan_pointfeatures(const VariationPlanOptions& options) {
   VariationPlan plan;
   plan.keyframe = pointfeatures_file("SET001", 1, 1);
+  plan.single_plane = true;
   VariationAxis viewpoint{"viewpoint", "position", {}}, illumination{"illumination", "state", {}};
   for (int p = 1; p <= 119; ++p) {
     char label[16];
     std::snprintf(label, sizeof label, "Img%03d_01", p);
-    viewpoint.steps.push_back({static_cast<double>(p), label, pointfeatures_file("SET001", p, 1),
-                               pointfeatures_file("SET002", p, 1)});
+    viewpoint.steps.push_back(
+        {static_cast<double>(p), label, pointfeatures_file("SET001", p, 1), pointfeatures_file("SET002", p, 1)});
   }
   for (int l = 1; l <= 19; ++l) {
     char label[16];
     std::snprintf(label, sizeof label, "Img001_%02d", l);
-    illumination.steps.push_back({static_cast<double>(l), label, pointfeatures_file("SET001", 1, l),
-                                  pointfeatures_file("SET002", 1, l)});
+    illumination.steps.push_back(
+        {static_cast<double>(l), label, pointfeatures_file("SET001", 1, l), pointfeatures_file("SET002", 1, l)});
   }
   plan.axes = {viewpoint, illumination};
-  for (const auto& [place, set] : std::initializer_list<std::pair<std::string, std::string>>{{"A", "SET001"}, {"B", "SET002"}})
+  for (const auto& [place, set] :
+       std::initializer_list<std::pair<std::string, std::string>>{{"A", "SET001"}, {"B", "SET002"}})
     for (int p = 1; p <= 119; ++p)
       for (int l = 1; l <= 19; ++l) {
         const bool on_axis = l == 1 || p == 1;
@@ -199,8 +255,12 @@ VariationPlan plan_qut_multilane(const VariationPlanOptions& options) {
   for (const std::string place : {"A", "B"})
     for (int i = 0; i < 15; ++i) {
       const std::string name = std::to_string(i) + ".jpg";
-      PlannedImage image{place, (place == "A" ? "Place1/" : "Place2/") + name, i == 0 ? "base" : "viewpoint",
-                         static_cast<double>(i), name, {}};
+      PlannedImage image{place,
+                         (place == "A" ? "Place1/" : "Place2/") + name,
+                         i == 0 ? "base" : "viewpoint",
+                         static_cast<double>(i),
+                         name,
+                         {}};
       // Position i: forward step i / 5 and lateral (lane) step i % 5: 5 lanes x 3 forward positions.
       image.variation.pose.forward_m = (i / 5) * options.qut_forward_step_m;
       image.variation.pose.lateral_m = (i % 5) * options.lane_step_m;
@@ -229,8 +289,12 @@ VariationPlan plan_mit_multiillum(const VariationPlanOptions&) {
   for (const std::string place : {"A", "B"})
     for (int k = 0; k < 25; ++k) {
       const std::string name = "dir_" + std::to_string(k) + "_mip2.jpg";
-      PlannedImage image{place, (place == "A" ? "room1/" : "room2/") + name, k == 0 ? "base" : "illumination",
-                         static_cast<double>(k), name, {}};
+      PlannedImage image{place,
+                         (place == "A" ? "room1/" : "room2/") + name,
+                         k == 0 ? "base" : "illumination",
+                         static_cast<double>(k),
+                         name,
+                         {}};
       image.variation.light = mit_light(k);
       plan.images.push_back(std::move(image));
     }
@@ -244,7 +308,8 @@ VariationNaming parse_variation_naming(const std::string& name) {
   if (name == "pointfeatures") return VariationNaming::kPointFeatures;
   if (name == "qut-multilane") return VariationNaming::kQutMultilane;
   if (name == "mit-multiillum") return VariationNaming::kMitMultiIllum;
-  throw Error("--naming: unknown naming '" + name + "' (namings: layout-json, pointfeatures, qut-multilane, mit-multiillum)");
+  throw Error("--naming: unknown naming '" + name +
+              "' (namings: layout-json, pointfeatures, qut-multilane, mit-multiillum)");
 }
 
 std::string variation_naming_name(VariationNaming naming) {
@@ -279,8 +344,8 @@ AxisRange default_axis_range(const std::string& axis) { return axis_definition(a
 
 VariationPlan plan_variations(const VariationPlanOptions& options) {
   if (options.naming != VariationNaming::kLayoutJson && (!options.axes.empty() || !options.ranges.empty()))
-    throw Error("--axes and --range choose the axes of --naming layout-json; " +
-                variation_naming_name(options.naming) + " has fixed axes");
+    throw Error("--axes and --range choose the axes of --naming layout-json; " + variation_naming_name(options.naming) +
+                " has fixed axes");
   if (options.full_grid && options.naming != VariationNaming::kPointFeatures)
     throw Error("--full-grid is for --naming pointfeatures (119 positions x 19 illuminations)");
   switch (options.naming) {
@@ -322,11 +387,25 @@ CameraPose pointfeatures_pose(int position, double scene_depth_m) {
 // its caption; the 0..360 column is taken as the azimuth and the 56..86 one as the elevation. State 1 is
 // the keyframe's light, so LED 1's angles are not used.
 std::optional<DirectionalLight> pointfeatures_light(int state) {
-  static constexpr std::array<std::array<double, 2>, 19> kLeds = {{{264, 57}, {277, 57}, {227, 68}, {245, 72},
-                                                                    {270, 73}, {297, 72}, {314, 68}, {174, 74},
-                                                                    {170, 80}, {152, 86}, {28, 86},  {10, 80},
-                                                                    {6, 74},   {125, 65}, {109, 68}, {89, 69},
-                                                                    {69, 68},  {53, 64},  {97, 56}}};
+  static constexpr std::array<std::array<double, 2>, 19> kLeds = {{{264, 57},
+                                                                   {277, 57},
+                                                                   {227, 68},
+                                                                   {245, 72},
+                                                                   {270, 73},
+                                                                   {297, 72},
+                                                                   {314, 68},
+                                                                   {174, 74},
+                                                                   {170, 80},
+                                                                   {152, 86},
+                                                                   {28, 86},
+                                                                   {10, 80},
+                                                                   {6, 74},
+                                                                   {125, 65},
+                                                                   {109, 68},
+                                                                   {89, 69},
+                                                                   {69, 68},
+                                                                   {53, 64},
+                                                                   {97, 56}}};
   if (state < 1 || state > 19) throw Error("pointfeatures: illumination state must be 1..19");
   if (state == 1) return std::nullopt;
   const auto& led = kLeds[static_cast<std::size_t>(state - 1)];

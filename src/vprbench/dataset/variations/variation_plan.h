@@ -57,9 +57,9 @@ struct VariationPlanOptions {
   // replace an axis's default. Each axis starts with its zero variation, prepended when its range does not.
   std::vector<std::string> axes;
   std::map<std::string, AxisRange> ranges;
-  double light_azimuth_deg = 180;  // layout-json's light axis: from the left, its elevation falling
-  bool full_grid = false;          // pointfeatures: all 119 x 19 images, not only those the axes use
-  double lane_step_m = 1.2;        // qut-multilane: lateral step between lanes (the paper: about 1.2 m)
+  double light_azimuth_deg = 180;   // layout-json's light axis: from the left, its elevation falling
+  bool full_grid = false;           // pointfeatures: all 119 x 19 images, not only those the axes use
+  double lane_step_m = 1.2;         // qut-multilane: lateral step between lanes (the paper: about 1.2 m)
   double qut_forward_step_m = 3.5;  // qut-multilane: forward step (the paper: about 3.5 m)
   double scene_depth_m = 20;        // the camera model's d (pointfeatures' arcs are orbits about the scene)
 };
@@ -78,6 +78,9 @@ struct VariationPlan {
   std::string keyframe;              // relative to the set's folder
   std::vector<VariationAxis> axes;   // what a reader of the set finds (same and different image per step)
   std::vector<PlannedImage> images;  // every file to write, once each, A's before B's
+  // Render with the background plane alone (pointfeatures: its table-top scenes sit at the orbits' centre,
+  // and a near plane would leave the frame on orbits of several metres).
+  bool single_plane = false;
 };
 
 // Throws vprbench::Error naming the bad option (an unknown axis, a range of no steps, too many steps).

@@ -22,8 +22,8 @@ const VariationAxis& axis_named(const VariationPlan& plan, const std::string& na
 TEST(VariationPlan, LayoutJsonHasEveryAxisStartingAtTheKeyframe) {
   const VariationPlan plan = plan_variations({});
   EXPECT_EQ(plan.keyframe, "A/base.png");
-  const std::vector<std::string> expected = {"yaw",   "pitch", "forward", "lateral", "exposure",
-                                             "gamma", "light", "colour-temperature", "noise"};
+  const std::vector<std::string> expected = {
+      "yaw", "pitch", "forward", "lateral", "exposure", "gamma", "light", "colour-temperature", "noise"};
   ASSERT_EQ(plan.axes.size(), expected.size());
   std::size_t steps = 0;
   for (std::size_t i = 0; i < expected.size(); ++i) {
@@ -138,7 +138,8 @@ TEST(VariationPlan, PointFeaturesPositionsLieOnThreeArcs) {
   EXPECT_NEAR(pointfeatures_pose(94, d).yaw_deg, 32.5, 1e-9);
   EXPECT_NEAR(pointfeatures_pose(95, d).yaw_deg, 10, 1e-9);
   EXPECT_NEAR(pointfeatures_pose(119, d).yaw_deg, 30, 1e-9);
-  for (const auto& [position, radius] : std::initializer_list<std::pair<int, double>>{{25, 1.0}, {70, 1.3}, {110, 1.6}}) {
+  for (const auto& [position, radius] :
+       std::initializer_list<std::pair<int, double>>{{25, 1.0}, {70, 1.3}, {110, 1.6}}) {
     const CameraPose pose = pointfeatures_pose(position, d);
     EXPECT_NEAR(std::hypot(pose.lateral_m, d - pose.forward_m), radius * d, 1e-9) << position;
   }
@@ -157,7 +158,7 @@ TEST(VariationPlan, QutMultilaneIsFiveLanesByThreeForwardSteps) {
   ASSERT_EQ(plan.images.size(), 30u);
   const PlannedImage& seven = plan.images[7];
   EXPECT_EQ(seven.file, "Place1/7.jpg");
-  EXPECT_EQ(seven.variation.pose.forward_m, 3.5);       // 7 / 5 = 1 forward step
+  EXPECT_EQ(seven.variation.pose.forward_m, 3.5);           // 7 / 5 = 1 forward step
   EXPECT_NEAR(seven.variation.pose.lateral_m, 2.4, 1e-12);  // 7 % 5 = 2 lanes
   EXPECT_EQ(plan.images[15 + 14].file, "Place2/14.jpg");
   EXPECT_TRUE(plan.images[0].variation.is_identity());
@@ -173,8 +174,8 @@ TEST(VariationPlan, MitMultiIllumHas25LightDirections) {
   EXPECT_EQ(plan.images[25].file, "room2/dir_0_mip2.jpg");
   EXPECT_FALSE(plan.images[0].variation.light);
   std::set<std::pair<double, double>> directions;
-  for (int k = 1; k < 25; ++k) directions.insert({plan.images[k].variation.light->azimuth_deg,
-                                                  plan.images[k].variation.light->elevation_deg});
+  for (int k = 1; k < 25; ++k)
+    directions.insert({plan.images[k].variation.light->azimuth_deg, plan.images[k].variation.light->elevation_deg});
   EXPECT_EQ(directions.size(), 24u);
 }
 
