@@ -1,4 +1,5 @@
 #include "vprbench/dataset/variations/camera_model.h"
+#include "vprbench/dataset/variations/angles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,8 +14,6 @@
 namespace vprbench {
 
 namespace {
-
-double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
 // The foreground region in whole pixels [x0, x1) x [y0, y1).
 cv::Rect foreground_pixels(const CameraModel& camera, cv::Size size) {

@@ -1,4 +1,5 @@
 #include "vprbench/dataset/variations/illumination.h"
+#include "vprbench/dataset/variations/angles.h"
 
 #include <algorithm>
 #include <array>
@@ -15,8 +16,6 @@
 namespace vprbench {
 
 namespace {
-
-double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
 void need_bgr8(const cv::Mat& bgr, const char* what) {
   if (bgr.type() != CV_8UC3) throw Error(std::string(what) + ": expected an 8-bit BGR image");
