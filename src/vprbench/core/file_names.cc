@@ -1,6 +1,7 @@
 #include "vprbench/core/file_names.h"
 
 #include <cctype>
+#include <map>
 
 namespace vprbench {
 
@@ -16,6 +17,16 @@ std::string UniqueFileNames::claim(const std::string& name) {
   for (int i = 2; used_.count(unique); ++i) unique = base + "_" + std::to_string(i);
   used_.insert(unique);
   return unique;
+}
+
+std::vector<std::string> unique_display_names(const std::vector<std::string>& names) {
+  std::vector<std::string> out;
+  std::map<std::string, int> seen;
+  for (const auto& name : names) {
+    const int n = ++seen[name];
+    out.push_back(n == 1 ? name : name + "-" + std::to_string(n));
+  }
+  return out;
 }
 
 }  // namespace vprbench

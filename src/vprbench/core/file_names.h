@@ -2,6 +2,7 @@
 // Names of datasets and techniques become file names and HTML anchors: one safe alphabet, one place.
 #include <set>
 #include <string>
+#include <vector>
 
 namespace vprbench {
 
@@ -17,5 +18,8 @@ class UniqueFileNames {
  private:
   std::set<std::string> used_;
 };
+
+// Display names unique within a run, in order: a repeated name gets "-2", "-3", ... ("HOG", "HOG-2").
+std::vector<std::string> unique_display_names(const std::vector<std::string>& names);
 
 }  // namespace vprbench

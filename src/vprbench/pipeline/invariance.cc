@@ -9,6 +9,7 @@
 
 #include "vprbench/analysis/invariance.h"
 #include "vprbench/core/error.h"
+#include "vprbench/core/file_names.h"
 #include "vprbench/core/protocol.h"
 #include "vprbench/core/version.h"
 #include "vprbench/dataset/variations/variation_layouts.h"
@@ -32,17 +33,6 @@ struct PreparedTechnique {
   std::string name;                       // unique in the run: "HOG", "HOG-2", ...
 };
 
-// Names unique within the run, as eval gives them ("HOG", "HOG-2").
-std::vector<std::string> unique_names(const std::vector<std::string>& names) {
-  std::vector<std::string> out;
-  std::map<std::string, int> seen;
-  for (const auto& name : names) {
-    const int n = ++seen[name];
-    out.push_back(n == 1 ? name : name + "-" + std::to_string(n));
-  }
-  return out;
-}
-
 std::vector<PreparedTechnique> build_techniques(const std::vector<std::string>& specs) {
   std::vector<PreparedTechnique> out;
   std::vector<std::string> names;
@@ -58,7 +48,7 @@ std::vector<PreparedTechnique> build_techniques(const std::vector<std::string>& 
     names.push_back(t.technique->name());
     out.push_back(std::move(t));
   }
-  const auto unique = unique_names(names);
+  const auto unique = unique_display_names(names);
   for (std::size_t i = 0; i < out.size(); ++i) out[i].name = unique[i];
   return out;
 }
@@ -80,7 +70,7 @@ std::vector<PreparedSet> load_sets(const std::vector<fs::path>& dirs, const std:
     names.push_back(p.facts.name.empty() ? p.set.name : p.facts.name);
     out.push_back(std::move(p));
   }
-  const auto unique = unique_names(names);
+  const auto unique = unique_display_names(names);
   for (std::size_t i = 0; i < out.size(); ++i) out[i].facts.name = unique[i];
   return out;
 }

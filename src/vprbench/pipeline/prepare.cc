@@ -11,21 +11,10 @@ namespace vprbench::pipeline {
 
 namespace {
 
-// Gives each entry a name unique within the run ("HOG", "HOG-2", ...).
-std::vector<std::string> unique_names(const std::vector<std::string>& names) {
-  std::vector<std::string> out;
-  std::map<std::string, int> seen;
-  for (const auto& name : names) {
-    const int n = ++seen[name];
-    out.push_back(n == 1 ? name : name + "-" + std::to_string(n));
-  }
-  return out;
-}
-
 // Gives each item its display name (unique in the run) and its file stem (unique after sanitising).
 template <class Item>
 void assign_names(std::vector<Item>& items, const std::vector<std::string>& raw_names) {
-  const auto names = unique_names(raw_names);
+  const auto names = unique_display_names(raw_names);
   UniqueFileNames stems;
   for (std::size_t i = 0; i < items.size(); ++i) {
     items[i].name = names[i];
