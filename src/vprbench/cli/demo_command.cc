@@ -9,7 +9,9 @@
 #include "vprbench/cli/commands.h"
 #include "vprbench/core/error.h"
 #include "vprbench/dataset/synthetic_dataset.h"
+#include "vprbench/dataset/variations/make_variations.h"
 #include "vprbench/pipeline/evaluate.h"
+#include "vprbench/pipeline/invariance.h"
 
 namespace vprbench::cli {
 
@@ -34,11 +36,26 @@ fs::path demo_folder(const std::string& out) {
   return dir;
 }
 
+// The demo's variation set: four of the generator's axes (two of the camera's pose, two of the light), five
+// steps each, so that it renders and scores in well under a second yet shows both kinds of curve.
+MakeVariationsOptions demo_variations(const fs::path& from, const fs::path& out, int threads, bool progress) {
+  MakeVariationsOptions options;
+  options.from = from;
+  options.out = out;
+  options.name = "synthetic-route-variations";
+  options.plan.axes = {"yaw", "lateral", "exposure", "light"};
+  options.plan.ranges = {{"yaw", {0, 20, 5}}, {"lateral", {0, 2, 0.5}}, {"exposure", {0, -4, -1}}, {"light", {0, 80, 20}}};
+  options.threads = threads;
+  options.show_progress = progress;
+  return options;
+}
+
 }  // namespace
 
 void add_demo_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions) {
   auto* sub = app.add_subcommand(
-      "demo", "Generate a small synthetic two-traversal dataset and evaluate hog and cohog on it (docs/demo.md)");
+      "demo", "Generate a small synthetic two-traversal dataset, evaluate hog and cohog on it and analyse their invariance "
+      "(docs/demo.md)");
   struct Args {
     std::string out, protocol = "standard";
     unsigned seed = 1;
@@ -70,9 +87,27 @@ void add_demo_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
 
     std::printf("results: %s\n", summary.results_json.c_str());
     std::printf("summary: %s\n", (options.out / "summary.csv").c_str());
+
+    // The invariance analysis, written beside the evaluation so that one report holds both.
+    const fs::path variations_dir = root / "variations";
+    const MakeVariationsSummary made =
+        make_variations(demo_variations(dataset_dir, variations_dir, args->threads, options.show_progress));
+    std::printf("variations: %s (%zu images: ref %zu and ref %zu under yaw, lateral, exposure and light)\n",
+                variations_dir.c_str(), made.images, made.place_a, made.place_b);
+    InvarianceCommandOptions invariance;
+    invariance.datasets = {variations_dir};
+    invariance.techniques = options.techniques;
+    invariance.protocol = args->protocol;
+    invariance.threads = args->threads;
+    invariance.out = options.out;
+    invariance.show_progress = options.show_progress;
+    invariance.command_line = invoked_command_line();
+    const InvarianceSummary invariance_summary = run_invariance(invariance);
+    std::printf("\ninvariance: %s\n", invariance_summary.invariance_json.c_str());
+
     const fs::path report = options.out / "report.html";
     if (fs::exists(report)) {
-      std::printf("report:  %s\n", report.c_str());
+      std::printf("report:  %s (evaluation and invariance)\n", report.c_str());
     } else {
       std::printf("report:  vprbench report %s\n", options.out.c_str());
     }
