@@ -44,7 +44,8 @@ MakeVariationsOptions demo_variations(const fs::path& from, const fs::path& out,
   options.out = out;
   options.name = "synthetic-route-variations";
   options.plan.axes = {"yaw", "lateral", "exposure", "light"};
-  options.plan.ranges = {{"yaw", {0, 20, 5}}, {"lateral", {0, 2, 0.5}}, {"exposure", {0, -4, -1}}, {"light", {0, 80, 20}}};
+  options.plan.ranges = {
+      {"yaw", {0, 20, 5}}, {"lateral", {0, 2, 0.5}}, {"exposure", {0, -4, -1}}, {"light", {0, 80, 20}}};
   options.threads = threads;
   options.show_progress = progress;
   return options;
@@ -54,7 +55,8 @@ MakeVariationsOptions demo_variations(const fs::path& from, const fs::path& out,
 
 void add_demo_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions) {
   auto* sub = app.add_subcommand(
-      "demo", "Generate a small synthetic two-traversal dataset, evaluate hog and cohog on it and analyse their invariance "
+      "demo",
+      "Generate a small synthetic two-traversal dataset, evaluate hog and cohog on it and analyse their invariance "
       "(docs/demo.md)");
   struct Args {
     std::string out, protocol = "standard";
