@@ -51,8 +51,8 @@ TEST(InvarianceCorridor, HogOnTheGeneratedSetFollowsTheConstruction) {
   for (std::size_t i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(yaw->points[i].value, range.start + i * range.step);
   for (std::size_t i = 1; i < 4; ++i) {
     std::printf("hog yaw %+g deg: same %.4f\n", yaw->points[i].value, yaw->points[i].same);
-    EXPECT_LT(yaw->points[i].same, yaw->points[i - 1].same) << "yaw step " << i << " (" << yaw->points[i].value
-                                                            << " deg)";
+    EXPECT_LT(yaw->points[i].same, yaw->points[i - 1].same)
+        << "yaw step " << i << " (" << yaw->points[i].value << " deg)";
   }
 }
 

@@ -1,7 +1,7 @@
 #pragma once
-// The pinhole camera of the variation generator (docs/invariance-generator.md): a keyframe photograph is
-// treated as the view of a scene made of two planes facing the camera, and a new pose is rendered by mapping
-// each plane through its homography. Rotations are exact for any scene; translations are exact for the
+// The pinhole camera of the variation generator (docs/invariance.md, "Making a variation-quantified set"): a keyframe
+// photograph is treated as the view of a scene made of two planes facing the camera, and a new pose is rendered by
+// mapping each plane through its homography. Rotations are exact for any scene; translations are exact for the
 // background plane and use the stated depths for the parallax of the foreground plane.
 //
 // Image coordinates: x right, y down, pixel centres at integers, principal point c = ((w-1)/2, (h-1)/2),

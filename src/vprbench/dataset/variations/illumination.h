@@ -1,8 +1,7 @@
 #pragma once
-// Illumination changes of the variation generator (docs/invariance-generator.md), each on an 8-bit BGR
-// image and each with one stated parameter. Exposure, directional light and colour temperature act in
-// linear light (the sRGB transfer function undone and redone); gamma acts on the encoded values; noise on
-// the 8-bit values.
+// Illumination changes of the variation generator (docs/invariance.md, "Making a variation-quantified set"), each on an
+// 8-bit BGR image and each with one stated parameter. Exposure, directional light and colour temperature act in linear
+// light (the sRGB transfer function undone and redone); gamma acts on the encoded values; noise on the 8-bit values.
 #include <cstdint>
 #include <string_view>
 

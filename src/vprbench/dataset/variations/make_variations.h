@@ -1,7 +1,7 @@
 #pragma once
 // `vprbench make-dataset variations`: a deterministic variation-quantified set made from two photographs of
-// a real dataset (docs/invariance-generator.md). Place A (the keyframe's place) and place B (a different
-// place) are two reference images of the source; every image of the set is one of them under an exactly
+// a real dataset (docs/invariance.md, "Making a variation-quantified set"). Place A (the keyframe's place) and place B
+// (a different place) are two reference images of the source; every image of the set is one of them under an exactly
 // stated camera pose and illumination, listed in variations.csv.
 #include <cstddef>
 #include <cstdint>

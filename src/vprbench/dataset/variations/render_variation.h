@@ -1,5 +1,5 @@
 #pragma once
-// Renders one planned image from its place's photograph (docs/invariance-generator.md).
+// Renders one planned image from its place's photograph (docs/invariance.md, "Making a variation-quantified set").
 #include <cstdint>
 
 #include <opencv2/core.hpp>

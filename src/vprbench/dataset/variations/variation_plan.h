@@ -1,7 +1,7 @@
 #pragma once
 // The plan of a generated variation-quantified set: which images exist, what each one's exact variation
-// from its place's photograph is, and the axes a reader of the set finds (docs/invariance-generator.md).
-// Pure data: dataset/variations/make_variations.h renders and writes it.
+// from its place's photograph is, and the axes a reader of the set finds (docs/invariance.md, "Making a
+// variation-quantified set"). Pure data: dataset/variations/make_variations.h renders and writes it.
 #include <map>
 #include <optional>
 #include <string>

@@ -1,5 +1,5 @@
 // The plan of a generated set: axes, steps, file names and exact parameters, against the stated defaults
-// and namings (docs/invariance-generator.md).
+// and namings (docs/invariance.md, "Making a variation-quantified set").
 #include "vprbench/dataset/variations/variation_plan.h"
 
 #include <cmath>
