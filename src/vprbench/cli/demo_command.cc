@@ -85,6 +85,8 @@ void add_demo_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
     options.threads = args->threads;
     options.out = root / "results";
     options.show_progress = isatty(fileno(stderr));
+    // One report for both analyses, written once by the invariance step (it keeps the evaluation's sections).
+    options.write_report = false;
     const EvaluateSummary summary = evaluate(options);
 
     std::printf("results: %s\n", summary.results_json.c_str());
