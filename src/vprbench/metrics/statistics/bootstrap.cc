@@ -17,7 +17,8 @@ void check_bootstrap_options(std::size_t n_queries, const BootstrapOptions& opti
   if (options.replicates == 0) throw Error("bootstrap: replicates must be >= 1");
   if (options.block_length == 0) throw Error("bootstrap: block length must be >= 1");
   if (!(options.confidence > 0.0 && options.confidence < 1.0)) {
-    throw Error(std::string("bootstrap: confidence must be in (0, 1), got ").append(std::to_string(options.confidence)));
+    throw Error(
+        std::string("bootstrap: confidence must be in (0, 1), got ").append(std::to_string(options.confidence)));
   }
 }
 

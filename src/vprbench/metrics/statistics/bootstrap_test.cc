@@ -116,7 +116,8 @@ TEST(Bootstrap, BlockLengthOneIsTheIidPath) {
   EXPECT_EQ(a.upper, b.upper);
   // A longer block on positively correlated data widens the interval: a slow trend, as along a traversal.
   std::vector<double> trend(200);
-  for (std::size_t i = 0; i < trend.size(); ++i) trend[i] = std::sin(static_cast<double>(i) / 15.0) + data[i % 60] * 0.1;
+  for (std::size_t i = 0; i < trend.size(); ++i)
+    trend[i] = std::sin(static_cast<double>(i) / 15.0) + data[i % 60] * 0.1;
   BootstrapOptions long_blocks = iid;
   long_blocks.block_length = 20;
   const BootstrapInterval narrow = bootstrap_interval(trend.size(), mean_of(trend), iid);
@@ -178,8 +179,8 @@ TEST(Bootstrap, NonFiniteReplicatesAreDropped) {
   EXPECT_GT(interval.replicates, 250u);
   EXPECT_LT(interval.replicates, 400u);
   EXPECT_EQ(interval.lower, 1.0);
-  const BootstrapInterval none =
-      bootstrap_interval(5, [](const std::vector<std::size_t>&) { return std::nan(""); }, options);
+  const BootstrapInterval none = bootstrap_interval(
+      5, [](const std::vector<std::size_t>&) { return std::nan(""); }, options);
   EXPECT_EQ(none.replicates, 0u);
   EXPECT_TRUE(std::isnan(none.lower));
   EXPECT_TRUE(std::isnan(none.upper));

@@ -21,9 +21,11 @@ double kendall_tau_b(std::span<const double> x, std::span<const double> y) {
     message.append(std::to_string(x.size())).append(" vs ").append(std::to_string(y.size())).append(")");
     throw Error(message);
   }
-  if (x.size() < 2) throw Error(std::string("kendall tau: needs at least 2 items, got ").append(std::to_string(x.size())));
+  if (x.size() < 2)
+    throw Error(std::string("kendall tau: needs at least 2 items, got ").append(std::to_string(x.size())));
   for (std::size_t i = 0; i < x.size(); ++i) {
-    if (std::isnan(x[i]) || std::isnan(y[i])) throw Error(std::string("kendall tau: NaN score at item ").append(std::to_string(i)));
+    if (std::isnan(x[i]) || std::isnan(y[i]))
+      throw Error(std::string("kendall tau: NaN score at item ").append(std::to_string(i)));
   }
   // Pair counts fit int64 for any n this is meant for; doubles only for the final ratio.
   std::int64_t concordant = 0, discordant = 0, tied_x = 0, tied_y = 0;

@@ -18,8 +18,8 @@ double binomial_cdf_half(std::int64_t k, std::int64_t n) {
   const bool upper = 2 * k > n;
   const std::int64_t top = upper ? n - k - 1 : k;
   const double top_d = static_cast<double>(top);
-  const double log_top = std::lgamma(nd + 1.0) - std::lgamma(top_d + 1.0) - std::lgamma(nd - top_d + 1.0) -
-                         nd * std::log(2.0);
+  const double log_top =
+      std::lgamma(nd + 1.0) - std::lgamma(top_d + 1.0) - std::lgamma(nd - top_d + 1.0) - nd * std::log(2.0);
   double relative_sum = 0.0, term = 1.0;
   for (std::int64_t i = top; i >= 0; --i) {
     relative_sum += term;
