@@ -27,7 +27,7 @@ std::vector<double> bootstrap_test_data(std::size_t n, std::uint64_t seed) {
   return data;
 }
 
-ResampledStatistic mean_of(const std::vector<double>& data) {
+ResampledStatistic bootstrap_mean_of(const std::vector<double>& data) {
   return [&data](const std::vector<std::size_t>& indices) {
     double sum = 0.0;
     for (std::size_t i : indices) sum += data[i];
@@ -40,14 +40,14 @@ TEST(Bootstrap, SameSeedSameIntervalOtherSeedOther) {
   BootstrapOptions options;
   options.replicates = 200;
   options.seed = 42;
-  const BootstrapInterval first = bootstrap_interval(data.size(), mean_of(data), options);
-  const BootstrapInterval again = bootstrap_interval(data.size(), mean_of(data), options);
+  const BootstrapInterval first = bootstrap_interval(data.size(), bootstrap_mean_of(data), options);
+  const BootstrapInterval again = bootstrap_interval(data.size(), bootstrap_mean_of(data), options);
   EXPECT_EQ(first.estimate, again.estimate);
   EXPECT_EQ(first.lower, again.lower);
   EXPECT_EQ(first.upper, again.upper);
   EXPECT_EQ(first.replicates, 200u);
   options.seed = 43;
-  const BootstrapInterval other = bootstrap_interval(data.size(), mean_of(data), options);
+  const BootstrapInterval other = bootstrap_interval(data.size(), bootstrap_mean_of(data), options);
   EXPECT_EQ(other.estimate, first.estimate);  // the original sample does not depend on the seed
   EXPECT_NE(other.lower, first.lower);
   EXPECT_NE(other.upper, first.upper);
@@ -98,7 +98,7 @@ TEST(Bootstrap, BlockOfAllQueriesReturnsTheSample) {
   BootstrapOptions options;
   options.replicates = 50;
   options.block_length = 30;
-  const BootstrapInterval interval = bootstrap_interval(data.size(), mean_of(data), options);
+  const BootstrapInterval interval = bootstrap_interval(data.size(), bootstrap_mean_of(data), options);
   EXPECT_EQ(interval.lower, interval.estimate);
   EXPECT_EQ(interval.upper, interval.estimate);
 }
@@ -110,8 +110,8 @@ TEST(Bootstrap, BlockLengthOneIsTheIidPath) {
   iid.seed = 8;
   BootstrapOptions blocks = iid;
   blocks.block_length = 1;
-  const BootstrapInterval a = bootstrap_interval(data.size(), mean_of(data), iid);
-  const BootstrapInterval b = bootstrap_interval(data.size(), mean_of(data), blocks);
+  const BootstrapInterval a = bootstrap_interval(data.size(), bootstrap_mean_of(data), iid);
+  const BootstrapInterval b = bootstrap_interval(data.size(), bootstrap_mean_of(data), blocks);
   EXPECT_EQ(a.lower, b.lower);
   EXPECT_EQ(a.upper, b.upper);
   // A longer block on positively correlated data widens the interval: a slow trend, as along a traversal.
@@ -120,8 +120,8 @@ TEST(Bootstrap, BlockLengthOneIsTheIidPath) {
     trend[i] = std::sin(static_cast<double>(i) / 15.0) + data[i % 60] * 0.1;
   BootstrapOptions long_blocks = iid;
   long_blocks.block_length = 20;
-  const BootstrapInterval narrow = bootstrap_interval(trend.size(), mean_of(trend), iid);
-  const BootstrapInterval wide = bootstrap_interval(trend.size(), mean_of(trend), long_blocks);
+  const BootstrapInterval narrow = bootstrap_interval(trend.size(), bootstrap_mean_of(trend), iid);
+  const BootstrapInterval wide = bootstrap_interval(trend.size(), bootstrap_mean_of(trend), long_blocks);
   EXPECT_GT(wide.upper - wide.lower, 1.5 * (narrow.upper - narrow.lower));
 }
 
@@ -157,7 +157,7 @@ TEST(Bootstrap, IntervalOfAMeanMatchesNormalTheory) {
   BootstrapOptions options;
   options.replicates = 4000;
   options.seed = 1;
-  const BootstrapInterval interval = bootstrap_interval(n, mean_of(data), options);
+  const BootstrapInterval interval = bootstrap_interval(n, bootstrap_mean_of(data), options);
   EXPECT_DOUBLE_EQ(interval.estimate, mean);
   // A 2.5% percentile of 4000 replicates has Monte Carlo sd ~ sqrt(.025 * .975 / 4000) / phi(1.96) = 0.042 se;
   // 0.15 se is ~3.5 of those.
@@ -188,7 +188,7 @@ TEST(Bootstrap, NonFiniteReplicatesAreDropped) {
 
 TEST(Bootstrap, PairedDifferenceOnConstructedExtremes) {
   const std::vector<double> data = bootstrap_test_data(80, 4);
-  const ResampledStatistic a = mean_of(data);
+  const ResampledStatistic a = bootstrap_mean_of(data);
   BootstrapOptions options;
   options.replicates = 500;
   options.seed = 17;
