@@ -310,10 +310,10 @@ TEST_F(EvalBadInput, ProgressLinesInALogForEncodingAndMatching) {
   const auto result = run_cli(eval(dataset, "hog"), dir.path());
   ::unsetenv("VPRBENCH_PROGRESS_INTERVAL_S");
   EXPECT_EQ(result.status, 0) << result.err;
-  // Two workers can finish images together and share one line, so only the last step is certain.
-  EXPECT_NE(result.err.find("hog: encoding 6/6 images (100%"), std::string::npos) << result.err;
+  // Some step line, whichever: a worker that finds another printing skips its own line (core/progress.cc).
+  EXPECT_NE(result.err.find("/6 images ("), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("hog: encoding done: 6 images in "), std::string::npos) << result.err;
-  EXPECT_NE(result.err.find("hog: matching 3 x 3 3/3 queries (100%"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("/3 queries ("), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("hog: matching 3 x 3 done: 3 queries in "), std::string::npos) << result.err;
   EXPECT_EQ(result.err.find('\r'), std::string::npos) << result.err;
 }
