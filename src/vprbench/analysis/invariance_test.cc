@@ -75,16 +75,7 @@ results::InvarianceRun analyse(const VariationSet& set, const ImageTechnique& te
   return analyse_invariance(set, technique, technique.name(), technique.spec(), options);
 }
 
-// The message of the vprbench::Error that fn throws ("" when it throws none).
-template <class Fn>
-std::string error_of(Fn fn) {
-  try {
-    fn();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::error_of;
 
 TEST(InvarianceAnalysis, ZeroVariationScoresTheKeyframesOwnScoreWithHog) {
   TempDir dir;

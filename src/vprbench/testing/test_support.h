@@ -6,6 +6,8 @@
 #include <random>
 #include <string>
 
+#include "vprbench/core/error.h"
+
 namespace vprbench::testing {
 
 // The read-only `shared/` folder beside the checkout (real datasets, reference outputs, models), or the
@@ -56,6 +58,17 @@ inline std::string vprbench_binary() {
 #else
   return "build/vprbench";
 #endif
+}
+
+// The message of the vprbench::Error that fn throws ("" when it throws none).
+template <class Fn>
+std::string error_of(Fn fn) {
+  try {
+    fn();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
 }
 
 }  // namespace vprbench::testing
