@@ -6,6 +6,7 @@
 #include "vprbench/core/file_names.h"
 #include "vprbench/core/number_text.h"
 #include "vprbench/io/atomic_file.h"
+#include "vprbench/report/analysis_sections.h"
 #include "vprbench/report/exemplar_matches.h"
 #include "vprbench/report/html_text.h"
 #include "vprbench/report/incomplete_banner.h"
@@ -268,7 +269,8 @@ EvaluationParts evaluation_parts(const results::ResultsDocument& data, const std
 ReportOutput write_report(const ReportSources& sources, const std::filesystem::path& outdir,
                           const ReportOptions& options) {
   options.check();
-  if (!sources.results && !sources.invariance)
+  const auto analysis_sources = report::present_analysis_sections(outdir);
+  if (!sources.results && !sources.invariance && analysis_sources.empty())
     throw Error(outdir.string() + ": nothing to report (neither results.json nor invariance.json)");
   ReportOutput out;
   out.html = outdir / "report.html";
@@ -279,26 +281,45 @@ ReportOutput write_report(const ReportSources& sources, const std::filesystem::p
     inv = report::build_invariance_section(*sources.invariance, outdir);
     out.figures.insert(out.figures.end(), inv->figures.begin(), inv->figures.end());
   }
+  std::vector<std::pair<const report::AnalysisSectionSource*, report::PageSection>> analyses;
+  for (const auto* source : analysis_sources) {
+    analyses.emplace_back(source, source->build(outdir));
+    const auto& figures = analyses.back().second.figures;
+    out.figures.insert(out.figures.end(), figures.begin(), figures.end());
+  }
 
-  std::string body = eval ? "<h1>VPR evaluation report</h1>\n" : "<h1>VPR invariance report</h1>\n";
+  std::string body = eval  ? "<h1>VPR evaluation report</h1>\n"
+                     : inv ? "<h1>VPR invariance report</h1>\n"
+                           : "<h1>VPR analysis report</h1>\n";
   if (eval) body += "<p class=\"meta\">" + eval->meta + "</p>\n";
   if (inv) body += "<p class=\"meta\">" + inv->meta_html + "</p>\n";
+  for (const auto& [source, part] : analyses)
+    if (!part.meta_html.empty()) body += "<p class=\"meta\">" + part.meta_html + "</p>\n";
   if (eval) body += eval->banner;
   if (inv) body += inv->banner_html;
+  for (const auto& [source, part] : analyses) body += part.banner_html;
   body += "<nav>";
   if (eval) body += eval->nav;
   if (inv) body += inv->nav_html;
+  for (const auto& [source, part] : analyses) body += part.nav_html;
   body += "<a href=\"#provenance\">How these results were made</a></nav>\n";
   if (eval) body += eval->body;
   if (inv) body += inv->body_html;
+  for (const auto& [source, part] : analyses) body += part.body_html;
   body += "<h2 id=\"provenance\">How these results were made</h2>\n";
-  // With both documents, each part says which file it describes.
-  if (eval && inv) body += "<h3 id=\"provenance-evaluation\">Evaluation (results.json)</h3>\n";
+  // With more than one document, each part says which file it describes.
+  const bool several = (eval ? 1 : 0) + (inv ? 1 : 0) + analyses.size() > 1;
+  if (several && eval) body += "<h3 id=\"provenance-evaluation\">Evaluation (results.json)</h3>\n";
   if (eval) body += eval->provenance;
-  if (eval && inv) body += "<h3 id=\"provenance-invariance\">Invariance analysis (invariance.json)</h3>\n";
+  if (several && inv) body += "<h3 id=\"provenance-invariance\">Invariance analysis (invariance.json)</h3>\n";
   if (inv) body += inv->provenance_html;
+  for (const auto& [source, part] : analyses) {
+    if (part.provenance_html.empty()) continue;
+    if (several) body += "<h3>" + html_escape(source->title) + " (" + html_escape(source->file) + ")</h3>\n";
+    body += part.provenance_html;
+  }
 
-  const std::string protocol = eval ? sources.results->protocol : sources.invariance->protocol;
+  const std::string protocol = eval ? sources.results->protocol : inv ? sources.invariance->protocol : "analysis";
   const std::string html =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>vprbench "
       "report: " +
@@ -314,8 +335,9 @@ ReportOutput write_report_files(const std::filesystem::path& outdir, const Repor
   ReportSources sources;
   if (std::filesystem::exists(results_json)) sources.results = results::read_results_json(results_json);
   if (std::filesystem::exists(invariance_json)) sources.invariance = results::read_invariance_json(invariance_json);
-  if (!sources.results && !sources.invariance)
-    throw Error(results_json.string() + ": not found, nor " + invariance_json.string() + ": nothing to report");
+  if (!sources.results && !sources.invariance && report::present_analysis_sections(outdir).empty())
+    throw Error(results_json.string() + ": not found, nor " + invariance_json.string() +
+                " nor any meta-analysis (gt_sweep.json, sweep.json, timing.json): nothing to report");
   return write_report(sources, outdir, options);
 }
 

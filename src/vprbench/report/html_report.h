@@ -3,8 +3,9 @@
 // PNG, no network, no JavaScript). From OUTDIR/results.json (an evaluation): the leaderboards, the figures and
 // how the results were made (plus the per-query CSVs and dataset images it names, for exemplar matches, when
 // they exist); from OUTDIR/invariance.json (an invariance analysis): the Invariance section and its provenance.
-// Either or both; a folder with only one gets a report with only its sections. The figures are also written
-// as OUTDIR/figures/<dataset>_<figure>.png and .svg, and OUTDIR/figures/invariance_<set>_<axis>.png and .svg.
+// From the meta-analyses' documents beside them (gt_sweep.json, sweep.json, timing.json: report/analysis_sections.h),
+// their sections. Any of them; a folder with only one gets a report with only its sections. The figures are also
+// written as OUTDIR/figures/<dataset>_<figure>.png and .svg, and OUTDIR/figures/invariance_<set>_<axis>.png and .svg.
 #include <filesystem>
 #include <optional>
 #include <string>

@@ -1,0 +1,18 @@
+#include "vprbench/report/analysis_sections.h"
+
+namespace vprbench::report {
+
+const std::vector<AnalysisSectionSource>& analysis_section_sources() {
+  // One line per meta-analysis: {file, title, builder}. The builders live in their own files.
+  static const std::vector<AnalysisSectionSource> sources = {};
+  return sources;
+}
+
+std::vector<const AnalysisSectionSource*> present_analysis_sections(const std::filesystem::path& outdir) {
+  std::vector<const AnalysisSectionSource*> present;
+  for (const auto& source : analysis_section_sources())
+    if (std::filesystem::exists(outdir / source.file)) present.push_back(&source);
+  return present;
+}
+
+}  // namespace vprbench::report
