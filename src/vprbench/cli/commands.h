@@ -16,6 +16,7 @@ std::string& invoked_command_line();
 void add_techniques_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_formats_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_report_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
+void add_compare_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_invariance_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_train_vocabulary_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);

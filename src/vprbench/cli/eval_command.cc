@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "vprbench/cli/commands.h"
+#include "vprbench/cli/statistics_flags.h"
 #include "vprbench/core/error.h"
 #include "vprbench/pipeline/evaluate.h"
 
@@ -65,8 +66,11 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
   sub->add_option("--max-image-pixels", args->max_image_pixels,
                   "refuse images of more pixels than this (width x height, read before decoding)")
       ->capture_default_str();
-  actions.emplace_back(sub, [args] {
+  auto statistics = std::make_shared<StatisticsFlags>();
+  add_statistics_flags(sub, statistics);
+  actions.emplace_back(sub, [args, statistics] {
     EvaluateOptions options;
+    options.statistics = statistics->options();
     for (const auto& d : args->datasets) options.datasets.emplace_back(d);
     options.techniques = args->techniques;
     options.metrics.protocol = parse_protocol(args->protocol);

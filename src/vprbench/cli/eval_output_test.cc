@@ -271,7 +271,7 @@ TEST_F(EvalOutput, ConsoleSummaryAndTopK) {
   std::string header, first;
   std::getline(csv, header);
   std::getline(csv, first);
-  EXPECT_EQ(header, "query,top1_ref,score,correct,ground_truth,top_refs,top_scores");
+  EXPECT_EQ(header, "query,top1_ref,score,correct,ground_truth,top_refs,top_scores,ground_truth_ranks");
   EXPECT_EQ(first, "0,1,0.90000000000000002,0,0,1 0 2,0.90000000000000002 0.10000000000000001 0.10000000000000001");
 }
 

@@ -24,24 +24,6 @@ bool in_ground_truth(const std::vector<int>& refs, int ref) {
   return ref >= 0 && std::find(refs.begin(), refs.end(), ref) != refs.end();
 }
 
-// Per query: confidence, correctness, whether it has a match. A query whose scores are all non-finite (or
-// whose producer gave a non-finite top-1 score) has no answer: it is wrong, with confidence -inf, i.e. it is accepted
-// only at the lowest threshold of all.
-std::vector<QueryOutcome> outcomes(const std::vector<QueryRanking>& rankings, const GroundTruth& gt,
-                                   std::size_t& no_answer) {
-  std::vector<QueryOutcome> out(rankings.size());
-  no_answer = 0;
-  for (std::size_t q = 0; q < rankings.size(); ++q) {
-    const auto& r = rankings[q];
-    const bool answered = r.top1_ref >= 0 && std::isfinite(r.top1_score);
-    no_answer += answered ? 0 : 1;
-    out[q].confidence = answered ? r.top1_score : -std::numeric_limits<double>::infinity();
-    out[q].correct = answered && in_ground_truth(gt.refs[q], r.top1_ref);
-    out[q].has_match = !gt.refs[q].empty();
-  }
-  return out;
-}
-
 MetricValue accuracy_of(const std::vector<QueryOutcome>& queries, Protocol protocol) {
   if (queries.empty()) return MetricValue::undefined("no queries");
   const auto correct = std::count_if(queries.begin(), queries.end(), [](const auto& q) { return q.correct; });
@@ -55,6 +37,25 @@ MetricValue accuracy_of(const std::vector<QueryOutcome>& queries, Protocol proto
 
 }  // namespace
 
+namespace metrics_detail {
+
+std::vector<QueryOutcome> query_outcomes(const std::vector<QueryRanking>& rankings, const GroundTruth& gt,
+                                         std::size_t& no_answer) {
+  std::vector<QueryOutcome> out(rankings.size());
+  no_answer = 0;
+  for (std::size_t q = 0; q < rankings.size(); ++q) {
+    const auto& r = rankings[q];
+    const bool answered = r.top1_ref >= 0 && std::isfinite(r.top1_score);
+    no_answer += answered ? 0 : 1;
+    out[q].confidence = answered ? r.top1_score : -std::numeric_limits<double>::infinity();
+    out[q].correct = answered && in_ground_truth(gt.refs[q], r.top1_ref);
+    out[q].has_match = !gt.refs[q].empty();
+  }
+  return out;
+}
+
+}  // namespace metrics_detail
+
 Metrics compute_metrics(const std::vector<QueryRanking>& rankings, const GroundTruth& gt, std::size_t num_refs,
                         const TechniqueTiming& timing, const MetricsOptions& options) {
   if (rankings.size() != gt.num_queries())
@@ -64,7 +65,7 @@ Metrics compute_metrics(const std::vector<QueryRanking>& rankings, const GroundT
   Metrics m;
   m.num_queries = rankings.size();
   std::size_t no_answer = 0;
-  const auto queries = outcomes(rankings, gt, no_answer);
+  const auto queries = query_outcomes(rankings, gt, no_answer);
   for (const auto& q : queries) {
     m.correct.push_back(q.correct);
     m.num_true_negatives += q.has_match ? 0 : 1;

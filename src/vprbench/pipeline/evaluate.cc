@@ -1,5 +1,7 @@
 #include "vprbench/pipeline/evaluate.h"
 
+#include "vprbench/analysis/run_statistics.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -229,6 +231,15 @@ EvaluateSummary evaluate(const EvaluateOptions& options) {
   std::lock_guard lock(state.mutex);
   ResultsDocument doc = state.snapshot();
   fill_pcu(doc);
+  if (options.statistics.enabled()) {
+    analysis::StatisticsOptions statistics = options.statistics;
+    statistics.threads = options.threads;
+    if (options.show_progress)
+      std::fprintf(stderr, "statistics: bootstrapping %zu runs (%zu replicates each) and comparing them in pairs\n",
+                   doc.runs.size(), statistics.replicates);
+    for (const auto& note : analysis::compute_statistics(doc, options.out, statistics))
+      std::fprintf(stderr, "vprbench: warning: %s\n", note.c_str());
+  }
   doc.complete = true;
   results::write_results_json(results_file, doc);
   write_summaries(options, doc);

@@ -12,6 +12,7 @@ void EvaluateOptions::check() const {
     if (n < 1) throw Error("eval: --recall-at values must be positive integers, got " + std::to_string(n));
   if (threads < 0)
     throw Error("eval: --threads must be 0 (all cores) or a positive number, got " + std::to_string(threads));
+  statistics.check();
   if (images.max_pixels == 0) throw Error("eval: --max-image-pixels must be a positive number of pixels, got 0");
 }
 

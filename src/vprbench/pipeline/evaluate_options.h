@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "vprbench/analysis/run_statistics.h"
 #include "vprbench/io/image_io.h"
 #include "vprbench/metrics/metrics.h"
 
@@ -29,6 +30,9 @@ struct EvaluateOptions {
   // Pixel cap and damaged images (--max-image-pixels, --allow-damaged-images), handed to the techniques.
   ImageReadOptions images;
   std::string command_line;  // recorded in results.json as "command"
+  // Bootstrap intervals and paired tests after the last run (--bootstrap, --seed, --block-length, --confidence);
+  // replicates 0 turns them off. Its `threads` follows `threads`.
+  analysis::StatisticsOptions statistics;
 
   // Throws vprbench::Error naming the first bad option.
   void check() const;

@@ -1,5 +1,6 @@
 #include "vprbench/report/html_report.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "vprbench/core/error.h"
@@ -7,6 +8,7 @@
 #include "vprbench/core/number_text.h"
 #include "vprbench/io/atomic_file.h"
 #include "vprbench/report/analysis_sections.h"
+#include "vprbench/report/comparison_matrix.h"
 #include "vprbench/report/exemplar_matches.h"
 #include "vprbench/report/html_text.h"
 #include "vprbench/report/incomplete_banner.h"
@@ -57,6 +59,14 @@ table.leaderboard thead th .name wbr { display: none; }
 table.leaderboard th:first-child { position: sticky; left: 0; z-index: 1; }
 table.leaderboard thead th:first-child { background: #f0f0f0; }
 td.best { background: #e3f2e3; }
+/* A best value not significantly better than the runner-up: shaded, not bold. */
+td.best-ns { background: #f1f8f1; }
+span.ci { color: #666; font-size: 11.5px; }
+table.matrix td { text-align: center; font-variant-numeric: tabular-nums; white-space: nowrap; font-size: 13px; }
+table.matrix td.diag { background: #f4f4f4; }
+table.matrix td.sig-better { background: #dff0df; }
+table.matrix td.sig-worse { background: #f8e1e1; }
+table.matrix span.p { color: #444; font-size: 11.5px; }
 td.missing { color: #999; text-align: center; cursor: help; }
 table.info td { vertical-align: top; }
 td.mono, span.mono { font-family: "DejaVu Sans Mono", monospace; font-size: 12px; word-break: break-all; }
@@ -198,10 +208,22 @@ EvaluationParts evaluation_parts(const results::ResultsDocument& data, const std
       "<h2 id=\"leaderboards\">Leaderboards</h2>\n<p>One table per dataset, techniques as rows, metrics as "
       "columns; the best value of each column is <b>bold</b> on green (↑ highest is best, ↓ lowest is best; "
       "ties all bold). “—” marks a value that is undefined or was not measured; hover over it for the reason, "
-      "over a column's head for what it measures.</p>\n";
+      "over a column's head for what it measures.";
+  if (data.statistics)
+    body += " Under each value, its " + std::to_string(std::lround(data.statistics->confidence * 100)) +
+            "% bootstrap interval over queries; a single best value is bold only where it is "
+            "significantly better than the runner-up (paired bootstrap p &lt; 0.05), and only shaded otherwise "
+            "(see <a href=\"#paired-tests\">Paired tests</a>).";
+  body += "</p>\n";
   for (std::size_t i = 0; i < datasets.size(); ++i)
     body += report::leaderboard_html(report::build_leaderboard(data, datasets[i]), "lb-" + slugs[i]);
   body += report::leaderboard_legend_html();
+  if (data.statistics) {
+    parts.nav += "<a href=\"#paired-tests\">Paired tests</a>";
+    body += "<h2 id=\"paired-tests\">Paired tests</h2>\n" + report::comparison_explanation_html(*data.statistics);
+    for (std::size_t i = 0; i < datasets.size(); ++i)
+      body += report::comparison_matrices_html(data, datasets[i], "pairs-" + slugs[i]);
+  }
 
   body += "<h2 id=\"figures\">Figures</h2>\n";
   for (std::size_t di = 0; di < datasets.size(); ++di) {

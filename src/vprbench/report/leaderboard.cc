@@ -1,6 +1,8 @@
 #include "vprbench/report/leaderboard.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 #include "vprbench/core/error.h"
 #include "vprbench/report/html_text.h"
@@ -24,6 +26,48 @@ void mark_best(std::vector<std::vector<LeaderboardCell>>& cells, std::size_t m, 
   if (!best) return;
   const double target = *best->value;
   for (auto& row : cells) row[m].best = row[m].value.value && *row[m].value.value == target;
+}
+
+// A single best value of column `m` against the runner-up, by the dataset's paired tests: significant when
+// p < 0.05 against every technique holding the runner-up value. Ties and untested columns are left alone.
+void test_best_against_runner_up(Leaderboard& board, std::size_t m, const results::DatasetStatistics& statistics) {
+  std::size_t best_row = board.cells.size(), bests = 0;
+  for (std::size_t t = 0; t < board.cells.size(); ++t)
+    if (board.cells[t][m].best) best_row = t, ++bests;
+  if (bests != 1) return;
+  const results::Direction direction = board.metrics[m].direction;
+  std::optional<double> runner_value;
+  for (std::size_t t = 0; t < board.cells.size(); ++t) {
+    const auto& v = board.cells[t][m].value.value;
+    if (t != best_row && v && (!runner_value || better(direction, *v, *runner_value))) runner_value = *v;
+  }
+  if (!runner_value) return;
+  LeaderboardCell& best = board.cells[best_row][m];
+  for (std::size_t t = 0; t < board.cells.size(); ++t) {
+    const auto& v = board.cells[t][m].value.value;
+    if (t == best_row || !v || *v != *runner_value) continue;
+    const auto test = statistics.find(board.techniques[best_row], board.techniques[t], board.metrics[m].key);
+    if (!test) {  // a runner-up without a test: nothing can be said
+      best.runner_up.clear();
+      return;
+    }
+    if (best.runner_up.empty() || test->p_value > best.p_vs_runner_up) {
+      best.runner_up = board.techniques[t];
+      best.p_vs_runner_up = test->p_value;
+    }
+  }
+  best.significant = !(best.p_vs_runner_up >= 0.05) && !std::isnan(best.p_vs_runner_up);
+}
+
+std::string interval_text(const results::MetricInterval& interval, results::Unit unit) {
+  if (!std::isfinite(interval.lower) || !std::isfinite(interval.upper)) return {};
+  return value_text(interval.lower, unit) + "–" + value_text(interval.upper, unit);
+}
+
+std::string p_text(double p) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, p < 0.001 ? "< 0.001" : "%.3f", p);
+  return buf;
 }
 
 // The short name of a column head, escaped, in a span that the style sheet keeps on one line in a wide
@@ -65,8 +109,22 @@ std::string value_cell(const LeaderboardCell& cell, const std::string& attrs, re
   if (!cell.value.value)
     return "<td class=\"missing\"" + attrs + " title=\"" + html_escape(cell.value.undefined_reason) + "\">—</td>";
   const std::string text = html_escape(value_text(*cell.value.value, unit));
-  if (cell.best) return "<td class=\"best\"" + attrs + "><b>" + text + "</b></td>";
-  return "<td" + attrs + ">" + text + "</td>";
+  std::string ci;
+  if (cell.interval)
+    if (const std::string range = interval_text(*cell.interval, unit); !range.empty())
+      ci = "<br><span class=\"ci\">" + html_escape(range) + "</span>";
+  if (cell.best && !cell.significant)
+    return "<td class=\"best-ns\"" + attrs + " title=\"best, but not significantly better than " +
+           html_escape(cell.runner_up) + " (paired bootstrap p = " + p_text(cell.p_vs_runner_up) + ")\">" + text + ci +
+           "</td>";
+  if (cell.best) {
+    const std::string title = cell.runner_up.empty()
+                                  ? ""
+                                  : " title=\"better than the runner-up " + html_escape(cell.runner_up) +
+                                        " (paired bootstrap p = " + p_text(cell.p_vs_runner_up) + ")\"";
+    return "<td class=\"best\"" + attrs + title + "><b>" + text + "</b>" + ci + "</td>";
+  }
+  return "<td" + attrs + ">" + text + ci + "</td>";
 }
 
 }  // namespace
@@ -82,11 +140,20 @@ Leaderboard build_leaderboard(const results::ResultsDocument& data, const std::s
   for (const auto& technique : board.techniques) {
     const results::RunRecord* run = data.find(dataset, technique);
     std::vector<LeaderboardCell> row;
-    for (const auto& m : metrics)
-      row.push_back({run ? m.get(*run) : MetricValue::undefined("not run on this dataset"), false});
+    for (const auto& m : metrics) {
+      LeaderboardCell cell;
+      cell.value = run ? m.get(*run) : MetricValue::undefined("not run on this dataset");
+      if (run)
+        if (const auto it = run->intervals.find(m.key); it != run->intervals.end()) cell.interval = it->second;
+      row.push_back(std::move(cell));
+    }
     board.cells.push_back(std::move(row));
   }
-  for (std::size_t m = 0; m < metrics.size(); ++m) mark_best(board.cells, m, metrics[m].direction);
+  const results::DatasetStatistics* statistics = data.statistics ? data.statistics->find(dataset) : nullptr;
+  for (std::size_t m = 0; m < metrics.size(); ++m) {
+    mark_best(board.cells, m, metrics[m].direction);
+    if (statistics) test_best_against_runner_up(board, m, *statistics);
+  }
   return board;
 }
 

@@ -16,7 +16,7 @@ namespace vprbench::results {
 
 namespace {
 
-const char* const kHeader = "query,top1_ref,score,correct,ground_truth,top_refs,top_scores";
+const char* const kHeader = "query,top1_ref,score,correct,ground_truth,top_refs,top_scores,ground_truth_ranks";
 
 void put_score(std::ostream& out, double v) {
   if (std::isfinite(v))
@@ -50,7 +50,8 @@ std::vector<PerQueryRow> per_query_rows(const std::vector<QueryRanking>& ranking
          r.top1_ref >= 0 && gt.contains(q, r.top1_ref), gt.refs[q],
          std::vector<int>(r.top_refs.begin(), r.top_refs.begin() + static_cast<std::ptrdiff_t>(k)),
          std::vector<double>(r.top_scores.begin(),
-                             r.top_scores.begin() + static_cast<std::ptrdiff_t>(std::min(k, r.top_scores.size())))});
+                             r.top_scores.begin() + static_cast<std::ptrdiff_t>(std::min(k, r.top_scores.size()))),
+         r.gt_ranks.size() == gt.refs[q].size() ? std::optional(r.gt_ranks) : std::nullopt});
   }
   return rows;
 }
@@ -68,6 +69,8 @@ void write_per_query_csv(const std::filesystem::path& file, const std::vector<Pe
     put_list(out, row.top_refs);
     out << ',';
     put_list(out, row.top_scores);
+    out << ',';
+    if (row.ground_truth_ranks) put_list(out, *row.ground_truth_ranks);
     out << '\n';
   }
   write_file_atomically(file, out.str());
@@ -135,6 +138,20 @@ std::vector<PerQueryRow> read_per_query_csv(const std::filesystem::path& file) {
       if (row.top_scores.size() != row.top_refs.size())
         throw bad("top_refs and top_scores differ in length (" + std::to_string(row.top_refs.size()) + " vs " +
                   std::to_string(row.top_scores.size()) + ")");
+    }
+    // An empty field is no ranks for a query with ground truth (not recorded), and none needed for a true negative.
+    if (fields.size() > 7 && !(fields[7].empty() && !row.ground_truth.empty())) {
+      std::stringstream ranks(fields[7]);
+      std::vector<std::size_t> parsed;
+      for (std::string t; ranks >> t;) {
+        if (!(v = parse_integer(t)) || *v < 0) throw bad("ground_truth_ranks entry \"" + t + "\" is not a rank");
+        parsed.push_back(static_cast<std::size_t>(*v));
+      }
+      if (parsed.size() != row.ground_truth.size())
+        throw bad("ground_truth_ranks holds " + std::to_string(parsed.size()) + " ranks for " +
+                  std::to_string(row.ground_truth.size()) + " ground-truth refs");
+      if (!std::is_sorted(parsed.begin(), parsed.end())) throw bad("ground_truth_ranks is not ascending");
+      row.ground_truth_ranks = std::move(parsed);
     }
     rows.push_back(std::move(row));
   }

@@ -19,6 +19,7 @@ TEST(PerQueryCsv, RowsFromRankingsAndRoundTrip) {
   rankings[0].top1_score = 0.123456789012345678;
   rankings[0].top_refs = {1, 0, 2};
   rankings[0].top_scores = {0.123456789012345678, 0.1, -std::numeric_limits<double>::infinity()};
+  rankings[0].gt_ranks = {0, 1};
   rankings[1].top1_ref = 0;
   rankings[1].top1_score = 0.5;
   rankings[2].top1_ref = -1;  // no finite score
@@ -39,8 +40,8 @@ TEST(PerQueryCsv, RowsFromRankingsAndRoundTrip) {
   std::string header, first;
   std::getline(in, header);
   std::getline(in, first);
-  EXPECT_EQ(header, "query,top1_ref,score,correct,ground_truth,top_refs,top_scores");
-  EXPECT_EQ(first, "0,1,0.12345678901234568,1,0 1,1 0,0.12345678901234568 0.10000000000000001");
+  EXPECT_EQ(header, "query,top1_ref,score,correct,ground_truth,top_refs,top_scores,ground_truth_ranks");
+  EXPECT_EQ(first, "0,1,0.12345678901234568,1,0 1,1 0,0.12345678901234568 0.10000000000000001,0 1");
   const auto back = read_per_query_csv(file);
   ASSERT_EQ(back.size(), rows.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -51,7 +52,24 @@ TEST(PerQueryCsv, RowsFromRankingsAndRoundTrip) {
     EXPECT_EQ(back[i].ground_truth, rows[i].ground_truth);
     EXPECT_EQ(back[i].top_refs, rows[i].top_refs);
     EXPECT_EQ(back[i].top_scores, rows[i].top_scores);
+    EXPECT_EQ(back[i].ground_truth_ranks, rows[i].ground_truth_ranks);
   }
+  EXPECT_EQ(back[0].ground_truth_ranks, (std::vector<std::size_t>{0, 1}));
+  EXPECT_EQ(back[1].ground_truth_ranks, std::vector<std::size_t>{});  // a true negative has none to rank
+  EXPECT_FALSE(back[2].ground_truth_ranks.has_value());               // its ranking recorded none for its ref
+}
+
+TEST(PerQueryCsv, RanksThatDoNotFitTheGroundTruthAreRefused) {
+  testing::TempDir dir;
+  const auto file = dir.path() / "bad.csv";
+  std::ofstream(file) << "query,top1_ref,score,correct,ground_truth,top_refs,top_scores,ground_truth_ranks\n"
+                         "0,3,0.5,1,2 3,3,0.5,0\n";
+  EXPECT_EQ(testing::error_of([&] { read_per_query_csv(file); }),
+            file.string() + ": line 2: ground_truth_ranks holds 1 ranks for 2 ground-truth refs");
+  std::ofstream(file) << "query,top1_ref,score,correct,ground_truth,top_refs,top_scores,ground_truth_ranks\n"
+                         "0,3,0.5,1,2 3,3,0.5,4 1\n";
+  EXPECT_EQ(testing::error_of([&] { read_per_query_csv(file); }),
+            file.string() + ": line 2: ground_truth_ranks is not ascending");
 }
 
 TEST(PerQueryCsv, ReadsFilesOfTheFirstFiveColumns) {

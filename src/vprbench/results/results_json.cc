@@ -8,6 +8,7 @@
 #include "vprbench/io/atomic_file.h"
 #include "vprbench/results/json_values.h"
 #include "vprbench/results/metric_table.h"
+#include "vprbench/results/statistics_json.h"
 
 namespace vprbench::results {
 
@@ -296,6 +297,8 @@ RunRecord read_run(const Reader& r, const json& run, const std::string& where, c
     out.descriptor = info;
   }
   out.per_query_csv = r.string_or(run, "per_query_csv", where);
+  if (const json* intervals = r.optional_object(run, "intervals", where))
+    out.intervals = intervals_from_json(*intervals, r.source, where + ".intervals");
   out.scores_npy = r.string_or(run, "scores_npy", where);
   if (run.contains("notes") && !run.at("notes").is_null()) {
     if (!run.at("notes").is_array()) r.fail(where + ".notes", "expected an array of strings");
@@ -324,6 +327,7 @@ json run_to_json(const RunRecord& run) {
                          {"dtype", run.descriptor->dtype},
                          {"note", run.descriptor->note}};
   if (!run.scores_npy.empty()) out["scores_npy"] = run.scores_npy;
+  if (!run.intervals.empty()) out["intervals"] = intervals_to_json(run.intervals);
   return out;
 }
 
@@ -341,6 +345,7 @@ json to_json(const ResultsDocument& document) {
     out["interrupted"] = {{"dataset", document.interrupted->dataset},
                           {"technique", document.interrupted->technique},
                           {"signal", document.interrupted->signal}};
+  if (document.statistics) out["statistics"] = statistics_to_json(*document.statistics);
   return out;
 }
 
@@ -358,6 +363,8 @@ ResultsDocument results_from_json(const json& root, const std::string& source) {
     out.interrupted =
         Interruption{r.string_or(*stop, "dataset", "interrupted"), r.string_or(*stop, "technique", "interrupted"),
                      r.string_or(*stop, "signal", "interrupted")};
+  if (const json* statistics = r.optional_object(root, "statistics", "top level"))
+    out.statistics = statistics_from_json(*statistics, source, "statistics");
   if (!root.contains("runs")) r.fail("top level", "missing \"runs\"");
   const json& runs = root.at("runs");
   if (!runs.is_array()) r.fail("runs", "expected an array");

@@ -11,6 +11,7 @@
 
 #include "vprbench/core/timing.h"
 #include "vprbench/metrics/metrics.h"
+#include "vprbench/results/statistics_record.h"
 
 namespace vprbench::results {
 
@@ -42,6 +43,8 @@ struct RunRecord {
   std::optional<DescriptorInfo> descriptor;
   std::string per_query_csv;  // relative to the output folder; empty when absent
   std::string scores_npy;     // relative to the output folder; empty unless --save-scores
+  // Bootstrap intervals of the bootstrapped metrics (statistics_record.h); empty when statistics are off.
+  MetricIntervals intervals;
   std::vector<std::string> notes;
 };
 
@@ -57,6 +60,9 @@ struct ResultsDocument {
   bool complete = false;                              // false while runs are still being added, or when a run failed
   std::optional<Interruption> interrupted;            // set when a signal stopped the evaluation
   std::vector<RunRecord> runs;
+  // Intervals' settings and the paired tests between techniques; absent when statistics are off (--bootstrap 0)
+  // or not yet computed (they come after the last run, like PCU).
+  std::optional<StatisticsRecord> statistics;
 
   // Names in order of first appearance in `runs` (the order the runs were made).
   std::vector<std::string> datasets() const;

@@ -65,54 +65,96 @@ const std::vector<std::size_t>& QueryResampler::next() {
   return indices_;
 }
 
+namespace {
+
+std::vector<double> bootstrap_values_checked(const ResampledStatistics& statistics,
+                                             const std::vector<std::size_t>& indices, std::size_t count) {
+  std::vector<double> values = statistics(indices);
+  if (values.size() != count)
+    throw Error("bootstrap: the statistics returned " + std::to_string(values.size()) + " values, expected " +
+                std::to_string(count));
+  return values;
+}
+
+// Statistic i's finite values over the replicates, sorted (a paired difference passes its own).
+std::vector<double> bootstrap_finite_sorted(const std::vector<std::vector<double>>& values, std::size_t i) {
+  std::vector<double> finite;
+  finite.reserve(values.size());
+  for (const auto& replicate : values)
+    if (std::isfinite(replicate.at(i))) finite.push_back(replicate[i]);
+  std::sort(finite.begin(), finite.end());
+  return finite;
+}
+
+// min(1, 2 min(#{d <= 0}, #{d >= 0}) / R) on sorted differences; NaN for none.
+double bootstrap_two_sided_p(const std::vector<double>& sorted_diffs) {
+  if (sorted_diffs.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const auto at_most_zero =
+      static_cast<double>(std::upper_bound(sorted_diffs.begin(), sorted_diffs.end(), 0.0) - sorted_diffs.begin());
+  const auto at_least_zero =
+      static_cast<double>(sorted_diffs.end() - std::lower_bound(sorted_diffs.begin(), sorted_diffs.end(), 0.0));
+  return std::min(1.0, 2.0 * std::min(at_most_zero, at_least_zero) / static_cast<double>(sorted_diffs.size()));
+}
+
+ResampledStatistics bootstrap_as_one(const ResampledStatistic& statistic) {
+  return [&statistic](const std::vector<std::size_t>& indices) { return std::vector<double>{statistic(indices)}; };
+}
+
+}  // namespace
+
+BootstrapReplicates bootstrap_replicates(std::size_t n_queries, const ResampledStatistics& statistics,
+                                         std::size_t count, const BootstrapOptions& options) {
+  check_bootstrap_options(n_queries, options);
+  BootstrapReplicates out;
+  out.options = options;
+  out.n_queries = n_queries;
+  out.estimates = bootstrap_values_checked(statistics, bootstrap_identity(n_queries), count);
+  out.values.reserve(options.replicates);
+  QueryResampler resampler(n_queries, options.block_length, options.seed);
+  for (std::size_t r = 0; r < options.replicates; ++r)
+    out.values.push_back(bootstrap_values_checked(statistics, resampler.next(), count));
+  return out;
+}
+
+BootstrapInterval interval_of(const BootstrapReplicates& replicates, std::size_t i) {
+  BootstrapInterval out;
+  out.estimate = replicates.estimates.at(i);
+  const std::vector<double> values = bootstrap_finite_sorted(replicates.values, i);
+  const double alpha = 1.0 - replicates.options.confidence;
+  out.lower = bootstrap_quantile(values, alpha / 2.0);
+  out.upper = bootstrap_quantile(values, 1.0 - alpha / 2.0);
+  out.replicates = values.size();
+  return out;
+}
+
+PairedBootstrapResult paired_difference_of(const BootstrapReplicates& a, std::size_t i, const BootstrapReplicates& b,
+                                           std::size_t j) {
+  if (a.n_queries != b.n_queries || a.options.seed != b.options.seed ||
+      a.options.block_length != b.options.block_length || a.values.size() != b.values.size())
+    throw Error("paired bootstrap: the two sides were not resampled alike (queries, seed, block length, replicates)");
+  PairedBootstrapResult out;
+  out.estimate = a.estimates.at(i) - b.estimates.at(j);
+  std::vector<std::vector<double>> diffs(a.values.size(), std::vector<double>(1));
+  for (std::size_t r = 0; r < a.values.size(); ++r) diffs[r][0] = a.values[r].at(i) - b.values[r].at(j);
+  const std::vector<double> sorted = bootstrap_finite_sorted(diffs, 0);
+  const double alpha = 1.0 - a.options.confidence;
+  out.lower = bootstrap_quantile(sorted, alpha / 2.0);
+  out.upper = bootstrap_quantile(sorted, 1.0 - alpha / 2.0);
+  out.replicates = sorted.size();
+  out.p_value = bootstrap_two_sided_p(sorted);
+  return out;
+}
+
 BootstrapInterval bootstrap_interval(std::size_t n_queries, const ResampledStatistic& statistic,
                                      const BootstrapOptions& options) {
-  check_bootstrap_options(n_queries, options);
-  BootstrapInterval result;
-  result.estimate = statistic(bootstrap_identity(n_queries));
-  QueryResampler resampler(n_queries, options.block_length, options.seed);
-  std::vector<double> values;
-  values.reserve(options.replicates);
-  for (std::size_t r = 0; r < options.replicates; ++r) {
-    const double value = statistic(resampler.next());
-    if (std::isfinite(value)) values.push_back(value);
-  }
-  std::sort(values.begin(), values.end());
-  const double alpha = 1.0 - options.confidence;
-  result.lower = bootstrap_quantile(values, alpha / 2.0);
-  result.upper = bootstrap_quantile(values, 1.0 - alpha / 2.0);
-  result.replicates = values.size();
-  return result;
+  return interval_of(bootstrap_replicates(n_queries, bootstrap_as_one(statistic), 1, options), 0);
 }
 
 PairedBootstrapResult paired_bootstrap_difference(std::size_t n_queries, const ResampledStatistic& statistic_a,
                                                   const ResampledStatistic& statistic_b,
                                                   const BootstrapOptions& options) {
-  check_bootstrap_options(n_queries, options);
-  PairedBootstrapResult result;
-  const std::vector<std::size_t> all = bootstrap_identity(n_queries);
-  result.estimate = statistic_a(all) - statistic_b(all);
-  QueryResampler resampler(n_queries, options.block_length, options.seed);
-  std::vector<double> diffs;
-  diffs.reserve(options.replicates);
-  for (std::size_t r = 0; r < options.replicates; ++r) {
-    const std::vector<std::size_t>& indices = resampler.next();
-    const double diff = statistic_a(indices) - statistic_b(indices);
-    if (std::isfinite(diff)) diffs.push_back(diff);
-  }
-  std::sort(diffs.begin(), diffs.end());
-  const double alpha = 1.0 - options.confidence;
-  result.lower = bootstrap_quantile(diffs, alpha / 2.0);
-  result.upper = bootstrap_quantile(diffs, 1.0 - alpha / 2.0);
-  result.replicates = diffs.size();
-  if (diffs.empty()) {
-    result.p_value = std::numeric_limits<double>::quiet_NaN();
-    return result;
-  }
-  const auto at_most_zero = static_cast<double>(std::upper_bound(diffs.begin(), diffs.end(), 0.0) - diffs.begin());
-  const auto at_least_zero = static_cast<double>(diffs.end() - std::lower_bound(diffs.begin(), diffs.end(), 0.0));
-  result.p_value = std::min(1.0, 2.0 * std::min(at_most_zero, at_least_zero) / static_cast<double>(diffs.size()));
-  return result;
+  return paired_difference_of(bootstrap_replicates(n_queries, bootstrap_as_one(statistic_a), 1, options), 0,
+                              bootstrap_replicates(n_queries, bootstrap_as_one(statistic_b), 1, options), 0);
 }
 
 }  // namespace vprbench::stats

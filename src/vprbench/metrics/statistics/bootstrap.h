@@ -69,6 +69,33 @@ class QueryResampler {
   std::vector<std::size_t> indices_;
 };
 
+// Several statistics at once, sharing every resample (e.g. AUC-PR, R@N and mAP of one technique): one value
+// per statistic, always the same number of them.
+using ResampledStatistics = std::function<std::vector<double>(const std::vector<std::size_t>& resampled_indices)>;
+
+// The statistics on the original sample and on every resample, kept so that intervals and paired differences
+// are read off the same draws. Two techniques evaluated on the same queries with the same options see the same
+// resamples (the draws depend on n, block length, seed and replicates only), so their replicate values pair up.
+struct BootstrapReplicates {
+  BootstrapOptions options;
+  std::size_t n_queries = 0;
+  std::vector<double> estimates;            // [statistic]
+  std::vector<std::vector<double>> values;  // [replicate][statistic]; non-finite values kept as they came
+};
+
+// Throws vprbench::Error when n_queries, replicates or block_length is 0, when confidence is not in (0, 1), or
+// when the statistics do not return `count` values.
+BootstrapReplicates bootstrap_replicates(std::size_t n_queries, const ResampledStatistics& statistics,
+                                         std::size_t count, const BootstrapOptions& options);
+
+// Statistic `i`'s percentile interval over its finite replicate values.
+BootstrapInterval interval_of(const BootstrapReplicates& replicates, std::size_t i);
+
+// Statistic `i` of a minus statistic `j` of b, replicate by replicate. Throws vprbench::Error when a and b were
+// not drawn alike (different n, seed, block length or number of replicates).
+PairedBootstrapResult paired_difference_of(const BootstrapReplicates& a, std::size_t i, const BootstrapReplicates& b,
+                                           std::size_t j);
+
 // Throws vprbench::Error when n_queries, replicates or block_length is 0, or confidence is not in (0, 1).
 BootstrapInterval bootstrap_interval(std::size_t n_queries, const ResampledStatistic& statistic,
                                      const BootstrapOptions& options);
