@@ -46,8 +46,8 @@ bool statistics_same_queries(const RunSample& a, const RunSample& b) {
 std::vector<bool> statistics_top1_correct(const RunSample& sample) {
   std::vector<bool> correct(sample.rankings.size());
   for (std::size_t q = 0; q < correct.size(); ++q)
-    correct[q] = std::isfinite(sample.rankings[q].top1_score) &&
-                 sample.ground_truth.contains(q, sample.rankings[q].top1_ref);
+    correct[q] =
+        std::isfinite(sample.rankings[q].top1_score) && sample.ground_truth.contains(q, sample.rankings[q].top1_ref);
   return correct;
 }
 

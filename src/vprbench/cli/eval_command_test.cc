@@ -274,7 +274,7 @@ long run_cli_peak_rss_kb(const std::string& args, const fs::path& scratch, CliRe
   std::ifstream in(scratch / "stderr.txt");
   std::stringstream text;
   text << in.rdbuf();
-  result = {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text.str()};
+  result = {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text.str(), {}};
   return usage.ru_maxrss;
 }
 

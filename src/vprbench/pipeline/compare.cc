@@ -92,13 +92,14 @@ CompareResult compare_techniques(const CompareRequest& request) {
 std::string compare_text(const CompareResult& r, const std::string& a, const std::string& b) {
   const int percent = static_cast<int>(std::lround(r.confidence * 100));
   std::string text = r.dataset + ": " + a + " against " + b + " on the same " + std::to_string(r.queries) +
-                     " queries; " + (r.block_length > 1 ? "moving-block bootstrap, L = " + std::to_string(r.block_length)
-                                                        : std::string("iid bootstrap")) +
+                     " queries; " +
+                     (r.block_length > 1 ? "moving-block bootstrap, L = " + std::to_string(r.block_length)
+                                         : std::string("iid bootstrap")) +
                      ", " + std::to_string(r.replicates) + " replicates, seed " + std::to_string(r.seed) + ", " +
                      std::to_string(percent) + "% intervals\n\n";
-  std::vector<std::vector<std::string>> rows = {
-      {"metric", a, std::to_string(percent) + "% interval", b, std::to_string(percent) + "% interval",
-       a + " − " + b, std::to_string(percent) + "% interval", "p (paired bootstrap)"}};
+  std::vector<std::vector<std::string>> rows = {{"metric", a, std::to_string(percent) + "% interval", b,
+                                                 std::to_string(percent) + "% interval", a + " − " + b,
+                                                 std::to_string(percent) + "% interval", "p (paired bootstrap)"}};
   for (std::size_t i = 0; i < r.columns.size(); ++i) {
     const auto& key = r.columns[i].key;
     const auto& test = r.comparison.paired[i];

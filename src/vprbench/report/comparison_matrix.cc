@@ -104,9 +104,9 @@ std::string comparison_matrices_html(const results::ResultsDocument& data, const
         continue;
       }
       const std::int64_t row_only = flipped ? t->b_only : t->a_only, column_only = flipped ? t->a_only : t->b_only;
-      h += "<td" + matrix_class(static_cast<double>(row_only - column_only), t->p_holm) + " title=\"p = " +
-           matrix_p(t->p_value) + " unadjusted\">" + std::to_string(row_only) + " / " + std::to_string(column_only) +
-           "<br><span class=\"p\">p " + matrix_p(t->p_holm) + "</span></td>";
+      h += "<td" + matrix_class(static_cast<double>(row_only - column_only), t->p_holm) +
+           " title=\"p = " + matrix_p(t->p_value) + " unadjusted\">" + std::to_string(row_only) + " / " +
+           std::to_string(column_only) + "<br><span class=\"p\">p " + matrix_p(t->p_holm) + "</span></td>";
     }
     h += "</tr>\n";
   }

@@ -134,3 +134,60 @@ TEST(Leaderboard, HasTheMetricsTheIssueAsksFor) {
 
 }  // namespace
 }  // namespace vprbench::report
+
+namespace vprbench::report {
+namespace {
+
+// Dataset "s": X 0.9, Y 0.7, Z 0.5 on AUC-PR; `p` is the paired test of X against Y.
+results::ResultsDocument significance_example(double p) {
+  results::ResultsDocument d;
+  for (const auto& [name, auc] : std::vector<std::pair<std::string, double>>{{"X", 0.9}, {"Y", 0.7}, {"Z", 0.5}}) {
+    RunRecord r;
+    r.dataset.name = "s";
+    r.technique.name = name;
+    r.metrics.auc_pr = MetricValue::of(auc);
+    r.intervals["auc_pr"] = {auc - 0.1, auc + 0.05, 1000};
+    d.runs.push_back(r);
+  }
+  results::StatisticsRecord statistics;
+  results::DatasetStatistics s;
+  s.dataset = "s";
+  // Stored the other way round: the leaderboard must find it either way.
+  s.paired.push_back({"Y", "X", "auc_pr", -0.2, -0.3, -0.1, p, p, 1000});
+  s.paired.push_back({"X", "Z", "auc_pr", 0.4, 0.3, 0.5, 0.001, 0.002, 1000});
+  statistics.datasets.push_back(s);
+  d.statistics = statistics;
+  return d;
+}
+
+TEST(Leaderboard, TheBestIsSignificantOnlyBelowFivePercentAgainstTheRunnerUp) {
+  const Leaderboard clear = build_leaderboard(significance_example(0.01), "s", {metric("auc_pr")});
+  EXPECT_TRUE(clear.cells[0][0].best);
+  EXPECT_TRUE(clear.cells[0][0].significant);
+  EXPECT_EQ(clear.cells[0][0].runner_up, "Y");  // not Z, though the X-Z test is there too
+  const std::string clear_html = leaderboard_html(clear, "t");
+  EXPECT_NE(clear_html.find("<td class=\"best\""), std::string::npos);
+  EXPECT_NE(clear_html.find("<b>0.900</b><br><span class=\"ci\">0.800–0.950</span>"), std::string::npos) << clear_html;
+
+  const Leaderboard unclear = build_leaderboard(significance_example(0.3), "s", {metric("auc_pr")});
+  EXPECT_TRUE(unclear.cells[0][0].best);
+  EXPECT_FALSE(unclear.cells[0][0].significant);
+  const std::string html = leaderboard_html(unclear, "t");
+  EXPECT_EQ(html.find("<b>"), std::string::npos) << html;  // nothing bold
+  EXPECT_NE(html.find("class=\"best-ns\""), std::string::npos);
+  EXPECT_NE(html.find("not significantly better than Y (paired bootstrap p = 0.300)"), std::string::npos);
+  // Exactly at 0.05 is not below it.
+  EXPECT_FALSE(build_leaderboard(significance_example(0.05), "s", {metric("auc_pr")}).cells[0][0].significant);
+}
+
+TEST(Leaderboard, TiesAndUntestedColumnsKeepThePlainMark) {
+  results::ResultsDocument tie = significance_example(0.9);
+  tie.runs[1].metrics.auc_pr = MetricValue::of(0.9);  // Y ties X
+  const Leaderboard board = build_leaderboard(tie, "s", {metric("auc_pr"), metric("encode_s")});
+  EXPECT_TRUE(board.cells[0][0].best && board.cells[0][0].significant);
+  EXPECT_TRUE(board.cells[1][0].best && board.cells[1][0].significant);
+  EXPECT_TRUE(board.cells[0][0].runner_up.empty());
+}
+
+}  // namespace
+}  // namespace vprbench::report

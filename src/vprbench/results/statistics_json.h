@@ -17,7 +17,6 @@ MetricIntervals intervals_from_json(const nlohmann::json& value, const std::stri
 // {"method", "replicates", "seed", "confidence", "block_length_rule", "datasets": [{"dataset", "queries",
 //  "block_length", "paired": [...], "mcnemar": [...]}]}
 nlohmann::json statistics_to_json(const StatisticsRecord& statistics);
-StatisticsRecord statistics_from_json(const nlohmann::json& value, const std::string& source,
-                                      const std::string& where);
+StatisticsRecord statistics_from_json(const nlohmann::json& value, const std::string& source, const std::string& where);
 
 }  // namespace vprbench::results

@@ -24,7 +24,20 @@ CliResult run_cli(const std::string& args, const fs::path& scratch) {
   std::ifstream in(err);
   std::stringstream text;
   text << in.rdbuf();
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text.str()};
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text.str(), {}};
+}
+
+CliResult run_cli_with_stdout(const std::string& args, const fs::path& scratch) {
+  const fs::path err = scratch / "stderr.txt", out = scratch / "stdout.txt";
+  const std::string command = vprbench_binary() + " " + args + " 2> " + err.string() + " > " + out.string();
+  const int raw = std::system(command.c_str());
+  const auto slurp = [](const fs::path& file) {
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  };
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(err), slurp(out)};
 }
 
 void write_text(const fs::path& file, const std::string& text) {

@@ -10,10 +10,14 @@ namespace vprbench::testing {
 struct CliResult {
   int status;       // exit status; -1 when killed by a signal
   std::string err;  // everything written to stderr
+  std::string out;  // everything written to stdout (run_cli_with_stdout only)
 };
 
 // Runs `vprbench ARGS` (ARGS is shell syntax), stdout discarded, stderr captured through a file in `scratch`.
 CliResult run_cli(const std::string& args, const std::filesystem::path& scratch);
+
+// The same, keeping stdout too (through a second file in `scratch`).
+CliResult run_cli_with_stdout(const std::string& args, const std::filesystem::path& scratch);
 
 void write_text(const std::filesystem::path& file, const std::string& text);
 
