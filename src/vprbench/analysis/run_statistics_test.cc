@@ -145,9 +145,11 @@ TEST(RunStatistics, McNemarCountsTheDiscordantQueriesByHand) {
 
 TEST(RunStatistics, AClearWinnerIsSignificantOnEveryResample) {
   const auto confidence = [](std::size_t q) { return 0.2 + 0.01 * static_cast<double>(q % 50); };
-  const auto good = bootstrap_run(statistics_sample("good", 70, [](std::size_t) { return true; }, confidence),
+  const auto good = bootstrap_run(statistics_sample(
+                                      "good", 70, [](std::size_t) { return true; }, confidence),
                                   few_replicates());
-  const auto bad = bootstrap_run(statistics_sample("bad", 70, [](std::size_t) { return false; }, confidence),
+  const auto bad = bootstrap_run(statistics_sample(
+                                     "bad", 70, [](std::size_t) { return false; }, confidence),
                                  few_replicates());
   const PairComparison pair = compare_runs(good, bad);
   for (const auto& t : pair.paired) {
@@ -197,9 +199,9 @@ TEST(RunStatistics, ADocumentGetsIntervalsPairsAndHolmAndNamesWhatItLeftOut) {
   ASSERT_TRUE(doc.statistics);
   const results::DatasetStatistics* s = doc.statistics->find("ds");
   ASSERT_NE(s, nullptr);
-  EXPECT_EQ(s->mcnemar.size(), 3u);           // A-B, A-C, B-C
-  EXPECT_EQ(s->paired.size(), 3u * 6u);       // x AUC-PR, R@1, R@5, EP, F1, mAP
-  EXPECT_EQ(s->block_length, 4u);             // ceil(35^(1/3)) = ceil(3.27)
+  EXPECT_EQ(s->mcnemar.size(), 3u);      // A-B, A-C, B-C
+  EXPECT_EQ(s->paired.size(), 3u * 6u);  // x AUC-PR, R@1, R@5, EP, F1, mAP
+  EXPECT_EQ(s->block_length, 4u);        // ceil(35^(1/3)) = ceil(3.27)
   for (const auto& t : s->paired) EXPECT_GE(t.p_holm, t.p_value) << t.a << " " << t.b << " " << t.metric;
   for (const auto& t : s->mcnemar) EXPECT_GE(t.p_holm, t.p_value);
   // find() flips a pair asked the other way round.
@@ -220,7 +222,8 @@ TEST(RunStatistics, APerQueryCsvThatCannotServeIsNamed) {
   const fs::path file = dir.path() / run.per_query_csv;
   EXPECT_EQ(testing::error_of([&] { sample_from_run(run, dir.path()); }),
             file.string() + ": not found (the per-query CSV of the run)");
-  testing::write_text(file, "query,top1_ref,score,correct,ground_truth,top_refs,top_scores,ground_truth_ranks\n0,0,0.5,1,0,0,0.5,0\n");
+  testing::write_text(
+      file, "query,top1_ref,score,correct,ground_truth,top_refs,top_scores,ground_truth_ranks\n0,0,0.5,1,0,0,0.5,0\n");
   EXPECT_EQ(testing::error_of([&] { sample_from_run(run, dir.path()); }),
             file.string() + ": 1 rows, but the dataset has 3 queries");
 }

@@ -21,7 +21,8 @@ template <class Right>
 fs::path compare_scores(const fs::path& file, std::size_t q, Right right) {
   std::vector<double> values(q * q, 0.05);
   for (std::size_t i = 0; i < q; ++i)
-    values[i * q + (right(i) ? i : (i + 1) % q)] = 0.3 + 0.6 * static_cast<double>((i * 7) % q) / static_cast<double>(q);
+    values[i * q + (right(i) ? i : (i + 1) % q)] =
+        0.3 + 0.6 * static_cast<double>((i * 7) % q) / static_cast<double>(q);
   write_npy(file, values.data(), {q, q});
   return file;
 }
@@ -36,8 +37,7 @@ class Compare : public ::testing::Test {
 
   std::string eval_args(const std::string& extra) const {
     return "eval --dataset " + dataset.string() + " --technique precomputed:" + a.string() +
-           ",name=A --technique precomputed:" + b.string() + ",name=B --out " + out.string() + " --no-report " +
-           extra;
+           ",name=A --technique precomputed:" + b.string() + ",name=B --out " + out.string() + " --no-report " + extra;
   }
 };
 
@@ -57,8 +57,8 @@ TEST_F(Compare, ThePairEqualsWhatEvalStoredAndSaysHowItWasMade) {
   EXPECT_EQ(ds["mcnemar"][0]["b_only"], 8);
   for (const auto& run : doc["runs"]) ASSERT_TRUE(run.contains("intervals")) << run["technique"]["name"];
 
-  const auto result = testing::run_cli_with_stdout(
-      "compare " + out.string() + " --a A --b B --bootstrap 300 --seed 5", dir.path());
+  const auto result =
+      testing::run_cli_with_stdout("compare " + out.string() + " --a A --b B --bootstrap 300 --seed 5", dir.path());
   ASSERT_EQ(result.status, 0) << result.err;
   EXPECT_NE(result.out.find("ds: A against B on the same 30 queries; moving-block bootstrap, L = 4, 300 replicates, "
                             "seed 5, 95% intervals"),
@@ -101,8 +101,7 @@ TEST_F(Compare, BadInputGetsOneLine) {
   EXPECT_NE(same.err.find("--a and --b name the same technique \"A\""), std::string::npos) << same.err;
   const auto block = testing::run_cli("compare " + out.string() + " --a A --b B --block-length 0", dir.path());
   EXPECT_EQ(block.status, 1);
-  EXPECT_NE(block.err.find("--block-length: expected auto or a positive number of queries, got '0'"),
-            std::string::npos)
+  EXPECT_NE(block.err.find("--block-length: expected auto or a positive number of queries, got '0'"), std::string::npos)
       << block.err;
   const auto confidence = testing::run_cli(eval_args("--confidence 1.5 --resume"), dir.path());
   EXPECT_NE(confidence.status, 0);

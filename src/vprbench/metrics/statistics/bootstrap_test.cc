@@ -5,8 +5,11 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <numeric>
 #include <random>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -163,6 +166,95 @@ TEST(Bootstrap, IntervalOfAMeanMatchesNormalTheory) {
   // 0.15 se is ~3.5 of those.
   EXPECT_NEAR(interval.lower, mean - 1.959964 * se, 0.15 * se);
   EXPECT_NEAR(interval.upper, mean + 1.959964 * se, 0.15 * se);
+}
+
+// An outside implementation of the same draws: std::mt19937_64 written out in Python from its definition
+// (C++ [rand.eng.mers]; the script checks the standard's own test value first), the rejection rule and the
+// moving blocks as bootstrap.h states them, and numpy for the means and quantiles. Prints "lower upper" per
+// block length, or nothing when numpy is missing.
+const char* const kBootstrapNumpyScript = R"PY(
+import sys
+import numpy as np
+M = (1 << 64) - 1
+class MT64:
+    def __init__(self, seed):
+        self.mt = [seed & M]
+        for i in range(1, 312):
+            p = self.mt[-1]
+            self.mt.append((6364136223846793005 * (p ^ (p >> 62)) + i) & M)
+        self.i = 312
+    def __call__(self):
+        if self.i >= 312:
+            mt = self.mt
+            for k in range(312):
+                x = (mt[k] & 0xFFFFFFFF80000000) | (mt[(k + 1) % 312] & 0x7FFFFFFF)
+                mt[k] = mt[(k + 156) % 312] ^ (x >> 1) ^ (0xB5026F5AA96619E9 if x & 1 else 0)
+            self.i = 0
+        y = self.mt[self.i]; self.i += 1
+        y ^= (y >> 29) & 0x5555555555555555
+        y ^= (y << 17) & 0x71D67FFFEDA60000
+        y ^= (y << 37) & 0xFFF7EEE000000000
+        y ^= y >> 43
+        return y & M
+g = MT64(5489)
+for _ in range(9999): g()
+assert g() == 9981545732273789042, "mt19937_64 re-implementation is wrong"
+data = np.array([float(v) for v in sys.argv[1].split()])
+n, seed, replicates = len(data), int(sys.argv[2]), int(sys.argv[3])
+for block in [int(b) for b in sys.argv[4].split()]:
+    rng = MT64(seed)
+    def below(bound):
+        reject = ((1 << 64) - bound) % bound
+        raw = rng()
+        while raw < reject: raw = rng()
+        return raw % bound
+    means = []
+    for _ in range(replicates):
+        idx = []
+        while len(idx) < n:
+            s = below(n - block + 1)
+            idx.extend(range(s, s + block))
+        means.append(data[idx[:n]].mean())
+    lo, hi = np.quantile(np.array(means), [0.025, 0.975])
+    print(repr(float(lo)), repr(float(hi)))
+)PY";
+
+TEST(Bootstrap, EqualsANumpyReimplementationSeededTheSameWay) {
+  const std::vector<double> data = bootstrap_test_data(80, 11);
+  const std::vector<std::size_t> blocks{1, 4};
+  std::ostringstream values;
+  values.precision(17);
+  for (const double v : data) values << v << ' ';
+  const std::string script_file = ::testing::TempDir() + "vprbench_bootstrap_check.py";
+  if (FILE* f = std::fopen(script_file.c_str(), "w")) {
+    std::fputs(kBootstrapNumpyScript, f);
+    std::fclose(f);
+  }
+  const std::string command = std::string("/usr/bin/python3 ")
+                                  .append(script_file)
+                                  .append(" '")
+                                  .append(values.str())
+                                  .append("' 99 400 '1 4' 2>&1");
+  std::string text;
+  if (FILE* pipe = popen(command.c_str(), "r")) {
+    char buffer[4096];
+    for (std::size_t got; (got = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) text.append(buffer, got);
+    if (pclose(pipe) != 0 && text.find("No module named") != std::string::npos) text.clear();
+  }
+  if (text.empty()) GTEST_SKIP() << "/usr/bin/python3 with numpy not found; skipping the numpy cross-check";
+  std::istringstream lines(text);
+  for (const std::size_t block : blocks) {
+    double lower = 0, upper = 0;
+    ASSERT_TRUE(lines >> lower >> upper) << "the script printed: " << text;
+    BootstrapOptions options;
+    options.replicates = 400;
+    options.seed = 99;
+    options.block_length = block;
+    const BootstrapInterval ours = bootstrap_interval(data.size(), bootstrap_mean_of(data), options);
+    // The same draws: only the summation order of the means differs (numpy sums pairwise).
+    EXPECT_NEAR(ours.lower, lower, 1e-12) << "block " << block;
+    EXPECT_NEAR(ours.upper, upper, 1e-12) << "block " << block;
+  }
 }
 
 TEST(Bootstrap, NonFiniteReplicatesAreDropped) {
