@@ -36,6 +36,12 @@ std::string compare_p(double p) {
   return p < 0.001 ? std::string("< 0.001") : compare_number(p);
 }
 
+// A bootstrap p of 0 means no resample crossed zero: all it says is p < 2 / R.
+std::string compare_bootstrap_p(double p, std::size_t replicates) {
+  if (p == 0.0 && replicates > 0) return "< " + compare_number(2.0 / static_cast<double>(replicates), "%.3g");
+  return compare_p(p);
+}
+
 }  // namespace
 
 CompareResult compare_techniques(const CompareRequest& request) {
@@ -109,7 +115,7 @@ std::string compare_text(const CompareResult& r, const std::string& a, const std
                     compare_number(r.b_values[i]),
                     ib == r.b_intervals.end() ? "—" : compare_interval(ib->second.lower, ib->second.upper),
                     compare_number(test.difference, "%+.3f"), compare_interval(test.lower, test.upper),
-                    compare_p(test.p_value)});
+                    compare_bootstrap_p(test.p_value, test.replicates)});
   }
   text += text_table(rows, "  ");
   const auto& m = r.comparison.mcnemar;

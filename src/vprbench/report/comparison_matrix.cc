@@ -18,6 +18,12 @@ std::string matrix_number(double v, const char* format) {
 
 std::string matrix_p(double p) { return p < 0.001 ? std::string("&lt; 0.001") : matrix_number(p, "%.3f"); }
 
+// A bootstrap p of 0 means no resample crossed zero: all it says is p < 2 / R.
+std::string matrix_bootstrap_p(double p, std::size_t replicates) {
+  if (p == 0.0 && replicates > 0) return "&lt; " + matrix_number(2.0 / static_cast<double>(replicates), "%.3g");
+  return matrix_p(p);
+}
+
 // The techniques of a dataset's tests, in run order.
 std::vector<std::string> matrix_techniques(const results::ResultsDocument& data, const std::string& dataset) {
   std::vector<std::string> names;
@@ -81,10 +87,11 @@ std::string comparison_matrices_html(const results::ResultsDocument& data, const
         h += "<td class=\"diag\"></td>";
         continue;
       }
-      h += "<td" + matrix_class(test->difference, test->p_holm) + " title=\"p = " + matrix_p(test->p_value) +
-           " unadjusted\">" + matrix_number(test->difference, "%+.3f") + "<br><span class=\"ci\">[" +
-           matrix_number(test->lower, "%.3f") + ", " + matrix_number(test->upper, "%.3f") +
-           "]</span><br><span class=\"p\">p " + matrix_p(test->p_holm) + "</span></td>";
+      h += "<td" + matrix_class(test->difference, test->p_holm) +
+           " title=\"p = " + matrix_bootstrap_p(test->p_value, test->replicates) + " unadjusted\">" +
+           matrix_number(test->difference, "%+.3f") + "<br><span class=\"ci\">[" + matrix_number(test->lower, "%.3f") +
+           ", " + matrix_number(test->upper, "%.3f") + "]</span><br><span class=\"p\">p " +
+           matrix_bootstrap_p(test->p_holm, test->replicates) + "</span></td>";
     }
     h += "</tr>\n";
   }

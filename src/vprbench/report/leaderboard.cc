@@ -54,6 +54,7 @@ void test_best_against_runner_up(Leaderboard& board, std::size_t m, const result
     if (best.runner_up.empty() || test->p_value > best.p_vs_runner_up) {
       best.runner_up = board.techniques[t];
       best.p_vs_runner_up = test->p_value;
+      best.p_replicates = test->replicates;
     }
   }
   best.significant = !(best.p_vs_runner_up >= 0.05) && !std::isnan(best.p_vs_runner_up);
@@ -64,8 +65,12 @@ std::string interval_text(const results::MetricInterval& interval, results::Unit
   return value_text(interval.lower, unit) + "–" + value_text(interval.upper, unit);
 }
 
-std::string p_text(double p) {
+std::string p_text(double p, std::size_t replicates) {
   char buf[32];
+  if (p == 0.0 && replicates > 0) {
+    std::snprintf(buf, sizeof buf, "< %.3g", 2.0 / static_cast<double>(replicates));
+    return buf;
+  }
   std::snprintf(buf, sizeof buf, p < 0.001 ? "< 0.001" : "%.3f", p);
   return buf;
 }
@@ -115,13 +120,15 @@ std::string value_cell(const LeaderboardCell& cell, const std::string& attrs, re
       ci = "<br><span class=\"ci\">" + html_escape(range) + "</span>";
   if (cell.best && !cell.significant)
     return "<td class=\"best-ns\"" + attrs + " title=\"best, but not significantly better than " +
-           html_escape(cell.runner_up) + " (paired bootstrap p = " + p_text(cell.p_vs_runner_up) + ")\">" + text + ci +
-           "</td>";
+           html_escape(cell.runner_up) +
+           " (paired bootstrap p = " + html_escape(p_text(cell.p_vs_runner_up, cell.p_replicates)) + ")\">" + text +
+           ci + "</td>";
   if (cell.best) {
-    const std::string title = cell.runner_up.empty()
-                                  ? ""
-                                  : " title=\"better than the runner-up " + html_escape(cell.runner_up) +
-                                        " (paired bootstrap p = " + p_text(cell.p_vs_runner_up) + ")\"";
+    const std::string title =
+        cell.runner_up.empty()
+            ? ""
+            : " title=\"better than the runner-up " + html_escape(cell.runner_up) +
+                  " (paired bootstrap p = " + html_escape(p_text(cell.p_vs_runner_up, cell.p_replicates)) + ")\"";
     return "<td class=\"best\"" + attrs + title + "><b>" + text + "</b>" + ci + "</td>";
   }
   return "<td" + attrs + ">" + text + ci + "</td>";

@@ -23,6 +23,7 @@ struct LeaderboardCell {
   // for the column, `runner_up` is empty and the best stays marked as before.
   std::string runner_up;
   double p_vs_runner_up = 0.0;
+  std::size_t p_replicates = 0;  // the test's resamples (a p of 0 reads "< 2 / replicates")
   bool significant = true;
 };
 
