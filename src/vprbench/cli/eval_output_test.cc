@@ -272,7 +272,8 @@ TEST_F(EvalOutput, ConsoleSummaryAndTopK) {
   std::getline(csv, header);
   std::getline(csv, first);
   EXPECT_EQ(header, "query,top1_ref,score,correct,ground_truth,top_refs,top_scores,ground_truth_ranks");
-  EXPECT_EQ(first, "0,1,0.90000000000000002,0,0,1 0 2,0.90000000000000002 0.10000000000000001 0.10000000000000001");
+  // B's best ref for query 0 is 1, so its ground-truth ref 0 ranks second (rank 1).
+  EXPECT_EQ(first, "0,1,0.90000000000000002,0,0,1 0 2,0.90000000000000002 0.10000000000000001 0.10000000000000001,1");
 }
 
 // Issue 9.11: pandas loads results.json (the header with read_json(typ="series"), one row per run with

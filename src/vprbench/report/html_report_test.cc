@@ -408,9 +408,12 @@ TEST(ReportOnCorridor, BoldCellsMatchTheScikitLearnReference) {
   ASSERT_EQ(best.size(), 3u);
   const std::string html = slurp(dir.path() / "report.html");
   for (const auto& [metric, winner] : best) {
-    const std::string cell = "<td class=\"best\" data-dataset=\"corridor\" data-technique=\"" + winner.first +
-                             "\" data-metric=\"" + metric + "\">";
-    EXPECT_NE(html.find(cell), std::string::npos) << metric << " best should be " << winner.first;
+    // Bold where the paired test says the best beats the runner-up, shaded ("best-ns") where it cannot.
+    const std::string cell =
+        " data-dataset=\"corridor\" data-technique=\"" + winner.first + "\" data-metric=\"" + metric + "\"";
+    EXPECT_TRUE(html.find("<td class=\"best\"" + cell) != std::string::npos ||
+                html.find("<td class=\"best-ns\"" + cell) != std::string::npos)
+        << metric << " best should be " << winner.first;
   }
   EXPECT_TRUE(fs::exists(dir.path() / "figures" / "corridor_exemplars.png"));
   EXPECT_TRUE(fs::exists(dir.path() / "figures" / "corridor_roc.svg"));

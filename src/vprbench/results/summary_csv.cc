@@ -1,5 +1,6 @@
 #include "vprbench/results/summary_csv.h"
 
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -56,9 +57,28 @@ Summary summary_of(const ResultsDocument& document) {
 
   Summary summary;
   for (const auto& column : columns) summary.value_columns.push_back(column.key);
+  // Then each bootstrap interval (statistics on) as <key>_lower, <key>_upper, in the order of the columns above.
+  std::vector<std::string> interval_keys;
+  for (const auto& column : columns)
+    for (const auto& run : document.runs)
+      if (run.intervals.count(column.key)) {
+        interval_keys.push_back(column.key);
+        break;
+      }
+  for (const auto& key : interval_keys) {
+    summary.value_columns.push_back(key + "_lower");
+    summary.value_columns.push_back(key + "_upper");
+  }
   for (const auto& run : document.runs) {
     SummaryRow row{run.dataset.name, run.technique.name, run.protocol, {}};
     for (const auto& column : columns) row.values[column.key] = column.get(run).value;
+    for (const auto& key : interval_keys) {
+      const auto it = run.intervals.find(key);
+      const bool finite =
+          it != run.intervals.end() && std::isfinite(it->second.lower) && std::isfinite(it->second.upper);
+      row.values[key + "_lower"] = finite ? std::optional(it->second.lower) : std::nullopt;
+      row.values[key + "_upper"] = finite ? std::optional(it->second.upper) : std::nullopt;
+    }
     summary.rows.push_back(std::move(row));
   }
   return summary;

@@ -1,7 +1,8 @@
 #pragma once
 // OUTDIR/summary.csv: tidy, one row per dataset x technique, with every scalar metric of the metric table as
 // a column (the stored metrics, RecallRate@N for every N of the runs, t_e, t_m, descriptor bytes), so that
-// pandas.read_csv gives a table to group and pivot. An empty cell is an undefined value. The writer and its
+// pandas.read_csv gives a table to group and pivot; with statistics, then `<key>_lower` and `<key>_upper` for
+// each bootstrap interval (run.intervals). An empty cell is an undefined value. The writer and its
 // reader live together.
 #include <filesystem>
 #include <map>

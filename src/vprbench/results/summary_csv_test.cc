@@ -1,5 +1,6 @@
 #include "vprbench/results/summary_csv.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -49,6 +50,24 @@ TEST(SummaryCsv, OneRowPerRunEveryScalarMetricAColumn) {
     EXPECT_EQ(back.rows[i].protocol, summary.rows[i].protocol);
     EXPECT_EQ(back.rows[i].values, summary.rows[i].values);
   }
+}
+
+TEST(SummaryCsv, IntervalsFollowAsLowerAndUpperColumns) {
+  ResultsDocument doc;
+  doc.runs = {run("a", "HOG", 0.65), run("a", "CoHOG", 0.25)};
+  doc.runs[0].intervals["auc_pr"] = {0.5, 0.75, 1000};
+  doc.runs[0].intervals["recall_at_1"] = {0.25, 0.625, 1000};
+  doc.runs[1].intervals["auc_pr"] = {std::nan(""), std::nan(""), 0};  // no finite replicate
+  const Summary summary = summary_of(doc);
+  const std::vector<std::string> tail(summary.value_columns.end() - 4, summary.value_columns.end());
+  EXPECT_EQ(tail, (std::vector<std::string>{"auc_pr_lower", "auc_pr_upper", "recall_at_1_lower", "recall_at_1_upper"}));
+  EXPECT_EQ(summary.rows[0].values.at("auc_pr_lower"), 0.5);
+  EXPECT_EQ(summary.rows[0].values.at("recall_at_1_upper"), 0.625);
+  EXPECT_FALSE(summary.rows[1].values.at("auc_pr_lower").has_value());
+  EXPECT_FALSE(summary.rows[1].values.at("recall_at_1_lower").has_value());
+  testing::TempDir dir;
+  write_summary_csv(dir.path() / "summary.csv", summary);
+  EXPECT_EQ(read_summary_csv(dir.path() / "summary.csv").rows[0].values, summary.rows[0].values);
 }
 
 }  // namespace
