@@ -7,6 +7,11 @@ namespace vprbench {
 void EvaluateOptions::check() const {
   if (datasets.empty()) throw Error("eval: give at least one --dataset");
   if (techniques.empty()) throw Error("eval: give at least one --technique");
+  if (!technique_names.empty() && technique_names.size() != techniques.size())
+    throw Error("eval: " + std::to_string(technique_names.size()) + " technique names for " +
+                std::to_string(techniques.size()) + " techniques");
+  for (const auto& name : technique_names)
+    if (name.empty()) throw Error("eval: an empty technique name");
   if (out.empty()) throw Error("eval: give an output folder with --out");
   for (int n : metrics.recall_at)
     if (n < 1) throw Error("eval: --recall-at values must be positive integers, got " + std::to_string(n));

@@ -18,6 +18,9 @@ enum class OutputMode { kNew, kResume, kAppend, kBeside };
 struct EvaluateOptions {
   std::vector<std::filesystem::path> datasets;
   std::vector<std::string> techniques;  // spec strings
+  // Display names chosen by the caller, one per spec (`vprbench sweep`: "hog cell=8"); empty = each technique's
+  // own name(). Repeats still get "-2", "-3" (prepare.h).
+  std::vector<std::string> technique_names;
   MetricsOptions metrics;
   bool save_scores = false;
   std::size_t top_k = 0;               // refs per query kept in the per-query CSV; 0 = the largest RecallRate@N

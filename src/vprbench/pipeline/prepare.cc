@@ -28,11 +28,12 @@ Prepared prepare(const EvaluateOptions& options) {
   options.check();
   Prepared prepared;
   std::vector<std::string> raw_names;
-  for (const auto& spec : options.techniques) {
+  for (std::size_t i = 0; i < options.techniques.size(); ++i) {
+    const std::string& spec = options.techniques[i];
     PreparedTechnique t;
     t.technique = create_technique(spec);
     t.spec_as_given = spec;
-    raw_names.push_back(t.technique->name());
+    raw_names.push_back(options.technique_names.empty() ? t.technique->name() : options.technique_names[i]);
     prepared.techniques.push_back(std::move(t));
   }
   assign_names(prepared.techniques, raw_names);

@@ -26,7 +26,7 @@ constexpr int kBackgroundSlot = 0, kInkSlot = 1, kGridSlot = 2, kGreySlot = 3, k
 
 // Layout in pixels of the page; converted to PLplot's normalised coordinates per figure.
 constexpr double kFigureTitlePx = 56, kOuterPx = 16, kPanelLeftPx = 92, kPanelBottomPx = 72, kPanelTopPx = 50,
-                 kPanelRightPx = 24, kLegendWidthPx = 320;
+                 kPanelRightPx = 24, kPanelRightAxisPx = 96, kLegendWidthPx = 320;
 // Text size relative to PLplot's default on a 720 px high page (legible at report size). The cairo devices
 // scale text with the page height, so taller figures get a proportionally smaller factor.
 // Point marker: a Unicode bullet, drawn with the text font, identical in the plot and in the legend.
@@ -82,10 +82,17 @@ struct Range {
   bool empty() const { return !(lo <= hi); }
 };
 
-// The points of a series as drawn: finite, and log10-transformed on log axes.
-void drawable_points(const Series& s, const Panel& p, std::vector<PLFLT>& xs, std::vector<PLFLT>& ys) {
+// The y axis a series is drawn against.
+const Axis& y_axis_of(const Series& s, const Panel& p) { return s.secondary && p.y2 ? *p.y2 : p.y; }
+
+// The points of a series as drawn: finite, and log10-transformed on log axes; `kept` (when given) gets the
+// index of each point drawn, for its label.
+void drawable_points(const Series& s, const Panel& p, std::vector<PLFLT>& xs, std::vector<PLFLT>& ys,
+                     std::vector<std::size_t>* kept = nullptr) {
   xs.clear();
   ys.clear();
+  if (kept) kept->clear();
+  const bool y_log = y_axis_of(s, p).log;
   const std::size_t n = std::min(s.x.size(), s.y.size());
   for (std::size_t i = 0; i < n; ++i) {
     double x = s.x[i], y = s.y[i];
@@ -94,12 +101,13 @@ void drawable_points(const Series& s, const Panel& p, std::vector<PLFLT>& xs, st
       if (x <= 0) continue;
       x = std::log10(x);
     }
-    if (p.y.log) {
+    if (y_log) {
       if (y <= 0) continue;
       y = std::log10(y);
     }
     xs.push_back(x);
     ys.push_back(y);
+    if (kept) kept->push_back(i);
   }
 }
 
@@ -120,19 +128,63 @@ Range axis_range(const Axis& axis, const Range& data) {
   return r;
 }
 
+// Linear tick labels as plain numbers (0.02, 0.04), not PLplot's shared "(x10^-2)" exponent, which would sit
+// by the figure title on a right-hand axis.
+void plain_linear_label(PLINT /*axis*/, PLFLT value, char* label, PLINT length, PLPointer /*data*/) {
+  std::snprintf(label, static_cast<std::size_t>(length), "%g", std::abs(value) < 1e-12 ? 0.0 : value);
+}
+
 // Log-axis tick labels as plain numbers (0.1, 1, 10, 1000) rather than PLplot's 10^k: easier to read off.
 void plain_log_label(PLINT /*axis*/, PLFLT value, char* label, PLINT length, PLPointer /*data*/) {
   std::snprintf(label, static_cast<std::size_t>(length), "%g", std::pow(10.0, value));
 }
 
+// Draws the series of one axis (primary or secondary) in the current window.
+void draw_panel_series(const Panel& panel, bool secondary, const Range& xr, const Range& yr) {
+  std::vector<PLFLT> xs, ys;
+  std::vector<std::size_t> kept;
+  for (const auto& s : panel.series) {
+    if ((s.secondary && panel.y2.has_value()) != secondary) continue;
+    drawable_points(s, panel, xs, ys, &kept);
+    if (xs.empty()) continue;
+    plcol0(colour_slot(s.colour));
+    pllsty(line_style(s));
+    if (s.line && xs.size() > 1) plline(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
+    PLFLT default_mm = 0, height_mm = 0;
+    if (s.markers || xs.size() == 1) {
+      pllsty(1);
+      plgchr(&default_mm, &height_mm);
+      const PLFLT text_scale = default_mm > 0 ? height_mm / default_mm : 1;
+      plschr(0, text_scale * s.marker_scale);
+      plstring(static_cast<PLINT>(xs.size()), xs.data(), ys.data(), marker_glyph(s));
+      plschr(0, text_scale);
+    }
+    if (s.point_labels.empty()) continue;
+    // Labels a little right of and above each point, smaller than the text.
+    plgchr(&default_mm, &height_mm);
+    const PLFLT text_scale = default_mm > 0 ? height_mm / default_mm : 1;
+    plschr(0, text_scale * 0.8);
+    const double dx = (xr.hi - xr.lo) * 0.008, dy = (yr.hi - yr.lo) * 0.02;
+    for (std::size_t k = 0; k < xs.size(); ++k) {
+      if (kept[k] >= s.point_labels.size() || s.point_labels[kept[k]].empty()) continue;
+      // Near the right edge the label goes to the left of its point, so the frame does not cut it.
+      const bool right_edge = xs[k] > xr.hi - (xr.hi - xr.lo) * 0.15;
+      plptex(xs[k] + (right_edge ? -dx : dx), ys[k] + dy, 1, 0, right_edge ? 1 : 0,
+             plot_text(s.point_labels[kept[k]]).c_str());
+    }
+    plschr(0, text_scale);
+  }
+}
+
 void draw_panel(const Panel& panel, double vx0, double vx1, double vy0, double vy1) {
-  Range xr, yr;
+  Range xr, yr, y2r;
   std::vector<PLFLT> xs, ys;
   for (const auto& s : panel.series) {
     drawable_points(s, panel, xs, ys);
+    Range& r = s.secondary && panel.y2 ? y2r : yr;
     for (std::size_t i = 0; i < xs.size(); ++i) {
       xr = {std::min(xr.lo, xs[i]), std::max(xr.hi, xs[i])};
-      yr = {std::min(yr.lo, ys[i]), std::max(yr.hi, ys[i])};
+      r = {std::min(r.lo, ys[i]), std::max(r.hi, ys[i])};
     }
   }
   const bool no_data = xr.empty();
@@ -147,26 +199,24 @@ void draw_panel(const Panel& panel, double vx0, double vx1, double vy0, double v
   plbox(panel.x.log ? "gl" : "g", 0, 0, panel.y.log ? "gl" : "g", 0, 0);
 
   plwidth(2.2);
-  for (const auto& s : panel.series) {
-    drawable_points(s, panel, xs, ys);
-    if (xs.empty()) continue;
-    plcol0(colour_slot(s.colour));
-    pllsty(line_style(s));
-    if (s.line && xs.size() > 1) plline(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
-    if (s.markers || xs.size() == 1) {
-      pllsty(1);
-      PLFLT default_mm = 0, height_mm = 0;
-      plgchr(&default_mm, &height_mm);
-      const PLFLT text_scale = default_mm > 0 ? height_mm / default_mm : 1;
-      plschr(0, text_scale * s.marker_scale);
-      plstring(static_cast<PLINT>(xs.size()), xs.data(), ys.data(), marker_glyph(s));
-      plschr(0, text_scale);
-    }
+  draw_panel_series(panel, false, xr, yr);
+  if (panel.y2) {
+    // The secondary series in their own window over the same viewport, then its axis on the right.
+    y2r = axis_range(*panel.y2, y2r);
+    plwind(xr.lo, xr.hi, y2r.lo, y2r.hi);
+    draw_panel_series(panel, true, xr, y2r);
+    pllsty(1);
+    plwidth(1.2);
+    plcol0(kInkSlot);
+    plslabelfunc(panel.y2->log ? plain_log_label : plain_linear_label, nullptr);
+    plbox("", 0, 0, panel.y2->log ? "cmstvlo" : "cmstvo", 0, 0);
+    plmtex("r", 5.0, 0.5, 0.5, plot_text(panel.y2->label).c_str());
+    plwind(xr.lo, xr.hi, yr.lo, yr.hi);
   }
   pllsty(1);
   plwidth(1.2);
   plcol0(kInkSlot);
-  std::string xopt = "bcnst", yopt = "bcnstv";
+  std::string xopt = "bcnst", yopt = panel.y2 ? "bnstv" : "bcnstv";
   if (panel.x.log) xopt += "lo";
   if (panel.y.log) yopt += "lo";
   plslabelfunc(plain_log_label, nullptr);
@@ -240,7 +290,8 @@ void draw(const Figure& figure) {
   for (std::size_t i = 0; i < figure.panels.size(); ++i) {
     const int r = static_cast<int>(i) / cols, c = static_cast<int>(i) % cols;
     const double x0 = grid_x0 + c * cw, y1 = grid_y1 - r * ch;
-    draw_panel(figure.panels[i], x0 + kPanelLeftPx / W, x0 + cw - kPanelRightPx / W, y1 - ch + kPanelBottomPx / H,
+    const double right_px = figure.panels[i].y2 ? kPanelRightAxisPx : kPanelRightPx;
+    draw_panel(figure.panels[i], x0 + kPanelLeftPx / W, x0 + cw - right_px / W, y1 - ch + kPanelBottomPx / H,
                y1 - kPanelTopPx / H);
   }
   draw_legend(figure, grid_x1, 1 - kOuterPx / W, grid_y0 + kPanelBottomPx / H, grid_y1 - kPanelTopPx / H);

@@ -22,6 +22,10 @@ struct Series {
   // its size relative to the text: a larger, distinct glyph marks single points (an invariance limit).
   std::string marker = {};
   double marker_scale = 1;
+  // Drawn against the panel's second y axis (Panel::y2, on the right) instead of its y axis.
+  bool secondary = false;
+  // Text beside each point (matched by index; empty strings and a short list leave points unlabelled).
+  std::vector<std::string> point_labels = {};
 };
 
 struct Axis {
@@ -33,6 +37,7 @@ struct Axis {
 struct Panel {
   std::string title;
   Axis x, y;
+  std::optional<Axis> y2;  // a second y axis on the right, for the series marked `secondary`
   std::vector<Series> series;
 };
 

@@ -1,0 +1,141 @@
+#include "vprbench/results/sweep_csv.h"
+
+#include <algorithm>
+#include <fstream>
+
+#include "vprbench/core/error.h"
+#include "vprbench/core/number_text.h"
+#include "vprbench/io/atomic_file.h"
+#include "vprbench/io/text_fields.h"
+
+namespace vprbench::results {
+
+namespace {
+
+const std::vector<std::string> kSweepCsvTail{"auc_pr",           "recall_at_1",        "descriptor_bytes",
+                                             "descriptor_dims",  "descriptor_dtype",   "encode_s_per_image",
+                                             "match_s_per_pair", "spec"};
+
+// Quoted when it holds a comma or a quote (RFC 4180); names and specs never hold a line break.
+std::string sweep_text_cell(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string sweep_number_cell(const std::optional<double>& v) { return v ? exact_number_text(*v) : std::string(); }
+std::string sweep_count_cell(const std::optional<std::size_t>& v) { return v ? std::to_string(*v) : std::string(); }
+
+// One line into cells, honouring quoted cells; nothing when a quote is left open.
+std::optional<std::vector<std::string>> sweep_split_line(const std::string& line) {
+  std::vector<std::string> cells{std::string()};
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cells.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cells.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      cells.emplace_back();
+    } else if (c != '\r') {
+      cells.back() += c;
+    }
+  }
+  if (quoted) return std::nullopt;
+  return cells;
+}
+
+}  // namespace
+
+void write_sweep_csv(const SweepDocument& document, const std::filesystem::path& file) {
+  std::string out = "run";
+  for (const auto& p : document.parameters) out.append(",").append(sweep_text_cell(p));
+  for (const auto& c : kSweepCsvTail) out.append(",").append(c);
+  out += '\n';
+  for (const auto& p : document.points) {
+    out.append(sweep_text_cell(p.run));
+    for (const auto& v : p.values) out.append(",").append(sweep_text_cell(v));
+    out.append(",").append(sweep_number_cell(p.auc_pr));
+    out.append(",").append(sweep_number_cell(p.recall_at_1));
+    out.append(",").append(sweep_count_cell(p.bytes));
+    out.append(",").append(sweep_count_cell(p.dims));
+    out.append(",").append(sweep_text_cell(p.dtype));
+    out.append(",").append(sweep_number_cell(p.encode_s));
+    out.append(",").append(sweep_number_cell(p.match_s));
+    out.append(",").append(sweep_text_cell(p.spec));
+    out += '\n';
+  }
+  write_file_atomically(file, out);
+}
+
+SweepCsv read_sweep_csv(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error(file.string() + ": cannot open (run `vprbench sweep --out DIR` first)");
+  SweepCsv out;
+  std::string line;
+  std::size_t number = 0, width = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (trim_field(line).empty()) continue;
+    const auto bad = [&](const std::string& what) {
+      return Error(file.string() + ": line " + std::to_string(number) + ": " + what);
+    };
+    const auto cells = sweep_split_line(line);
+    if (!cells) throw bad("a quoted cell is not closed");
+    const auto& f = *cells;
+    if (width == 0) {
+      // The header: run, the parameters, then the fixed tail.
+      if (f.size() < kSweepCsvTail.size() + 2 || f.front() != "run" ||
+          !std::equal(kSweepCsvTail.begin(), kSweepCsvTail.end(), f.end() - static_cast<long>(kSweepCsvTail.size())))
+        throw bad("expected the header run,<parameters...>,auc_pr,recall_at_1,descriptor_bytes,descriptor_dims,"
+                  "descriptor_dtype,encode_s_per_image,match_s_per_pair,spec");
+      out.parameters.assign(f.begin() + 1, f.end() - static_cast<long>(kSweepCsvTail.size()));
+      width = f.size();
+      continue;
+    }
+    if (f.size() != width)
+      throw bad("expected " + std::to_string(width) + " fields, got " + std::to_string(f.size()));
+    std::size_t at = 0;
+    const auto number_at = [&](std::size_t i) -> std::optional<double> {
+      if (f[i].empty()) return std::nullopt;
+      const auto v = parse_number(f[i]);
+      if (!v) throw bad("\"" + f[i] + "\" is not a number");
+      return v;
+    };
+    const auto count_at = [&](std::size_t i) -> std::optional<std::size_t> {
+      if (f[i].empty()) return std::nullopt;
+      const auto v = parse_integer(f[i]);
+      if (!v || *v < 0) throw bad("\"" + f[i] + "\" is not a non-negative integer");
+      return static_cast<std::size_t>(*v);
+    };
+    SweepPoint p;
+    p.run = f[at++];
+    if (p.run.empty()) throw bad("empty run name");
+    for (std::size_t i = 0; i < out.parameters.size(); ++i) p.values.push_back(f[at++]);
+    p.auc_pr = number_at(at++);
+    p.recall_at_1 = number_at(at++);
+    p.bytes = count_at(at++);
+    p.dims = count_at(at++);
+    p.dtype = f[at++];
+    p.encode_s = number_at(at++);
+    p.match_s = number_at(at++);
+    p.spec = f[at++];
+    out.points.push_back(std::move(p));
+  }
+  if (width == 0) throw Error(file.string() + ": empty (no header)");
+  return out;
+}
+
+}  // namespace vprbench::results

@@ -1,0 +1,178 @@
+#include "vprbench/results/sweep_json.h"
+
+#include <fstream>
+#include <set>
+
+#include "vprbench/core/error.h"
+#include "vprbench/io/atomic_file.h"
+#include "vprbench/results/json_values.h"
+
+namespace vprbench::results {
+
+namespace {
+
+using nlohmann::json;
+
+const char* const kSweepFormat = "vprbench-sweep";
+constexpr int kSweepVersion = 1;
+
+json sweep_optional_count(const std::optional<std::size_t>& v) { return v ? json(*v) : json(nullptr); }
+
+json sweep_point_to_json(const SweepPoint& p) {
+  return {{"value", p.values.empty() ? std::string() : p.values.front()},
+          {"values", p.values},
+          {"run", p.run},
+          {"spec", p.spec},
+          {"auc_pr", json_number(p.auc_pr)},
+          {"recall_at_1", json_number(p.recall_at_1)},
+          {"descriptor_dims", sweep_optional_count(p.dims)},
+          {"descriptor_bytes", sweep_optional_count(p.bytes)},
+          {"descriptor_dtype", p.dtype},
+          {"encode_s_per_image", json_number(p.encode_s)},
+          {"match_s_per_pair", json_number(p.match_s)}};
+}
+
+// Every key the writer writes is required; errors name the file and the JSON path of the problem:
+// "file: points[2].auc_pr: expected a number or null".
+struct SweepReader {
+  const std::string& source;
+
+  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+    throw Error(source + ": " + where + ": " + what);
+  }
+  static std::string key_path(const std::string& where, const std::string& key) {
+    return where.empty() ? key : where + "." + key;
+  }
+  const json& at(const json& parent, const std::string& key, const std::string& where) const {
+    if (!parent.contains(key)) fail(where.empty() ? "top level" : where, "missing \"" + key + "\"");
+    return parent.at(key);
+  }
+  std::string string(const json& parent, const std::string& key, const std::string& where) const {
+    const json& v = at(parent, key, where);
+    if (!v.is_string()) fail(key_path(where, key), "expected a string");
+    return v.get<std::string>();
+  }
+  std::string name(const json& parent, const std::string& key, const std::string& where) const {
+    std::string s = string(parent, key, where);
+    if (s.empty()) fail(key_path(where, key), "empty");
+    return s;
+  }
+  std::optional<double> number(const json& parent, const std::string& key, const std::string& where) const {
+    const json& v = at(parent, key, where);
+    if (v.is_null()) return std::nullopt;
+    if (!v.is_number()) fail(key_path(where, key), "expected a number or null");
+    return v.get<double>();
+  }
+  std::optional<std::size_t> count(const json& parent, const std::string& key, const std::string& where) const {
+    const json& v = at(parent, key, where);
+    if (v.is_null()) return std::nullopt;
+    if (!v.is_number_integer() || v.get<long long>() < 0)
+      fail(key_path(where, key), "expected a non-negative integer or null");
+    return static_cast<std::size_t>(v.get<long long>());
+  }
+  std::vector<std::string> names(const json& parent, const std::string& key, const std::string& where) const {
+    const json& v = at(parent, key, where);
+    if (!v.is_array()) fail(key_path(where, key), "expected an array of strings");
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!v[i].is_string() || v[i].get<std::string>().empty())
+        fail(key_path(where, key) + "[" + std::to_string(i) + "]", "expected a non-empty string");
+      out.push_back(v[i].get<std::string>());
+    }
+    return out;
+  }
+};
+
+SweepPoint read_sweep_point(const SweepReader& r, const json& p, const std::string& where, std::size_t parameters) {
+  if (!p.is_object()) r.fail(where, "expected an object");
+  SweepPoint out;
+  out.values = r.names(p, "values", where);
+  if (out.values.size() != parameters)
+    r.fail(where + ".values", "holds " + std::to_string(out.values.size()) + " values for " +
+                                  std::to_string(parameters) + " parameters");
+  if (r.string(p, "value", where) != out.values.front())
+    r.fail(where + ".value", "is not the first of \"values\" (\"" + out.values.front() + "\")");
+  out.run = r.name(p, "run", where);
+  out.spec = r.name(p, "spec", where);
+  out.auc_pr = r.number(p, "auc_pr", where);
+  out.recall_at_1 = r.number(p, "recall_at_1", where);
+  out.dims = r.count(p, "descriptor_dims", where);
+  out.bytes = r.count(p, "descriptor_bytes", where);
+  out.dtype = r.string(p, "descriptor_dtype", where);
+  out.encode_s = r.number(p, "encode_s_per_image", where);
+  out.match_s = r.number(p, "match_s_per_pair", where);
+  return out;
+}
+
+SweepDocument sweep_from_json(const json& root, const std::string& source) {
+  const SweepReader r{source};
+  if (!root.is_object()) r.fail("top level", "expected a JSON object");
+  const std::string format = r.string(root, "format", "");
+  if (format != kSweepFormat) r.fail("format", "\"" + format + "\" is not \"" + kSweepFormat + "\"");
+  const json& version = r.at(root, "version", "");
+  if (!version.is_number_integer() || version.get<long long>() != kSweepVersion)
+    r.fail("version", version.dump() + " is not a version this vprbench reads (" + std::to_string(kSweepVersion) + ")");
+  SweepDocument out;
+  out.vprbench_version = r.string(root, "vprbench_version", "");
+  out.created_utc = r.string(root, "created_utc", "");
+  out.command = r.string(root, "command", "");
+  out.protocol = r.string(root, "protocol", "");
+  if (out.protocol != "standard" && out.protocol != "vprbench")
+    r.fail("protocol", "\"" + out.protocol + "\" is not \"standard\" or \"vprbench\"");
+  const json& machine = r.at(root, "machine", "");
+  if (!machine.is_object()) r.fail("machine", "expected an object");
+  out.machine = machine;
+  out.dataset = r.name(root, "dataset", "");
+  out.technique = r.name(root, "technique", "");
+  out.parameters = r.names(root, "parameters", "");
+  if (out.parameters.empty()) r.fail("parameters", "empty");
+  if (std::set<std::string>(out.parameters.begin(), out.parameters.end()).size() != out.parameters.size())
+    r.fail("parameters", "a parameter appears twice");
+  if (r.string(root, "parameter", "") != out.parameters.front())
+    r.fail("parameter", "is not the first of \"parameters\" (\"" + out.parameters.front() + "\")");
+  const json& points = r.at(root, "points", "");
+  if (!points.is_array()) r.fail("points", "expected an array");
+  std::set<std::string> runs;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const std::string where = "points[" + std::to_string(i) + "]";
+    out.points.push_back(read_sweep_point(r, points[i], where, out.parameters.size()));
+    if (!runs.insert(out.points.back().run).second)
+      r.fail(where + ".run", "\"" + out.points.back().run + "\" appears twice");
+  }
+  return out;
+}
+
+}  // namespace
+
+void write_sweep_json(const SweepDocument& d, const std::filesystem::path& file) {
+  json points = json::array();
+  for (const auto& p : d.points) points.push_back(sweep_point_to_json(p));
+  const json root = {{"format", kSweepFormat},
+                     {"version", kSweepVersion},
+                     {"vprbench_version", d.vprbench_version},
+                     {"created_utc", d.created_utc},
+                     {"command", d.command},
+                     {"machine", d.machine},
+                     {"protocol", d.protocol},
+                     {"results", "results.json"},
+                     {"dataset", d.dataset},
+                     {"technique", d.technique},
+                     {"parameter", d.parameters.empty() ? std::string() : d.parameters.front()},
+                     {"parameters", d.parameters},
+                     {"points", std::move(points)}};
+  write_file_atomically(file, root.dump(1, ' ', false, json::error_handler_t::replace));
+}
+
+SweepDocument read_sweep_json(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error(file.string() + ": cannot open (run `vprbench sweep --out DIR` first)");
+  json root;
+  try {
+    root = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw Error(file.string() + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
+  return sweep_from_json(root, file.string());
+}
+
+}  // namespace vprbench::results
