@@ -26,8 +26,7 @@ results::SweepPoint sweep_point_of(const results::RunRecord& run, std::vector<st
 }
 
 std::vector<results::SweepPoint> sweep_points(const results::ResultsDocument& results, const std::string& dataset,
-                                              const std::vector<SweepRunRef>& refs,
-                                              const std::string& results_file) {
+                                              const std::vector<SweepRunRef>& refs, const std::string& results_file) {
   std::vector<results::SweepPoint> points;
   for (const auto& ref : refs) {
     const results::RunRecord* run = results.find(dataset, ref.run);

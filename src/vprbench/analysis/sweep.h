@@ -21,7 +21,6 @@ struct SweepRunRef {
 // The sweep's points on `dataset`, in the order of `refs`. The header (provenance, technique, parameters) is the
 // caller's. Throws vprbench::Error naming `results_file` when a run is missing.
 std::vector<results::SweepPoint> sweep_points(const results::ResultsDocument& results, const std::string& dataset,
-                                              const std::vector<SweepRunRef>& refs,
-                                              const std::string& results_file);
+                                              const std::vector<SweepRunRef>& refs, const std::string& results_file);
 
 }  // namespace vprbench::analysis

@@ -48,8 +48,8 @@ SweepPlan expand_sweep(const std::string& base_spec, const std::vector<SweepPara
     if (std::find(known.begin(), known.end(), p.name) == known.end()) {
       std::string names;
       for (const auto& k : known) names.append(names.empty() ? "" : ", ").append(k);
-      throw Error("--param " + p.name + ": " + spec.name + " has no parameter '" + p.name + "' (its parameters: " +
-                  (names.empty() ? std::string("none") : names) + ")");
+      throw Error("--param " + p.name + ": " + spec.name + " has no parameter '" + p.name +
+                  "' (its parameters: " + (names.empty() ? std::string("none") : names) + ")");
     }
     if (spec.params.count(p.name))
       throw Error("--param " + p.name + ": the spec '" + base_spec + "' sets it already (" + p.name + "=" +

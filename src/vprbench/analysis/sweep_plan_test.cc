@@ -56,21 +56,32 @@ TEST(SweepPlan, StepsFurtherParametersInLockstep) {
 }
 
 TEST(SweepPlan, RefusesAParameterTheTechniqueDoesNotHave) {
-  EXPECT_EQ(error_of([] { expand_sweep("hog", {{"cel", {"8"}}}); }),
+  EXPECT_EQ(error_of([] {
+              expand_sweep("hog", {{"cel", {"8"}}});
+            }),
             "--param cel: hog has no parameter 'cel' (its parameters: size, block, stride, cell, bins)");
 }
 
 TEST(SweepPlan, RefusesUnknownTechniquesPrecomputedAndClashes) {
-  EXPECT_NE(error_of([] { expand_sweep("hogg", {{"cell", {"8"}}}); }).find("unknown technique 'hogg' (known: "),
+  EXPECT_NE(error_of([] {
+              expand_sweep("hogg", {{"cell", {"8"}}});
+            }).find("unknown technique 'hogg' (known: "),
             std::string::npos);
-  EXPECT_EQ(error_of([] { expand_sweep("precomputed:/x", {{"name", {"a"}}}); }),
+  EXPECT_EQ(error_of([] {
+              expand_sweep("precomputed:/x", {{"name", {"a"}}});
+            }),
             "--technique 'precomputed:/x': precomputed takes a path, not parameters to sweep");
-  EXPECT_EQ(error_of([] { expand_sweep("hog:cell=16", {{"cell", {"8"}}}); }),
+  EXPECT_EQ(error_of([] {
+              expand_sweep("hog:cell=16", {{"cell", {"8"}}});
+            }),
             "--param cell: the spec 'hog:cell=16' sets it already (cell=16); leave it out of --technique");
   EXPECT_EQ(error_of([] { expand_sweep("hog", {{"cell", {"8"}}, {"cell", {"16"}}}); }), "--param cell: given twice");
-  EXPECT_EQ(error_of([] { expand_sweep("hog", {{"cell", {"8", "16"}}, {"block", {"16"}}}); }),
+  EXPECT_EQ(error_of([] {
+              expand_sweep("hog", {{"cell", {"8", "16"}}, {"block", {"16"}}});
+            }),
             "--param block: 1 values, but --param cell has 2 (parameters swept together step in lockstep)");
-  EXPECT_EQ(error_of([] { expand_sweep("hog", {}); }), "sweep: give the parameter to sweep with --param NAME=V1,V2,...");
+  EXPECT_EQ(error_of([] { expand_sweep("hog", {}); }),
+            "sweep: give the parameter to sweep with --param NAME=V1,V2,...");
 }
 
 }  // namespace

@@ -42,7 +42,9 @@ TEST(SweepPoints, ReadsEachFigureFromTheRun) {
   EXPECT_EQ(points[1].dtype, "float32");
   EXPECT_EQ(points[1].encode_s, 0.25);
   EXPECT_EQ(points[1].match_s, 2e-6);
-  EXPECT_EQ(testing::error_of([&] { sweep_points(doc, "d", {{{"32"}, "hog cell=32"}}, "r.json"); }),
+  EXPECT_EQ(testing::error_of([&] {
+              sweep_points(doc, "d", {{{"32"}, "hog cell=32"}}, "r.json");
+            }),
             "r.json: no run of 'hog cell=32' on 'd'");
 }
 

@@ -33,8 +33,8 @@ void add_sweep_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>&
   sub->add_option("--threads", args->threads, "worker threads (0 = all cores)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  auto* resume = sub->add_flag("--resume", args->resume,
-                               "finish an interrupted sweep in --out: run only the values not done yet");
+  auto* resume =
+      sub->add_flag("--resume", args->resume, "finish an interrupted sweep in --out: run only the values not done yet");
   auto* append = sub->add_flag("--append", args->append, "add values to the complete sweep in --out");
   resume->excludes(append);
   sub->add_option("--out", args->out, "output folder")->required();

@@ -31,9 +31,9 @@ std::size_t count_of(const std::string& text, const std::string& piece) {
 // The HOG descriptor of a 512 x 512 window, block 32, stride 8 (the default), 9 bins, float32, by hand:
 // (512 - 32) / 8 + 1 = 61 block positions per side, so 61 x 61 = 3721 blocks; a block holds (32 / cell)^2 cells.
 constexpr std::size_t kBlocks = 61 * 61;
-constexpr std::size_t kBytesCell16 = kBlocks * 4 * 9 * 4;   // 535,824
-constexpr std::size_t kBytesCell32 = kBlocks * 1 * 9 * 4;   // 133,956
-constexpr std::size_t kBytesCell8 = kBlocks * 16 * 9 * 4;   // 2,143,296
+constexpr std::size_t kBytesCell16 = kBlocks * 4 * 9 * 4;  // 535,824
+constexpr std::size_t kBytesCell32 = kBlocks * 1 * 9 * 4;  // 133,956
+constexpr std::size_t kBytesCell8 = kBlocks * 16 * 9 * 4;  // 2,143,296
 
 TEST(SweepCommand, HogCellSweepResumeAndAppend) {
   testing::TempDir dir;
@@ -112,8 +112,8 @@ TEST(SweepCommand, HogCellSweepResumeAndAppend) {
   EXPECT_EQ(swept.points[2].bytes, kBytesCell8);
 
   // An append onto this folder that sweeps another parameter is refused before any run.
-  const auto other = run_cli("sweep --dataset " + dataset.string() + " --technique hog:block=32 --out " +
-                                 out.string() + " --param bins=4 --append",
+  const auto other = run_cli("sweep --dataset " + dataset.string() + " --technique hog:block=32 --out " + out.string() +
+                                 " --param bins=4 --append",
                              dir.path());
   EXPECT_EQ(other.status, 1);
   EXPECT_NE(other.err.find("sweep.json: a sweep of cell of 'hog:block=32', not of bins of 'hog:block=32'"),
@@ -136,8 +136,9 @@ TEST(SweepCommand, BadParametersFailBeforeAnyRun) {
   };
   auto r = sweep("hog", "--param cel=8,16", "a");
   EXPECT_EQ(r.status, 1);
-  EXPECT_EQ(last_line(r.err),
-            "vprbench: error: --param cel: hog has no parameter 'cel' (its parameters: size, block, stride, cell, bins)");
+  EXPECT_EQ(
+      last_line(r.err),
+      "vprbench: error: --param cel: hog has no parameter 'cel' (its parameters: size, block, stride, cell, bins)");
   // cell=32 does not divide the default block of 16: hog's own message, and nothing run or written.
   r = sweep("hog", "--param cell=8,16,32", "b");
   EXPECT_EQ(r.status, 1);

@@ -62,8 +62,8 @@ plots::Figure sweep_figure(const SweepDocument& d) {
 
 std::string sweep_table_html(const SweepDocument& d) {
   std::string h = "<div class=\"tablebox\">\n<table class=\"info\"><caption>Sweep of " +
-                  html_escape(d.parameter_label()) + " of " + html_escape(d.technique) +
-                  "</caption>\n<thead><tr><th>" + html_escape(d.parameter_label()) +
+                  html_escape(d.parameter_label()) + " of " + html_escape(d.technique) + "</caption>\n<thead><tr><th>" +
+                  html_escape(d.parameter_label()) +
                   "</th><th>Run</th><th>AUC-PR</th><th>R@1</th><th>Bytes</th><th>Dims</th><th>Dtype</th>"
                   "<th>t_e (ms)</th><th>t_m (ms)</th></tr></thead>\n<tbody>\n";
   for (const auto& p : d.points)

@@ -12,9 +12,9 @@ namespace vprbench::results {
 
 namespace {
 
-const std::vector<std::string> kSweepCsvTail{"auc_pr",           "recall_at_1",        "descriptor_bytes",
-                                             "descriptor_dims",  "descriptor_dtype",   "encode_s_per_image",
-                                             "match_s_per_pair", "spec"};
+const std::vector<std::string> kSweepCsvTail{
+    "auc_pr",           "recall_at_1",        "descriptor_bytes", "descriptor_dims",
+    "descriptor_dtype", "encode_s_per_image", "match_s_per_pair", "spec"};
 
 // Quoted when it holds a comma or a quote (RFC 4180); names and specs never hold a line break.
 std::string sweep_text_cell(const std::string& text) {
@@ -99,14 +99,14 @@ SweepCsv read_sweep_csv(const std::filesystem::path& file) {
       // The header: run, the parameters, then the fixed tail.
       if (f.size() < kSweepCsvTail.size() + 2 || f.front() != "run" ||
           !std::equal(kSweepCsvTail.begin(), kSweepCsvTail.end(), f.end() - static_cast<long>(kSweepCsvTail.size())))
-        throw bad("expected the header run,<parameters...>,auc_pr,recall_at_1,descriptor_bytes,descriptor_dims,"
-                  "descriptor_dtype,encode_s_per_image,match_s_per_pair,spec");
+        throw bad(
+            "expected the header run,<parameters...>,auc_pr,recall_at_1,descriptor_bytes,descriptor_dims,"
+            "descriptor_dtype,encode_s_per_image,match_s_per_pair,spec");
       out.parameters.assign(f.begin() + 1, f.end() - static_cast<long>(kSweepCsvTail.size()));
       width = f.size();
       continue;
     }
-    if (f.size() != width)
-      throw bad("expected " + std::to_string(width) + " fields, got " + std::to_string(f.size()));
+    if (f.size() != width) throw bad("expected " + std::to_string(width) + " fields, got " + std::to_string(f.size()));
     std::size_t at = 0;
     const auto number_at = [&](std::size_t i) -> std::optional<double> {
       if (f[i].empty()) return std::nullopt;

@@ -88,8 +88,8 @@ SweepPoint read_sweep_point(const SweepReader& r, const json& p, const std::stri
   SweepPoint out;
   out.values = r.names(p, "values", where);
   if (out.values.size() != parameters)
-    r.fail(where + ".values", "holds " + std::to_string(out.values.size()) + " values for " +
-                                  std::to_string(parameters) + " parameters");
+    r.fail(where + ".values",
+           "holds " + std::to_string(out.values.size()) + " values for " + std::to_string(parameters) + " parameters");
   if (r.string(p, "value", where) != out.values.front())
     r.fail(where + ".value", "is not the first of \"values\" (\"" + out.values.front() + "\")");
   out.run = r.name(p, "run", where);

@@ -39,7 +39,7 @@ SweepDocument sample_sweep() {
   SweepPoint b = a;
   b.values = {"16", "32"};
   b.run = "hog, \"quoted\"";  // a comma and quotes survive the CSV
-  b.auc_pr.reset();            // undefined
+  b.auc_pr.reset();           // undefined
   b.bytes.reset();
   b.dims.reset();
   b.dtype.clear();
@@ -119,7 +119,8 @@ TEST(SweepJson, StrictReaderNamesTheFileAndTheField) {
             f + ": points[0].descriptor_bytes: expected a non-negative integer or null");
   EXPECT_EQ(with([](auto& j) { j["points"][1]["run"] = j["points"][0]["run"]; }),
             f + ": points[1].run: \"hog cell=8 block=16\" appears twice");
-  EXPECT_EQ(with([](auto& j) { j["parameter"] = "block"; }), f + ": parameter: is not the first of \"parameters\" (\"cell\")");
+  EXPECT_EQ(with([](auto& j) { j["parameter"] = "block"; }),
+            f + ": parameter: is not the first of \"parameters\" (\"cell\")");
   std::ofstream(file) << "{";
   EXPECT_NE(error_of([&] { read_sweep_json(file); }).find(f + ": not valid JSON"), std::string::npos);
 }
