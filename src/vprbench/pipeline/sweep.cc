@@ -17,7 +17,7 @@ namespace vprbench {
 
 namespace {
 
-std::string sweep_join(const std::vector<std::string>& items) {
+std::string param_sweep_join(const std::vector<std::string>& items) {
   std::string out;
   for (const auto& s : items) out.append(out.empty() ? "" : ", ").append(s);
   return out;
@@ -38,8 +38,8 @@ results::SweepDocument run_sweep(const SweepOptions& options) {
   if (options.eval.mode != OutputMode::kNew && std::filesystem::exists(sweep_file)) {
     earlier = results::read_sweep_json(sweep_file);
     if (earlier->technique != plan.base_spec || earlier->parameters != plan.parameters)
-      throw Error(sweep_file.string() + ": a sweep of " + sweep_join(earlier->parameters) + " of '" +
-                  earlier->technique + "', not of " + sweep_join(plan.parameters) + " of '" + plan.base_spec +
+      throw Error(sweep_file.string() + ": a sweep of " + param_sweep_join(earlier->parameters) + " of '" +
+                  earlier->technique + "', not of " + param_sweep_join(plan.parameters) + " of '" + plan.base_spec +
                   "' (use another --out)");
     std::vector<analysis::SweepParameter> merged;
     for (const auto& name : plan.parameters) merged.push_back({name, {}});

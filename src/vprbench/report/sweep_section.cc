@@ -16,12 +16,12 @@ namespace {
 
 using results::SweepDocument;
 
-std::string sweep_cell_score(const std::optional<double>& v) { return v ? fixed_text(*v, 3) : std::string("—"); }
-std::string sweep_cell_ms(const std::optional<double>& s) {
+std::string param_sweep_cell_score(const std::optional<double>& v) { return v ? fixed_text(*v, 3) : std::string("—"); }
+std::string param_sweep_cell_ms(const std::optional<double>& s) {
   return s ? value_text(*s, results::Unit::kSeconds) : std::string("—");
 }
 
-plots::Figure sweep_figure(const SweepDocument& d) {
+plots::Figure param_sweep_figure(const SweepDocument& d) {
   plots::Figure fig;
   fig.title = d.technique + ": " + d.parameter_label() + " swept on " + d.dataset + " (protocol " + d.protocol + ")";
   plots::Panel panel;
@@ -60,7 +60,7 @@ plots::Figure sweep_figure(const SweepDocument& d) {
   return fig;
 }
 
-std::string sweep_table_html(const SweepDocument& d) {
+std::string param_sweep_table_html(const SweepDocument& d) {
   std::string h = "<div class=\"tablebox\">\n<table class=\"info\"><caption>Sweep of " +
                   html_escape(d.parameter_label()) + " of " + html_escape(d.technique) + "</caption>\n<thead><tr><th>" +
                   html_escape(d.parameter_label()) +
@@ -68,10 +68,11 @@ std::string sweep_table_html(const SweepDocument& d) {
                   "<th>t_e (ms)</th><th>t_m (ms)</th></tr></thead>\n<tbody>\n";
   for (const auto& p : d.points)
     h += "<tr><th>" + html_escape(SweepDocument::value_label(p)) + "</th><td class=\"mono\" title=\"" +
-         html_escape(p.spec) + "\">" + html_escape(p.run) + "</td><td>" + sweep_cell_score(p.auc_pr) + "</td><td>" +
-         sweep_cell_score(p.recall_at_1) + "</td><td>" + (p.bytes ? std::to_string(*p.bytes) : "—") + "</td><td>" +
-         (p.dims ? std::to_string(*p.dims) : "—") + "</td><td>" + html_escape(p.dtype.empty() ? "—" : p.dtype) +
-         "</td><td>" + html_escape(sweep_cell_ms(p.encode_s)) + "</td><td>" + html_escape(sweep_cell_ms(p.match_s)) +
+         html_escape(p.spec) + "\">" + html_escape(p.run) + "</td><td>" + param_sweep_cell_score(p.auc_pr) +
+         "</td><td>" + param_sweep_cell_score(p.recall_at_1) + "</td><td>" +
+         (p.bytes ? std::to_string(*p.bytes) : "—") + "</td><td>" + (p.dims ? std::to_string(*p.dims) : "—") +
+         "</td><td>" + html_escape(p.dtype.empty() ? "—" : p.dtype) + "</td><td>" +
+         html_escape(param_sweep_cell_ms(p.encode_s)) + "</td><td>" + html_escape(param_sweep_cell_ms(p.match_s)) +
          "</td></tr>\n";
   return h + "</tbody></table></div>\n";
 }
@@ -85,7 +86,7 @@ PageSection build_sweep_section(const SweepDocument& d, const std::filesystem::p
                   html_escape(d.created_utc);
   out.nav_html = "<a href=\"#sweep\">Sweep</a>";
   const auto stem = outdir / "figures" / "sweep_accuracy_bytes";
-  plots::render_figure(sweep_figure(d), stem);
+  plots::render_figure(param_sweep_figure(d), stem);
   const std::filesystem::path png = stem.string() + ".png", svg = stem.string() + ".svg";
   out.figures = {png, svg};
   std::string& h = out.body_html;
@@ -100,7 +101,7 @@ PageSection build_sweep_section(const SweepDocument& d, const std::filesystem::p
                               "axis, against descriptor bytes on a log scale; each point is labelled with its value. "
                               "(SVG: figures/" +
                                   html_escape(svg.filename().string()) + ")");
-  h += sweep_table_html(d);
+  h += param_sweep_table_html(d);
   out.provenance_html =
       provenance_table_html({"sweep.json", d.vprbench_version, d.created_utc, d.protocol, d.command, d.machine});
   return out;

@@ -12,12 +12,12 @@ namespace vprbench::results {
 
 namespace {
 
-const std::vector<std::string> kSweepCsvTail{
+const std::vector<std::string> kParamSweepCsvTail{
     "auc_pr",           "recall_at_1",        "descriptor_bytes", "descriptor_dims",
     "descriptor_dtype", "encode_s_per_image", "match_s_per_pair", "spec"};
 
 // Quoted when it holds a comma or a quote (RFC 4180); names and specs never hold a line break.
-std::string sweep_text_cell(const std::string& text) {
+std::string param_sweep_text_cell(const std::string& text) {
   if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
   std::string out = "\"";
   for (const char c : text) {
@@ -27,11 +27,15 @@ std::string sweep_text_cell(const std::string& text) {
   return out + "\"";
 }
 
-std::string sweep_number_cell(const std::optional<double>& v) { return v ? exact_number_text(*v) : std::string(); }
-std::string sweep_count_cell(const std::optional<std::size_t>& v) { return v ? std::to_string(*v) : std::string(); }
+std::string param_sweep_number_cell(const std::optional<double>& v) {
+  return v ? exact_number_text(*v) : std::string();
+}
+std::string param_sweep_count_cell(const std::optional<std::size_t>& v) {
+  return v ? std::to_string(*v) : std::string();
+}
 
 // One line into cells, honouring quoted cells; nothing when a quote is left open.
-std::optional<std::vector<std::string>> sweep_split_line(const std::string& line) {
+std::optional<std::vector<std::string>> param_sweep_split_line(const std::string& line) {
   std::vector<std::string> cells{std::string()};
   bool quoted = false;
   for (std::size_t i = 0; i < line.size(); ++i) {
@@ -61,20 +65,20 @@ std::optional<std::vector<std::string>> sweep_split_line(const std::string& line
 
 void write_sweep_csv(const SweepDocument& document, const std::filesystem::path& file) {
   std::string out = "run";
-  for (const auto& p : document.parameters) out.append(",").append(sweep_text_cell(p));
-  for (const auto& c : kSweepCsvTail) out.append(",").append(c);
+  for (const auto& p : document.parameters) out.append(",").append(param_sweep_text_cell(p));
+  for (const auto& c : kParamSweepCsvTail) out.append(",").append(c);
   out += '\n';
   for (const auto& p : document.points) {
-    out.append(sweep_text_cell(p.run));
-    for (const auto& v : p.values) out.append(",").append(sweep_text_cell(v));
-    out.append(",").append(sweep_number_cell(p.auc_pr));
-    out.append(",").append(sweep_number_cell(p.recall_at_1));
-    out.append(",").append(sweep_count_cell(p.bytes));
-    out.append(",").append(sweep_count_cell(p.dims));
-    out.append(",").append(sweep_text_cell(p.dtype));
-    out.append(",").append(sweep_number_cell(p.encode_s));
-    out.append(",").append(sweep_number_cell(p.match_s));
-    out.append(",").append(sweep_text_cell(p.spec));
+    out.append(param_sweep_text_cell(p.run));
+    for (const auto& v : p.values) out.append(",").append(param_sweep_text_cell(v));
+    out.append(",").append(param_sweep_number_cell(p.auc_pr));
+    out.append(",").append(param_sweep_number_cell(p.recall_at_1));
+    out.append(",").append(param_sweep_count_cell(p.bytes));
+    out.append(",").append(param_sweep_count_cell(p.dims));
+    out.append(",").append(param_sweep_text_cell(p.dtype));
+    out.append(",").append(param_sweep_number_cell(p.encode_s));
+    out.append(",").append(param_sweep_number_cell(p.match_s));
+    out.append(",").append(param_sweep_text_cell(p.spec));
     out += '\n';
   }
   write_file_atomically(file, out);
@@ -92,17 +96,18 @@ SweepCsv read_sweep_csv(const std::filesystem::path& file) {
     const auto bad = [&](const std::string& what) {
       return Error(file.string() + ": line " + std::to_string(number) + ": " + what);
     };
-    const auto cells = sweep_split_line(line);
+    const auto cells = param_sweep_split_line(line);
     if (!cells) throw bad("a quoted cell is not closed");
     const auto& f = *cells;
     if (width == 0) {
       // The header: run, the parameters, then the fixed tail.
-      if (f.size() < kSweepCsvTail.size() + 2 || f.front() != "run" ||
-          !std::equal(kSweepCsvTail.begin(), kSweepCsvTail.end(), f.end() - static_cast<long>(kSweepCsvTail.size())))
+      if (f.size() < kParamSweepCsvTail.size() + 2 || f.front() != "run" ||
+          !std::equal(kParamSweepCsvTail.begin(), kParamSweepCsvTail.end(),
+                      f.end() - static_cast<long>(kParamSweepCsvTail.size())))
         throw bad(
             "expected the header run,<parameters...>,auc_pr,recall_at_1,descriptor_bytes,descriptor_dims,"
             "descriptor_dtype,encode_s_per_image,match_s_per_pair,spec");
-      out.parameters.assign(f.begin() + 1, f.end() - static_cast<long>(kSweepCsvTail.size()));
+      out.parameters.assign(f.begin() + 1, f.end() - static_cast<long>(kParamSweepCsvTail.size()));
       width = f.size();
       continue;
     }

@@ -13,20 +13,20 @@ namespace {
 
 using nlohmann::json;
 
-const char* const kSweepFormat = "vprbench-sweep";
-constexpr int kSweepVersion = 1;
+const char* const kParamSweepFormat = "vprbench-sweep";
+constexpr int kParamSweepVersion = 1;
 
-json sweep_optional_count(const std::optional<std::size_t>& v) { return v ? json(*v) : json(nullptr); }
+json param_sweep_optional_count(const std::optional<std::size_t>& v) { return v ? json(*v) : json(nullptr); }
 
-json sweep_point_to_json(const SweepPoint& p) {
+json param_sweep_point_to_json(const SweepPoint& p) {
   return {{"value", p.values.empty() ? std::string() : p.values.front()},
           {"values", p.values},
           {"run", p.run},
           {"spec", p.spec},
           {"auc_pr", json_number(p.auc_pr)},
           {"recall_at_1", json_number(p.recall_at_1)},
-          {"descriptor_dims", sweep_optional_count(p.dims)},
-          {"descriptor_bytes", sweep_optional_count(p.bytes)},
+          {"descriptor_dims", param_sweep_optional_count(p.dims)},
+          {"descriptor_bytes", param_sweep_optional_count(p.bytes)},
           {"descriptor_dtype", p.dtype},
           {"encode_s_per_image", json_number(p.encode_s)},
           {"match_s_per_pair", json_number(p.match_s)}};
@@ -34,7 +34,7 @@ json sweep_point_to_json(const SweepPoint& p) {
 
 // Every key the writer writes is required; errors name the file and the JSON path of the problem:
 // "file: points[2].auc_pr: expected a number or null".
-struct SweepReader {
+struct ParamSweepReader {
   const std::string& source;
 
   [[noreturn]] void fail(const std::string& where, const std::string& what) const {
@@ -83,7 +83,8 @@ struct SweepReader {
   }
 };
 
-SweepPoint read_sweep_point(const SweepReader& r, const json& p, const std::string& where, std::size_t parameters) {
+SweepPoint read_param_sweep_point(const ParamSweepReader& r, const json& p, const std::string& where,
+                                  std::size_t parameters) {
   if (!p.is_object()) r.fail(where, "expected an object");
   SweepPoint out;
   out.values = r.names(p, "values", where);
@@ -104,14 +105,15 @@ SweepPoint read_sweep_point(const SweepReader& r, const json& p, const std::stri
   return out;
 }
 
-SweepDocument sweep_from_json(const json& root, const std::string& source) {
-  const SweepReader r{source};
+SweepDocument param_sweep_from_json(const json& root, const std::string& source) {
+  const ParamSweepReader r{source};
   if (!root.is_object()) r.fail("top level", "expected a JSON object");
   const std::string format = r.string(root, "format", "");
-  if (format != kSweepFormat) r.fail("format", "\"" + format + "\" is not \"" + kSweepFormat + "\"");
+  if (format != kParamSweepFormat) r.fail("format", "\"" + format + "\" is not \"" + kParamSweepFormat + "\"");
   const json& version = r.at(root, "version", "");
-  if (!version.is_number_integer() || version.get<long long>() != kSweepVersion)
-    r.fail("version", version.dump() + " is not a version this vprbench reads (" + std::to_string(kSweepVersion) + ")");
+  if (!version.is_number_integer() || version.get<long long>() != kParamSweepVersion)
+    r.fail("version",
+           version.dump() + " is not a version this vprbench reads (" + std::to_string(kParamSweepVersion) + ")");
   SweepDocument out;
   out.vprbench_version = r.string(root, "vprbench_version", "");
   out.created_utc = r.string(root, "created_utc", "");
@@ -135,7 +137,7 @@ SweepDocument sweep_from_json(const json& root, const std::string& source) {
   std::set<std::string> runs;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const std::string where = "points[" + std::to_string(i) + "]";
-    out.points.push_back(read_sweep_point(r, points[i], where, out.parameters.size()));
+    out.points.push_back(read_param_sweep_point(r, points[i], where, out.parameters.size()));
     if (!runs.insert(out.points.back().run).second)
       r.fail(where + ".run", "\"" + out.points.back().run + "\" appears twice");
   }
@@ -146,9 +148,9 @@ SweepDocument sweep_from_json(const json& root, const std::string& source) {
 
 void write_sweep_json(const SweepDocument& d, const std::filesystem::path& file) {
   json points = json::array();
-  for (const auto& p : d.points) points.push_back(sweep_point_to_json(p));
-  const json root = {{"format", kSweepFormat},
-                     {"version", kSweepVersion},
+  for (const auto& p : d.points) points.push_back(param_sweep_point_to_json(p));
+  const json root = {{"format", kParamSweepFormat},
+                     {"version", kParamSweepVersion},
                      {"vprbench_version", d.vprbench_version},
                      {"created_utc", d.created_utc},
                      {"command", d.command},
@@ -172,7 +174,7 @@ SweepDocument read_sweep_json(const std::filesystem::path& file) {
   } catch (const json::parse_error& e) {
     throw Error(file.string() + ": not valid JSON (" + std::string(e.what()) + ")");
   }
-  return sweep_from_json(root, file.string());
+  return param_sweep_from_json(root, file.string());
 }
 
 }  // namespace vprbench::results
