@@ -18,6 +18,7 @@
 #include "vprbench/results/invariance_json.h"
 #include "vprbench/results/metric_table.h"
 #include "vprbench/results/results_json.h"
+#include "vprbench/results/timing_json.h"
 
 namespace vprbench {
 
@@ -234,12 +235,23 @@ EvaluationParts evaluation_parts(const results::ResultsDocument& data, const std
            "after a given number of frames (ideally all at distance 1).");
     else
       skipped("True-positive trajectory distribution", "no run has a true-positive gap histogram");
-    if (const auto fps = report::plots::platform_speed_figure(data, dataset, speed)) {
+    // OUTDIR/timing.json (`vprbench timing`), when there, replaces the model by the measured t_R(Z) in range.
+    const auto timing = std::filesystem::exists(outdir / "timing.json")
+                            ? std::optional(results::read_timing_json(outdir / "timing.json"))
+                            : std::nullopt;
+    const auto* measured = timing ? &*timing : nullptr;
+    if (const auto fps = report::plots::platform_speed_figure(data, dataset, speed, measured)) {
+      const std::string which = report::plots::platform_speed_measured_text(data, dataset, speed, measured);
       emit(*fps, "platform_speed",
            "Retrieval rate FPS_VPR = 1 / (t_e + t_m Z) of each technique (solid lines) for map sizes Z, against "
            "the rate FPS_req = K V a platform moving at V m/s needs (dashed), K = " +
                html_escape(number_text(options.frames_per_metre)) +
-               " frames per metre. A technique keeps up at the speeds where its line is above the dashed one.");
+               " frames per metre. A technique keeps up at the speeds where its line is above the dashed one." +
+               (which.empty() ? std::string()
+                              : " Measured, FPS_VPR = 1 / t_R(Z) from timing.json (interpolated log-log between "
+                                "measured map sizes, on " +
+                                    html_escape(timing->machine.cpu_model) + "): " + html_escape(which) +
+                                    "; every other line is the model."));
       body += max_speed_table_html(data, dataset, options);
     } else {
       skipped("Retrieval rate vs platform speed", "no run has both t_e and t_m");

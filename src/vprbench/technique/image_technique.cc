@@ -126,6 +126,13 @@ DescriptorInfo ImageTechnique::describe(const Descriptor& descriptor) const {
 
 Descriptor ImageTechnique::to_float64(const Descriptor&) const { return {}; }
 
+double measure_match_s_per_pair(const ImageTechnique& technique, const std::vector<Descriptor>& queries,
+                                const std::vector<Descriptor>& refs, Protocol protocol) {
+  if (queries.empty() || refs.empty()) throw Error(technique.name() + ": t_m needs at least one query and one ref");
+  return time_match_one(technique, queries, refs, protocol, kMatchTimingBudgetS, kMatchTimingMinQueries,
+                        [&](std::size_t q) { return queries[q]; });
+}
+
 TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContext& context) {
   if (!dataset.has_images())
     throw Error(dataset.root.string() + ": technique '" + name() + "' needs the query/ and ref/ images, found none");

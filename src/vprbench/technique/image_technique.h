@@ -44,4 +44,11 @@ class ImageTechnique : public Technique {
   TechniqueOutput evaluate(const Dataset& dataset, const RunContext& context) override;
 };
 
+// t_m exactly as `evaluate` measures it (one query against all of `refs` with match_one on the calling thread,
+// divided by R; the mean over queries in a spread order until a 0.2 s budget is spent, at least 3). For
+// `vprbench timing`, which puts it beside the measured retrieval time. Call with the libraries single-threaded
+// (ScopedLibraryThreads(1, 1)), as evaluate does.
+double measure_match_s_per_pair(const ImageTechnique& technique, const std::vector<Descriptor>& queries,
+                                const std::vector<Descriptor>& refs, Protocol protocol);
+
 }  // namespace vprbench

@@ -25,8 +25,37 @@ double retrieval_fps(double encode_s, double match_s_per_pair, double map_size) 
 
 double max_supported_speed(double fps, double frames_per_metre) { return fps / frames_per_metre; }
 
+namespace {
+
+// The measured t_R of this run's technique at map size z, when timing.json has it in range.
+std::optional<double> platform_measured_s(const results::TimingDocument* measured, const results::RunRecord& run,
+                                          double z) {
+  if (!measured) return std::nullopt;
+  const results::TimingRun* timed = measured->find(run.technique.name, run.technique.spec);
+  if (!timed) return std::nullopt;
+  const auto t = results::measured_retrieval_s(*timed, z);
+  if (!t || !(*t > 0)) return std::nullopt;
+  return t;
+}
+
+}  // namespace
+
+std::string platform_speed_measured_text(const results::ResultsDocument& data, const std::string& dataset,
+                                         const PlatformSpeedOptions& options, const results::TimingDocument* measured) {
+  std::string text;
+  for (const results::RunRecord* run : data.runs_of(dataset)) {
+    std::string sizes;
+    for (const double z : options.map_sizes)
+      if (platform_measured_s(measured, *run, z)) sizes.append(sizes.empty() ? "" : ", ").append(number_text(z));
+    if (sizes.empty()) continue;
+    text.append(text.empty() ? "" : "; ").append(run->technique.name).append(" at Z = ").append(sizes);
+  }
+  return text;
+}
+
 std::optional<Figure> platform_speed_figure(const results::ResultsDocument& data, const std::string& dataset,
-                                            const PlatformSpeedOptions& options) {
+                                            const PlatformSpeedOptions& options,
+                                            const results::TimingDocument* measured) {
   options.check();
   const auto runs = data.runs_of(dataset);
   const auto timed = [](const results::RunRecord* r) {
@@ -54,6 +83,7 @@ std::optional<Figure> platform_speed_figure(const results::ResultsDocument& data
   for (const double z : options.map_sizes) {
     Panel panel;
     panel.title = "Map size Z = " + number_text(z) + (z == 1 ? " image" : " images");
+    std::string measured_names;
     panel.x = {"Platform speed V (m/s)", 0.0, options.max_speed_mps, false};
     panel.y = {"Frames per second", std::nullopt, std::nullopt, true};
     for (const results::RunRecord* run : runs) {
@@ -62,9 +92,13 @@ std::optional<Figure> platform_speed_figure(const results::ResultsDocument& data
         panel.series.push_back({run->technique.name + " (no timing)", {}, {}, colour});
         continue;
       }
-      const double fps = retrieval_fps(*run->timing.encode_s_per_image, *run->timing.match_s_per_pair, z);
+      const auto t_r = platform_measured_s(measured, *run, z);
+      const double fps =
+          t_r ? 1.0 / *t_r : retrieval_fps(*run->timing.encode_s_per_image, *run->timing.match_s_per_pair, z);
+      if (t_r) measured_names.append(measured_names.empty() ? "" : ", ").append(run->technique.name);
       panel.series.push_back({run->technique.name, {0.0, options.max_speed_mps}, {fps, fps}, colour});
     }
+    if (!measured_names.empty()) panel.title.append(" (measured: ").append(measured_names).append(")");
     panel.series.push_back(required);
     fig.panels.push_back(std::move(panel));
   }

@@ -9,6 +9,7 @@
 
 #include "vprbench/report/plots/chart.h"
 #include "vprbench/results/run_record.h"
+#include "vprbench/results/timing_record.h"
 
 namespace vprbench::report::plots {
 
@@ -23,8 +24,16 @@ double retrieval_fps(double encode_s, double match_s_per_pair, double map_size);
 // The highest speed (m/s) at which FPS_VPR >= K V, i.e. FPS_VPR / K.
 double max_supported_speed(double retrieval_fps, double frames_per_metre);
 
-// One panel per map size; empty when no run of the dataset has both timings.
+// One panel per map size; empty when no run of the dataset has both timings. With `measured` (OUTDIR/timing.json,
+// `vprbench timing`), a technique it holds (matched by name, else spec) gets FPS_VPR = 1 / t_R(Z) from the measured
+// curve wherever Z lies within its measured map sizes (interpolated log-log, results::measured_retrieval_s); every
+// other line is the model. Each panel's title names its measured techniques.
 std::optional<Figure> platform_speed_figure(const results::ResultsDocument& data, const std::string& dataset,
-                                            const PlatformSpeedOptions& options);
+                                            const PlatformSpeedOptions& options,
+                                            const results::TimingDocument* measured = nullptr);
+
+// For the caption: which lines of that figure are measured ("hog at Z = 1000, 5000; ...") or empty when none is.
+std::string platform_speed_measured_text(const results::ResultsDocument& data, const std::string& dataset,
+                                         const PlatformSpeedOptions& options, const results::TimingDocument* measured);
 
 }  // namespace vprbench::report::plots

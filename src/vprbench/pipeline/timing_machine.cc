@@ -1,0 +1,126 @@
+#include "vprbench/pipeline/timing_machine.h"
+
+#include <cblas.h>
+#include <dlfcn.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <opencv2/core/version.hpp>
+#include <opencv2/dnn.hpp>
+
+#include "vprbench/results/provenance.h"
+
+namespace vprbench::pipeline {
+
+namespace {
+
+std::string first_line_of(const std::string& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+// The largest cache sysfs lists for cpu0, else /proc/cpuinfo's "cache size" (which on AMD is the L2).
+std::string timing_cache_text() {
+  std::string best;
+  int best_level = 0;
+  for (int i = 0; i < 8; ++i) {
+    const std::string dir = "/sys/devices/system/cpu/cpu0/cache/index" + std::to_string(i) + "/";
+    const std::string level = first_line_of(dir + "level"), size = first_line_of(dir + "size");
+    if (level.empty() || size.empty()) continue;
+    if (std::atoi(level.c_str()) > best_level) {
+      best_level = std::atoi(level.c_str());
+      best = "L" + level + " " + size + " (sysfs, cpu0)";
+    }
+  }
+  if (!best.empty()) return best;
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);)
+    if (line.rfind("cache size", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon == std::string::npos) break;
+      std::string out = line.substr(line.find_first_not_of(' ', colon + 1));
+      out += " (/proc/cpuinfo \"cache size\"; sysfs lists no cache levels; on AMD this is the L2 per core)";
+      return out;
+    }
+  return "unknown (neither sysfs nor /proc/cpuinfo says)";
+}
+
+std::string timing_backend_name(int backend) {
+  static const std::map<int, std::string> names = {
+      {cv::dnn::DNN_BACKEND_DEFAULT, "default"}, {cv::dnn::DNN_BACKEND_OPENCV, "opencv"},
+      {cv::dnn::DNN_BACKEND_HALIDE, "halide"},   {cv::dnn::DNN_BACKEND_INFERENCE_ENGINE, "inference_engine"},
+      {cv::dnn::DNN_BACKEND_VKCOM, "vkcom"},     {cv::dnn::DNN_BACKEND_CUDA, "cuda"},
+      {cv::dnn::DNN_BACKEND_WEBNN, "webnn"}};
+  const auto it = names.find(backend);
+  return it == names.end() ? "backend-" + std::to_string(backend) : it->second;
+}
+
+std::string timing_target_name(int target) {
+  static const std::map<int, std::string> names = {
+      {cv::dnn::DNN_TARGET_CPU, "cpu"},          {cv::dnn::DNN_TARGET_OPENCL, "opencl"},
+      {cv::dnn::DNN_TARGET_OPENCL_FP16, "opencl_fp16"}, {cv::dnn::DNN_TARGET_MYRIAD, "myriad"},
+      {cv::dnn::DNN_TARGET_VULKAN, "vulkan"},    {cv::dnn::DNN_TARGET_FPGA, "fpga"},
+      {cv::dnn::DNN_TARGET_CUDA, "cuda"},        {cv::dnn::DNN_TARGET_CUDA_FP16, "cuda_fp16"}};
+  const auto it = names.find(target);
+  return it == names.end() ? "target-" + std::to_string(target) : it->second;
+}
+
+// The shared object that defines `symbol` (dladdr), or "" when unknown.
+std::string library_of(const void* symbol) {
+  Dl_info info{};
+  if (!symbol || !dladdr(symbol, &info) || !info.dli_fname) return "";
+  // The loaded name is often an alternatives link (libopenblas.so.0): name the file it resolves to as well.
+  std::string name = info.dli_fname;
+  std::error_code ec;
+  const auto real = std::filesystem::canonical(name, ec);
+  if (!ec && real.string() != name) name.append(" -> ").append(real.string());
+  return name;
+}
+
+}  // namespace
+
+std::string load_average_text() {
+  std::istringstream in(first_line_of("/proc/loadavg"));
+  std::string a, b, c;
+  if (!(in >> a >> b >> c)) return "unknown";
+  return a + " " + b + " " + c;
+}
+
+std::vector<std::pair<std::string, std::string>> dnn_backend_targets() {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& [backend, target] : cv::dnn::getAvailableBackends())
+    out.emplace_back(timing_backend_name(backend), timing_target_name(target));
+  return out;
+}
+
+results::TimingMachine probe_timing_machine() {
+  results::TimingMachine m;
+  const nlohmann::json general = results::machine_to_json();
+  m.hostname = general.value("hostname", "");
+  m.os = general.value("os", "");
+  m.cpu_model = general.value("cpu", "unknown");
+  m.logical_cores = general.value("cores", 0u);
+  m.cache = timing_cache_text();
+  m.threads_used = 1;
+  // OpenBLAS is what the build links (core/parallel.cc already calls it); these name its kernel and build.
+  m.blas_library = library_of(reinterpret_cast<const void*>(&openblas_get_config));
+  if (m.blas_library.empty()) m.blas_library = "OpenBLAS (library path unknown)";
+  m.blas_core = openblas_get_corename() ? openblas_get_corename() : "unknown";
+  m.blas_config = openblas_get_config() ? openblas_get_config() : "unknown";
+  m.blas_threads = openblas_get_num_threads();
+  m.opencv_version = CV_VERSION;
+  m.dnn_cpu_only = true;
+  for (const auto& [backend, target] : dnn_backend_targets()) {
+    m.dnn_backends.push_back(backend + "/" + target);
+    if (!(target == "cpu" && (backend == "opencv" || backend == "default"))) m.dnn_cpu_only = false;
+  }
+  m.load_before = load_average_text();
+  return m;
+}
+
+}  // namespace vprbench::pipeline
