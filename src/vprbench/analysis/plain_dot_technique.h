@@ -14,8 +14,8 @@ class PlainDotTechnique : public ImageTechnique {
  public:
   // dtype: "float32" or "float64"; throws vprbench::Error naming --dims/--dtype otherwise.
   PlainDotTechnique(std::size_t dims, const std::string& dtype);
-  std::string name() const override;                    // "dot4096-float32"
-  std::string spec() const override;                    // "dims=4096,dtype=float32"
+  std::string name() const override;                     // "dot4096-float32"
+  std::string spec() const override;                     // "dims=4096,dtype=float32"
   Descriptor encode(const cv::Mat& bgr) const override;  // throws: there is no encoder
   // out_row[r] = query . refs[r] (cblas sdot / ddot), one row per descriptor.
   void match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row,

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <random>
 
+#include <time.h>
+
 #include "vprbench/core/error.h"
 #include "vprbench/core/number_text.h"
 #include "vprbench/core/parallel.h"
@@ -17,6 +19,13 @@ using TimingClock = std::chrono::steady_clock;
 
 double timing_seconds_since(TimingClock::time_point start) {
   return std::chrono::duration<double>(TimingClock::now() - start).count();
+}
+
+// CPU seconds the calling thread has run.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 // t_m is measured against at most this many synthetic refs when the dataset gives none (an eval's map size).
@@ -197,7 +206,9 @@ results::TimingRun time_retrieval(const RetrievalTimingInput& input, const Retri
   }
 
   std::vector<double> scratch(block.size());
+  // Wall seconds and thread CPU seconds of one retrieval.
   const auto retrieve_once = [&](std::size_t k, const StreamPlan& plan) {
+    const double cpu0 = thread_cpu_seconds();
     const auto t0 = TimingClock::now();
     Descriptor encoded;
     const Descriptor* query = &input.queries[k % input.queries.size()];
@@ -207,8 +218,9 @@ results::TimingRun time_retrieval(const RetrievalTimingInput& input, const Retri
     }
     const TopOne best = match_streaming(technique, *query, plan, options.protocol, scratch);
     const double seconds = timing_seconds_since(t0);
+    const double cpu = thread_cpu_seconds() - cpu0;
     if (best.matched != plan.z()) throw Error(input.name + ": the streamed match did not cover the map");
-    return seconds;
+    return std::pair{seconds, cpu};
   };
   // One untimed retrieval first: the first call of a technique pays allocations no later one does.
   retrieve_once(0, plan_stream(block, std::min(block.size(), options.map_sizes.front())));
@@ -223,12 +235,15 @@ results::TimingRun time_retrieval(const RetrievalTimingInput& input, const Retri
                       style);
     const auto start = TimingClock::now();
     for (int k = 0; k < options.repeats; ++k) {
-      point.samples_s.push_back(retrieve_once(static_cast<std::size_t>(k), plan));
+      const auto [wall, cpu] = retrieve_once(static_cast<std::size_t>(k), plan);
+      point.samples_s.push_back(wall);
+      point.cpu_samples_s.push_back(cpu);
       progress.advance();
       if (k + 1 >= options.min_repeats && timing_seconds_since(start) > options.budget_s_per_size) break;
     }
     progress.finish();
     point.median_s = median_of(point.samples_s);
+    point.cpu_median_s = median_of(point.cpu_samples_s);
     point.min_s = *std::min_element(point.samples_s.begin(), point.samples_s.end());
     point.max_s = *std::max_element(point.samples_s.begin(), point.samples_s.end());
     point.model_s = results::modelled_retrieval_s(run.encode_s, run.match_s_per_pair, static_cast<double>(z));

@@ -47,9 +47,9 @@ double median_of(std::vector<double> samples);
 
 struct RetrievalTimingOptions {
   std::vector<std::size_t> map_sizes{100, 1000, 10000, 100000, 1000000};  // increasing
-  int repeats = 5;                    // timed retrievals per map size ...
-  int min_repeats = 3;                // ... of which at least this many even past the budget
-  double budget_s_per_size = 30;      // stop repeating a map size after this long (once min_repeats are done)
+  int repeats = 5;                                                        // timed retrievals per map size ...
+  int min_repeats = 3;            // ... of which at least this many even past the budget
+  double budget_s_per_size = 30;  // stop repeating a map size after this long (once min_repeats are done)
   std::size_t block_bytes = std::size_t{1} << 30;  // the streamed block's bound
   Protocol protocol = Protocol::kStandard;
   std::uint64_t seed = 1;  // synthetic descriptors

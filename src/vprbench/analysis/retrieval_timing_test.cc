@@ -184,6 +184,8 @@ TEST(RetrievalTiming, TimeRetrievalRecordsEveryRepeatAndTheModelBesideIt) {
   EXPECT_EQ(run.points[1].real, 7u);
   for (const auto& p : run.points) {
     EXPECT_EQ(p.samples_s.size(), 4u);
+    EXPECT_EQ(p.cpu_samples_s.size(), 4u);
+    EXPECT_GE(p.cpu_median_s, 0);
     EXPECT_LE(p.min_s, p.median_s);
     EXPECT_LE(p.median_s, p.max_s);
     EXPECT_DOUBLE_EQ(p.model_s, 0.5 + static_cast<double>(p.z) * run.match_s_per_pair);

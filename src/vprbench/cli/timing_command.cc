@@ -47,13 +47,15 @@ void add_timing_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>
           "Z"));
   auto* dims = sub->add_option("--dims", args->dims, "time a plain dot-product technique of this many values")
                    ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 24));
-  auto* dtype = sub->add_option("--dtype", args->dtype, "its values' type")->check(CLI::IsMember({"float32", "float64"}));
+  auto* dtype =
+      sub->add_option("--dtype", args->dtype, "its values' type")->check(CLI::IsMember({"float32", "float64"}));
   dims->needs(dtype);
   dtype->needs(dims);
   sub->add_option("--repeats", args->repeats, "timed retrievals per map size")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
-  sub->add_option("--budget-s", args->budget_s, "stop repeating a map size after this many seconds (3 repeats at least)")
+  sub->add_option("--budget-s", args->budget_s,
+                  "stop repeating a map size after this many seconds (3 repeats at least)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_option("--block-mb", args->block_mb, "the streamed block of distinct descriptors, at most this many MiB")

@@ -19,9 +19,10 @@ TEST(TimingCommand, TimesADotTechniqueAndHogAndWritesTheRecord) {
   testing::TempDir dir;
   const auto dataset = testing::make_dataset(dir.path() / "ds", 3);
   const auto out = dir.path() / "out";
-  const auto r = run_cli("timing --dims 16 --dtype float32 --technique hog:size=32,block=16,stride=8,cell=8 --dataset " +
-                             dataset.string() + " --map-sizes 2,10,40 --repeats 3 --block-mb 1 --out " + out.string(),
-                         dir.path());
+  const auto r =
+      run_cli("timing --dims 16 --dtype float32 --technique hog:size=32,block=16,stride=8,cell=8 --dataset " +
+                  dataset.string() + " --map-sizes 2,10,40 --repeats 3 --block-mb 1 --out " + out.string(),
+              dir.path());
   ASSERT_EQ(r.status, 0) << r.err;
   const auto doc = results::read_timing_json(out / "timing.json");
   EXPECT_TRUE(doc.complete);
@@ -54,10 +55,10 @@ TEST(TimingCommand, TimesADotTechniqueAndHogAndWritesTheRecord) {
   EXPECT_EQ(again.status, 1);
   EXPECT_NE(again.err.find("timing.json: a timing measurement is already there; use --force"), std::string::npos)
       << again.err;
-  EXPECT_EQ(run_cli("timing --dims 16 --dtype float32 --map-sizes 2 --force --no-report --out " + out.string(),
-                    dir.path())
-                .status,
-            0);
+  EXPECT_EQ(
+      run_cli("timing --dims 16 --dtype float32 --map-sizes 2 --force --no-report --out " + out.string(), dir.path())
+          .status,
+      0);
   EXPECT_EQ(results::read_timing_json(out / "timing.json").runs.size(), 1u);
 }
 

@@ -67,7 +67,8 @@ std::string spec_with_backend(const std::string& canonical, const std::string& b
   return text;
 }
 
-std::vector<TimingTechnique> build_timing_techniques(const TimingCommandOptions& options, std::vector<std::string>& notes) {
+std::vector<TimingTechnique> build_timing_techniques(const TimingCommandOptions& options,
+                                                     std::vector<std::string>& notes) {
   std::vector<TimingTechnique> out;
   const auto add_dot = [&](const std::string& name, const std::string& spec) {
     TimingTechnique t;
@@ -221,8 +222,9 @@ TimingSummary run_timing(const TimingCommandOptions& options) {
   for (const auto& file : {json_file, csv_file}) {
     if (!fs::exists(file)) continue;
     if (!options.force)
-      throw Error(file.string() + ": a timing measurement is already there; use --force to replace it, or choose "
-                                  "another --out");
+      throw Error(file.string() +
+                  ": a timing measurement is already there; use --force to replace it, or choose "
+                  "another --out");
     std::error_code ec;
     fs::remove(file, ec);
     if (ec) throw Error(file.string() + ": cannot remove the earlier file (" + ec.message() + ")");
@@ -276,8 +278,8 @@ TimingSummary run_timing(const TimingCommandOptions& options) {
       progress.finish();
       input.query_images = query_images;
       input.encode_s = std::accumulate(seconds.begin(), seconds.end(), 0.0) / static_cast<double>(seconds.size());
-      input.encode_method = "mean single-thread encode time of " + std::to_string(seconds.size()) + " query images of " +
-                            dataset->name + " (decode excluded), as an eval measures t_e";
+      input.encode_method = "mean single-thread encode time of " + std::to_string(seconds.size()) +
+                            " query images of " + dataset->name + " (decode excluded), as an eval measures t_e";
       input.real_source = dataset->name + " ref images";
     }
     results::TimingRun run = analysis::time_retrieval(input, timing);
@@ -296,18 +298,19 @@ TimingSummary run_timing(const TimingCommandOptions& options) {
   for (const auto& run : document.runs) {
     std::printf("\n%s (%s, %zu x %s, t_e %s, t_m %s per pair)\n", run.technique.c_str(),
                 run.backend.empty() ? "no network" : run.backend.c_str(), run.dims, run.dtype.c_str(),
-                run.encode_s ? seconds_cell(*run.encode_s).c_str() : "none", seconds_cell(run.match_s_per_pair).c_str());
-    std::vector<std::vector<std::string>> rows{
-        {"Z", "measured t_R (median)", "min", "max", "repeats", "model t_e + Z t_m", "measured / model"}};
+                run.encode_s ? seconds_cell(*run.encode_s).c_str() : "none",
+                seconds_cell(run.match_s_per_pair).c_str());
+    std::vector<std::vector<std::string>> rows{{"Z", "measured t_R (median)", "min", "max", "repeats",
+                                                "model t_e + Z t_m", "measured / model", "CPU (median)"}};
     for (const auto& p : run.points)
       rows.push_back({std::to_string(p.z), seconds_cell(p.median_s), seconds_cell(p.min_s), seconds_cell(p.max_s),
-                      std::to_string(p.samples_s.size()), seconds_cell(p.model_s), fixed_text(p.ratio, 3)});
+                      std::to_string(p.samples_s.size()), seconds_cell(p.model_s), fixed_text(p.ratio, 3),
+                      seconds_cell(p.cpu_median_s)});
     std::printf("%s", text_table(rows, "  ").c_str());
   }
   std::printf("\nmachine: %s, %u cores, BLAS %s (core %s), OpenCV %s, DNN %s; load %s -> %s\n",
-              document.machine.cpu_model.c_str(), document.machine.logical_cores,
-              document.machine.blas_library.c_str(), document.machine.blas_core.c_str(),
-              document.machine.opencv_version.c_str(),
+              document.machine.cpu_model.c_str(), document.machine.logical_cores, document.machine.blas_library.c_str(),
+              document.machine.blas_core.c_str(), document.machine.opencv_version.c_str(),
               document.machine.dnn_cpu_only ? "CPU only" : "CPU and other backends",
               document.machine.load_before.c_str(), document.machine.load_after.c_str());
   std::fflush(stdout);

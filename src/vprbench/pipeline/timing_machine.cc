@@ -61,11 +61,14 @@ std::string timing_backend_name(int backend) {
 }
 
 std::string timing_target_name(int target) {
-  static const std::map<int, std::string> names = {
-      {cv::dnn::DNN_TARGET_CPU, "cpu"},          {cv::dnn::DNN_TARGET_OPENCL, "opencl"},
-      {cv::dnn::DNN_TARGET_OPENCL_FP16, "opencl_fp16"}, {cv::dnn::DNN_TARGET_MYRIAD, "myriad"},
-      {cv::dnn::DNN_TARGET_VULKAN, "vulkan"},    {cv::dnn::DNN_TARGET_FPGA, "fpga"},
-      {cv::dnn::DNN_TARGET_CUDA, "cuda"},        {cv::dnn::DNN_TARGET_CUDA_FP16, "cuda_fp16"}};
+  static const std::map<int, std::string> names = {{cv::dnn::DNN_TARGET_CPU, "cpu"},
+                                                   {cv::dnn::DNN_TARGET_OPENCL, "opencl"},
+                                                   {cv::dnn::DNN_TARGET_OPENCL_FP16, "opencl_fp16"},
+                                                   {cv::dnn::DNN_TARGET_MYRIAD, "myriad"},
+                                                   {cv::dnn::DNN_TARGET_VULKAN, "vulkan"},
+                                                   {cv::dnn::DNN_TARGET_FPGA, "fpga"},
+                                                   {cv::dnn::DNN_TARGET_CUDA, "cuda"},
+                                                   {cv::dnn::DNN_TARGET_CUDA_FP16, "cuda_fp16"}};
   const auto it = names.find(target);
   return it == names.end() ? "target-" + std::to_string(target) : it->second;
 }

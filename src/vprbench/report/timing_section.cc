@@ -56,13 +56,15 @@ std::string timing_table_html(const results::TimingRun& run) {
                   (run.backend.empty() ? std::string() : ", DNN " + html_escape(run.backend)) +
                   "</caption>\n<thead><tr><th>Z</th><th>Measured t_R (median)</th><th>Min</th><th>Max</th>"
                   "<th>Repeats</th><th>Distinct refs (real)</th><th>Model t_e + Z t_m</th><th>Measured / model</th>"
-                  "</tr></thead>\n<tbody>\n";
+                  "<th title=\"CPU time of the retrieving thread: the wall time less the time it waited to be "
+                  "scheduled\">Thread CPU (median)</th></tr></thead>\n<tbody>\n";
   for (const auto& p : run.points)
     h += "<tr><td>" + std::to_string(p.z) + "</td><td>" + html_escape(timing_seconds_text(p.median_s)) + "</td><td>" +
          html_escape(timing_seconds_text(p.min_s)) + "</td><td>" + html_escape(timing_seconds_text(p.max_s)) +
          "</td><td>" + std::to_string(p.samples_s.size()) + "</td><td>" + std::to_string(p.distinct) + " (" +
          std::to_string(p.real) + ")</td><td>" + html_escape(timing_seconds_text(p.model_s)) + "</td><td>" +
-         html_escape(fixed_text(p.ratio, 3)) + "</td></tr>\n";
+         html_escape(fixed_text(p.ratio, 3)) + "</td><td>" + html_escape(timing_seconds_text(p.cpu_median_s)) +
+         "</td></tr>\n";
   h += "</tbody></table></div>\n";
   for (const auto& note : run.notes) h += "<p class=\"notes\">" + html_escape(note) + "</p>\n";
   return h;
@@ -70,7 +72,9 @@ std::string timing_table_html(const results::TimingRun& run) {
 
 std::string timing_machine_html(const results::TimingMachine& m) {
   std::string h = "<div class=\"tablebox\">\n<table class=\"info\"><caption>Machine measured on</caption>\n<tbody>\n";
-  const auto row = [&](const std::string& key, const std::string& value) { h += info_row_html(key, html_escape(value)); };
+  const auto row = [&](const std::string& key, const std::string& value) {
+    h += info_row_html(key, html_escape(value));
+  };
   row("CPU", m.cpu_model);
   row("Logical cores", std::to_string(m.logical_cores));
   row("Cache", m.cache);
@@ -92,11 +96,13 @@ std::string timing_backends_html(const results::TimingDocument& doc) {
   if (doc.machine.dnn_cpu_only)
     return "<p>DNN backends: this OpenCV build (" + html_escape(doc.machine.opencv_version) +
            ") is CPU-only (it offers " +
-           html_escape(doc.machine.dnn_backends.empty() ? std::string("no backend list") : doc.machine.dnn_backends[0]) +
+           html_escape(doc.machine.dnn_backends.empty() ? std::string("no backend list")
+                                                        : doc.machine.dnn_backends[0]) +
            (doc.machine.dnn_backends.size() > 1 ? " and other CPU backends" : "") +
            "), so no technique could be timed on CUDA or OpenCL; there is no side-by-side comparison.</p>\n";
-  std::string h = "<p>DNN backends compared: each network technique was timed on every backend/target this build "
-                  "offers; its runs are named technique@backend/target.</p>\n";
+  std::string h =
+      "<p>DNN backends compared: each network technique was timed on every backend/target this build "
+      "offers; its runs are named technique@backend/target.</p>\n";
   return h;
 }
 
@@ -113,8 +119,7 @@ PageSection build_timing_section(const results::TimingDocument& doc, const std::
         "measurement was stopped or is still running; the techniques shown are those finished.</div>\n";
   out.nav_html = "<a href=\"#timing\">Retrieval time</a>";
   std::string& h = out.body_html;
-  h += "<h2 id=\"timing\">Retrieval time against map size, measured</h2>\n<p>" + html_escape(doc.method) +
-       "</p>\n";
+  h += "<h2 id=\"timing\">Retrieval time against map size, measured</h2>\n<p>" + html_escape(doc.method) + "</p>\n";
   if (!doc.runs.empty()) {
     const auto stem = outdir / "figures" / "timing_retrieval";
     const plots::Figure fig = timing_figure(doc);

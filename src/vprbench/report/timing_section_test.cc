@@ -29,6 +29,8 @@ results::TimingDocument timing_section_document(const std::string& technique) {
     p.z = z;
     p.distinct = z;
     p.samples_s = {t};
+    p.cpu_samples_s = {t};
+    p.cpu_median_s = t;
     p.median_s = p.min_s = p.max_s = t;
     p.model_s = 0.001 + static_cast<double>(z) * 1e-5;
     p.ratio = t / p.model_s;
@@ -60,7 +62,7 @@ TEST(TimingSection, PlatformSpeedUsesTheMeasuredCurveInsideItsRange) {
   EXPECT_DOUBLE_EQ(fig->panels[1].series[0].y[0], 100);
   EXPECT_NEAR(fig->panels[2].series[0].y[0], 1 / 0.0316227766016838, 1e-9);
   EXPECT_DOUBLE_EQ(fig->panels[3].series[0].y[0], 10);
-  EXPECT_NE(fig->panels[3].title.find("(measured: " + first->technique.name + ")"), std::string::npos);
+  EXPECT_NE(fig->panels[3].title.find("(1 measured)"), std::string::npos) << fig->panels[3].title;
   // The other technique is not in timing.json: the model everywhere.
   const auto* second = runs[1];
   EXPECT_DOUBLE_EQ(fig->panels[3].series[1].y[0],

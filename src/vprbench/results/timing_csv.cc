@@ -12,9 +12,9 @@ namespace vprbench::results {
 
 namespace {
 
-const std::vector<std::string> kTimingCsvColumns{"technique", "z",        "measured_s_median", "measured_s_min",
-                                                 "measured_s_max", "model_s", "ratio",   "repeats",
-                                                 "distinct",  "real"};
+const std::vector<std::string> kTimingCsvColumns{
+    "technique", "z",       "measured_s_median", "measured_s_min", "measured_s_max", "model_s",
+    "ratio",     "repeats", "distinct",          "real",           "cpu_s_median"};
 
 // A technique name is quoted when it holds a comma or a quote (RFC 4180); names never hold line breaks.
 std::string timing_name_cell(const std::string& text) {
@@ -68,7 +68,8 @@ void write_timing_csv(const TimingDocument& document, const std::filesystem::pat
         text.append(",").append(exact_number_text(v));
       text.append(",").append(std::to_string(p.samples_s.size()));
       text.append(",").append(std::to_string(p.distinct));
-      text.append(",").append(std::to_string(p.real)).append("\n");
+      text.append(",").append(std::to_string(p.real));
+      text.append(",").append(exact_number_text(p.cpu_median_s)).append("\n");
     }
   write_file_atomically(file, text);
 }
@@ -115,6 +116,7 @@ std::vector<TimingCsvRow> read_timing_csv(const std::filesystem::path& file) {
     row.repeats = count_at(7);
     row.distinct = count_at(8);
     row.real = count_at(9);
+    row.cpu_median_s = number_at(10);
     rows.push_back(std::move(row));
   }
   if (line_no == 0) throw Error(file.string() + ": empty (expected a header line)");

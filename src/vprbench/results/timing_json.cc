@@ -24,6 +24,8 @@ constexpr int kTimingFormatVersion = 1;
 json timing_point_json(const TimingPoint& p) {
   json samples = json::array();
   for (const double s : p.samples_s) samples.push_back(json_number(s));
+  json cpu_samples = json::array();
+  for (const double s : p.cpu_samples_s) cpu_samples.push_back(json_number(s));
   return {{"z", p.z},
           {"distinct", p.distinct},
           {"real", p.real},
@@ -32,6 +34,8 @@ json timing_point_json(const TimingPoint& p) {
           {"median_s", json_number(p.median_s)},
           {"min_s", json_number(p.min_s)},
           {"max_s", json_number(p.max_s)},
+          {"cpu_samples_s", std::move(cpu_samples)},
+          {"cpu_median_s", json_number(p.cpu_median_s)},
           {"model_s", json_number(p.model_s)},
           {"ratio", json_number(p.ratio)}};
 }
@@ -159,9 +163,7 @@ struct TimingReader {
   }
 };
 
-std::string timing_indexed(const std::string& where, std::size_t i) {
-  return where + "[" + std::to_string(i) + "]";
-}
+std::string timing_indexed(const std::string& where, std::size_t i) { return where + "[" + std::to_string(i) + "]"; }
 
 TimingPoint read_timing_point(const TimingReader& r, const json& p, const std::string& where) {
   TimingPoint out;
@@ -174,11 +176,18 @@ TimingPoint read_timing_point(const TimingReader& r, const json& p, const std::s
   for (std::size_t i = 0; i < samples.size(); ++i)
     out.samples_s.push_back(r.number_value(samples[i], timing_indexed(where + ".samples_s", i)));
   if (const std::size_t repeats = r.count(p, "repeats", where); repeats != out.samples_s.size())
-    r.fail(where + ".repeats", "says " + std::to_string(repeats) + " but \"samples_s\" holds " +
-                                   std::to_string(out.samples_s.size()));
+    r.fail(where + ".repeats",
+           "says " + std::to_string(repeats) + " but \"samples_s\" holds " + std::to_string(out.samples_s.size()));
   out.median_s = r.number(p, "median_s", where);
   out.min_s = r.number(p, "min_s", where);
   out.max_s = r.number(p, "max_s", where);
+  const json& cpu_samples = r.array(p, "cpu_samples_s", where);
+  for (std::size_t i = 0; i < cpu_samples.size(); ++i)
+    out.cpu_samples_s.push_back(r.number_value(cpu_samples[i], timing_indexed(where + ".cpu_samples_s", i)));
+  if (out.cpu_samples_s.size() != out.samples_s.size())
+    r.fail(where + ".cpu_samples_s", "holds " + std::to_string(out.cpu_samples_s.size()) + " values, \"samples_s\" " +
+                                         std::to_string(out.samples_s.size()));
+  out.cpu_median_s = r.number(p, "cpu_median_s", where);
   out.model_s = r.number(p, "model_s", where);
   out.ratio = r.number(p, "ratio", where);
   return out;

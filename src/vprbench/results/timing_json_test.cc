@@ -54,6 +54,8 @@ results::TimingDocument timing_sample_document() {
     p.distinct = z;
     p.real = 100;
     p.samples_s = {0.1, 0.3, 0.2};
+    p.cpu_samples_s = {0.1, 0.2, 0.2};
+    p.cpu_median_s = 0.2;
     p.median_s = 0.2;
     p.min_s = 0.1;
     p.max_s = 0.3;
@@ -95,6 +97,8 @@ TEST(TimingJson, RoundTripsEveryField) {
   EXPECT_EQ(read.runs[0].points[1].z, 1000u);
   EXPECT_EQ(read.runs[0].points[1].samples_s, (std::vector<double>{0.1, 0.3, 0.2}));
   EXPECT_EQ(read.runs[0].points[1].ratio, written.runs[0].points[1].ratio);
+  EXPECT_EQ(read.runs[0].points[1].cpu_samples_s, (std::vector<double>{0.1, 0.2, 0.2}));
+  EXPECT_EQ(read.runs[0].points[1].cpu_median_s, 0.2);
   EXPECT_EQ(read.find("dot4-float32", "")->technique, "dot4-float32");
   EXPECT_EQ(read.find("HOG", "hog:size=512")->technique, "hog, big") << "falls back to the spec";
   EXPECT_EQ(read.find("x", "y"), nullptr);
@@ -120,7 +124,10 @@ TEST(TimingJson, ReaderNamesTheFileAndTheField) {
             file.string() + ": runs[0].points[1].z: map sizes must increase");
   EXPECT_EQ(broken([](auto& j) { j["runs"][0]["points"][0]["repeats"] = 2; }),
             file.string() + ": runs[0].points[0].repeats: says 2 but \"samples_s\" holds 3");
-  EXPECT_EQ(broken([](auto& j) { j["machine"].erase("blas_core"); }), file.string() + ": machine: missing \"blas_core\"");
+  EXPECT_EQ(broken([](auto& j) { j["runs"][0]["points"][0]["cpu_samples_s"] = {0.1}; }),
+            file.string() + ": runs[0].points[0].cpu_samples_s: holds 1 values, \"samples_s\" 3");
+  EXPECT_EQ(broken([](auto& j) { j["machine"].erase("blas_core"); }),
+            file.string() + ": machine: missing \"blas_core\"");
   EXPECT_EQ(broken([](auto& j) { j["format"] = "vprbench-results"; }),
             file.string() + ": format: \"vprbench-results\" is not \"vprbench-timing\"");
   EXPECT_EQ(broken([](auto& j) { j["runs"][1]["technique"] = "hog, big"; }),
@@ -137,7 +144,9 @@ TEST(TimingCsv, RoundTripsTheTidyRows) {
   std::ifstream in(file);
   std::string header;
   std::getline(in, header);
-  EXPECT_EQ(header, "technique,z,measured_s_median,measured_s_min,measured_s_max,model_s,ratio,repeats,distinct,real");
+  EXPECT_EQ(header,
+            "technique,z,measured_s_median,measured_s_min,measured_s_max,model_s,ratio,repeats,distinct,real,"
+            "cpu_s_median");
   const auto rows = results::read_timing_csv(file);
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0].technique, "hog, big");
@@ -148,9 +157,10 @@ TEST(TimingCsv, RoundTripsTheTidyRows) {
   EXPECT_EQ(rows[1].model_s, doc.runs[0].points[1].model_s);
   EXPECT_EQ(rows[1].ratio, doc.runs[0].points[1].ratio);
   EXPECT_EQ(rows[1].repeats, 3u);
+  EXPECT_EQ(rows[1].cpu_median_s, 0.2);
   EXPECT_EQ(rows[3].technique, "dot4-float32");
   testing::write_text(file, "technique,z\nhog,1\n");
-  EXPECT_NE(testing::error_of([&] { results::read_timing_csv(file); }).find(":1: expected 10 fields"),
+  EXPECT_NE(testing::error_of([&] { results::read_timing_csv(file); }).find(":1: expected 11 fields"),
             std::string::npos);
 }
 

@@ -83,7 +83,7 @@ std::optional<Figure> platform_speed_figure(const results::ResultsDocument& data
   for (const double z : options.map_sizes) {
     Panel panel;
     panel.title = "Map size Z = " + number_text(z) + (z == 1 ? " image" : " images");
-    std::string measured_names;
+    int measured_lines = 0;
     panel.x = {"Platform speed V (m/s)", 0.0, options.max_speed_mps, false};
     panel.y = {"Frames per second", std::nullopt, std::nullopt, true};
     for (const results::RunRecord* run : runs) {
@@ -95,10 +95,11 @@ std::optional<Figure> platform_speed_figure(const results::ResultsDocument& data
       const auto t_r = platform_measured_s(measured, *run, z);
       const double fps =
           t_r ? 1.0 / *t_r : retrieval_fps(*run->timing.encode_s_per_image, *run->timing.match_s_per_pair, z);
-      if (t_r) measured_names.append(measured_names.empty() ? "" : ", ").append(run->technique.name);
+      if (t_r) ++measured_lines;
       panel.series.push_back({run->technique.name, {0.0, options.max_speed_mps}, {fps, fps}, colour});
     }
-    if (!measured_names.empty()) panel.title.append(" (measured: ").append(measured_names).append(")");
+    // Short, so that three panels a row keep their titles apart; the caption names the measured lines.
+    if (measured_lines) panel.title.append(" (").append(std::to_string(measured_lines)).append(" measured)");
     panel.series.push_back(required);
     fig.panels.push_back(std::move(panel));
   }

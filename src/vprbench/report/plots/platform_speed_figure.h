@@ -27,7 +27,7 @@ double max_supported_speed(double retrieval_fps, double frames_per_metre);
 // One panel per map size; empty when no run of the dataset has both timings. With `measured` (OUTDIR/timing.json,
 // `vprbench timing`), a technique it holds (matched by name, else spec) gets FPS_VPR = 1 / t_R(Z) from the measured
 // curve wherever Z lies within its measured map sizes (interpolated log-log, results::measured_retrieval_s); every
-// other line is the model. Each panel's title names its measured techniques.
+// other line is the model. Each panel's title says how many of its lines are measured.
 std::optional<Figure> platform_speed_figure(const results::ResultsDocument& data, const std::string& dataset,
                                             const PlatformSpeedOptions& options,
                                             const results::TimingDocument* measured = nullptr);
