@@ -22,16 +22,16 @@ double timing_seconds_since(TimingClock::time_point start) {
 }
 
 // CPU seconds the calling thread has run.
-double thread_cpu_seconds() {
+double timing_thread_cpu_seconds() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 // t_m is measured against at most this many synthetic refs when the dataset gives none (an eval's map size).
-constexpr std::size_t kSyntheticMatchMap = 1000;
+constexpr std::size_t kTimingSyntheticMatchMap = 1000;
 
-Descriptor perturbed_copy(const Descriptor& real, std::mt19937_64& rng) {
+Descriptor timing_perturbed_copy(const Descriptor& real, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> factor(0.95, 1.05);
   Descriptor out;
   out.values = real.values.clone();
@@ -48,7 +48,7 @@ Descriptor perturbed_copy(const Descriptor& real, std::mt19937_64& rng) {
   return out;
 }
 
-Descriptor random_unit(std::size_t dims, int depth, std::mt19937_64& rng) {
+Descriptor timing_random_unit(std::size_t dims, int depth, std::mt19937_64& rng) {
   std::normal_distribution<double> gauss;
   cv::Mat row(1, static_cast<int>(dims), CV_64F);
   auto* v = row.ptr<double>();
@@ -67,7 +67,7 @@ Descriptor random_unit(std::size_t dims, int depth, std::mt19937_64& rng) {
   return d;
 }
 
-std::string bytes_text(std::size_t bytes) {
+std::string timing_bytes_text(std::size_t bytes) {
   const double mib = static_cast<double>(bytes) / (1024.0 * 1024.0);
   return mib >= 1 ? fixed_text(mib, 1) + " MiB" : std::to_string(bytes) + " B";
 }
@@ -145,9 +145,9 @@ std::vector<Descriptor> build_block(const RetrievalTimingInput& input, std::size
     if (real && i < input.real_refs.size())
       block.push_back(input.real_refs[i]);
     else if (real)
-      block.push_back(perturbed_copy(input.real_refs[i % input.real_refs.size()], rng));
+      block.push_back(timing_perturbed_copy(input.real_refs[i % input.real_refs.size()], rng));
     else
-      block.push_back(random_unit(input.synthetic_dims, input.synthetic_depth, rng));
+      block.push_back(timing_random_unit(input.synthetic_dims, input.synthetic_depth, rng));
   }
   return block;
 }
@@ -190,7 +190,7 @@ results::TimingRun time_retrieval(const RetrievalTimingInput& input, const Retri
   } else {
     run.descriptors = std::to_string(block.size()) + " synthetic (random unit vectors, Gaussian, normalised)";
   }
-  run.descriptors += "; streamed block of " + bytes_text(run.block_bytes) + ", matched pass after pass up to Z";
+  run.descriptors += "; streamed block of " + timing_bytes_text(run.block_bytes) + ", matched pass after pass up to Z";
 
   // t_m the way an eval measures it: against the dataset's map, or an eval-sized synthetic one.
   if (!input.real_refs.empty()) {
@@ -198,8 +198,8 @@ results::TimingRun time_retrieval(const RetrievalTimingInput& input, const Retri
     run.match_method = "ImageTechnique's t_m: match_one of a query against the " +
                        std::to_string(input.real_refs.size()) + " real refs / R, mean over queries";
   } else {
-    const std::vector<Descriptor> map(block.begin(),
-                                      block.begin() + static_cast<long>(std::min(block.size(), kSyntheticMatchMap)));
+    const std::vector<Descriptor> map(
+        block.begin(), block.begin() + static_cast<long>(std::min(block.size(), kTimingSyntheticMatchMap)));
     run.match_s_per_pair = measure_match_s_per_pair(technique, input.queries, map, options.protocol);
     run.match_method = "ImageTechnique's t_m: match_one of a query against " + std::to_string(map.size()) +
                        " synthetic refs / R, mean over queries";
@@ -208,7 +208,7 @@ results::TimingRun time_retrieval(const RetrievalTimingInput& input, const Retri
   std::vector<double> scratch(block.size());
   // Wall seconds and thread CPU seconds of one retrieval.
   const auto retrieve_once = [&](std::size_t k, const StreamPlan& plan) {
-    const double cpu0 = thread_cpu_seconds();
+    const double cpu0 = timing_thread_cpu_seconds();
     const auto t0 = TimingClock::now();
     Descriptor encoded;
     const Descriptor* query = &input.queries[k % input.queries.size()];
@@ -218,7 +218,7 @@ results::TimingRun time_retrieval(const RetrievalTimingInput& input, const Retri
     }
     const TopOne best = match_streaming(technique, *query, plan, options.protocol, scratch);
     const double seconds = timing_seconds_since(t0);
-    const double cpu = thread_cpu_seconds() - cpu0;
+    const double cpu = timing_thread_cpu_seconds() - cpu0;
     if (best.matched != plan.z()) throw Error(input.name + ": the streamed match did not cover the map");
     return std::pair{seconds, cpu};
   };

@@ -11,7 +11,7 @@ namespace vprbench::cli {
 namespace {
 
 // A map size: a whole number >= 1, written plainly or as 1e6.
-std::optional<std::size_t> parse_map_size(const std::string& text) {
+std::optional<std::size_t> timing_parse_map_size(const std::string& text) {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
   if (text.empty() || *end != '\0' || !std::isfinite(v) || v < 1 || v > 1e8 || v != std::floor(v)) return std::nullopt;
@@ -42,7 +42,8 @@ void add_timing_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>
       ->capture_default_str()
       ->check(CLI::Validator(
           [](std::string& value) -> std::string {
-            return parse_map_size(value) ? std::string() : "'" + value + "' is not a whole number between 1 and 1e8";
+            return timing_parse_map_size(value) ? std::string()
+                                                : "'" + value + "' is not a whole number between 1 and 1e8";
           },
           "Z"));
   auto* dims = sub->add_option("--dims", args->dims, "time a plain dot-product technique of this many values")
@@ -80,7 +81,7 @@ void add_timing_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>
     options.techniques = args->techniques;
     options.dataset = args->dataset;
     options.map_sizes.clear();
-    for (const auto& z : args->map_sizes) options.map_sizes.push_back(*parse_map_size(z));
+    for (const auto& z : args->map_sizes) options.map_sizes.push_back(*timing_parse_map_size(z));
     if (dims->count()) {
       options.dims = args->dims;
       options.dtype = args->dtype;

@@ -53,7 +53,8 @@ struct TimingTechnique {
   bool synthetic_only = false;  // a --dims/--dtype dot technique
 };
 
-std::string spec_with_backend(const std::string& canonical, const std::string& backend, const std::string& target) {
+std::string timing_spec_with_backend(const std::string& canonical, const std::string& backend,
+                                     const std::string& target) {
   TechniqueSpec spec = parse_technique_spec(canonical);
   spec.params["backend"] = backend;
   spec.params["target"] = target;
@@ -111,7 +112,7 @@ std::vector<TimingTechnique> build_timing_techniques(const TimingCommandOptions&
       if (target == "cpu" && (backend == "opencv" || backend == "default")) continue;
       other = true;
       TimingTechnique v;
-      v.built = create_technique(spec_with_backend(out.back().spec, backend, target));
+      v.built = create_technique(timing_spec_with_backend(out.back().spec, backend, target));
       v.image = dynamic_cast<ImageTechnique*>(v.built.get());
       v.name = out.back().name + "@" + backend + "/" + target;
       v.spec = v.built->spec();
@@ -132,22 +133,22 @@ std::vector<TimingTechnique> build_timing_techniques(const TimingCommandOptions&
 }
 
 // Decoded images (at most `cap`, spread evenly over the list).
-std::vector<fs::path> spread_paths(const std::vector<fs::path>& all, std::size_t cap) {
+std::vector<fs::path> timing_spread_paths(const std::vector<fs::path>& all, std::size_t cap) {
   if (all.size() <= cap) return all;
   std::vector<fs::path> out;
   for (std::size_t i = 0; i < cap; ++i) out.push_back(all[i * all.size() / cap]);
   return out;
 }
 
-std::vector<cv::Mat> decode_all(const std::vector<fs::path>& paths, const ImageReadOptions& images) {
+std::vector<cv::Mat> timing_decode_all(const std::vector<fs::path>& paths, const ImageReadOptions& images) {
   std::vector<cv::Mat> out(paths.size());
   parallel_for_index(paths.size(), 0, [&](std::size_t i) { out[i] = read_image(paths[i], images).bgr; });
   return out;
 }
 
 // Encodes on the calling thread with the libraries single-threaded, each image timed: the paper's t_e.
-std::vector<Descriptor> encode_timed(const ImageTechnique& technique, const std::vector<cv::Mat>& images,
-                                     std::vector<double>* seconds, Progress* progress) {
+std::vector<Descriptor> timing_encode_timed(const ImageTechnique& technique, const std::vector<cv::Mat>& images,
+                                            std::vector<double>* seconds, Progress* progress) {
   ScopedLibraryThreads single(1, 1);
   std::vector<Descriptor> out;
   for (const auto& image : images) {
@@ -164,7 +165,7 @@ void write_timing_record(const results::TimingDocument& document, const fs::path
   results::write_timing_csv(document, csv_file);
 }
 
-std::string seconds_cell(double s) {
+std::string timing_seconds_cell(double s) {
   if (!(s >= 0)) return "—";
   if (s >= 1) return fixed_text(s, 3) + " s";
   if (s >= 1e-3) return fixed_text(s * 1e3, 3) + " ms";
@@ -249,8 +250,8 @@ TimingSummary run_timing(const TimingCommandOptions& options) {
 
   std::vector<cv::Mat> query_images, ref_images;
   if (dataset && std::any_of(techniques.begin(), techniques.end(), [](const auto& t) { return !t.synthetic_only; })) {
-    query_images = decode_all(spread_paths(dataset->query_images, options.max_queries), options.images);
-    ref_images = decode_all(spread_paths(dataset->ref_images, options.max_refs), options.images);
+    query_images = timing_decode_all(timing_spread_paths(dataset->query_images, options.max_queries), options.images);
+    ref_images = timing_decode_all(timing_spread_paths(dataset->ref_images, options.max_refs), options.images);
   }
   const ProgressStyle style = ProgressStyle::for_stderr(options.show_progress);
   for (std::size_t i = 0; i < techniques.size(); ++i) {
@@ -273,8 +274,8 @@ TimingSummary run_timing(const TimingCommandOptions& options) {
       Progress progress(t.name + ": encoding the real descriptors", "images", query_images.size() + ref_images.size(),
                         style);
       std::vector<double> seconds;
-      input.queries = encode_timed(*t.image, query_images, &seconds, &progress);
-      input.real_refs = encode_timed(*t.image, ref_images, nullptr, &progress);
+      input.queries = timing_encode_timed(*t.image, query_images, &seconds, &progress);
+      input.real_refs = timing_encode_timed(*t.image, ref_images, nullptr, &progress);
       progress.finish();
       input.query_images = query_images;
       input.encode_s = std::accumulate(seconds.begin(), seconds.end(), 0.0) / static_cast<double>(seconds.size());
@@ -298,14 +299,14 @@ TimingSummary run_timing(const TimingCommandOptions& options) {
   for (const auto& run : document.runs) {
     std::printf("\n%s (%s, %zu x %s, t_e %s, t_m %s per pair)\n", run.technique.c_str(),
                 run.backend.empty() ? "no network" : run.backend.c_str(), run.dims, run.dtype.c_str(),
-                run.encode_s ? seconds_cell(*run.encode_s).c_str() : "none",
-                seconds_cell(run.match_s_per_pair).c_str());
+                run.encode_s ? timing_seconds_cell(*run.encode_s).c_str() : "none",
+                timing_seconds_cell(run.match_s_per_pair).c_str());
     std::vector<std::vector<std::string>> rows{{"Z", "measured t_R (median)", "min", "max", "repeats",
                                                 "model t_e + Z t_m", "measured / model", "CPU (median)"}};
     for (const auto& p : run.points)
-      rows.push_back({std::to_string(p.z), seconds_cell(p.median_s), seconds_cell(p.min_s), seconds_cell(p.max_s),
-                      std::to_string(p.samples_s.size()), seconds_cell(p.model_s), fixed_text(p.ratio, 3),
-                      seconds_cell(p.cpu_median_s)});
+      rows.push_back({std::to_string(p.z), timing_seconds_cell(p.median_s), timing_seconds_cell(p.min_s),
+                      timing_seconds_cell(p.max_s), std::to_string(p.samples_s.size()), timing_seconds_cell(p.model_s),
+                      fixed_text(p.ratio, 3), timing_seconds_cell(p.cpu_median_s)});
     std::printf("%s", text_table(rows, "  ").c_str());
   }
   std::printf("\nmachine: %s, %u cores, BLAS %s (core %s), OpenCV %s, DNN %s; load %s -> %s\n",

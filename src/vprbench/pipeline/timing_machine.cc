@@ -17,7 +17,7 @@ namespace vprbench::pipeline {
 
 namespace {
 
-std::string first_line_of(const std::string& file) {
+std::string timing_first_line(const std::string& file) {
   std::ifstream in(file);
   std::string line;
   std::getline(in, line);
@@ -30,7 +30,7 @@ std::string timing_cache_text() {
   int best_level = 0;
   for (int i = 0; i < 8; ++i) {
     const std::string dir = "/sys/devices/system/cpu/cpu0/cache/index" + std::to_string(i) + "/";
-    const std::string level = first_line_of(dir + "level"), size = first_line_of(dir + "size");
+    const std::string level = timing_first_line(dir + "level"), size = timing_first_line(dir + "size");
     if (level.empty() || size.empty()) continue;
     if (std::atoi(level.c_str()) > best_level) {
       best_level = std::atoi(level.c_str());
@@ -74,7 +74,7 @@ std::string timing_target_name(int target) {
 }
 
 // The shared object that defines `symbol` (dladdr), or "" when unknown.
-std::string library_of(const void* symbol) {
+std::string timing_library_of(const void* symbol) {
   Dl_info info{};
   if (!symbol || !dladdr(symbol, &info) || !info.dli_fname) return "";
   // The loaded name is often an alternatives link (libopenblas.so.0): name the file it resolves to as well.
@@ -88,7 +88,7 @@ std::string library_of(const void* symbol) {
 }  // namespace
 
 std::string load_average_text() {
-  std::istringstream in(first_line_of("/proc/loadavg"));
+  std::istringstream in(timing_first_line("/proc/loadavg"));
   std::string a, b, c;
   if (!(in >> a >> b >> c)) return "unknown";
   return a + " " + b + " " + c;
@@ -111,7 +111,7 @@ results::TimingMachine probe_timing_machine() {
   m.cache = timing_cache_text();
   m.threads_used = 1;
   // OpenBLAS is what the build links (core/parallel.cc already calls it); these name its kernel and build.
-  m.blas_library = library_of(reinterpret_cast<const void*>(&openblas_get_config));
+  m.blas_library = timing_library_of(reinterpret_cast<const void*>(&openblas_get_config));
   if (m.blas_library.empty()) m.blas_library = "OpenBLAS (library path unknown)";
   m.blas_core = openblas_get_corename() ? openblas_get_corename() : "unknown";
   m.blas_config = openblas_get_config() ? openblas_get_config() : "unknown";
