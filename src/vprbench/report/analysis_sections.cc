@@ -1,6 +1,7 @@
 #include "vprbench/report/analysis_sections.h"
 
 #include "vprbench/report/sweep_section.h"
+#include "vprbench/report/timing_section.h"
 
 namespace vprbench::report {
 
@@ -8,6 +9,7 @@ const std::vector<AnalysisSectionSource>& analysis_section_sources() {
   // One line per meta-analysis: {file, title, builder}. The builders live in their own files.
   static const std::vector<AnalysisSectionSource> sources = {
       {"sweep.json", "Parameter sweep", sweep_section},
+      {"timing.json", "Retrieval time against map size", build_timing_section_from},
   };
   return sources;
 }
