@@ -12,6 +12,7 @@ std::vector<std::pair<CLI::App*, Action>>& actions() {
 void register_commands(CLI::App& app) {
   add_eval_command(app, actions());
   add_invariance_command(app, actions());
+  add_gt_sweep_command(app, actions());
   add_techniques_command(app, actions());
   add_formats_command(app, actions());
   add_train_vocabulary_command(app, actions());

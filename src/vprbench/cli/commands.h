@@ -18,6 +18,7 @@ void add_formats_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>
 void add_report_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_invariance_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
+void add_gt_sweep_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_train_vocabulary_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_train_regionvlad_vocabulary_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_demo_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);

@@ -1,10 +1,14 @@
 #include "vprbench/report/analysis_sections.h"
 
+#include "vprbench/report/gt_sweep_section.h"
+
 namespace vprbench::report {
 
 const std::vector<AnalysisSectionSource>& analysis_section_sources() {
   // One line per meta-analysis: {file, title, builder}. The builders live in their own files.
-  static const std::vector<AnalysisSectionSource> sources = {};
+  static const std::vector<AnalysisSectionSource> sources = {
+      {"gt_sweep.json", "Ground-truth sweep", gt_sweep_section_from},
+  };
   return sources;
 }
 

@@ -13,11 +13,11 @@ namespace vprbench::report {
 
 // One part of the page, like InvarianceSection: each string may be empty.
 struct PageSection {
-  std::string meta_html;        // one line under the page title
-  std::string banner_html;      // e.g. an incomplete document
-  std::string nav_html;         // <a href="#..."> links
-  std::string body_html;        // <h2 id="...">...</h2> ...
-  std::string provenance_html;  // its part of "How these results were made"
+  std::string meta_html;                       // one line under the page title
+  std::string banner_html;                     // e.g. an incomplete document
+  std::string nav_html;                        // <a href="#..."> links
+  std::string body_html;                       // <h2 id="...">...</h2> ...
+  std::string provenance_html;                 // its part of "How these results were made"
   std::vector<std::filesystem::path> figures;  // every PNG and SVG written
 };
 

@@ -1,0 +1,209 @@
+// `vprbench gt-sweep` through the real binary: a small ground-truth-only dataset, bad input refused with one
+// clear line, and corridor with precomputed techniques checked against facts the sweep did not compute: a plain
+// eval's results.json, and corridor's ground truth being the diagonal band of +-2 frames.
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "vprbench/results/gt_sweep_csv.h"
+#include "vprbench/results/gt_sweep_json.h"
+#include "vprbench/results/metric_table.h"
+#include "vprbench/results/results_json.h"
+#include "vprbench/testing/cli_support.h"
+#include "vprbench/testing/test_support.h"
+
+namespace vprbench {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::CliResult;
+using testing::run_cli;
+using testing::TempDir;
+using testing::write_text;
+
+// A dataset of ground truth alone (q -> q for q < n) and a precomputed q x r similarity matrix, diagonal best.
+fs::path gt_only_dataset(const fs::path& root, int n) { return testing::make_dataset(root, n, false); }
+
+void expect_one_line(const CliResult& r, int status, const std::string& needle) {
+  EXPECT_EQ(r.status, status) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << r.err;
+  // A usage error (2) gets CLI11's "Run with --help" line too.
+  if (status == 1) {
+    EXPECT_LE(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+TEST(GtSweepCommand, SmallDatasetWritesJsonCsvAndReport) {
+  TempDir dir;
+  const fs::path dataset = gt_only_dataset(dir.path() / "d", 6);
+  const fs::path scores = testing::write_scores(dir.path() / "s.npy", 6, 6);
+  const fs::path out = dir.path() / "out";
+  const std::string args = "gt-sweep --dataset " + dataset.string() + " --technique precomputed:" + scores.string() +
+                           " --technique precomputed:" + scores.string() + " --tolerance 0..2,4 --swap --out " +
+                           out.string();
+  const CliResult r = run_cli(args, dir.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto doc = results::read_gt_sweep_json(out / "gt_sweep.json");
+  EXPECT_EQ(doc.tolerances, (std::vector<int>{0, 1, 2, 4}));
+  ASSERT_EQ(doc.orientations.size(), 2u);
+  ASSERT_EQ(doc.techniques.size(), 2u);
+  EXPECT_NE(doc.techniques[0].name, doc.techniques[1].name);  // made unique, like an eval's
+  EXPECT_EQ(doc.num_refs, 6u);  // learnt from the scores
+  EXPECT_NE(doc.command.find("gt-sweep"), std::string::npos);
+  // The scores' diagonal is every query's best: R@1 is 1 at every tolerance, in both orientations.
+  for (const auto& o : doc.orientations)
+    for (const auto& level : o.levels) EXPECT_EQ(level.scores[0].recall_at_1.value, 1.0) << o.name;
+  // Two identical techniques tie everywhere: tau-b is undefined and says why; both are top.
+  EXPECT_FALSE(doc.orientations[0].levels[1].stability.tau_b.value);
+  EXPECT_EQ(doc.orientations[0].levels[1].stability.top.size(), 2u);
+  EXPECT_EQ(results::read_gt_sweep_csv(out / "gt_sweep.csv").size(), 2u * 5u * 2u);
+  std::ifstream html(out / "report.html");
+  std::stringstream text;
+  text << html.rdbuf();
+  EXPECT_NE(text.str().find("id=\"gt-sweep\""), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "figures" / "gt_sweep_auc_pr.png"));
+  EXPECT_TRUE(fs::exists(out / "figures" / "gt_sweep_auc_pr.svg"));
+
+  // A second sweep into the same folder is refused, then allowed with --force.
+  expect_one_line(run_cli(args, dir.path()), 1, "gt_sweep.json: a ground-truth sweep is already there; use --force");
+  EXPECT_EQ(run_cli(args + " --force --no-report", dir.path()).status, 0);
+}
+
+TEST(GtSweepCommand, BadInputIsRefusedWithOneLine) {
+  TempDir dir;
+  const fs::path dataset = gt_only_dataset(dir.path() / "d", 4);
+  const fs::path scores = testing::write_scores(dir.path() / "s.npy", 4, 4);
+  const std::string base = "gt-sweep --dataset " + dataset.string() + " --technique precomputed:" + scores.string() +
+                           " --out " + (dir.path() / "out").string();
+  expect_one_line(run_cli(base + " --tolerance 5..2", dir.path()), 2, "--tolerance '5..2': the range 5..2 starts after");
+  expect_one_line(run_cli(base + " --tolerance x", dir.path()), 2, "'x' is not a whole number");
+  expect_one_line(run_cli(base + " --tolerance 1,1", dir.path()), 2, "1 is listed twice");
+  expect_one_line(run_cli(base + " --centre middle", dir.path()), 2, "--centre");
+  expect_one_line(run_cli("gt-sweep --dataset " + (dir.path() / "none").string() + " --technique precomputed:" +
+                              scores.string() + " --out " + (dir.path() / "o2").string(),
+                          dir.path()),
+                  1, (dir.path() / "none").string() + ": no such dataset folder (--dataset)");
+  expect_one_line(run_cli("gt-sweep --technique precomputed:" + scores.string() + " --out o", dir.path()), 2,
+                  "--dataset is required");
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+
+  // 4 queries against 6 refs: the diagonal has no meaning; --centre given works.
+  const fs::path wide = testing::write_scores(dir.path() / "wide.npy", 4, 6);
+  const std::string wide_args =
+      "gt-sweep --dataset " + dataset.string() + " --technique precomputed:" + wide.string() + " --out ";
+  expect_one_line(run_cli(wide_args + (dir.path() / "w1").string(), dir.path()), 1,
+                  "--centre diagonal: the dataset has 4 queries but 6 references");
+  EXPECT_NE(run_cli(wide_args + (dir.path() / "w2").string(), dir.path()).err.find("use --centre given"),
+            std::string::npos);
+  EXPECT_EQ(run_cli(wide_args + (dir.path() / "w3").string() + " --centre given --swap", dir.path()).status, 0);
+  // With images the map size is known at once: refused before anything is evaluated or written.
+  const fs::path images = testing::make_dataset(dir.path() / "img", 3);
+  fs::remove(images / "ref" / "2.png");
+  // (The dataset's loader warns first that query 2's ref is gone.)
+  const CliResult refused =
+      run_cli("gt-sweep --dataset " + images.string() + " --technique hog --out " + (dir.path() / "w4").string(),
+              dir.path());
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_NE(refused.err.find("3 queries but 2 references"), std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(dir.path() / "w4" / "gt_sweep.json"));
+}
+
+// ---- corridor ----
+
+constexpr const char* kCorridorTechniques[] = {"HOG", "CoHOG", "NetVLAD"};
+
+std::string corridor_techniques(const fs::path& precomputed) {
+  std::string s;
+  for (const char* t : kCorridorTechniques) s.append(" --technique precomputed:").append((precomputed / t).string());
+  return s;
+}
+
+void expect_same_scores(const results::GtSweepScores& a, const results::GtSweepScores& b, const std::string& what) {
+  EXPECT_EQ(a.auc_pr.value, b.auc_pr.value) << what;
+  EXPECT_EQ(a.recall_at_1.value, b.recall_at_1.value) << what;
+  EXPECT_EQ(a.recall_at_5.value, b.recall_at_5.value) << what;
+  EXPECT_EQ(a.extended_precision.value, b.extended_precision.value) << what;
+}
+
+TEST(GtSweepCorridor, GivenGroundTruthMatchesAPlainEvalAndTheDiagonalBand) {
+  VPRBENCH_REQUIRE_SHARED(corridor, "datasets/corridor");
+  VPRBENCH_REQUIRE_SHARED(precomputed, "reference_outputs/vprbench_precomputed/corridor");
+  TempDir dir;
+  const fs::path out = dir.path() / "out";
+  const std::string techniques = corridor_techniques(precomputed);
+  ASSERT_EQ(run_cli("eval --dataset " + corridor.string() + techniques + " --no-report --out " + out.string(),
+                    dir.path())
+                .status,
+            0);
+  // Beside the eval's results, in the same folder.
+  const CliResult given = run_cli("gt-sweep --dataset " + corridor.string() + techniques +
+                                      " --centre given --tolerance 0..1 --no-report --out " + out.string(),
+                                  dir.path());
+  ASSERT_EQ(given.status, 0) << given.err;
+  const auto results = results::read_results_json(out / "results.json");
+  const auto sweep = results::read_gt_sweep_json(out / "gt_sweep.json");
+  ASSERT_EQ(sweep.techniques.size(), 3u);
+  const auto& o = sweep.orientations.at(0);
+  ASSERT_EQ(o.levels.size(), 3u);
+  for (std::size_t t = 0; t < 3; ++t) {
+    const auto* run = results.find("corridor", sweep.techniques[t].name);
+    ASSERT_NE(run, nullptr) << sweep.techniques[t].name;
+    const results::GtSweepScores eval{results::metric_column(results::MetricId::kAucPr).get(*run),
+                                      results::recall_at_column(1).get(*run), results::recall_at_column(5).get(*run),
+                                      results::metric_column(results::MetricId::kExtendedPrecision).get(*run)};
+    ASSERT_TRUE(eval.auc_pr.value);
+    expect_same_scores(o.levels[0].scores[t], eval, "given vs eval: " + sweep.techniques[t].name);
+    // Widening by 0 frames is the given ground truth.
+    expect_same_scores(o.levels[1].scores[t], eval, "given k = 0 vs eval: " + sweep.techniques[t].name);
+  }
+  EXPECT_EQ(o.levels[0].gt_pairs, o.levels[1].gt_pairs);
+  EXPECT_GT(o.levels[2].gt_pairs, o.levels[1].gt_pairs);
+
+  // corridor's ground truth, read here from its CSV, is the band |r - q| <= 2: the diagonal sweep at k = 2 must
+  // equal the given ground truth, in both orientations (the band is its own inverse).
+  std::ifstream csv(corridor / "ground_truth.csv");
+  std::string line;
+  std::getline(csv, line);
+  int rows = 0;
+  bool band = true;
+  while (std::getline(csv, line)) {
+    std::istringstream in(line);
+    int q = 0;
+    char comma = 0;
+    in >> q >> comma;
+    std::vector<int> refs, want;
+    for (int r; in >> r;) refs.push_back(r);
+    for (int r = std::max(0, q - 2); r <= std::min(110, q + 2); ++r) want.push_back(r);
+    band = band && refs == want;
+    ++rows;
+  }
+  ASSERT_EQ(rows, 111);
+  ASSERT_TRUE(band) << "corridor's ground truth is no longer the +-2 band; this test's oracle needs updating";
+  const fs::path diagonal_out = dir.path() / "diagonal";
+  const CliResult diagonal = run_cli("gt-sweep --dataset " + corridor.string() + techniques +
+                                         " --centre diagonal --tolerance 2,0 --swap --no-report --out " +
+                                         diagonal_out.string(),
+                                     dir.path());
+  ASSERT_EQ(diagonal.status, 0) << diagonal.err;
+  const auto d = results::read_gt_sweep_json(diagonal_out / "gt_sweep.json");
+  ASSERT_EQ(d.orientations.size(), 2u);
+  for (const auto& orientation : d.orientations) {
+    ASSERT_EQ(orientation.levels.at(1).tolerance, 2);
+    EXPECT_EQ(orientation.levels[1].gt_pairs, orientation.levels[0].gt_pairs);
+    EXPECT_EQ(orientation.levels[2].gt_pairs, 111u);  // k = 0: the diagonal alone
+    for (std::size_t t = 0; t < 3; ++t)
+      expect_same_scores(orientation.levels[1].scores[t], orientation.levels[0].scores[t],
+                         orientation.name + " k = 2 vs given: " + d.techniques[t].name);
+    // A band of 2 frames is at least as lenient as the diagonal alone.
+    for (std::size_t t = 0; t < 3; ++t)
+      EXPECT_GE(*orientation.levels[1].scores[t].recall_at_1.value, *orientation.levels[2].scores[t].recall_at_1.value);
+  }
+  // The original orientation's given row equals the eval too.
+  for (std::size_t t = 0; t < 3; ++t)
+    expect_same_scores(d.orientations[0].levels[0].scores[t], o.levels[0].scores[t], "diagonal run, given row");
+}
+
+}  // namespace
+}  // namespace vprbench

@@ -1,0 +1,130 @@
+#include "vprbench/results/gt_sweep_csv.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "vprbench/core/error.h"
+#include "vprbench/core/number_text.h"
+#include "vprbench/io/atomic_file.h"
+#include "vprbench/io/text_fields.h"
+
+namespace vprbench::results {
+
+namespace {
+
+// A text cell, quoted when it holds a comma or a quote (RFC 4180); names hold no line breaks.
+std::string gt_sweep_csv_text(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string gt_sweep_csv_metric(const MetricValue& v) { return v.value ? exact_number_text(*v.value) : ""; }
+
+// One line's cells, honouring quoted cells (""-escaped quotes inside). nullopt: an unterminated quote.
+std::optional<std::vector<std::string>> gt_sweep_csv_split(const std::string& line) {
+  std::vector<std::string> cells{std::string()};
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cells.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cells.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      cells.emplace_back();
+    } else if (c != '\r' || i + 1 != line.size()) {
+      cells.back() += c;
+    }
+  }
+  if (quoted) return std::nullopt;
+  return cells;
+}
+
+}  // namespace
+
+const std::vector<std::string>& gt_sweep_csv_columns() {
+  static const std::vector<std::string> columns{"orientation", "tolerance",   "technique",         "auc_pr",
+                                                "recall_at_1", "recall_at_5", "extended_precision"};
+  return columns;
+}
+
+void write_gt_sweep_csv(const GtSweepDocument& document, const std::filesystem::path& file) {
+  std::string out;
+  const auto& columns = gt_sweep_csv_columns();
+  for (std::size_t i = 0; i < columns.size(); ++i) out.append(i ? "," : "").append(columns[i]);
+  out += '\n';
+  for (const auto& o : document.orientations)
+    for (const auto& level : o.levels)
+      for (std::size_t t = 0; t < level.scores.size() && t < document.techniques.size(); ++t) {
+        const auto& s = level.scores[t];
+        out.append(gt_sweep_csv_text(o.name)).append(",").append(level.tolerance_text()).append(",");
+        out.append(gt_sweep_csv_text(document.techniques[t].name)).append(",");
+        out.append(gt_sweep_csv_metric(s.auc_pr)).append(",").append(gt_sweep_csv_metric(s.recall_at_1)).append(",");
+        out.append(gt_sweep_csv_metric(s.recall_at_5)).append(",");
+        out.append(gt_sweep_csv_metric(s.extended_precision)).append("\n");
+      }
+  write_file_atomically(file, out);
+}
+
+std::vector<GtSweepCsvRow> read_gt_sweep_csv(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error(file.string() + ": cannot open (run `vprbench gt-sweep --out DIR` first)");
+  const auto fail = [&](std::size_t line, const std::string& what) {
+    throw Error(file.string() + ": line " + std::to_string(line) + ": " + what);
+  };
+  const auto& columns = gt_sweep_csv_columns();
+  std::vector<GtSweepCsvRow> rows;
+  std::string line;
+  std::size_t number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (trim_field(line).empty()) continue;
+    const auto cells = gt_sweep_csv_split(line);
+    if (!cells) fail(number, "a quoted cell is not closed");
+    if (cells->size() != columns.size())
+      fail(number, std::to_string(cells->size()) + " cells, expected " + std::to_string(columns.size()));
+    if (number == 1) {
+      for (std::size_t i = 0; i < columns.size(); ++i)
+        if (trim_field((*cells)[i]) != columns[i])
+          fail(number, "header cell " + std::to_string(i + 1) + " is \"" + (*cells)[i] + "\", expected \"" +
+                           columns[i] + "\"");
+      continue;
+    }
+    GtSweepCsvRow row;
+    row.orientation = (*cells)[0];
+    if (row.orientation != "original" && row.orientation != "swapped")
+      fail(number, "orientation \"" + row.orientation + "\" is not original or swapped");
+    if ((*cells)[1] != "given") {
+      const auto k = parse_integer((*cells)[1]);
+      if (!k || *k < 0 || *k > 1000000) fail(number, "tolerance \"" + (*cells)[1] + "\" is not given or 0..1000000");
+      row.tolerance = static_cast<int>(*k);
+    }
+    row.technique = (*cells)[2];
+    if (row.technique.empty()) fail(number, "empty technique name");
+    std::optional<double>* metrics[] = {&row.auc_pr, &row.recall_at_1, &row.recall_at_5, &row.extended_precision};
+    for (std::size_t i = 0; i < 4; ++i) {
+      const std::string& cell = (*cells)[3 + i];
+      if (cell.empty()) continue;
+      const auto v = parse_number(cell);
+      if (!v) fail(number, columns[3 + i] + " \"" + cell + "\" is not a number");
+      *metrics[i] = *v;
+    }
+    rows.push_back(std::move(row));
+  }
+  if (number == 0) throw Error(file.string() + ": empty (expected the header line)");
+  return rows;
+}
+
+}  // namespace vprbench::results

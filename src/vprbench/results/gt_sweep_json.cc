@@ -1,0 +1,301 @@
+#include "vprbench/results/gt_sweep_json.h"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <utility>
+
+#include "vprbench/core/error.h"
+#include "vprbench/io/atomic_file.h"
+#include "vprbench/results/json_values.h"
+#include "vprbench/results/metric_table.h"
+
+namespace vprbench::results {
+
+namespace {
+
+using nlohmann::json;
+
+const char* const kGtSweepFormat = "vprbench-gt-sweep";
+constexpr int kGtSweepVersion = 1;
+const char* const kGtSweepTauKey = "kendall_tau_b";
+
+// The four metrics of an entry, keyed as in the metric table (results.json spells them the same).
+struct GtSweepField {
+  std::string key;
+  MetricValue GtSweepScores::*field;
+};
+
+const std::vector<GtSweepField>& gt_sweep_fields() {
+  static const std::vector<GtSweepField> fields{
+      {metric_column(MetricId::kAucPr).key, &GtSweepScores::auc_pr},
+      {recall_at_column(1).key, &GtSweepScores::recall_at_1},
+      {recall_at_column(5).key, &GtSweepScores::recall_at_5},
+      {metric_column(MetricId::kExtendedPrecision).key, &GtSweepScores::extended_precision}};
+  return fields;
+}
+
+// ---- writing ----
+
+// value -> number; undefined (or not finite) -> null, and its reason into `undefined`.
+void gt_sweep_put_metric(json& out, json& undefined, const std::string& key, const MetricValue& v) {
+  if (v.value && std::isfinite(*v.value)) {
+    out[key] = *v.value;
+    return;
+  }
+  out[key] = nullptr;
+  undefined[key] = v.value ? std::string("not a finite number") : v.undefined_reason;
+}
+
+json gt_sweep_level_to_json(const GtSweepLevel& level, const std::vector<TechniqueFacts>& techniques) {
+  json entries = json::array();
+  for (std::size_t t = 0; t < level.scores.size(); ++t) {
+    json e = {{"name", t < techniques.size() ? techniques[t].name : std::string()}};
+    json undefined = json::object();
+    for (const auto& f : gt_sweep_fields()) gt_sweep_put_metric(e, undefined, f.key, level.scores[t].*f.field);
+    e["undefined"] = std::move(undefined);
+    entries.push_back(std::move(e));
+  }
+  json stability = json::object();
+  json tau_undefined = json::object();
+  gt_sweep_put_metric(stability, tau_undefined, kGtSweepTauKey, level.stability.tau_b);
+  stability["undefined"] = std::move(tau_undefined);
+  stability["top"] = level.stability.top;
+  stability["top_changed_vs_previous"] = level.stability.top_changed_vs_previous;
+  stability["top_changed_vs_given"] = level.stability.top_changed_vs_given;
+  return {{"tolerance", level.tolerance ? json(*level.tolerance) : json(nullptr)},
+          {"gt_pairs", level.gt_pairs},
+          {"true_negatives", level.true_negatives},
+          {"techniques", std::move(entries)},
+          {"stability", std::move(stability)}};
+}
+
+json gt_sweep_to_json(const GtSweepDocument& d) {
+  json techniques = json::array();
+  for (const auto& t : d.techniques) techniques.push_back({{"name", t.name}, {"spec", t.spec}});
+  json orientations = json::array();
+  for (const auto& o : d.orientations) {
+    json levels = json::array();
+    for (const auto& l : o.levels) levels.push_back(gt_sweep_level_to_json(l, d.techniques));
+    orientations.push_back(
+        {{"name", o.name}, {"queries", o.num_queries}, {"refs", o.num_refs}, {"levels", std::move(levels)}});
+  }
+  return {{"format", kGtSweepFormat},
+          {"version", kGtSweepVersion},
+          {"vprbench_version", d.vprbench_version},
+          {"created_utc", d.created_utc},
+          {"command", d.command},
+          {"machine", d.machine},
+          {"protocol", d.protocol},
+          {"dataset",
+           {{"name", d.dataset_name},
+            {"path", d.dataset_path},
+            {"ground_truth_file", d.ground_truth_file},
+            {"queries", d.num_queries},
+            {"refs", d.num_refs}}},
+          {"centre", d.centre},
+          {"tolerances", d.tolerances},
+          {"swap", d.swap},
+          {"techniques", std::move(techniques)},
+          {"orientations", std::move(orientations)}};
+}
+
+// ---- reading ----
+
+// Every key the writer writes is required. Errors name the file and the JSON path of the problem:
+// "file: orientations[0].levels[2].techniques[1].auc_pr: expected a number or null".
+struct GtSweepReader {
+  const std::string& source;
+
+  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+    throw Error(source + ": " + where + ": " + what);
+  }
+  static std::string path(const std::string& where, const std::string& key) {
+    return where.empty() ? key : where + "." + key;
+  }
+  static std::string indexed(const std::string& where, std::size_t i) {
+    return where + "[" + std::to_string(i) + "]";
+  }
+  const json& at(const json& parent, const std::string& key, const std::string& where) const {
+    if (!parent.is_object()) fail(where.empty() ? "top level" : where, "expected an object");
+    if (!parent.contains(key)) fail(where.empty() ? "top level" : where, "missing \"" + key + "\"");
+    return parent.at(key);
+  }
+  std::string string(const json& parent, const std::string& key, const std::string& where) const {
+    const json& v = at(parent, key, where);
+    if (!v.is_string()) fail(path(where, key), "expected a string");
+    return v.get<std::string>();
+  }
+  bool boolean(const json& parent, const std::string& key, const std::string& where) const {
+    const json& v = at(parent, key, where);
+    if (!v.is_boolean()) fail(path(where, key), "expected true or false");
+    return v.get<bool>();
+  }
+  std::size_t count(const json& parent, const std::string& key, const std::string& where) const {
+    const json& v = at(parent, key, where);
+    if (!v.is_number_integer() || v.get<long long>() < 0) fail(path(where, key), "expected a non-negative integer");
+    return static_cast<std::size_t>(v.get<long long>());
+  }
+  const json& array(const json& parent, const std::string& key, const std::string& where) const {
+    const json& v = at(parent, key, where);
+    if (!v.is_array()) fail(path(where, key), "expected an array");
+    return v;
+  }
+  const json& object(const json& parent, const std::string& key, const std::string& where) const {
+    const json& v = at(parent, key, where);
+    if (!v.is_object()) fail(path(where, key), "expected an object");
+    return v;
+  }
+  // A number, or null with its reason in `undefined` (an object beside it).
+  MetricValue metric(const json& parent, const json& undefined, const std::string& key,
+                     const std::string& where) const {
+    const json& v = at(parent, key, where);
+    if (v.is_number()) {
+      if (undefined.contains(key)) fail(path(where, "undefined." + key), "a reason for a value that is defined");
+      return MetricValue::of(v.get<double>());
+    }
+    if (!v.is_null()) fail(path(where, key), "expected a number or null");
+    if (!undefined.contains(key) || !undefined.at(key).is_string())
+      fail(path(where, "undefined." + key), "null needs its reason as a string here");
+    return MetricValue::undefined(undefined.at(key).get<std::string>());
+  }
+};
+
+GtSweepLevel gt_sweep_read_level(const GtSweepReader& r, const json& l, const std::string& where,
+                                 const std::vector<TechniqueFacts>& techniques) {
+  GtSweepLevel out;
+  const json& tolerance = r.at(l, "tolerance", where);
+  if (!tolerance.is_null()) {
+    if (!tolerance.is_number_integer() || tolerance.get<long long>() < 0 || tolerance.get<long long>() > 1000000)
+      r.fail(where + ".tolerance", "expected null (the given ground truth) or an integer 0..1000000");
+    out.tolerance = static_cast<int>(tolerance.get<long long>());
+  }
+  out.gt_pairs = r.count(l, "gt_pairs", where);
+  out.true_negatives = r.count(l, "true_negatives", where);
+  const json& entries = r.array(l, "techniques", where);
+  if (entries.size() != techniques.size())
+    r.fail(where + ".techniques", "holds " + std::to_string(entries.size()) + " entries for the document's " +
+                                      std::to_string(techniques.size()) + " techniques");
+  for (std::size_t t = 0; t < entries.size(); ++t) {
+    const std::string at = GtSweepReader::indexed(where + ".techniques", t);
+    const std::string name = r.string(entries[t], "name", at);
+    if (name != techniques[t].name)
+      r.fail(at + ".name", "\"" + name + "\" is not technique " + std::to_string(t) + " (\"" + techniques[t].name + "\")");
+    const json& undefined = r.object(entries[t], "undefined", at);
+    GtSweepScores s;
+    for (const auto& f : gt_sweep_fields()) s.*f.field = r.metric(entries[t], undefined, f.key, at);
+    out.scores.push_back(std::move(s));
+  }
+  const std::string sw = where + ".stability";
+  const json& stability = r.object(l, "stability", where);
+  out.stability.tau_b = r.metric(stability, r.object(stability, "undefined", sw), kGtSweepTauKey, sw);
+  const json& top = r.array(stability, "top", sw);
+  for (std::size_t i = 0; i < top.size(); ++i) {
+    if (!top[i].is_string()) r.fail(GtSweepReader::indexed(sw + ".top", i), "expected a string");
+    const std::string name = top[i].get<std::string>();
+    bool known = false;
+    for (const auto& t : techniques) known = known || t.name == name;
+    if (!known) r.fail(GtSweepReader::indexed(sw + ".top", i), "\"" + name + "\" is not one of \"techniques\"");
+    out.stability.top.push_back(name);
+  }
+  out.stability.top_changed_vs_previous = r.boolean(stability, "top_changed_vs_previous", sw);
+  out.stability.top_changed_vs_given = r.boolean(stability, "top_changed_vs_given", sw);
+  return out;
+}
+
+GtSweepDocument gt_sweep_from_json(const json& root, const std::string& source) {
+  const GtSweepReader r{source};
+  if (!root.is_object()) r.fail("top level", "expected a JSON object");
+  const std::string format = r.string(root, "format", "");
+  if (format != kGtSweepFormat) r.fail("format", "\"" + format + "\" is not \"" + kGtSweepFormat + "\"");
+  const json& version = r.at(root, "version", "");
+  if (!version.is_number_integer()) r.fail("version", "expected an integer");
+  if (version.get<long long>() != kGtSweepVersion)
+    r.fail("version", std::to_string(version.get<long long>()) + " is not a version this vprbench reads (" +
+                          std::to_string(kGtSweepVersion) + ")");
+  GtSweepDocument out;
+  out.vprbench_version = r.string(root, "vprbench_version", "");
+  out.created_utc = r.string(root, "created_utc", "");
+  out.command = r.string(root, "command", "");
+  out.machine = r.object(root, "machine", "");
+  out.protocol = r.string(root, "protocol", "");
+  if (out.protocol != "standard" && out.protocol != "vprbench")
+    r.fail("protocol", "\"" + out.protocol + "\" is not \"standard\" or \"vprbench\"");
+  const json& dataset = r.object(root, "dataset", "");
+  out.dataset_name = r.string(dataset, "name", "dataset");
+  out.dataset_path = r.string(dataset, "path", "dataset");
+  out.ground_truth_file = r.string(dataset, "ground_truth_file", "dataset");
+  out.num_queries = r.count(dataset, "queries", "dataset");
+  out.num_refs = r.count(dataset, "refs", "dataset");
+  out.centre = r.string(root, "centre", "");
+  if (out.centre != "diagonal" && out.centre != "given")
+    r.fail("centre", "\"" + out.centre + "\" is not \"diagonal\" or \"given\"");
+  const json& tolerances = r.array(root, "tolerances", "");
+  std::set<int> seen;
+  for (std::size_t i = 0; i < tolerances.size(); ++i) {
+    const json& k = tolerances[i];
+    if (!k.is_number_integer() || k.get<long long>() < 0 || k.get<long long>() > 1000000)
+      r.fail(GtSweepReader::indexed("tolerances", i), "expected an integer 0..1000000");
+    out.tolerances.push_back(static_cast<int>(k.get<long long>()));
+    if (!seen.insert(out.tolerances.back()).second)
+      r.fail(GtSweepReader::indexed("tolerances", i), std::to_string(out.tolerances.back()) + " appears twice");
+  }
+  out.swap = r.boolean(root, "swap", "");
+  const json& techniques = r.array(root, "techniques", "");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < techniques.size(); ++i) {
+    const std::string at = GtSweepReader::indexed("techniques", i);
+    TechniqueFacts t{r.string(techniques[i], "name", at), r.string(techniques[i], "spec", at)};
+    if (t.name.empty()) r.fail(at + ".name", "empty name");
+    if (!names.insert(t.name).second) r.fail(at + ".name", "\"" + t.name + "\" appears twice");
+    out.techniques.push_back(std::move(t));
+  }
+  const json& orientations = r.array(root, "orientations", "");
+  const std::vector<std::string> expected =
+      out.swap ? std::vector<std::string>{"original", "swapped"} : std::vector<std::string>{"original"};
+  if (orientations.size() != expected.size())
+    r.fail("orientations", "holds " + std::to_string(orientations.size()) + " entries; \"swap\": " +
+                               (out.swap ? "true" : "false") + " means " + std::to_string(expected.size()));
+  for (std::size_t i = 0; i < orientations.size(); ++i) {
+    const std::string at = GtSweepReader::indexed("orientations", i);
+    GtSweepOrientation o;
+    o.name = r.string(orientations[i], "name", at);
+    if (o.name != expected[i]) r.fail(at + ".name", "\"" + o.name + "\" where \"" + expected[i] + "\" belongs");
+    o.num_queries = r.count(orientations[i], "queries", at);
+    o.num_refs = r.count(orientations[i], "refs", at);
+    const json& levels = r.array(orientations[i], "levels", at);
+    if (levels.size() != out.tolerances.size() + 1)
+      r.fail(at + ".levels", "holds " + std::to_string(levels.size()) + " levels for the given ground truth and " +
+                                 std::to_string(out.tolerances.size()) + " tolerances");
+    for (std::size_t j = 0; j < levels.size(); ++j) {
+      const std::string lat = GtSweepReader::indexed(at + ".levels", j);
+      o.levels.push_back(gt_sweep_read_level(r, levels[j], lat, out.techniques));
+      const std::optional<int> want = j == 0 ? std::nullopt : std::optional<int>(out.tolerances[j - 1]);
+      if (o.levels.back().tolerance != want)
+        r.fail(lat + ".tolerance", "expected " + (want ? std::to_string(*want) : std::string("null (the given ground truth)")));
+    }
+    out.orientations.push_back(std::move(o));
+  }
+  return out;
+}
+
+}  // namespace
+
+void write_gt_sweep_json(const GtSweepDocument& document, const std::filesystem::path& file) {
+  // A name that is not UTF-8 (a folder name from disk) is written with U+FFFD rather than failing the run.
+  write_file_atomically(file, gt_sweep_to_json(document).dump(1, ' ', false, json::error_handler_t::replace));
+}
+
+GtSweepDocument read_gt_sweep_json(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error(file.string() + ": cannot open (run `vprbench gt-sweep --out DIR` first)");
+  json root;
+  try {
+    root = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw Error(file.string() + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
+  return gt_sweep_from_json(root, file.string());
+}
+
+}  // namespace vprbench::results

@@ -1,0 +1,67 @@
+#pragma once
+// The record of a ground-truth sweep (`vprbench gt-sweep`): every technique's scores on one dataset, evaluated
+// once, then scored again against ground truths of growing tolerance (around the diagonal, or the dataset's own
+// ground truth widened), in the given orientation and optionally with queries and references swapped; and, per
+// tolerance, how stable the ranking of the techniques is. analysis/gt_sweep.h fills it, results/gt_sweep_json and
+// results/gt_sweep_csv write and read it, report/gt_sweep_section renders it. Same provenance header as
+// results.json.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "vprbench/metrics/metrics.h"
+#include "vprbench/results/run_record.h"
+
+namespace vprbench::results {
+
+// The four numbers the sweep reports for one technique against one ground truth (metric_table.h keys:
+// auc_pr, recall_at_1, recall_at_5, extended_precision).
+struct GtSweepScores {
+  MetricValue auc_pr, recall_at_1, recall_at_5, extended_precision;
+};
+
+// Kendall's tau-b and the top technique at one ground truth, against the orientation's given ground truth.
+struct GtSweepStability {
+  MetricValue tau_b;              // undefined (with the reason) for < 2 techniques, an undefined AUC-PR, all tied
+  std::vector<std::string> top;   // the technique(s) with the highest AUC-PR (several on a tie); empty: none defined
+  bool top_changed_vs_previous = false;  // vs the tolerance listed before (false for the given GT and the first k)
+  bool top_changed_vs_given = false;     // vs the given ground truth (false for the given GT itself)
+};
+
+// One ground truth of the sweep: the dataset's own (tolerance empty) or the one built at tolerance k.
+struct GtSweepLevel {
+  std::optional<int> tolerance;  // empty = the given ground truth
+  std::size_t gt_pairs = 0;      // (query, ref) pairs in the ground truth
+  std::size_t true_negatives = 0;  // queries with an empty set
+  std::vector<GtSweepScores> scores;  // aligned with GtSweepDocument::techniques
+  GtSweepStability stability;
+
+  std::string tolerance_text() const;  // "given" or "k"
+};
+
+// "original": the dataset's queries against its references; "swapped": the references as queries against the
+// queries as the map (scores transposed, ground truth inverted).
+struct GtSweepOrientation {
+  std::string name;
+  std::size_t num_queries = 0, num_refs = 0;
+  std::vector<GtSweepLevel> levels;  // the given ground truth first, then each tolerance in sweep order
+};
+
+struct GtSweepDocument {
+  std::string vprbench_version, created_utc, command, protocol;
+  nlohmann::json machine = nlohmann::json::object();
+  std::string dataset_name, dataset_path, ground_truth_file;
+  std::size_t num_queries = 0, num_refs = 0;  // of the dataset as given
+  std::string centre;                         // "diagonal" | "given"
+  std::vector<int> tolerances;                // in sweep order
+  bool swap = false;
+  std::vector<TechniqueFacts> techniques;  // display names unique in the document
+  std::vector<GtSweepOrientation> orientations;  // "original", then "swapped" with --swap
+
+  const GtSweepOrientation* find(const std::string& orientation) const;  // nullptr when absent
+};
+
+}  // namespace vprbench::results
