@@ -133,7 +133,8 @@ plots::Figure gt_sweep_figure(const GtSweepDocument& d) {
   fig.title = d.dataset_name + ": AUC-PR against the ground-truth tolerance (centre " + d.centre + ")";
   for (const auto& o : d.orientations) {
     plots::Panel panel;
-    panel.title = gt_sweep_orientation_title(o);
+    // Short, so that two panels' titles do not run into each other.
+    panel.title = o.name == "swapped" ? "Swapped: references as queries" : "Original: queries against the map";
     panel.x = {"Tolerance k (frames)", std::nullopt, std::nullopt, false};
     panel.y = {"AUC-PR", 0.0, 1.02, false};
     for (std::size_t t = 0; t < d.techniques.size(); ++t) {
