@@ -52,8 +52,7 @@ std::vector<std::string> gt_sweep_top(const results::GtSweepLevel& level, const 
 
 MetricValue gt_sweep_tau(const results::GtSweepLevel& given, const results::GtSweepLevel& level,
                          const std::vector<std::string>& names) {
-  if (names.size() < 2)
-    return MetricValue::undefined("fewer than 2 techniques (a rank correlation needs at least 2)");
+  if (names.size() < 2) return MetricValue::undefined("fewer than 2 techniques (a rank correlation needs at least 2)");
   std::vector<double> x, y;
   std::vector<std::string> missing;
   for (std::size_t t = 0; t < names.size(); ++t) {
@@ -73,9 +72,9 @@ MetricValue gt_sweep_tau(const results::GtSweepLevel& given, const results::GtSw
   const double tau = stats::kendall_tau_b(x, y);
   if (std::isnan(tau)) {
     const bool given_tied = std::all_of(x.begin(), x.end(), [&](double v) { return v == x.front(); });
-    return MetricValue::undefined(std::string("every technique has the same AUC-PR ") +
-                                  (given_tied ? "at the given ground truth" : "at tolerance " + level.tolerance_text()) +
-                                  " (tau-b is 0 / 0)");
+    return MetricValue::undefined(
+        std::string("every technique has the same AUC-PR ") +
+        (given_tied ? "at the given ground truth" : "at tolerance " + level.tolerance_text()) + " (tau-b is 0 / 0)");
   }
   return MetricValue::of(tau);
 }
@@ -201,8 +200,8 @@ results::GtSweepScores sweep_scores(const ScoreMatrix& scores, const GroundTruth
           results::metric_column(results::MetricId::kExtendedPrecision).get(record)};
 }
 
-results::GtSweepOrientation gt_sweep_skeleton(const std::string& name, const GroundTruth& given,
-                                              std::size_t num_refs, const GtSweepSettings& settings) {
+results::GtSweepOrientation gt_sweep_skeleton(const std::string& name, const GroundTruth& given, std::size_t num_refs,
+                                              const GtSweepSettings& settings) {
   results::GtSweepOrientation out;
   out.name = name;
   out.num_queries = given.num_queries();

@@ -50,7 +50,7 @@ results::GtSweepScores sweep_scores(const ScoreMatrix& scores, const GroundTruth
                                     const MetricsOptions& metrics, std::size_t depth);
 
 struct GtSweepTechniqueInput {
-  std::string name;  // unique
+  std::string name;                     // unique
   const ScoreMatrix* scores = nullptr;  // Q x R in this orientation
   TechniqueTiming timing;
 };
@@ -64,8 +64,8 @@ struct GtSweepSettings {
 
 // The levels of one orientation (the given ground truth, then each tolerance) with their ground-truth facts and
 // no scores yet; throws vprbench::Error when the diagonal needs Q == R.
-results::GtSweepOrientation gt_sweep_skeleton(const std::string& name, const GroundTruth& given,
-                                              std::size_t num_refs, const GtSweepSettings& settings);
+results::GtSweepOrientation gt_sweep_skeleton(const std::string& name, const GroundTruth& given, std::size_t num_refs,
+                                              const GtSweepSettings& settings);
 // Appends one technique's scores at every level (so that a caller may drop each score matrix once it is swept).
 // Throws vprbench::Error when the matrix is not Q x R of the orientation.
 void gt_sweep_add_technique(results::GtSweepOrientation& orientation, const GtSweepTechniqueInput& input,

@@ -144,8 +144,8 @@ TEST(GtSweepHandCase, GivenCentreWidensTheDatasetsSets) {
   // 5, 2, 3, 3, 0, 5 from it: R@1 1/6 at k = 0, 2/6 at k = 2, 4/6 at k = 3, 1 at k = 5.
   const ScoreMatrix scores = hand_scores();
   const GroundTruth given = gt_of({{5}, {4}, {3}, {2}, {1}, {0}});
-  const auto o = sweep_orientation("original", {{"T", &scores, {}}}, given, 6,
-                                   settings_of(GtCentre::kGiven, {0, 2, 3, 5}));
+  const auto o =
+      sweep_orientation("original", {{"T", &scores, {}}}, given, 6, settings_of(GtCentre::kGiven, {0, 2, 3, 5}));
   const double expected[] = {1.0 / 6, 1.0 / 6, 2.0 / 6, 4.0 / 6, 1};
   for (std::size_t i = 0; i < 5; ++i)
     EXPECT_NEAR(*o.levels[i].scores[0].recall_at_1.value, expected[i], 1e-12) << "level " << i;
@@ -178,8 +178,7 @@ results::GtSweepOrientation orientation_of(const std::vector<std::vector<std::op
 
 TEST(GtSweepStability, KendallTauAndTopTechniqueByHand) {
   // given A > B > C; k 0 the same order; k 1 reversed; k 2 A = B > C; k 3 all tied.
-  auto o = orientation_of(
-      {{0.9, 0.5, 0.1}, {0.8, 0.6, 0.2}, {0.3, 0.6, 0.7}, {0.6, 0.6, 0.1}, {0.5, 0.5, 0.5}});
+  auto o = orientation_of({{0.9, 0.5, 0.1}, {0.8, 0.6, 0.2}, {0.3, 0.6, 0.7}, {0.6, 0.6, 0.1}, {0.5, 0.5, 0.5}});
   fill_rank_stability(o, {"A", "B", "C"});
   const auto& L = o.levels;
   EXPECT_DOUBLE_EQ(*L[0].stability.tau_b.value, 1.0);
@@ -227,8 +226,7 @@ TEST(GtSweepStability, UndefinedTauSaysWhy) {
 
   auto tied_given = orientation_of({{0.5, 0.5}, {0.9, 0.4}});
   fill_rank_stability(tied_given, {"A", "B"});
-  EXPECT_NE(tied_given.levels[1].stability.tau_b.undefined_reason.find("at the given ground truth"),
-            std::string::npos);
+  EXPECT_NE(tied_given.levels[1].stability.tau_b.undefined_reason.find("at the given ground truth"), std::string::npos);
 }
 
 }  // namespace

@@ -50,7 +50,7 @@ TEST(GtSweepCommand, SmallDatasetWritesJsonCsvAndReport) {
   ASSERT_EQ(doc.orientations.size(), 2u);
   ASSERT_EQ(doc.techniques.size(), 2u);
   EXPECT_NE(doc.techniques[0].name, doc.techniques[1].name);  // made unique, like an eval's
-  EXPECT_EQ(doc.num_refs, 6u);  // learnt from the scores
+  EXPECT_EQ(doc.num_refs, 6u);                                // learnt from the scores
   EXPECT_NE(doc.command.find("gt-sweep"), std::string::npos);
   // The scores' diagonal is every query's best: R@1 is 1 at every tolerance, in both orientations.
   for (const auto& o : doc.orientations)
@@ -77,12 +77,13 @@ TEST(GtSweepCommand, BadInputIsRefusedWithOneLine) {
   const fs::path scores = testing::write_scores(dir.path() / "s.npy", 4, 4);
   const std::string base = "gt-sweep --dataset " + dataset.string() + " --technique precomputed:" + scores.string() +
                            " --out " + (dir.path() / "out").string();
-  expect_one_line(run_cli(base + " --tolerance 5..2", dir.path()), 2, "--tolerance '5..2': the range 5..2 starts after");
+  expect_one_line(run_cli(base + " --tolerance 5..2", dir.path()), 2,
+                  "--tolerance '5..2': the range 5..2 starts after");
   expect_one_line(run_cli(base + " --tolerance x", dir.path()), 2, "'x' is not a whole number");
   expect_one_line(run_cli(base + " --tolerance 1,1", dir.path()), 2, "1 is listed twice");
   expect_one_line(run_cli(base + " --centre middle", dir.path()), 2, "--centre");
-  expect_one_line(run_cli("gt-sweep --dataset " + (dir.path() / "none").string() + " --technique precomputed:" +
-                              scores.string() + " --out " + (dir.path() / "o2").string(),
+  expect_one_line(run_cli("gt-sweep --dataset " + (dir.path() / "none").string() +
+                              " --technique precomputed:" + scores.string() + " --out " + (dir.path() / "o2").string(),
                           dir.path()),
                   1, (dir.path() / "none").string() + ": no such dataset folder (--dataset)");
   expect_one_line(run_cli("gt-sweep --technique precomputed:" + scores.string() + " --out o", dir.path()), 2,
@@ -102,9 +103,8 @@ TEST(GtSweepCommand, BadInputIsRefusedWithOneLine) {
   const fs::path images = testing::make_dataset(dir.path() / "img", 3);
   fs::remove(images / "ref" / "2.png");
   // (The dataset's loader warns first that query 2's ref is gone.)
-  const CliResult refused =
-      run_cli("gt-sweep --dataset " + images.string() + " --technique hog --out " + (dir.path() / "w4").string(),
-              dir.path());
+  const CliResult refused = run_cli(
+      "gt-sweep --dataset " + images.string() + " --technique hog --out " + (dir.path() / "w4").string(), dir.path());
   EXPECT_EQ(refused.status, 1);
   EXPECT_NE(refused.err.find("3 queries but 2 references"), std::string::npos) << refused.err;
   EXPECT_FALSE(fs::exists(dir.path() / "w4" / "gt_sweep.json"));
@@ -133,10 +133,10 @@ TEST(GtSweepCorridor, GivenGroundTruthMatchesAPlainEvalAndTheDiagonalBand) {
   TempDir dir;
   const fs::path out = dir.path() / "out";
   const std::string techniques = corridor_techniques(precomputed);
-  ASSERT_EQ(run_cli("eval --dataset " + corridor.string() + techniques + " --no-report --out " + out.string(),
-                    dir.path())
-                .status,
-            0);
+  ASSERT_EQ(
+      run_cli("eval --dataset " + corridor.string() + techniques + " --no-report --out " + out.string(), dir.path())
+          .status,
+      0);
   // Beside the eval's results, in the same folder.
   const CliResult given = run_cli("gt-sweep --dataset " + corridor.string() + techniques +
                                       " --centre given --tolerance 0..1 --no-report --out " + out.string(),
@@ -182,10 +182,10 @@ TEST(GtSweepCorridor, GivenGroundTruthMatchesAPlainEvalAndTheDiagonalBand) {
   ASSERT_EQ(rows, 111);
   ASSERT_TRUE(band) << "corridor's ground truth is no longer the +-2 band; this test's oracle needs updating";
   const fs::path diagonal_out = dir.path() / "diagonal";
-  const CliResult diagonal = run_cli("gt-sweep --dataset " + corridor.string() + techniques +
-                                         " --centre diagonal --tolerance 2,0 --swap --no-report --out " +
-                                         diagonal_out.string(),
-                                     dir.path());
+  const CliResult diagonal =
+      run_cli("gt-sweep --dataset " + corridor.string() + techniques +
+                  " --centre diagonal --tolerance 2,0 --swap --no-report --out " + diagonal_out.string(),
+              dir.path());
   ASSERT_EQ(diagonal.status, 0) << diagonal.err;
   const auto d = results::read_gt_sweep_json(diagonal_out / "gt_sweep.json");
   ASSERT_EQ(d.orientations.size(), 2u);

@@ -53,8 +53,9 @@ GtSweepSummary run_gt_sweep(const GtSweepCommandOptions& options) {
   for (const auto& file : {json_file, csv_file}) {
     if (!fs::exists(file)) continue;
     if (!options.force)
-      throw Error(file.string() + ": a ground-truth sweep is already there; use --force to replace it, or choose "
-                                  "another --out");
+      throw Error(file.string() +
+                  ": a ground-truth sweep is already there; use --force to replace it, or choose "
+                  "another --out");
     std::error_code ec;
     fs::remove(file, ec);
     if (ec) throw Error(file.string() + ": cannot remove the earlier file (" + ec.message() + ")");
@@ -103,9 +104,9 @@ GtSweepSummary run_gt_sweep(const GtSweepCommandOptions& options) {
     document.techniques.push_back({t.name, t.technique->spec()});
     names.push_back(t.name);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr, "[%zu/%zu] %s: %zu x %zu scores, %zu ground truths%s (%.2f s)\n", i + 1, total,
-                 t.name.c_str(), run.scores.rows, run.scores.cols, original->levels.size(),
-                 swapped ? " in both orientations" : "", seconds);
+    std::fprintf(stderr, "[%zu/%zu] %s: %zu x %zu scores, %zu ground truths%s (%.2f s)\n", i + 1, total, t.name.c_str(),
+                 run.scores.rows, run.scores.cols, original->levels.size(), swapped ? " in both orientations" : "",
+                 seconds);
   }
   analysis::fill_rank_stability(*original, names);
   document.orientations.push_back(std::move(*original));

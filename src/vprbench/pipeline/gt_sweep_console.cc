@@ -33,7 +33,8 @@ std::string gt_sweep_tau_text(const MetricValue& tau) {
 std::string gt_sweep_auc_table(const results::GtSweepDocument& d, const results::GtSweepOrientation& o) {
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> header{"AUC-PR"};
-  for (const auto& level : o.levels) header.push_back(level.tolerance ? std::string("k=").append(level.tolerance_text()) : "given");
+  for (const auto& level : o.levels)
+    header.push_back(level.tolerance ? std::string("k=").append(level.tolerance_text()) : "given");
   rows.push_back(std::move(header));
   for (std::size_t t = 0; t < d.techniques.size(); ++t) {
     std::vector<std::string> row{d.techniques[t].name};

@@ -91,9 +91,9 @@ std::string gt_sweep_stability_html(const GtSweepOrientation& o) {
     std::string top;
     for (std::size_t j = 0; j < s.top.size(); ++j) top += (j ? " = " : "") + html_escape(s.top[j]);
     if (top.empty()) top = "— (no AUC-PR defined)";
-    const std::string tau = s.tau_b.value ? fixed_text(*s.tau_b.value, 3)
-                                          : "undefined <span class=\"notes\">(" +
-                                                html_escape(s.tau_b.undefined_reason) + ")</span>";
+    const std::string tau =
+        s.tau_b.value ? fixed_text(*s.tau_b.value, 3)
+                      : "undefined <span class=\"notes\">(" + html_escape(s.tau_b.undefined_reason) + ")</span>";
     const auto flag = [](bool shown, bool changed) {
       return !shown ? std::string("—") : changed ? std::string("<b>yes</b>") : std::string("no");
     };

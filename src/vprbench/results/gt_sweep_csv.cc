@@ -98,8 +98,8 @@ std::vector<GtSweepCsvRow> read_gt_sweep_csv(const std::filesystem::path& file) 
     if (number == 1) {
       for (std::size_t i = 0; i < columns.size(); ++i)
         if (trim_field((*cells)[i]) != columns[i])
-          fail(number, "header cell " + std::to_string(i + 1) + " is \"" + (*cells)[i] + "\", expected \"" +
-                           columns[i] + "\"");
+          fail(number,
+               "header cell " + std::to_string(i + 1) + " is \"" + (*cells)[i] + "\", expected \"" + columns[i] + "\"");
       continue;
     }
     GtSweepCsvRow row;

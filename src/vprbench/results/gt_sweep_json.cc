@@ -113,9 +113,7 @@ struct GtSweepReader {
   static std::string path(const std::string& where, const std::string& key) {
     return where.empty() ? key : where + "." + key;
   }
-  static std::string indexed(const std::string& where, std::size_t i) {
-    return where + "[" + std::to_string(i) + "]";
-  }
+  static std::string indexed(const std::string& where, std::size_t i) { return where + "[" + std::to_string(i) + "]"; }
   const json& at(const json& parent, const std::string& key, const std::string& where) const {
     if (!parent.is_object()) fail(where.empty() ? "top level" : where, "expected an object");
     if (!parent.contains(key)) fail(where.empty() ? "top level" : where, "missing \"" + key + "\"");
@@ -180,7 +178,8 @@ GtSweepLevel gt_sweep_read_level(const GtSweepReader& r, const json& l, const st
     const std::string at = GtSweepReader::indexed(where + ".techniques", t);
     const std::string name = r.string(entries[t], "name", at);
     if (name != techniques[t].name)
-      r.fail(at + ".name", "\"" + name + "\" is not technique " + std::to_string(t) + " (\"" + techniques[t].name + "\")");
+      r.fail(at + ".name",
+             "\"" + name + "\" is not technique " + std::to_string(t) + " (\"" + techniques[t].name + "\")");
     const json& undefined = r.object(entries[t], "undefined", at);
     GtSweepScores s;
     for (const auto& f : gt_sweep_fields()) s.*f.field = r.metric(entries[t], undefined, f.key, at);
@@ -272,7 +271,8 @@ GtSweepDocument gt_sweep_from_json(const json& root, const std::string& source) 
       o.levels.push_back(gt_sweep_read_level(r, levels[j], lat, out.techniques));
       const std::optional<int> want = j == 0 ? std::nullopt : std::optional<int>(out.tolerances[j - 1]);
       if (o.levels.back().tolerance != want)
-        r.fail(lat + ".tolerance", "expected " + (want ? std::to_string(*want) : std::string("null (the given ground truth)")));
+        r.fail(lat + ".tolerance",
+               "expected " + (want ? std::to_string(*want) : std::string("null (the given ground truth)")));
     }
     out.orientations.push_back(std::move(o));
   }

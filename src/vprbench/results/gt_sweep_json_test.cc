@@ -44,8 +44,8 @@ GtSweepDocument sample_document() {
       level.gt_pairs = 3 + static_cast<std::size_t>(k.value_or(1));
       level.true_negatives = k ? 0 : 1;
       level.scores = {scores_of(0.1 + 0.1 * k.value_or(0), 1.0 / 3, 2.0 / 3, 0.25), scores_of(0.7, 0.5, 1, {})};
-      level.stability.tau_b = k && *k == 2 ? MetricValue::undefined("every technique has the same AUC-PR")
-                                           : MetricValue::of(-1.0 / 3);
+      level.stability.tau_b =
+          k && *k == 2 ? MetricValue::undefined("every technique has the same AUC-PR") : MetricValue::of(-1.0 / 3);
       level.stability.top = {"Net, \"VLAD\""};
       level.stability.top_changed_vs_given = k && *k == 2;
       level.stability.top_changed_vs_previous = k && *k == 2;
@@ -132,8 +132,9 @@ TEST(GtSweepJson, StrictReaderNamesTheField) {
             "centre: \"middle\" is not \"diagonal\" or \"given\"");
   EXPECT_EQ(error_after([](nlohmann::json& j) { j["orientations"][0]["levels"][1]["techniques"][0]["auc_pr"] = "x"; }),
             "orientations[0].levels[1].techniques[0].auc_pr: expected a number or null");
-  EXPECT_EQ(error_after([](nlohmann::json& j) { j["orientations"][0]["levels"][1]["techniques"][0]["auc_pr"] = nullptr; }),
-            "orientations[0].levels[1].techniques[0].undefined.auc_pr: null needs its reason as a string here");
+  EXPECT_EQ(
+      error_after([](nlohmann::json& j) { j["orientations"][0]["levels"][1]["techniques"][0]["auc_pr"] = nullptr; }),
+      "orientations[0].levels[1].techniques[0].undefined.auc_pr: null needs its reason as a string here");
   EXPECT_EQ(error_after([](nlohmann::json& j) { j["orientations"][1]["levels"].erase(2); }),
             "orientations[1].levels: holds 2 levels for the given ground truth and 2 tolerances");
   EXPECT_EQ(error_after([](nlohmann::json& j) { j["orientations"][0]["levels"][2]["tolerance"] = 3; }),

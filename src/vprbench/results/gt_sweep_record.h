@@ -25,17 +25,17 @@ struct GtSweepScores {
 
 // Kendall's tau-b and the top technique at one ground truth, against the orientation's given ground truth.
 struct GtSweepStability {
-  MetricValue tau_b;              // undefined (with the reason) for < 2 techniques, an undefined AUC-PR, all tied
-  std::vector<std::string> top;   // the technique(s) with the highest AUC-PR (several on a tie); empty: none defined
+  MetricValue tau_b;             // undefined (with the reason) for < 2 techniques, an undefined AUC-PR, all tied
+  std::vector<std::string> top;  // the technique(s) with the highest AUC-PR (several on a tie); empty: none defined
   bool top_changed_vs_previous = false;  // vs the tolerance listed before (false for the given GT and the first k)
   bool top_changed_vs_given = false;     // vs the given ground truth (false for the given GT itself)
 };
 
 // One ground truth of the sweep: the dataset's own (tolerance empty) or the one built at tolerance k.
 struct GtSweepLevel {
-  std::optional<int> tolerance;  // empty = the given ground truth
-  std::size_t gt_pairs = 0;      // (query, ref) pairs in the ground truth
-  std::size_t true_negatives = 0;  // queries with an empty set
+  std::optional<int> tolerance;       // empty = the given ground truth
+  std::size_t gt_pairs = 0;           // (query, ref) pairs in the ground truth
+  std::size_t true_negatives = 0;     // queries with an empty set
   std::vector<GtSweepScores> scores;  // aligned with GtSweepDocument::techniques
   GtSweepStability stability;
 
@@ -58,7 +58,7 @@ struct GtSweepDocument {
   std::string centre;                         // "diagonal" | "given"
   std::vector<int> tolerances;                // in sweep order
   bool swap = false;
-  std::vector<TechniqueFacts> techniques;  // display names unique in the document
+  std::vector<TechniqueFacts> techniques;        // display names unique in the document
   std::vector<GtSweepOrientation> orientations;  // "original", then "swapped" with --swap
 
   const GtSweepOrientation* find(const std::string& orientation) const;  // nullptr when absent
