@@ -15,6 +15,7 @@ void register_commands(CLI::App& app) {
   add_invariance_command(app, actions());
   add_sweep_command(app, actions());
   add_timing_command(app, actions());
+  add_gt_sweep_command(app, actions());
   add_techniques_command(app, actions());
   add_formats_command(app, actions());
   add_train_vocabulary_command(app, actions());

@@ -1,5 +1,6 @@
 #include "vprbench/report/analysis_sections.h"
 
+#include "vprbench/report/gt_sweep_section.h"
 #include "vprbench/report/sweep_section.h"
 #include "vprbench/report/timing_section.h"
 
@@ -8,6 +9,7 @@ namespace vprbench::report {
 const std::vector<AnalysisSectionSource>& analysis_section_sources() {
   // One line per meta-analysis: {file, title, builder}. The builders live in their own files.
   static const std::vector<AnalysisSectionSource> sources = {
+      {"gt_sweep.json", "Ground-truth sweep", gt_sweep_section_from},
       {"sweep.json", "Parameter sweep", sweep_section},
       {"timing.json", "Retrieval time against map size", build_timing_section_from},
   };
