@@ -67,6 +67,13 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 # libarchive reads .npz files (zip archives of .npy, stored or deflated) for io/npz.cc.
 pkg_check_modules(LIBARCHIVE REQUIRED IMPORTED_TARGET libarchive)
+# The field's dataset formats (issue 12): libmatio reads Pittsburgh/Tokyo dbStruct .mat files (v5 and v7.3),
+# GeographicLib projects GPS to UTM, Faiss finds the positives within a radius; libcurl downloads the catalogue.
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
+pkg_check_modules(LIBCURL REQUIRED IMPORTED_TARGET libcurl)
+find_package(OpenMP REQUIRED)  # Debian's static libfaiss needs it, and its config does not find it
+find_package(faiss CONFIG REQUIRED)
 
 # vprbench_module(NAME [LIBS external...]): the module's sources (tests excluded) as vprbench_NAME, linked to
 # the modules it may use. A module without sources yet is an interface target.
@@ -93,7 +100,7 @@ endfunction()
 
 vprbench_module(core LIBS ${OpenCV_LIBS} Threads::Threads ${BLAS_LIBRARIES})
 vprbench_module(io LIBS ${OpenCV_LIBS} PkgConfig::LIBARCHIVE)
-vprbench_module(dataset LIBS nlohmann_json::nlohmann_json)
+vprbench_module(dataset LIBS nlohmann_json::nlohmann_json PkgConfig::MATIO PkgConfig::GEOGRAPHICLIB faiss)
 vprbench_module(search)
 vprbench_module(metrics)
 vprbench_module(technique LIBS ${OpenCV_LIBS} vl ${BLAS_LIBRARIES})
