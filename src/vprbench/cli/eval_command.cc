@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "vprbench/cli/commands.h"
+#include "vprbench/cli/dataset_flags.h"
 #include "vprbench/cli/statistics_flags.h"
 #include "vprbench/core/error.h"
 #include "vprbench/pipeline/evaluate.h"
@@ -68,8 +69,11 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
       ->capture_default_str();
   auto statistics = std::make_shared<StatisticsFlags>();
   add_statistics_flags(sub, statistics);
-  actions.emplace_back(sub, [args, statistics] {
+  auto dataset_flags = std::make_shared<DatasetFlags>();
+  add_dataset_flags(sub, dataset_flags);
+  actions.emplace_back(sub, [args, statistics, dataset_flags] {
     EvaluateOptions options;
+    options.dataset_options = dataset_flags->options();
     options.statistics = statistics->options();
     for (const auto& d : args->datasets) options.datasets.emplace_back(d);
     options.techniques = args->techniques;

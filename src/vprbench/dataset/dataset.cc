@@ -91,8 +91,12 @@ Dataset load_dataset(const std::filesystem::path& dir, const DatasetLoadOptions&
   dataset.root = fs::absolute(dir).lexically_normal();
   dataset.name = dataset.root.filename().empty() ? dataset.root.parent_path().filename().string()
                                                  : dataset.root.filename().string();
+  dataset.load_options = options;
   try {
-    detect_dataset_layout(dir).load(dir, options, dataset);
+    const DatasetLayout& layout =
+        options.format.empty() ? detect_dataset_layout(dir) : dataset_layout_named(options.format);
+    dataset.layout = layout.name;
+    layout.load(dir, options, dataset);
   } catch (const fs::filesystem_error& e) {
     // The throwing std::filesystem calls of the layouts and readers (a symbolic-link loop where a file
     // is looked up): the path and the cause, not "internal error: filesystem error".

@@ -1,12 +1,32 @@
 #pragma once
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "vprbench/dataset/ground_truth.h"
 
 namespace vprbench {
+
+// How a dataset folder is read (the eval flags of cli/dataset_flags.h). Each layout uses what applies to it.
+struct DatasetLoadOptions {
+  // When the folder has no ref images, the number of refs must come from elsewhere (the matching data of
+  // a precomputed technique). 0 = unknown: out-of-range checks of the ground truth are then deferred.
+  std::size_t num_refs_hint = 0;
+  std::string format;  // --format NAME: read with this layout instead of detecting it ("" = detect)
+  // Geo-tagged layouts (gmberton, dbStruct .mat, MSLS, GPS CSV): a reference is a positive of a query within
+  // this distance in metres (--positive-radius; a dbStruct's own posDistThr when not given).
+  std::optional<double> positive_radius_m;
+  // Soft ground truth (VPR_Tutorial; --soft-radius metres or --soft-tolerance frames): references beyond the
+  // positives but within this wider bound count neither as correct nor as wrong.
+  std::optional<double> soft_radius_m;
+  std::optional<std::size_t> soft_tolerance_frames;
+  // Frame-aligned traversals: query i's positives are refs i-k..i+k (--frame-tolerance k).
+  std::optional<std::size_t> frame_tolerance;
+  std::optional<double> heading_threshold_deg;  // GPS CSV with headings: positives also within this angle
+  std::string msls_subset;                      // MSLS: --msls-subset (e.g. night, day, sideways)
+};
 
 // A dataset as loaded from a folder in one of the layouts of dataset/dataset_layouts.h: the VPR-Bench
 // template (DIR/query/<int>.<ext>, DIR/ref/<int>.<ext>, and a ground-truth file; images ordered by the
@@ -22,13 +42,10 @@ struct Dataset {
   std::size_t num_queries = 0;
   std::size_t num_refs = 0;  // 0 when there are no ref images and no other source of the size yet
 
-  bool has_images() const { return !query_images.empty() && !ref_images.empty(); }
-};
+  std::string layout;               // the layout that read it (dataset/dataset_layouts.h)
+  DatasetLoadOptions load_options;  // as given, so that a reload reads it the same way
 
-struct DatasetLoadOptions {
-  // When the folder has no ref images, the number of refs must come from elsewhere (the matching data of
-  // a precomputed technique). 0 = unknown: out-of-range checks of the ground truth are then deferred.
-  std::size_t num_refs_hint = 0;
+  bool has_images() const { return !query_images.empty() && !ref_images.empty(); }
 };
 
 // Loads a dataset folder through the first layout that fits it. Throws vprbench::Error (one line naming

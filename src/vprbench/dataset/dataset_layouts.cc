@@ -22,6 +22,15 @@ const DatasetLayout& detect_dataset_layout(const std::filesystem::path& dir) {
   throw Error(dir.string() + ": no known dataset layout fits this folder (" + known + ")");
 }
 
+const DatasetLayout& dataset_layout_named(const std::string& name) {
+  std::string known;
+  for (const auto& layout : dataset_layouts()) {
+    if (layout.name == name) return layout;
+    known += (known.empty() ? "" : ", ") + layout.name;
+  }
+  throw Error("--format: no dataset layout named \"" + name + "\" (known: " + known + ")");
+}
+
 std::filesystem::path load_dataset_ground_truth(Dataset& dataset) {
   const auto file = find_ground_truth_file(dataset.root);
   dataset.ground_truth = load_ground_truth_file(file, dataset.num_refs, &dataset.ground_truth_report);

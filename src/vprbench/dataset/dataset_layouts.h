@@ -29,6 +29,9 @@ const std::vector<DatasetLayout>& dataset_layouts();
 // fits ..." naming every layout and what it looks for when none does.
 const DatasetLayout& detect_dataset_layout(const std::filesystem::path& dir);
 
+// The layout of that name (--format); throws vprbench::Error naming every layout when there is none.
+const DatasetLayout& dataset_layout_named(const std::string& name);
+
 // For loaders: reads the ground-truth file of dataset.root for dataset.num_refs into `dataset` (ground
 // truth, report, num_queries) and returns the file it read.
 std::filesystem::path load_dataset_ground_truth(Dataset& dataset);

@@ -30,7 +30,7 @@ EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::str
   if (dataset.num_refs == 0) {
     // Ground truth alone: the map size comes from the first technique's scores; reload so that
     // out-of-range ground-truth refs are dropped (and counted) against it.
-    DatasetLoadOptions load_options;
+    DatasetLoadOptions load_options = dataset.load_options;
     load_options.num_refs_hint = output.scores.cols;
     dataset = load_dataset(dataset.root, load_options);
     const std::string warning = ground_truth_cleaning_warning(dataset.ground_truth_report, dataset.num_refs);

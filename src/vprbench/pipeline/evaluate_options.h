@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "vprbench/analysis/run_statistics.h"
+#include "vprbench/dataset/dataset.h"
 #include "vprbench/io/image_io.h"
 #include "vprbench/metrics/metrics.h"
 
@@ -18,6 +19,7 @@ enum class OutputMode { kNew, kResume, kAppend, kBeside };
 // folder (results.json, summary.csv, per_query/, optional scores/, and the HTML report).
 struct EvaluateOptions {
   std::vector<std::filesystem::path> datasets;
+  DatasetLoadOptions dataset_options;   // how each is read: --format, --positive-radius, ... (cli/dataset_flags.h)
   std::vector<std::string> techniques;  // spec strings
   // Display names chosen by the caller, one per spec (`vprbench sweep`: "hog cell=8"); empty = each technique's
   // own name(). Repeats still get "-2", "-3" (prepare.h).

@@ -40,7 +40,7 @@ Prepared prepare(const EvaluateOptions& options) {
 
   std::vector<std::string> raw_dataset_names;
   for (const auto& dir : options.datasets) {
-    PreparedDataset p{load_dataset(dir), {}, {}};
+    PreparedDataset p{load_dataset(dir, options.dataset_options), {}, {}};
     const Dataset& d = p.dataset;
     // A ground-truth-only dataset learns its map size from the first scores: evaluate_one warns then.
     const std::string warning = ground_truth_cleaning_warning(d.ground_truth_report, d.num_refs);

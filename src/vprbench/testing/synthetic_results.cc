@@ -142,7 +142,7 @@ results::RunRecord synthetic_run(const SyntheticOptions::Dataset& ds, const std:
 std::vector<results::PerQueryRow> per_query_rows_of(const std::vector<QueryResult>& queries) {
   std::vector<results::PerQueryRow> rows;
   for (std::size_t q = 0; q < queries.size(); ++q)
-    rows.push_back({q, queries[q].top1, queries[q].score, queries[q].correct, queries[q].gt, {}, {}});
+    rows.push_back({q, queries[q].top1, queries[q].score, queries[q].correct, queries[q].gt, {}, {}, std::nullopt});
   return rows;
 }
 
