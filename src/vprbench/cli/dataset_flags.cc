@@ -43,15 +43,15 @@ void add_dataset_flags(CLI::App* sub, const std::shared_ptr<DatasetFlags>& flags
       sub->add_option("--soft-radius", flags->soft_radius,
                       "soft ground truth: references within this wider radius (metres) count neither as correct "
                       "nor as wrong");
-  flags->frame_tolerance_option = sub->add_option(
-      "--frame-tolerance", flags->frame_tolerance,
-      "frame-aligned traversals: query i's positives are references i-k..i+k");
+  flags->frame_tolerance_option =
+      sub->add_option("--frame-tolerance", flags->frame_tolerance,
+                      "frame-aligned traversals: query i's positives are references i-k..i+k");
   flags->soft_tolerance_option = sub->add_option(
       "--soft-tolerance", flags->soft_tolerance,
       "soft ground truth of a frame-aligned traversal: references within this wider tolerance count neither way");
-  flags->heading_option = sub->add_option(
-      "--heading-threshold", flags->heading_threshold,
-      "GPS CSV with headings: a positive must also face within this many degrees of the query");
+  flags->heading_option =
+      sub->add_option("--heading-threshold", flags->heading_threshold,
+                      "GPS CSV with headings: a positive must also face within this many degrees of the query");
   sub->add_option("--msls-subset", flags->msls_subset, "MSLS: keep only these queries (e.g. night, day, sideways)");
 }
 

@@ -287,15 +287,7 @@ void write_gt_sweep_json(const GtSweepDocument& document, const std::filesystem:
 }
 
 GtSweepDocument read_gt_sweep_json(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(file.string() + ": cannot open (run `vprbench gt-sweep --out DIR` first)");
-  json root;
-  try {
-    root = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw Error(file.string() + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
-  return gt_sweep_from_json(root, file.string());
+  return gt_sweep_from_json(parse_json_file(file, "gt-sweep"), file.string());
 }
 
 }  // namespace vprbench::results

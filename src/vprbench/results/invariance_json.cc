@@ -305,15 +305,7 @@ void write_invariance_json(const InvarianceDocument& document, const std::filesy
 }
 
 InvarianceDocument read_invariance_json(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(file.string() + ": cannot open (run `vprbench invariance --out DIR` first)");
-  json root;
-  try {
-    root = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw Error(file.string() + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
-  return from_json(root, file.string());
+  return from_json(parse_json_file(file, "invariance"), file.string());
 }
 
 }  // namespace vprbench::results

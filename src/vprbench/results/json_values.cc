@@ -1,6 +1,9 @@
 #include "vprbench/results/json_values.h"
 
 #include <cmath>
+#include <fstream>
+
+#include "vprbench/core/error.h"
 
 namespace vprbench::results {
 
@@ -21,6 +24,16 @@ nlohmann::json timing_to_json(const TechniqueTiming& t) {
           {"encode_wall_s", json_number(t.encode_wall_s)},
           {"match_wall_s", json_number(t.match_wall_s)},
           {"source", t.source}};
+}
+
+nlohmann::json parse_json_file(const std::filesystem::path& file, const std::string& command) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error(file.string() + ": cannot open (run `vprbench " + command + " --out DIR` first)");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw Error(file.string() + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
 }
 
 }  // namespace vprbench::results

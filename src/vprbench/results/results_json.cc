@@ -383,15 +383,7 @@ void write_results_json(const std::filesystem::path& file, const ResultsDocument
 }
 
 ResultsDocument read_results_json(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(file.string() + ": cannot open (run `vprbench eval --out DIR` first)");
-  json root;
-  try {
-    root = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw Error(file.string() + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
-  return results_from_json(root, file.string());
+  return results_from_json(parse_json_file(file, "eval"), file.string());
 }
 
 }  // namespace vprbench::results

@@ -166,15 +166,7 @@ void write_sweep_json(const SweepDocument& d, const std::filesystem::path& file)
 }
 
 SweepDocument read_sweep_json(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(file.string() + ": cannot open (run `vprbench sweep --out DIR` first)");
-  json root;
-  try {
-    root = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw Error(file.string() + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
-  return param_sweep_from_json(root, file.string());
+  return param_sweep_from_json(parse_json_file(file, "sweep"), file.string());
 }
 
 }  // namespace vprbench::results

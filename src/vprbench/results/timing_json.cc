@@ -273,15 +273,7 @@ void write_timing_json(const TimingDocument& document, const std::filesystem::pa
 }
 
 TimingDocument read_timing_json(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Error(file.string() + ": cannot open (run `vprbench timing --out DIR` first)");
-  json root;
-  try {
-    root = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw Error(file.string() + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
-  return read_timing_document(root, file.string());
+  return read_timing_document(parse_json_file(file, "timing"), file.string());
 }
 
 }  // namespace vprbench::results
