@@ -6,51 +6,14 @@
 #include "vprbench/core/error.h"
 #include "vprbench/core/number_text.h"
 #include "vprbench/io/atomic_file.h"
+#include "vprbench/io/csv_cells.h"
 #include "vprbench/io/text_fields.h"
 
 namespace vprbench::results {
 
 namespace {
 
-// A text cell, quoted when it holds a comma or a quote (RFC 4180); names hold no line breaks.
-std::string gt_sweep_csv_text(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
 std::string gt_sweep_csv_metric(const MetricValue& v) { return v.value ? exact_number_text(*v.value) : ""; }
-
-// One line's cells, honouring quoted cells (""-escaped quotes inside). nullopt: an unterminated quote.
-std::optional<std::vector<std::string>> gt_sweep_csv_split(const std::string& line) {
-  std::vector<std::string> cells{std::string()};
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cells.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cells.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      cells.emplace_back();
-    } else if (c != '\r' || i + 1 != line.size()) {
-      cells.back() += c;
-    }
-  }
-  if (quoted) return std::nullopt;
-  return cells;
-}
 
 }  // namespace
 
@@ -69,8 +32,8 @@ void write_gt_sweep_csv(const GtSweepDocument& document, const std::filesystem::
     for (const auto& level : o.levels)
       for (std::size_t t = 0; t < level.scores.size() && t < document.techniques.size(); ++t) {
         const auto& s = level.scores[t];
-        out.append(gt_sweep_csv_text(o.name)).append(",").append(level.tolerance_text()).append(",");
-        out.append(gt_sweep_csv_text(document.techniques[t].name)).append(",");
+        out.append(csv_cell(o.name)).append(",").append(level.tolerance_text()).append(",");
+        out.append(csv_cell(document.techniques[t].name)).append(",");
         out.append(gt_sweep_csv_metric(s.auc_pr)).append(",").append(gt_sweep_csv_metric(s.recall_at_1)).append(",");
         out.append(gt_sweep_csv_metric(s.recall_at_5)).append(",");
         out.append(gt_sweep_csv_metric(s.extended_precision)).append("\n");
@@ -91,7 +54,7 @@ std::vector<GtSweepCsvRow> read_gt_sweep_csv(const std::filesystem::path& file) 
   while (std::getline(in, line)) {
     ++number;
     if (trim_field(line).empty()) continue;
-    const auto cells = gt_sweep_csv_split(line);
+    const auto cells = split_csv_line(line);
     if (!cells) fail(number, "a quoted cell is not closed");
     if (cells->size() != columns.size())
       fail(number, std::to_string(cells->size()) + " cells, expected " + std::to_string(columns.size()));

@@ -7,6 +7,7 @@
 
 #include "vprbench/core/error.h"
 #include "vprbench/io/atomic_file.h"
+#include "vprbench/io/csv_cells.h"
 #include "vprbench/io/text_fields.h"
 #include "vprbench/results/metric_table.h"
 
@@ -15,34 +16,6 @@ namespace vprbench::results {
 namespace {
 
 const std::vector<std::string> kNameColumns{"dataset", "technique", "protocol"};
-
-// A name cell: quoted when it holds a comma or a quote (RFC 4180), as pandas expects.
-std::string name_cell(const std::string& name) {
-  if (name.find_first_of(",\"\n") == std::string::npos) return name;
-  std::string out = "\"";
-  for (const char c : name) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-// Splits one CSV line, honouring double-quoted cells.
-std::vector<std::string> split_quoted(const std::string& line) {
-  std::vector<std::string> fields(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-      fields.back() += '"';
-      ++i;
-    } else if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      fields.emplace_back();
-    } else {
-      fields.back() += c;
-    }
-  }
-  return fields;
-}
 
 }  // namespace
 
@@ -91,7 +64,7 @@ void write_summary_csv(const std::filesystem::path& file, const Summary& summary
   for (const auto& key : summary.value_columns) out << ',' << key;
   out << '\n';
   for (const auto& row : summary.rows) {
-    out << name_cell(row.dataset) << ',' << name_cell(row.technique) << ',' << name_cell(row.protocol);
+    out << csv_cell(row.dataset) << ',' << csv_cell(row.technique) << ',' << csv_cell(row.protocol);
     for (const auto& key : summary.value_columns) {
       out << ',';
       const auto it = row.values.find(key);
@@ -114,7 +87,9 @@ Summary read_summary_csv(const std::filesystem::path& file) {
     const auto bad = [&](const std::string& what) {
       return Error(file.string() + ": line " + std::to_string(line_no) + ": " + what);
     };
-    const auto fields = split_quoted(line);
+    const auto cells = split_csv_line(line);
+    if (!cells) throw bad("a quoted cell is not closed");
+    const std::vector<std::string>& fields = *cells;
     if (line_no == 1) {
       if (fields.size() < kNameColumns.size() || !std::equal(kNameColumns.begin(), kNameColumns.end(), fields.begin()))
         throw bad("expected a header starting with dataset,technique,protocol");

@@ -6,6 +6,7 @@
 #include "vprbench/core/error.h"
 #include "vprbench/core/number_text.h"
 #include "vprbench/io/atomic_file.h"
+#include "vprbench/io/csv_cells.h"
 #include "vprbench/io/text_fields.h"
 
 namespace vprbench::results {
@@ -16,17 +17,6 @@ const std::vector<std::string> kParamSweepCsvTail{
     "auc_pr",           "recall_at_1",        "descriptor_bytes", "descriptor_dims",
     "descriptor_dtype", "encode_s_per_image", "match_s_per_pair", "spec"};
 
-// Quoted when it holds a comma or a quote (RFC 4180); names and specs never hold a line break.
-std::string param_sweep_text_cell(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
 std::string param_sweep_number_cell(const std::optional<double>& v) {
   return v ? exact_number_text(*v) : std::string();
 }
@@ -34,51 +24,24 @@ std::string param_sweep_count_cell(const std::optional<std::size_t>& v) {
   return v ? std::to_string(*v) : std::string();
 }
 
-// One line into cells, honouring quoted cells; nothing when a quote is left open.
-std::optional<std::vector<std::string>> param_sweep_split_line(const std::string& line) {
-  std::vector<std::string> cells{std::string()};
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cells.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cells.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      cells.emplace_back();
-    } else if (c != '\r') {
-      cells.back() += c;
-    }
-  }
-  if (quoted) return std::nullopt;
-  return cells;
-}
-
 }  // namespace
 
 void write_sweep_csv(const SweepDocument& document, const std::filesystem::path& file) {
   std::string out = "run";
-  for (const auto& p : document.parameters) out.append(",").append(param_sweep_text_cell(p));
+  for (const auto& p : document.parameters) out.append(",").append(csv_cell(p));
   for (const auto& c : kParamSweepCsvTail) out.append(",").append(c);
   out += '\n';
   for (const auto& p : document.points) {
-    out.append(param_sweep_text_cell(p.run));
-    for (const auto& v : p.values) out.append(",").append(param_sweep_text_cell(v));
+    out.append(csv_cell(p.run));
+    for (const auto& v : p.values) out.append(",").append(csv_cell(v));
     out.append(",").append(param_sweep_number_cell(p.auc_pr));
     out.append(",").append(param_sweep_number_cell(p.recall_at_1));
     out.append(",").append(param_sweep_count_cell(p.bytes));
     out.append(",").append(param_sweep_count_cell(p.dims));
-    out.append(",").append(param_sweep_text_cell(p.dtype));
+    out.append(",").append(csv_cell(p.dtype));
     out.append(",").append(param_sweep_number_cell(p.encode_s));
     out.append(",").append(param_sweep_number_cell(p.match_s));
-    out.append(",").append(param_sweep_text_cell(p.spec));
+    out.append(",").append(csv_cell(p.spec));
     out += '\n';
   }
   write_file_atomically(file, out);
@@ -96,7 +59,7 @@ SweepCsv read_sweep_csv(const std::filesystem::path& file) {
     const auto bad = [&](const std::string& what) {
       return Error(file.string() + ": line " + std::to_string(number) + ": " + what);
     };
-    const auto cells = param_sweep_split_line(line);
+    const auto cells = split_csv_line(line);
     if (!cells) throw bad("a quoted cell is not closed");
     const auto& f = *cells;
     if (width == 0) {

@@ -6,6 +6,7 @@
 #include "vprbench/core/error.h"
 #include "vprbench/core/number_text.h"
 #include "vprbench/io/atomic_file.h"
+#include "vprbench/io/csv_cells.h"
 #include "vprbench/io/text_fields.h"
 
 namespace vprbench::results {
@@ -16,43 +17,11 @@ const std::vector<std::string> kTimingCsvColumns{
     "technique", "z",       "measured_s_median", "measured_s_min", "measured_s_max", "model_s",
     "ratio",     "repeats", "distinct",          "real",           "cpu_s_median"};
 
-// A technique name is quoted when it holds a comma or a quote (RFC 4180); names never hold line breaks.
-std::string timing_name_cell(const std::string& text) {
-  if (text.find_first_of(",\"") == std::string::npos) return text;
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  out += '"';
-  return out;
-}
-
 // Splits one line, honouring quoted cells. Throws on an unterminated quote.
 std::vector<std::string> timing_csv_fields(const std::string& line, const std::string& where) {
-  std::vector<std::string> fields{std::string()};
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        fields.back() += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        fields.back() += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.emplace_back();
-    } else if (c != '\r') {
-      fields.back() += c;
-    }
-  }
-  if (quoted) throw Error(where + ": unterminated quote");
-  return fields;
+  auto cells = split_csv_line(line);
+  if (!cells) throw Error(where + ": unterminated quote");
+  return std::move(*cells);
 }
 
 }  // namespace
@@ -63,7 +32,7 @@ void write_timing_csv(const TimingDocument& document, const std::filesystem::pat
   text += '\n';
   for (const auto& run : document.runs)
     for (const auto& p : run.points) {
-      text.append(timing_name_cell(run.technique)).append(",").append(std::to_string(p.z));
+      text.append(csv_cell(run.technique)).append(",").append(std::to_string(p.z));
       for (const double v : {p.median_s, p.min_s, p.max_s, p.model_s, p.ratio})
         text.append(",").append(exact_number_text(v));
       text.append(",").append(std::to_string(p.samples_s.size()));
