@@ -7,6 +7,7 @@
 
 #include "vprbench/core/error.h"
 #include "vprbench/io/atomic_file.h"
+#include "vprbench/results/json_reader.h"
 #include "vprbench/results/json_values.h"
 #include "vprbench/results/metric_table.h"
 
@@ -104,57 +105,19 @@ json gt_sweep_to_json(const GtSweepDocument& d) {
 
 // Every key the writer writes is required. Errors name the file and the JSON path of the problem:
 // "file: orientations[0].levels[2].techniques[1].auc_pr: expected a number or null".
-struct GtSweepReader {
-  const std::string& source;
-
-  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-    throw Error(source + ": " + where + ": " + what);
-  }
-  static std::string path(const std::string& where, const std::string& key) {
-    return where.empty() ? key : where + "." + key;
-  }
-  static std::string indexed(const std::string& where, std::size_t i) { return where + "[" + std::to_string(i) + "]"; }
-  const json& at(const json& parent, const std::string& key, const std::string& where) const {
-    if (!parent.is_object()) fail(where.empty() ? "top level" : where, "expected an object");
-    if (!parent.contains(key)) fail(where.empty() ? "top level" : where, "missing \"" + key + "\"");
-    return parent.at(key);
-  }
-  std::string string(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = at(parent, key, where);
-    if (!v.is_string()) fail(path(where, key), "expected a string");
-    return v.get<std::string>();
-  }
-  bool boolean(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = at(parent, key, where);
-    if (!v.is_boolean()) fail(path(where, key), "expected true or false");
-    return v.get<bool>();
-  }
-  std::size_t count(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = at(parent, key, where);
-    if (!v.is_number_integer() || v.get<long long>() < 0) fail(path(where, key), "expected a non-negative integer");
-    return static_cast<std::size_t>(v.get<long long>());
-  }
-  const json& array(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = at(parent, key, where);
-    if (!v.is_array()) fail(path(where, key), "expected an array");
-    return v;
-  }
-  const json& object(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = at(parent, key, where);
-    if (!v.is_object()) fail(path(where, key), "expected an object");
-    return v;
-  }
+struct GtSweepReader : StrictJsonReader {
+  using StrictJsonReader::StrictJsonReader;
   // A number, or null with its reason in `undefined` (an object beside it).
   MetricValue metric(const json& parent, const json& undefined, const std::string& key,
                      const std::string& where) const {
     const json& v = at(parent, key, where);
     if (v.is_number()) {
-      if (undefined.contains(key)) fail(path(where, "undefined." + key), "a reason for a value that is defined");
+      if (undefined.contains(key)) fail(key_path(where, "undefined." + key), "a reason for a value that is defined");
       return MetricValue::of(v.get<double>());
     }
-    if (!v.is_null()) fail(path(where, key), "expected a number or null");
+    if (!v.is_null()) fail(key_path(where, key), "expected a number or null");
     if (!undefined.contains(key) || !undefined.at(key).is_string())
-      fail(path(where, "undefined." + key), "null needs its reason as a string here");
+      fail(key_path(where, "undefined." + key), "null needs its reason as a string here");
     return MetricValue::undefined(undefined.at(key).get<std::string>());
   }
 };

@@ -7,6 +7,7 @@
 
 #include "vprbench/core/error.h"
 #include "vprbench/io/atomic_file.h"
+#include "vprbench/results/json_reader.h"
 #include "vprbench/results/json_values.h"
 
 namespace vprbench::results {
@@ -89,80 +90,8 @@ json to_json(const InvarianceDocument& d) {
 // Every key the writer writes is required (this format has had one version), except "shoelace", which is
 // present only under --protocol vprbench, and "limit_value", which is derived. Errors name the file and the
 // JSON path of the problem: "file: runs[0].axes[1].points[3].same: expected a number or null".
-struct InvarianceReader {
-  const std::string& source;
-
-  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-    throw Error(source + ": " + where + ": " + what);
-  }
-
-  static std::string key_path(const std::string& where, const std::string& key) {
-    return where.empty() ? key : where + "." + key;
-  }
-
-  const json& at(const json& parent, const std::string& key, const std::string& where) const {
-    if (!parent.contains(key)) fail(where.empty() ? "top level" : where, "missing \"" + key + "\"");
-    return parent.at(key);
-  }
-
-  std::string string(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = at(parent, key, where);
-    if (!v.is_string()) fail(key_path(where, key), "expected a string");
-    return v.get<std::string>();
-  }
-
-  std::string name(const json& parent, const std::string& key, const std::string& where) const {
-    std::string s = string(parent, key, where);
-    if (s.empty()) fail(key_path(where, key), "empty name");
-    return s;
-  }
-
-  bool boolean(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = at(parent, key, where);
-    if (!v.is_boolean()) fail(key_path(where, key), "expected true or false");
-    return v.get<bool>();
-  }
-
-  // A number, or null read back as NaN (the writer's non-finite values).
-  double number(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = at(parent, key, where);
-    if (v.is_null()) return std::nan("");
-    if (!v.is_number()) fail(key_path(where, key), "expected a number or null");
-    return v.get<double>();
-  }
-
-  // A timing figure: null = unknown.
-  std::optional<double> optional_number(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = at(parent, key, where);
-    if (v.is_null()) return std::nullopt;
-    if (!v.is_number()) fail(key_path(where, key), "expected a number or null");
-    return v.get<double>();
-  }
-
-  std::size_t count(const json& v, const std::string& where) const {
-    if (!v.is_number_integer() || v.get<long long>() < 0) fail(where, "expected a non-negative integer");
-    return static_cast<std::size_t>(v.get<long long>());
-  }
-
-  std::size_t count(const json& parent, const std::string& key, const std::string& where) const {
-    return count(at(parent, key, where), key_path(where, key));
-  }
-
-  const json& object(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = at(parent, key, where);
-    if (!v.is_object()) fail(key_path(where, key), "expected an object");
-    return v;
-  }
-
-  const json& array(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = at(parent, key, where);
-    if (!v.is_array()) fail(key_path(where, key), "expected an array");
-    return v;
-  }
-
-  void expect_object(const json& v, const std::string& where) const {
-    if (!v.is_object()) fail(where, "expected an object");
-  }
+struct InvarianceReader : StrictJsonReader {
+  using StrictJsonReader::StrictJsonReader;
 };
 
 std::string indexed(const std::string& where, std::size_t i) { return where + "[" + std::to_string(i) + "]"; }
@@ -199,7 +128,7 @@ InvarianceAxisResult read_axis(const InvarianceReader& r, const json& a, const s
            "says " + std::to_string(steps) + " but \"points\" holds " + std::to_string(out.points.size()));
   const json& limit = r.at(a, "limit", where);
   if (!limit.is_null()) {
-    out.limit = r.count(limit, where + ".limit");
+    out.limit = r.count_value(limit, where + ".limit");
     if (*out.limit >= out.points.size())
       r.fail(where + ".limit", "step " + std::to_string(*out.limit) + " is past the last of the " +
                                    std::to_string(out.points.size()) + " points");

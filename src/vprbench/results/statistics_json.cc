@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "vprbench/core/error.h"
+#include "vprbench/results/json_reader.h"
 #include "vprbench/results/json_values.h"
 
 namespace vprbench::results {
@@ -12,45 +13,20 @@ namespace {
 
 using nlohmann::json;
 
-// Strict field readers; every error is "SOURCE: WHERE: problem".
-struct StatisticsReader {
-  const std::string& source;
-
-  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-    throw Error(source + ": " + where + ": " + what);
-  }
-  const json& field(const json& parent, const std::string& key, const std::string& where) const {
-    if (!parent.is_object()) fail(where, "expected an object");
-    if (!parent.contains(key)) fail(where, "missing \"" + key + "\"");
-    return parent.at(key);
-  }
-  // A number; null reads as NaN (JSON has none).
-  double number(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = field(parent, key, where);
-    if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
-    if (!v.is_number()) fail(where + "." + key, "expected a number or null");
-    return v.get<double>();
-  }
+// The shared strict vocabulary, plus a p-value.
+struct StatisticsReader : StrictJsonReader {
+  using StrictJsonReader::StrictJsonReader;
   double probability(const json& parent, const std::string& key, const std::string& where) const {
     const double p = number(parent, key, where);
-    if (!std::isnan(p) && (p < 0.0 || p > 1.0)) fail(where + "." + key, "expected a p-value in [0, 1]");
+    if (!std::isnan(p) && (p < 0.0 || p > 1.0)) fail(key_path(where, key), "expected a p-value in [0, 1]");
     return p;
   }
-  std::uint64_t count(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = field(parent, key, where);
-    if (!v.is_number_integer() || (v.is_number_integer() && !v.is_number_unsigned() && v.get<std::int64_t>() < 0))
-      fail(where + "." + key, "expected a non-negative integer");
+  // All 64 bits of a seed (above the signed range that count() takes).
+  std::uint64_t seed(const json& parent, const std::string& key, const std::string& where) const {
+    const json& v = at(parent, key, where);
+    if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<long long>() >= 0))
+      fail(key_path(where, key), "expected a non-negative integer");
     return v.get<std::uint64_t>();
-  }
-  std::string text(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = field(parent, key, where);
-    if (!v.is_string() || v.get<std::string>().empty()) fail(where + "." + key, "expected a non-empty string");
-    return v.get<std::string>();
-  }
-  const json& array(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = field(parent, key, where);
-    if (!v.is_array()) fail(where + "." + key, "expected an array");
-    return v;
   }
 };
 
@@ -119,23 +95,23 @@ StatisticsRecord statistics_from_json(const json& value, const std::string& sour
   const StatisticsReader r{source};
   if (!value.is_object()) r.fail(where, "expected an object");
   StatisticsRecord out;
-  out.method = r.text(value, "method", where);
+  out.method = r.name(value, "method", where);
   out.replicates = static_cast<std::size_t>(r.count(value, "replicates", where));
-  out.seed = r.count(value, "seed", where);
+  out.seed = r.seed(value, "seed", where);
   out.confidence = r.number(value, "confidence", where);
   if (!(out.confidence > 0.0 && out.confidence < 1.0)) r.fail(where + ".confidence", "expected a number in (0, 1)");
-  out.block_length_rule = r.text(value, "block_length_rule", where);
+  out.block_length_rule = r.name(value, "block_length_rule", where);
   const json& datasets = r.array(value, "datasets", where);
   for (std::size_t i = 0; i < datasets.size(); ++i) {
     const std::string dw = where + ".datasets[" + std::to_string(i) + "]";
     DatasetStatistics d;
-    d.dataset = r.text(datasets[i], "dataset", dw);
+    d.dataset = r.name(datasets[i], "dataset", dw);
     d.queries = static_cast<std::size_t>(r.count(datasets[i], "queries", dw));
     d.block_length = static_cast<std::size_t>(r.count(datasets[i], "block_length", dw));
     const json& paired = r.array(datasets[i], "paired", dw);
     for (std::size_t k = 0; k < paired.size(); ++k) {
       const std::string pw = dw + ".paired[" + std::to_string(k) + "]";
-      d.paired.push_back({r.text(paired[k], "a", pw), r.text(paired[k], "b", pw), r.text(paired[k], "metric", pw),
+      d.paired.push_back({r.name(paired[k], "a", pw), r.name(paired[k], "b", pw), r.name(paired[k], "metric", pw),
                           r.number(paired[k], "difference", pw), r.number(paired[k], "lower", pw),
                           r.number(paired[k], "upper", pw), r.probability(paired[k], "p_value", pw),
                           r.probability(paired[k], "p_holm", pw),
@@ -144,7 +120,7 @@ StatisticsRecord statistics_from_json(const json& value, const std::string& sour
     const json& mcnemar = r.array(datasets[i], "mcnemar", dw);
     for (std::size_t k = 0; k < mcnemar.size(); ++k) {
       const std::string mw = dw + ".mcnemar[" + std::to_string(k) + "]";
-      d.mcnemar.push_back({r.text(mcnemar[k], "a", mw), r.text(mcnemar[k], "b", mw),
+      d.mcnemar.push_back({r.name(mcnemar[k], "a", mw), r.name(mcnemar[k], "b", mw),
                            static_cast<std::int64_t>(r.count(mcnemar[k], "a_only", mw)),
                            static_cast<std::int64_t>(r.count(mcnemar[k], "b_only", mw)),
                            r.probability(mcnemar[k], "p_value", mw), r.probability(mcnemar[k], "p_holm", mw)});

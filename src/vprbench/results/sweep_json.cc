@@ -5,6 +5,7 @@
 
 #include "vprbench/core/error.h"
 #include "vprbench/io/atomic_file.h"
+#include "vprbench/results/json_reader.h"
 #include "vprbench/results/json_values.h"
 
 namespace vprbench::results {
@@ -34,42 +35,8 @@ json param_sweep_point_to_json(const SweepPoint& p) {
 
 // Every key the writer writes is required; errors name the file and the JSON path of the problem:
 // "file: points[2].auc_pr: expected a number or null".
-struct ParamSweepReader {
-  const std::string& source;
-
-  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-    throw Error(source + ": " + where + ": " + what);
-  }
-  static std::string key_path(const std::string& where, const std::string& key) {
-    return where.empty() ? key : where + "." + key;
-  }
-  const json& at(const json& parent, const std::string& key, const std::string& where) const {
-    if (!parent.contains(key)) fail(where.empty() ? "top level" : where, "missing \"" + key + "\"");
-    return parent.at(key);
-  }
-  std::string string(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = at(parent, key, where);
-    if (!v.is_string()) fail(key_path(where, key), "expected a string");
-    return v.get<std::string>();
-  }
-  std::string name(const json& parent, const std::string& key, const std::string& where) const {
-    std::string s = string(parent, key, where);
-    if (s.empty()) fail(key_path(where, key), "empty");
-    return s;
-  }
-  std::optional<double> number(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = at(parent, key, where);
-    if (v.is_null()) return std::nullopt;
-    if (!v.is_number()) fail(key_path(where, key), "expected a number or null");
-    return v.get<double>();
-  }
-  std::optional<std::size_t> count(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = at(parent, key, where);
-    if (v.is_null()) return std::nullopt;
-    if (!v.is_number_integer() || v.get<long long>() < 0)
-      fail(key_path(where, key), "expected a non-negative integer or null");
-    return static_cast<std::size_t>(v.get<long long>());
-  }
+struct ParamSweepReader : StrictJsonReader {
+  using StrictJsonReader::StrictJsonReader;
   std::vector<std::string> names(const json& parent, const std::string& key, const std::string& where) const {
     const json& v = at(parent, key, where);
     if (!v.is_array()) fail(key_path(where, key), "expected an array of strings");
@@ -95,13 +62,13 @@ SweepPoint read_param_sweep_point(const ParamSweepReader& r, const json& p, cons
     r.fail(where + ".value", "is not the first of \"values\" (\"" + out.values.front() + "\")");
   out.run = r.name(p, "run", where);
   out.spec = r.name(p, "spec", where);
-  out.auc_pr = r.number(p, "auc_pr", where);
-  out.recall_at_1 = r.number(p, "recall_at_1", where);
-  out.dims = r.count(p, "descriptor_dims", where);
-  out.bytes = r.count(p, "descriptor_bytes", where);
+  out.auc_pr = r.optional_number(p, "auc_pr", where);
+  out.recall_at_1 = r.optional_number(p, "recall_at_1", where);
+  out.dims = r.optional_count(p, "descriptor_dims", where);
+  out.bytes = r.optional_count(p, "descriptor_bytes", where);
   out.dtype = r.string(p, "descriptor_dtype", where);
-  out.encode_s = r.number(p, "encode_s_per_image", where);
-  out.match_s = r.number(p, "match_s_per_pair", where);
+  out.encode_s = r.optional_number(p, "encode_s_per_image", where);
+  out.match_s = r.optional_number(p, "match_s_per_pair", where);
   return out;
 }
 

@@ -8,6 +8,7 @@
 
 #include "vprbench/core/error.h"
 #include "vprbench/io/atomic_file.h"
+#include "vprbench/results/json_reader.h"
 #include "vprbench/results/json_values.h"
 
 namespace vprbench::results {
@@ -97,70 +98,8 @@ json timing_document_json(const TimingDocument& d) {
 
 // Every key the writer writes is required. Errors name the file and the JSON path:
 // "file: runs[0].points[2].median_s: expected a number or null".
-struct TimingReader {
-  const std::string& source;
-
-  [[noreturn]] void fail(const std::string& where, const std::string& what) const {
-    throw Error(source + ": " + where + ": " + what);
-  }
-  static std::string path(const std::string& where, const std::string& key) {
-    return where.empty() ? key : where + "." + key;
-  }
-  const json& at(const json& parent, const std::string& key, const std::string& where) const {
-    if (!parent.is_object()) fail(where.empty() ? "top level" : where, "expected an object");
-    if (!parent.contains(key)) fail(where.empty() ? "top level" : where, "missing \"" + key + "\"");
-    return parent.at(key);
-  }
-  std::string string(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = at(parent, key, where);
-    if (!v.is_string()) fail(path(where, key), "expected a string");
-    return v.get<std::string>();
-  }
-  bool boolean(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = at(parent, key, where);
-    if (!v.is_boolean()) fail(path(where, key), "expected true or false");
-    return v.get<bool>();
-  }
-  double number_value(const json& v, const std::string& where) const {
-    if (v.is_null()) return std::nan("");
-    if (!v.is_number()) fail(where, "expected a number or null");
-    return v.get<double>();
-  }
-  double number(const json& parent, const std::string& key, const std::string& where) const {
-    return number_value(at(parent, key, where), path(where, key));
-  }
-  std::optional<double> optional_number(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = at(parent, key, where);
-    if (v.is_null()) return std::nullopt;
-    if (!v.is_number()) fail(path(where, key), "expected a number or null");
-    return v.get<double>();
-  }
-  std::size_t count_value(const json& v, const std::string& where) const {
-    if (!v.is_number_integer() || v.get<long long>() < 0) fail(where, "expected a non-negative integer");
-    return static_cast<std::size_t>(v.get<long long>());
-  }
-  std::size_t count(const json& parent, const std::string& key, const std::string& where) const {
-    return count_value(at(parent, key, where), path(where, key));
-  }
-  int integer(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = at(parent, key, where);
-    if (!v.is_number_integer()) fail(path(where, key), "expected an integer");
-    return v.get<int>();
-  }
-  const json& array(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = at(parent, key, where);
-    if (!v.is_array()) fail(path(where, key), "expected an array");
-    return v;
-  }
-  std::vector<std::string> strings(const json& parent, const std::string& key, const std::string& where) const {
-    const json& v = array(parent, key, where);
-    std::vector<std::string> out;
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      if (!v[i].is_string()) fail(path(where, key) + "[" + std::to_string(i) + "]", "expected a string");
-      out.push_back(v[i].get<std::string>());
-    }
-    return out;
-  }
+struct TimingReader : StrictJsonReader {
+  using StrictJsonReader::StrictJsonReader;
 };
 
 std::string timing_indexed(const std::string& where, std::size_t i) { return where + "[" + std::to_string(i) + "]"; }
