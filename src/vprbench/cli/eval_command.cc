@@ -4,6 +4,7 @@
 
 #include "vprbench/cli/commands.h"
 #include "vprbench/cli/dataset_flags.h"
+#include "vprbench/cli/image_flags.h"
 #include "vprbench/cli/statistics_flags.h"
 #include "vprbench/core/error.h"
 #include "vprbench/pipeline/evaluate.h"
@@ -38,8 +39,7 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
     bool save_scores = false, no_report = false, resume = false, append = false;
     int threads = 0;
     long long top_k = 0;
-    bool allow_damaged_images = false;
-    std::uint64_t max_image_pixels = kDefaultMaxImagePixels;
+    ImageReadOptions images;  // --allow-damaged-images, --max-image-pixels
   };
   auto args = std::make_shared<Args>();
   sub->add_option("--dataset", args->datasets, "dataset folder in the VPR-Bench template (repeatable)")->required();
@@ -62,11 +62,7 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
   auto* append = sub->add_flag("--append", args->append, "add techniques or datasets to the complete results in --out");
   resume->excludes(append);
   sub->add_option("--out", args->out, "output folder")->required();
-  sub->add_flag("--allow-damaged-images", args->allow_damaged_images,
-                "decode truncated images anyway (counted in a warning and the run's notes) instead of refusing them");
-  sub->add_option("--max-image-pixels", args->max_image_pixels,
-                  "refuse images of more pixels than this (width x height, read before decoding)")
-      ->capture_default_str();
+  add_image_read_flags(sub, args->images);
   auto statistics = std::make_shared<StatisticsFlags>();
   add_statistics_flags(sub, statistics);
   auto dataset_flags = std::make_shared<DatasetFlags>();
@@ -89,8 +85,7 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
     options.command_line = invoked_command_line();
     // Always on: a terminal gets one line updated in place, a log gets a plain line every few seconds.
     options.show_progress = true;
-    options.images.allow_damaged = args->allow_damaged_images;
-    options.images.max_pixels = args->max_image_pixels;
+    options.images = args->images;
     const EvaluateSummary summary = evaluate(options);
     std::printf("%zu runs; results in %s\n", summary.runs, summary.results_json.c_str());
     if (options.write_report) std::printf("report: %s\n", (options.out / "report.html").c_str());

@@ -3,6 +3,7 @@
 
 #include "vprbench/analysis/gt_sweep.h"
 #include "vprbench/cli/commands.h"
+#include "vprbench/cli/image_flags.h"
 #include "vprbench/core/error.h"
 #include "vprbench/pipeline/gt_sweep.h"
 
@@ -17,8 +18,8 @@ void add_gt_sweep_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action
     std::string dataset, tolerance = "0..5", centre = "diagonal", protocol = "standard", out;
     std::vector<std::string> techniques;
     int threads = 0;
-    bool swap = false, force = false, no_report = false, allow_damaged_images = false;
-    std::uint64_t max_image_pixels = kDefaultMaxImagePixels;
+    bool swap = false, force = false, no_report = false;
+    ImageReadOptions images;  // --allow-damaged-images, --max-image-pixels
   };
   auto args = std::make_shared<Args>();
   sub->add_option("--dataset", args->dataset, "dataset folder (one)")->required();
@@ -54,11 +55,7 @@ void add_gt_sweep_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action
   sub->add_option("--out", args->out, "output folder (may already hold an eval's results)")->required();
   sub->add_flag("--force", args->force, "replace an earlier gt_sweep.json and gt_sweep.csv in --out");
   sub->add_flag("--no-report", args->no_report, "do not write OUTDIR/report.html");
-  sub->add_flag("--allow-damaged-images", args->allow_damaged_images,
-                "decode truncated images anyway (noted in the run's notes) instead of refusing them");
-  sub->add_option("--max-image-pixels", args->max_image_pixels,
-                  "refuse images of more pixels than this (width x height, read before decoding)")
-      ->capture_default_str();
+  add_image_read_flags(sub, args->images);
   actions.emplace_back(sub, [args] {
     GtSweepCommandOptions options;
     options.dataset = args->dataset;
@@ -73,8 +70,7 @@ void add_gt_sweep_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action
     options.write_report = !args->no_report;
     options.command_line = invoked_command_line();
     options.show_progress = true;
-    options.images.allow_damaged = args->allow_damaged_images;
-    options.images.max_pixels = args->max_image_pixels;
+    options.images = args->images;
     const GtSweepSummary summary = run_gt_sweep(options);
     std::printf("\nresults in %s and %s\n", summary.gt_sweep_json.c_str(), summary.gt_sweep_csv.c_str());
     return 0;

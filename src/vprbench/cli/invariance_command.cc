@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "vprbench/cli/commands.h"
+#include "vprbench/cli/image_flags.h"
 #include "vprbench/pipeline/invariance.h"
 
 namespace vprbench::cli {
@@ -14,8 +15,8 @@ void add_invariance_command(CLI::App& app, std::vector<std::pair<CLI::App*, Acti
     std::vector<std::string> datasets, techniques;
     std::string layout, protocol = "standard", out;
     int threads = 0;
-    bool force = false, no_report = false, allow_damaged_images = false;
-    std::uint64_t max_image_pixels = kDefaultMaxImagePixels;
+    bool force = false, no_report = false;
+    ImageReadOptions images;  // --allow-damaged-images, --max-image-pixels
   };
   auto args = std::make_shared<Args>();
   sub->add_option("--dataset", args->datasets,
@@ -35,11 +36,7 @@ void add_invariance_command(CLI::App& app, std::vector<std::pair<CLI::App*, Acti
   sub->add_option("--out", args->out, "output folder (may already hold an eval's results)")->required();
   sub->add_flag("--force", args->force, "replace an earlier invariance.json and invariance.csv in --out");
   sub->add_flag("--no-report", args->no_report, "do not write the report's invariance section");
-  sub->add_flag("--allow-damaged-images", args->allow_damaged_images,
-                "decode truncated images anyway (noted in the run's notes) instead of refusing them");
-  sub->add_option("--max-image-pixels", args->max_image_pixels,
-                  "refuse images of more pixels than this (width x height, read before decoding)")
-      ->capture_default_str();
+  add_image_read_flags(sub, args->images);
   actions.emplace_back(sub, [args] {
     InvarianceCommandOptions options;
     for (const auto& d : args->datasets) options.datasets.emplace_back(d);
@@ -52,8 +49,7 @@ void add_invariance_command(CLI::App& app, std::vector<std::pair<CLI::App*, Acti
     options.write_report = !args->no_report;
     options.command_line = invoked_command_line();
     options.show_progress = true;  // a terminal gets one line updated in place, a log a plain line now and then
-    options.images.allow_damaged = args->allow_damaged_images;
-    options.images.max_pixels = args->max_image_pixels;
+    options.images = args->images;
     const InvarianceSummary summary = run_invariance(options);
     std::printf("\n%zu runs; results in %s and %s\n", summary.runs, summary.invariance_json.c_str(),
                 summary.invariance_csv.c_str());

@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "vprbench/cli/commands.h"
+#include "vprbench/cli/image_flags.h"
 #include "vprbench/pipeline/sweep.h"
 #include "vprbench/pipeline/sweep_console.h"
 
@@ -13,9 +14,9 @@ void add_sweep_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>&
   struct Args {
     std::string dataset, technique, protocol = "standard", out;
     std::vector<std::string> params;
-    bool save_scores = false, no_report = false, resume = false, append = false, allow_damaged_images = false;
+    bool save_scores = false, no_report = false, resume = false, append = false;
     int threads = 0;
-    std::uint64_t max_image_pixels = kDefaultMaxImagePixels;
+    ImageReadOptions images;  // --allow-damaged-images, --max-image-pixels
   };
   auto args = std::make_shared<Args>();
   sub->add_option("--dataset", args->dataset, "dataset folder in the VPR-Bench template")->required();
@@ -38,11 +39,7 @@ void add_sweep_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>&
   auto* append = sub->add_flag("--append", args->append, "add values to the complete sweep in --out");
   resume->excludes(append);
   sub->add_option("--out", args->out, "output folder")->required();
-  sub->add_flag("--allow-damaged-images", args->allow_damaged_images,
-                "decode truncated images anyway (counted in a warning and the run's notes) instead of refusing them");
-  sub->add_option("--max-image-pixels", args->max_image_pixels,
-                  "refuse images of more pixels than this (width x height, read before decoding)")
-      ->capture_default_str();
+  add_image_read_flags(sub, args->images);
   actions.emplace_back(sub, [args] {
     SweepOptions options;
     options.technique = args->technique;
@@ -57,8 +54,7 @@ void add_sweep_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>&
     eval.out = args->out;
     eval.command_line = invoked_command_line();
     eval.show_progress = true;
-    eval.images.allow_damaged = args->allow_damaged_images;
-    eval.images.max_pixels = args->max_image_pixels;
+    eval.images = args->images;
     const results::SweepDocument doc = run_sweep(options);
     std::printf("%s", pipeline::sweep_table(doc).c_str());
     std::printf("sweep: %s\n", (eval.out / "sweep.json").c_str());

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "vprbench/cli/commands.h"
+#include "vprbench/cli/image_flags.h"
 #include "vprbench/pipeline/timing.h"
 
 namespace vprbench::cli {
@@ -29,8 +30,8 @@ void add_timing_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>
     std::size_t dims = 0, block_mb = 1024, max_queries = 20, max_refs = 1000;
     int repeats = 5;
     double budget_s = 30;
-    bool force = false, no_report = false, allow_damaged_images = false;
-    std::uint64_t max_image_pixels = kDefaultMaxImagePixels;
+    bool force = false, no_report = false;
+    ImageReadOptions images;  // --allow-damaged-images, --max-image-pixels
   };
   auto args = std::make_shared<Args>();
   sub->add_option("--technique", args->techniques,
@@ -73,9 +74,7 @@ void add_timing_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>
   sub->add_option("--out", args->out, "output folder (may already hold an eval's results)")->required();
   sub->add_flag("--force", args->force, "replace an earlier timing.json and timing.csv in --out");
   sub->add_flag("--no-report", args->no_report, "do not rebuild report.html");
-  sub->add_flag("--allow-damaged-images", args->allow_damaged_images, "decode truncated images anyway");
-  sub->add_option("--max-image-pixels", args->max_image_pixels, "refuse images of more pixels than this")
-      ->capture_default_str();
+  add_image_read_flags(sub, args->images);
   actions.emplace_back(sub, [args, dims] {
     TimingCommandOptions options;
     options.techniques = args->techniques;
@@ -97,8 +96,7 @@ void add_timing_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>
     options.write_report = !args->no_report;
     options.command_line = invoked_command_line();
     options.show_progress = true;
-    options.images.allow_damaged = args->allow_damaged_images;
-    options.images.max_pixels = args->max_image_pixels;
+    options.images = args->images;
     const TimingSummary summary = run_timing(options);
     std::printf("\n%zu techniques timed; results in %s and %s\n", summary.runs, summary.timing_json.c_str(),
                 summary.timing_csv.c_str());
