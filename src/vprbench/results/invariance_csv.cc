@@ -6,6 +6,7 @@
 #include "vprbench/core/error.h"
 #include "vprbench/core/number_text.h"
 #include "vprbench/io/atomic_file.h"
+#include "vprbench/io/csv_cells.h"
 #include "vprbench/io/text_fields.h"
 
 namespace vprbench::results {
@@ -17,17 +18,6 @@ const std::vector<std::string> kColumns{
     "set", "technique", "axis", "unit", "value", "label", "same", "different", "margin", "same_raw",
     "different_raw", "same_missing", "different_missing"};
 // clang-format on
-
-// A text cell, quoted when it holds a comma, a quote or a line break (RFC 4180), as pandas expects.
-std::string text_cell(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
 
 // Numbers keep full precision and read back exactly; a non-finite one is "nan", "inf" or "-inf" (pandas
 // reads all three).
@@ -94,12 +84,12 @@ void write_invariance_csv(const InvarianceDocument& document, const std::filesys
   for (const auto& run : document.runs) {
     for (const auto& axis : run.axes) {
       for (const auto& p : axis.points) {
-        out.append(text_cell(run.set)).append(",");
-        out.append(text_cell(run.technique.name)).append(",");
-        out.append(text_cell(axis.axis)).append(",");
-        out.append(text_cell(axis.unit)).append(",");
+        out.append(csv_cell(run.set)).append(",");
+        out.append(csv_cell(run.technique.name)).append(",");
+        out.append(csv_cell(axis.axis)).append(",");
+        out.append(csv_cell(axis.unit)).append(",");
         out.append(number_cell(p.value)).append(",");
-        out.append(text_cell(p.label)).append(",");
+        out.append(csv_cell(p.label)).append(",");
         out.append(number_cell(p.same)).append(",");
         out.append(number_cell(p.different)).append(",");
         out.append(number_cell(p.margin)).append(",");
