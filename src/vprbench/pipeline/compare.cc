@@ -1,5 +1,6 @@
 #include "vprbench/pipeline/compare.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
