@@ -7,15 +7,24 @@ namespace vprbench {
 
 const std::vector<DatasetLayout>& dataset_layouts() {
   static const std::vector<DatasetLayout> entries = {
-      vprbench_template_layout(),
-      ground_truth_only_layout(),
+      vprbench_template_layout(), ground_truth_only_layout(), gmberton_layout(),
+      frame_aligned_layout(),     gps_csv_layout(),
   };
   return entries;
 }
 
 const DatasetLayout& detect_dataset_layout(const std::filesystem::path& dir) {
+  // Every detector is asked, so that a folder two layouts accept is an error rather than the first one's.
+  std::vector<const DatasetLayout*> accepting;
   for (const auto& layout : dataset_layouts())
-    if (layout.detect(dir)) return layout;
+    if (layout.detect(dir)) accepting.push_back(&layout);
+  if (accepting.size() == 1) return *accepting.front();
+  if (accepting.size() > 1) {
+    std::string names;
+    for (const auto* layout : accepting) names.append(names.empty() ? "" : " and ").append(layout->name);
+    throw Error(dir.string() + ": ambiguous dataset folder: it fits the layouts " + names +
+                "; choose one with --format " + accepting.front()->name);
+  }
   std::string known;
   for (const auto& layout : dataset_layouts())
     known += (known.empty() ? "" : "; ") + layout.name + ": " + layout.looks_for;

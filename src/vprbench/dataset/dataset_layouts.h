@@ -8,7 +8,7 @@
 
 // The open table of dataset folder layouts. Each layout is one entry in its own file under
 // dataset/formats/, declared in formats/entries.h and listed in dataset_layouts.cc; load_dataset takes
-// the first whose detector accepts the folder (docs/datasets.md, "Adding a dataset format").
+// the one whose detector accepts the folder (docs/datasets.md, "Adding a dataset format").
 namespace vprbench {
 
 struct DatasetLayout {
@@ -25,8 +25,9 @@ struct DatasetLayout {
 // All layouts, in the order they are tried.
 const std::vector<DatasetLayout>& dataset_layouts();
 
-// The first layout whose detector accepts `dir`; throws vprbench::Error "<dir>: no known dataset layout
-// fits ..." naming every layout and what it looks for when none does.
+// The layout whose detector accepts `dir`; throws vprbench::Error "<dir>: no known dataset layout fits ..."
+// naming every layout and what it looks for when none does, and "<dir>: ambiguous dataset folder: it fits the
+// layouts A and B; choose one with --format A" when more than one does (detectors are meant to be disjoint).
 const DatasetLayout& detect_dataset_layout(const std::filesystem::path& dir);
 
 // The layout of that name (--format); throws vprbench::Error naming every layout when there is none.

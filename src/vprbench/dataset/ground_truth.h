@@ -10,6 +10,10 @@ namespace vprbench {
 // (a new place with no match in the map). Rows are matched to queries by position, as in VPR-Bench.
 struct GroundTruth {
   std::vector<std::vector<int>> refs;  // refs[q] sorted, unique, each in 0..num_refs-1
+  // Soft ground truth (VPR_Tutorial; empty = none, else one row per query): refs within a wider bound than the
+  // positives (--soft-radius, --soft-tolerance) and not in refs[q]. They count neither as correct nor as
+  // wrong: evaluation moves them below every other ref of the row before ranking (docs/metrics.md).
+  std::vector<std::vector<int>> soft_refs{};
 
   std::size_t num_queries() const { return refs.size(); }
   bool is_true_negative(std::size_t q) const { return refs[q].empty(); }

@@ -4,6 +4,8 @@
 #include <cstdio>
 
 #include "vprbench/core/error.h"
+#include "vprbench/core/number_text.h"
+#include "vprbench/search/soft_exclusion.h"
 
 namespace vprbench::pipeline {
 
@@ -11,6 +13,34 @@ std::size_t ranking_depth(const MetricsOptions& options) {
   if (options.recall_at.empty()) return options.protocol == Protocol::kVprBench ? 19 : 20;
   return static_cast<std::size_t>(*std::max_element(options.recall_at.begin(), options.recall_at.end()));
 }
+
+namespace {
+
+// VPR-methods-evaluation divides R@N by every query; the standard protocol by those with a positive. Where
+// some have none, the note gives the other denominator's figures too, named (docs/metrics.md).
+std::string all_queries_recall_note(const Metrics& m, const GroundTruth& gt, Protocol protocol) {
+  const std::size_t total = gt.num_queries(), without = gt.num_true_negatives();
+  if (protocol != Protocol::kStandard || without == 0 || total == 0 || without == total) return {};
+  std::string note = std::to_string(without) + " of " + std::to_string(total) +
+                     " queries have no positive; the standard protocol's R@N divides by the " +
+                     std::to_string(total - without) +
+                     " that have one. Over all queries (VPR-methods-evaluation's denominator):";
+  const double scale = static_cast<double>(total - without) / static_cast<double>(total);
+  // The field's usual R@1/5/10/20 where asked for, else every N.
+  const auto usual = [](int n) { return n == 1 || n == 5 || n == 10 || n == 20; };
+  bool any_usual = false;
+  for (const auto& [n, value] : m.recall_at_n) any_usual = any_usual || (usual(n) && value.value);
+  bool first = true;
+  for (const auto& [n, value] : m.recall_at_n) {
+    if (!value.value || (any_usual && !usual(n))) continue;
+    note.append(first ? " R@" : ", R@").append(std::to_string(n)).append(" ");
+    note.append(exact_number_text(*value.value * scale));
+    first = false;
+  }
+  return note;
+}
+
+}  // namespace
 
 results::DatasetFacts facts_of(const Dataset& d) {
   return {d.name,
@@ -41,7 +71,16 @@ EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::str
                 std::to_string(dataset.num_queries) + " queries x " + std::to_string(dataset.num_refs) + " refs");
   }
   EvaluatedRun run;
-  run.rankings = rank_queries(output.scores, dataset.ground_truth, std::max(depth, ranking_depth(metrics)));
+  const std::size_t keep = std::max(depth, ranking_depth(metrics));
+  std::size_t soft_moved = 0;
+  if (dataset.ground_truth.soft_refs.empty()) {
+    run.rankings = rank_queries(output.scores, dataset.ground_truth, keep);
+  } else {
+    // Soft ground truth: ranked from a copy, so that --save-scores keeps the technique's own scores.
+    ScoreMatrix ranked = output.scores;
+    soft_moved = move_soft_refs_to_bottom(ranked, dataset.ground_truth.soft_refs);
+    run.rankings = rank_queries(ranked, dataset.ground_truth, keep);
+  }
   run.record.metrics = compute_metrics(run.rankings, dataset.ground_truth, dataset.num_refs, output.timing, metrics);
   run.record.dataset = facts_of(dataset);
   run.record.technique.spec = technique.spec();
@@ -50,6 +89,12 @@ EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::str
   run.record.descriptor = output.descriptor;
   run.record.notes = run.record.metrics.notes;
   run.record.notes.insert(run.record.notes.end(), output.notes.begin(), output.notes.end());
+  if (!dataset.ground_truth.soft_refs.empty())
+    run.record.notes.push_back("soft ground truth: " + std::to_string(soft_moved) +
+                               " query-ref pairs beyond the positives but within the soft bound were ranked last "
+                               "(neither correct nor wrong; docs/metrics.md)");
+  if (auto note = all_queries_recall_note(run.record.metrics, dataset.ground_truth, metrics.protocol); !note.empty())
+    run.record.notes.push_back(std::move(note));
   run.scores = std::move(output.scores);
   return run;
 }

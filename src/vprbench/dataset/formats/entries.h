@@ -11,4 +11,15 @@ GroundTruthFormat csv_ground_truth();
 
 DatasetLayout vprbench_template_layout();
 DatasetLayout ground_truth_only_layout();
+DatasetLayout gmberton_layout();
+DatasetLayout frame_aligned_layout();
+DatasetLayout gps_csv_layout();
+
+// Shared by the geo-tagged layouts (gmberton, GPS CSV).
+inline constexpr double kGeoDefaultPositiveRadiusM = 25.0;  // VPR-methods-evaluation's default
+// Throws vprbench::Error naming --soft-radius unless it is wider than the positives' radius.
+void check_soft_radius(double soft_radius_m, double positive_radius_m);
+// DIR/database.csv and DIR/queries.csv: a GPS CSV set, whose database/ and queries/ folders are not then read
+// as gmberton's or as frame-aligned traversals.
+bool has_gps_csv_files(const std::filesystem::path& dir);
 }  // namespace vprbench

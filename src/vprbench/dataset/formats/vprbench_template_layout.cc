@@ -12,7 +12,12 @@ namespace fs = std::filesystem;
 // A folder with query/ or ref/ is this layout, or a broken copy of it that load() names the fault of:
 // whatever the entry is (a file, a dangling link, a link loop), so that a `query` file is reported as
 // not a folder rather than as missing.
-bool has_an_image_folder(const fs::path& dir) { return entry_exists(dir / "query") || entry_exists(dir / "ref"); }
+// Both folders without a ground-truth file are frame-aligned traversals (frame_aligned_layout.cc).
+bool has_an_image_folder(const fs::path& dir) {
+  const bool query = entry_exists(dir / "query"), ref = entry_exists(dir / "ref");
+  if (query && ref && ground_truth_file_in(dir).empty()) return false;
+  return query || ref;
+}
 
 void load_template(const fs::path& dir, const DatasetLoadOptions&, Dataset& dataset) {
   const auto query_dir = dir / "query";
