@@ -22,7 +22,7 @@ void add_formats_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>
   auto* sub = app.add_subcommand(
       "formats", "List the dataset layouts, ground-truth formats and variation-set layouts vprbench reads");
   actions.emplace_back(sub, [] {
-    std::printf("Dataset layouts (tried in this order; the first that fits a folder loads it):\n");
+    std::printf("Dataset layouts (each folder fits one; --format NAME forces one):\n");
     for (const auto& layout : dataset_layouts())
       std::printf("%s\n    %s\n    looks for: %s\n", layout.name.c_str(), layout.description.c_str(),
                   layout.looks_for.c_str());

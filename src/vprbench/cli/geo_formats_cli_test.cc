@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "vprbench/dataset/image_search.h"
+#include "vprbench/io/npy.h"
 #include "vprbench/testing/cli_support.h"
 #include "vprbench/testing/test_support.h"
 
@@ -59,7 +60,7 @@ with open(out_file, "w") as out:
         out.write("%d %r %r %d %d\n" % (n, hits / with_positive, hits / len(q), with_positive, len(q)))
 )PY";
 
-// The 20 characters of a gmberton name with the UTM position (mm precision, as the datasets write it).
+// A gmberton name holding the UTM position (to the millimetre).
 std::string geo_cli_name(double east, double north) {
   char text[128];
   std::snprintf(text, sizeof(text), "@%.3f@%.3f@17@T@40.0@-80.0@@@@@@@@.jpg", east, north);
@@ -174,6 +175,42 @@ TEST(GeoFormatsAcceptance, GmbertonSetFromCorridorMatchesSklearn) {
 
 TEST(GeoFormatsAcceptance, KeptAsideRandomPlantingWithImagesPathsFiles) {
   check_geo_set_against_sklearn(geo_random_planting(111), "random");
+}
+
+// Soft ground truth through eval: 5 frames, --frame-tolerance 0, --soft-tolerance 1. Query 2's best score is
+// ref 3 (a neighbouring frame: soft), its second ref 2 (the positive). Without soft ground truth that top-1 is
+// wrong (R@1 = 4/5); with it, ref 3 is neither correct nor wrong and ref 2 is the top-1 (R@1 = 5/5).
+TEST(GeoFormatsCli, SoftRefThatWouldBeAWrongTop1IsExcluded) {
+  testing::TempDir dir;
+  const fs::path set = testing::make_dataset(dir.path() / "frames", 5);
+  fs::remove(set / "ground_truth.csv");  // ref/ + query/ without ground truth: frame-aligned
+  std::vector<double> values(25, 0.1);
+  for (std::size_t i = 0; i < 5; ++i) values[i * 5 + i] = 0.8;
+  values[2 * 5 + 3] = 0.9;
+  const fs::path scores = dir.path() / "s.npy";
+  write_npy(scores, values.data(), {5, 5});
+  const auto r1 = [&](const std::string& extra, const std::string& out) {
+    const auto r = testing::run_cli("eval --dataset " + set.string() + " --technique 'precomputed:" + scores.string() +
+                                        ",name=P' --frame-tolerance 0 --no-report --out " + out + " " + extra,
+                                    dir.path());
+    EXPECT_EQ(r.status, 0) << r.err;
+    std::ifstream in(fs::path(out) / "results.json");
+    const json results = json::parse(in);
+    const json& run = results["runs"][0];
+    return std::make_pair(run["metrics"]["recall_at_n"][0]["value"].get<double>(), run["notes"].dump());
+  };
+  const auto hard = r1("", (dir.path() / "hard").string());
+  EXPECT_DOUBLE_EQ(hard.first, 4.0 / 5.0);
+  const auto soft = r1("--soft-tolerance 1", (dir.path() / "soft").string());
+  EXPECT_DOUBLE_EQ(soft.first, 1.0);
+  // Frames 0 and 4 have one neighbour, the others two: 8 pairs moved.
+  EXPECT_NE(soft.second.find("soft ground truth: 8 query-ref pairs"), std::string::npos) << soft.second;
+  // Without --frame-tolerance: one line naming it.
+  const auto bad = testing::run_cli("eval --dataset " + set.string() + " --technique 'precomputed:" + scores.string() +
+                                        ",name=P' --no-report --out " + (dir.path() / "bad").string(),
+                                    dir.path());
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("--frame-tolerance"), std::string::npos) << bad.err;
 }
 
 }  // namespace

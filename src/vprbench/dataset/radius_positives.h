@@ -7,8 +7,8 @@
 namespace vprbench {
 
 struct PlanarPoint {
-  double east = 0.0, north = 0.0;     // metres (UTM)
-  std::optional<double> heading_deg;  // compass heading, when the layout has one
+  double east = 0.0, north = 0.0;       // metres (UTM)
+  std::optional<double> heading_deg{};  // compass heading, when the layout has one
 };
 
 // refs[q] = sorted indices of `refs` within `radius_m` (distance <= radius_m, as scikit-learn's
