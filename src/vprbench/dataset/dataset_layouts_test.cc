@@ -27,7 +27,8 @@ TEST(DatasetLayouts, TableListsEachLayoutOnceInTheOrderTried) {
     names.push_back(layout.name);
     EXPECT_TRUE(!layout.description.empty() && !layout.looks_for.empty()) << layout.name;
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"vprbench-template", "ground-truth-only"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"vprbench-template", "ground-truth-only", "gmberton", "frame-aligned",
+                                             "gps-csv"}));
 }
 
 TEST(DatasetLayouts, GroundTruthOnlyFolderPicksTheGroundTruthOnlyLayout) {
