@@ -134,6 +134,8 @@ void check_geo_set_against_sklearn(const GeoPlanting& planting, const std::strin
   const json results = json::parse(results_in);
   const json& run = results["runs"][0];
   EXPECT_EQ(run["dataset"]["name"], "geo");
+  EXPECT_NE(run["notes"].dump().find("ground truth built by the gmberton layout: refs within 25 m"), std::string::npos)
+      << run["notes"].dump();
   const fs::path scores = out / run["scores_npy"].get<std::string>();
 
   const fs::path script = dir.path() / "oracle.py", oracle_out = dir.path() / "oracle.txt";
@@ -205,6 +207,11 @@ TEST(GeoFormatsCli, SoftRefThatWouldBeAWrongTop1IsExcluded) {
   EXPECT_DOUBLE_EQ(soft.first, 1.0);
   // Frames 0 and 4 have one neighbour, the others two: 8 pairs moved.
   EXPECT_NE(soft.second.find("soft ground truth: 8 query-ref pairs"), std::string::npos) << soft.second;
+  // results.json says how the ground truth was built.
+  EXPECT_NE(soft.second.find("ground truth built by the frame-aligned layout: query i matches refs i-0..i+0; soft "
+                             "ground truth within 1 frames"),
+            std::string::npos)
+      << soft.second;
   // Without --frame-tolerance: one line naming it.
   const auto bad = testing::run_cli("eval --dataset " + set.string() + " --technique 'precomputed:" + scores.string() +
                                         ",name=P' --no-report --out " + (dir.path() / "bad").string(),

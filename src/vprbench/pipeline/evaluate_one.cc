@@ -40,6 +40,25 @@ std::string all_queries_recall_note(const Metrics& m, const GroundTruth& gt, Pro
   return note;
 }
 
+// Layouts that build their ground truth rather than read a file say how, so that results.json does.
+std::string built_ground_truth_note(const Dataset& d) {
+  const DatasetLoadOptions& o = d.load_options;
+  std::string note;
+  if (d.layout == "gmberton" || d.layout == "gps-csv") {
+    note = "ground truth built by the " + d.layout + " layout: refs within " +
+           number_text(o.positive_radius_m.value_or(25.0)) + " m of the query in UTM" +
+           (d.layout == "gmberton" ? " (from the image names)" : " (GPS projected with GeographicLib)");
+    if (o.heading_threshold_deg) note += ", heading within " + number_text(*o.heading_threshold_deg) + " degrees";
+    if (o.soft_radius_m) note += "; soft ground truth within " + number_text(*o.soft_radius_m) + " m";
+  } else if (d.layout == "frame-aligned" && o.frame_tolerance) {
+    note = "ground truth built by the frame-aligned layout: query i matches refs i-" +
+           std::to_string(*o.frame_tolerance) + "..i+" + std::to_string(*o.frame_tolerance);
+    if (o.soft_tolerance_frames)
+      note += "; soft ground truth within " + std::to_string(*o.soft_tolerance_frames) + " frames";
+  }
+  return note;
+}
+
 }  // namespace
 
 results::DatasetFacts facts_of(const Dataset& d) {
@@ -89,6 +108,7 @@ EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::str
   run.record.descriptor = output.descriptor;
   run.record.notes = run.record.metrics.notes;
   run.record.notes.insert(run.record.notes.end(), output.notes.begin(), output.notes.end());
+  if (auto note = built_ground_truth_note(dataset); !note.empty()) run.record.notes.push_back(std::move(note));
   if (!dataset.ground_truth.soft_refs.empty())
     run.record.notes.push_back("soft ground truth: " + std::to_string(soft_moved) +
                                " query-ref pairs beyond the positives but within the soft bound were ranked last "
