@@ -71,6 +71,15 @@ TEST(RadiusPositives, HandMadeUtmPoints) {
   EXPECT_EQ(refs_within_radius(refs, queries, 5.0)[2], (std::vector<int>{4}));
 }
 
+TEST(RadiusPositives, WideSetKeepsTheBoundaryExact) {
+  // 400 km across: centred coordinates reach 200 km, where a float32 step is 1.6 cm, yet 24.999 m is in and
+  // 25.001 m out at both ends.
+  const std::vector<PlanarPoint> refs = {{300000, 4000000}, {700000, 4000000}};
+  const std::vector<PlanarPoint> queries = {
+      {300024.999, 4000000}, {300025.001, 4000000}, {699975.001, 4000000}, {699974.999, 4000000}};
+  EXPECT_EQ(refs_within_radius(refs, queries, 25.0), (std::vector<std::vector<int>>{{0}, {}, {1}, {}}));
+}
+
 TEST(RadiusPositives, HeadingThresholdWrapsAround) {
   EXPECT_DOUBLE_EQ(heading_difference_deg(350, 10), 20);
   EXPECT_DOUBLE_EQ(heading_difference_deg(10, 350), 20);

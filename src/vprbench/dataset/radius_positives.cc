@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <limits>
 
 #include "vprbench/core/error.h"
 
@@ -43,7 +44,13 @@ std::vector<std::vector<int>> refs_within_radius(const std::vector<PlanarPoint>&
   index.add(static_cast<faiss::Index::idx_t>(refs.size()), ref_xy.data());
   // Faiss keeps distances (squared, float32) strictly below its radius: widen it so that no candidate at
   // the boundary is lost to rounding, then decide each in double.
-  const double slack = 1e-3 + radius_m * 1e-4;
+  // Each centred coordinate is off by at most half a float32 step of the largest one, so a distance by at most
+  // 2 * sqrt(2) * that: the slack covers it however wide the set.
+  double largest = 0.0;
+  for (const auto* side : {&refs, &queries})
+    for (const auto& p : *side)
+      largest = std::max({largest, std::fabs(p.east - mean_east), std::fabs(p.north - mean_north)});
+  const double slack = 1e-3 + radius_m * 1e-4 + 4.0 * largest * std::numeric_limits<float>::epsilon();
   const float search_radius = static_cast<float>((radius_m + slack) * (radius_m + slack));
   faiss::RangeSearchResult result(static_cast<faiss::Index::idx_t>(queries.size()));
   index.range_search(static_cast<faiss::Index::idx_t>(queries.size()), query_xy.data(), search_radius, &result);

@@ -17,8 +17,8 @@ struct PlanarPoint {
 //
 // Faiss searches in float32, and UTM coordinates are ~1e5-1e7 m, where float32 steps are 3-50 cm: the points are
 // first centred on the mean of all of them (in double), which brings them to the span of the set (a few km:
-// steps of about a millimetre). Faiss runs with a slightly widened radius, and its candidates are then checked in
-// double, so the boundary is exact (within double precision) whatever float32 rounded.
+// steps of about a millimetre). Faiss runs with a radius widened by more than that rounding can move a distance,
+// and its candidates are then checked in double, so the boundary is exact (within double precision).
 std::vector<std::vector<int>> refs_within_radius(const std::vector<PlanarPoint>& refs,
                                                  const std::vector<PlanarPoint>& queries, double radius_m,
                                                  std::optional<double> heading_threshold_deg = std::nullopt);
