@@ -5,6 +5,7 @@
 #include "vprbench/dataset/dataset_layouts.h"
 #include "vprbench/dataset/ground_truth_formats.h"
 #include "vprbench/dataset/variations/variation_layouts.h"
+#include "vprbench/dataset/writers/dataset_writers.h"
 
 namespace vprbench::cli {
 
@@ -20,7 +21,9 @@ std::string comma_list(const std::vector<std::string>& items) {
 
 void add_formats_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions) {
   auto* sub = app.add_subcommand(
-      "formats", "List the dataset layouts, ground-truth formats and variation-set layouts vprbench reads");
+      "formats",
+      "List the dataset layouts, ground-truth formats and variation-set layouts vprbench reads, and the writers "
+      "of `vprbench convert`");
   actions.emplace_back(sub, [] {
     std::printf("Dataset layouts (tried in this order; the first that fits a folder loads it):\n");
     for (const auto& layout : dataset_layouts())
@@ -36,6 +39,10 @@ void add_formats_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>
     for (const auto& layout : variation_layouts())
       std::printf("%s\n    %s\n    looks for: %s\n", layout.name.c_str(), layout.description.c_str(),
                   layout.looks_for.c_str());
+    std::printf("\nDataset writers (vprbench convert --to NAME; any layout above can be converted):\n");
+    for (const auto& writer : dataset_writers())
+      std::printf("%s\n    %s\n    writes: %s\n", writer.name.c_str(), writer.description.c_str(),
+                  writer.writes.c_str());
     return 0;
   });
 }

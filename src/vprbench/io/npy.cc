@@ -489,27 +489,9 @@ namespace {
 template <typename T>
 void write_npy_impl(const std::filesystem::path& file, const T* data, const std::vector<std::size_t>& shape,
                     const char* descr) {
-  std::string shape_text;
   std::size_t count = 1;
-  for (auto d : shape) {
-    shape_text += std::to_string(d) + ", ";
-    count *= d;
-  }
-  if (shape.size() > 1)
-    shape_text.resize(shape_text.size() - 2);  // (3,) keeps its comma for 1-d
-  else if (shape.size() == 1)
-    shape_text.resize(shape_text.size() - 1);
-  std::string header =
-      std::string("{'descr': '") + descr + "', 'fortran_order': False, 'shape': (" + shape_text + "), }";
-  // Pad so that magic + version + length + header is a multiple of 64, ending in '\n'.
-  const std::size_t total = 10 + header.size() + 1;
-  header.append((64 - total % 64) % 64, ' ');
-  header.push_back('\n');
-  if (header.size() > 0xffff) throw Error(file.string() + ": npy header too long for format 1.0");
-  std::string bytes("\x93NUMPY\x01\x00", 8);
-  bytes.push_back(static_cast<char>(header.size() & 0xff));
-  bytes.push_back(static_cast<char>(header.size() >> 8));
-  bytes += header;
+  for (auto d : shape) count *= d;
+  std::string bytes = npy_v1_header(descr, shape, file.string());
   // NPY stores little-endian data here ('<' in descr).
   static_assert(std::endian::native == std::endian::little, "write_npy assumes a little-endian host");
   bytes.append(reinterpret_cast<const char*>(data), count * sizeof(T));
@@ -517,6 +499,27 @@ void write_npy_impl(const std::filesystem::path& file, const T* data, const std:
 }
 
 }  // namespace
+
+std::string npy_v1_header(const std::string& descr, const std::vector<std::size_t>& shape, const std::string& name) {
+  std::string shape_text;
+  for (auto d : shape) shape_text.append(std::to_string(d)).append(", ");
+  if (shape.size() > 1)
+    shape_text.resize(shape_text.size() - 2);  // (3,) keeps its comma for 1-d
+  else if (shape.size() == 1)
+    shape_text.resize(shape_text.size() - 1);
+  std::string header = "{'descr': '";
+  header.append(descr).append("', 'fortran_order': False, 'shape': (").append(shape_text).append("), }");
+  // Pad so that magic + version + length + header is a multiple of 64, ending in '\n'.
+  const std::size_t total = 10 + header.size() + 1;
+  header.append((64 - total % 64) % 64, ' ');
+  header.push_back('\n');
+  if (header.size() > 0xffff) throw Error(name + ": npy header too long for format 1.0");
+  std::string bytes("\x93NUMPY\x01\x00", 8);
+  bytes.push_back(static_cast<char>(header.size() & 0xff));
+  bytes.push_back(static_cast<char>(header.size() >> 8));
+  bytes += header;
+  return bytes;
+}
 
 void write_npy(const std::filesystem::path& file, const float* data, const std::vector<std::size_t>& shape) {
   write_npy_impl(file, data, shape, "<f4");

@@ -51,6 +51,10 @@ NpyArray npy_array_of_dtype(const std::string& descr, const std::string& name);
 void set_npy_payload(NpyArray& array, std::vector<std::size_t> shape, bool fortran_order, std::vector<std::uint8_t> raw,
                      const std::string& name);
 
+// The NPY v1.0 magic, version, length and header (padded to 64 bytes) of a C-order array of dtype `descr`
+// ("<f8", "|O"); the payload follows it. Throws vprbench::Error naming `name` when the header is too long.
+std::string npy_v1_header(const std::string& descr, const std::vector<std::size_t>& shape, const std::string& name);
+
 // Writes a float32 / float64 C-order array as NPY v1.0, atomically (temporary name, then rename).
 void write_npy(const std::filesystem::path& file, const float* data, const std::vector<std::size_t>& shape);
 void write_npy(const std::filesystem::path& file, const double* data, const std::vector<std::size_t>& shape);
