@@ -50,7 +50,9 @@ void add_convert_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>
         .append(s.to)
         .append(", ")
         .append(std::to_string(s.images_placed))
-        .append(s.images_placed == 0 ? " images" : args->copy ? " images copied" : " images linked")
+        .append(s.images_placed == 0 ? " images"
+                : args->copy         ? " images copied"
+                                     : " images linked")
         .append(")\n");
     std::fputs(line.c_str(), stdout);
     return 0;

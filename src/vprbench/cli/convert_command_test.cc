@@ -96,9 +96,10 @@ TEST_F(ConvertCommand, ToVprbenchWritesLinksAndAGroundTruthThatEvaluatesTheSame)
   // The same precomputed scores on both folders give the same metrics, curves included.
   const fs::path scores = write_scores(dir.path() / "s.npy", 5, 6);
   for (const auto& [dataset, result] : {std::pair{source, "e1"}, std::pair{out, "e2"}}) {
-    const CliResult e = run_cli("eval --no-report --dataset " + dataset.string() + " --technique precomputed:" +
-                                    scores.string() + " --out " + (dir.path() / result).string(),
-                                dir.path());
+    const CliResult e =
+        run_cli("eval --no-report --dataset " + dataset.string() + " --technique precomputed:" + scores.string() +
+                    " --out " + (dir.path() / result).string(),
+                dir.path());
     ASSERT_EQ(e.status, 0) << e.err;
   }
   const auto m1 = cv_metrics_of(dir.path() / "e1"), m2 = cv_metrics_of(dir.path() / "e2");
@@ -122,10 +123,9 @@ TEST_F(ConvertCommand, NumpyLoadsTheWrittenGroundTruth) {
   const fs::path source = cv_make_source(dir.path() / "src");
   const fs::path out = dir.path() / "out";
   ASSERT_EQ(convert("--from " + source.string() + " --to vprbench --out " + out.string()).status, 0);
-  const std::string command = "/usr/bin/python3 -c \"import numpy as np; a = np.load('" +
-                              (out / "ground_truth_new.npy").string() +
-                              "', allow_pickle=True); print(a.shape, a.tolist())\" > " +
-                              (dir.path() / "np.out").string() + " 2>&1";
+  const std::string command =
+      "/usr/bin/python3 -c \"import numpy as np; a = np.load('" + (out / "ground_truth_new.npy").string() +
+      "', allow_pickle=True); print(a.shape, a.tolist())\" > " + (dir.path() / "np.out").string() + " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << cv_slurp(dir.path() / "np.out");
   EXPECT_EQ(cv_slurp(dir.path() / "np.out"), "(5, 2) [[0, [0, 1]], [1, [-1]], [2, [2]], [3, [3, 4]], [4, [5]]]\n");
 }
@@ -160,16 +160,18 @@ TEST_F(ConvertCommand, RefusedCasesAreOneLineEach) {
   const fs::path source = cv_make_source(dir.path() / "src");
   const fs::path out = dir.path() / "out";
   write_text(dir.path() / "full" / "x.txt", "something");
-  cv_expect_one_line_error(convert("--from " + source.string() + " --to vprbench --out " + (dir.path() / "full").string()),
-                           "--out is not empty");
+  cv_expect_one_line_error(
+      convert("--from " + source.string() + " --to vprbench --out " + (dir.path() / "full").string()),
+      "--out is not empty");
   cv_expect_one_line_error(
       convert("--from " + source.string() + " --to vprbench --force --out " + (dir.path() / "full").string()),
       "--force replaces only a folder that convert wrote");
   EXPECT_TRUE(fs::exists(dir.path() / "full" / "x.txt"));
   cv_expect_one_line_error(convert("--from " + source.string() + " --to kitti --out " + out.string()),
                            "--to: no dataset writer named \"kitti\" (known: vprbench, gmberton, csv)");
-  cv_expect_one_line_error(convert("--from " + (dir.path() / "nothing").string() + " --to vprbench --out " + out.string()),
-                           "dataset folder does not exist");
+  cv_expect_one_line_error(
+      convert("--from " + (dir.path() / "nothing").string() + " --to vprbench --out " + out.string()),
+      "dataset folder does not exist");
   cv_expect_one_line_error(convert("--from " + source.string() + " --to vprbench --out " + (source / "conv").string()),
                            "--out lies inside the source dataset");
   const CliResult gm = convert("--from " + source.string() + " --to gmberton --out " + out.string());
@@ -205,9 +207,7 @@ TEST_F(ConvertCommand, GmbertonSetConvertedEvaluatesToTheSameMetrics) {
   fs::create_directories(source / "queries");
   // Refs 100 m apart along one UTM row; queries 5 m from refs 0, 2, 3 and 5, and one 50 m from refs 0 and 1
   // (no positive within 25 m: a new place).
-  const auto name = [](double east) {
-    return "@" + std::to_string(east) + "@4000000.00@17@T@36.1@-81.6@@@@@@@@.jpg";
-  };
+  const auto name = [](double east) { return "@" + std::to_string(east) + "@4000000.00@17@T@36.1@-81.6@@@@@@@@.jpg"; };
   for (int j = 0; j < 6; ++j)
     cv::imwrite((source / "database" / name(500000.0 + 100 * j)).string(),
                 cv::Mat(8, 8, CV_8UC3, cv::Scalar(40 * j, 20, 30)));
@@ -220,18 +220,18 @@ TEST_F(ConvertCommand, GmbertonSetConvertedEvaluatesToTheSameMetrics) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(load_dataset(out).ground_truth.refs, original.ground_truth.refs);
   if (std::system("/usr/bin/python3 -c 'import numpy' >/dev/null 2>&1") == 0) {
-    const std::string command = "/usr/bin/python3 -c \"import numpy as np; a = np.load('" +
-                                (out / "ground_truth_new.npy").string() +
-                                "', allow_pickle=True); print(a.dtype, a.shape)\" > " +
-                                (dir.path() / "np.out").string() + " 2>&1";
+    const std::string command =
+        "/usr/bin/python3 -c \"import numpy as np; a = np.load('" + (out / "ground_truth_new.npy").string() +
+        "', allow_pickle=True); print(a.dtype, a.shape)\" > " + (dir.path() / "np.out").string() + " 2>&1";
     ASSERT_EQ(std::system(command.c_str()), 0) << cv_slurp(dir.path() / "np.out");
     EXPECT_EQ(cv_slurp(dir.path() / "np.out"), "object (5, 2)\n");
   }
   const fs::path scores = write_scores(dir.path() / "s.npy", 5, 6);
   for (const auto& [dataset, result] : {std::pair{source, "e1"}, std::pair{out, "e2"}}) {
-    const CliResult e = run_cli("eval --no-report --dataset " + dataset.string() + " --technique precomputed:" +
-                                    scores.string() + " --out " + (dir.path() / result).string(),
-                                dir.path());
+    const CliResult e =
+        run_cli("eval --no-report --dataset " + dataset.string() + " --technique precomputed:" + scores.string() +
+                    " --out " + (dir.path() / result).string(),
+                dir.path());
     ASSERT_EQ(e.status, 0) << e.err;
   }
   EXPECT_EQ(cv_metrics_of(dir.path() / "e1"), cv_metrics_of(dir.path() / "e2"));
@@ -255,9 +255,9 @@ TEST_F(ConvertCommand, CorridorConvertedEvaluatesToTheSameMetrics) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("111 queries, 111 refs"), std::string::npos) << r.out;
   for (const auto& [dataset, result] : {std::pair{corridor, "e1"}, std::pair{out, "e2"}}) {
-    const CliResult e = run_cli("eval --no-report --dataset " + dataset.string() + " --technique hog --out " +
-                                    (dir.path() / result).string(),
-                                dir.path());
+    const CliResult e = run_cli(
+        "eval --no-report --dataset " + dataset.string() + " --technique hog --out " + (dir.path() / result).string(),
+        dir.path());
     ASSERT_EQ(e.status, 0) << e.err;
   }
   const auto m1 = cv_metrics_of(dir.path() / "e1"), m2 = cv_metrics_of(dir.path() / "e2");

@@ -22,8 +22,7 @@ void add_export_predictions_command(CLI::App& app, std::vector<std::pair<CLI::Ap
   sub->add_option("--technique", args->technique, "technique name as in results.json")->required();
   sub->add_option("--dataset", args->dataset, "dataset name (needed when the technique ran on several)");
   sub->add_option("--top-k", args->top_k, "predictions per query (default: all the per-query CSV kept)");
-  sub->add_option("--to", args->to, "vpr-methods (a folder of preds/<q>.txt) or pairs (hloc's pairs.txt)")
-      ->required();
+  sub->add_option("--to", args->to, "vpr-methods (a folder of preds/<q>.txt) or pairs (hloc's pairs.txt)")->required();
   sub->add_option("--out", args->out, "the folder (vpr-methods) or file (pairs) to write")->required();
   sub->add_flag("--force", args->force, "replace an existing --out");
   auto dataset_flags = std::make_shared<DatasetFlags>();

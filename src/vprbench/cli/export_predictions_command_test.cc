@@ -41,14 +41,19 @@ class ExportPredictions : public ::testing::Test {
     dataset = testing::make_dataset(dir.path() / "ds", 4);
     const fs::path scores = testing::write_scores(dir.path() / "s.npy", 4, 4);
     eval = dir.path() / "eval";
-    const CliResult r = run_cli("eval --no-report --dataset " + dataset.string() + " --technique precomputed:" +
-                                    scores.string() + " --out " + eval.string(),
+    const CliResult r = run_cli("eval --no-report --dataset " + dataset.string() +
+                                    " --technique precomputed:" + scores.string() + " --out " + eval.string(),
                                 dir.path());
     ASSERT_EQ(r.status, 0) << r.err;
   }
   std::string technique() {
     // The technique's name as results.json has it.
-    return nlohmann::json::parse(ep_slurp(eval / "results.json")).at("runs").at(0).at("technique").at("name").get<std::string>();
+    return nlohmann::json::parse(ep_slurp(eval / "results.json"))
+        .at("runs")
+        .at(0)
+        .at("technique")
+        .at("name")
+        .get<std::string>();
   }
   CliResult run(const std::string& args) {
     return run_cli_with_stdout("export-predictions " + eval.string() + " --technique '" + technique() + "' " + args,
@@ -106,8 +111,8 @@ TEST_F(ExportPredictions, RefusedCasesAreOneLineEach) {
 
   // An evaluation that kept only the top 1 cannot give the top 3.
   const fs::path eval1 = dir.path() / "eval1";
-  ASSERT_EQ(run_cli("eval --no-report --top-k 1 --dataset " + dataset.string() + " --technique precomputed:" +
-                        (dir.path() / "s.npy").string() + " --out " + eval1.string(),
+  ASSERT_EQ(run_cli("eval --no-report --top-k 1 --dataset " + dataset.string() +
+                        " --technique precomputed:" + (dir.path() / "s.npy").string() + " --out " + eval1.string(),
                     dir.path())
                 .status,
             0);

@@ -106,8 +106,7 @@ class PickleEmitter {
         op(']');  // EMPTY_LIST, then APPENDS in batches
         for (std::size_t i = 0; i < v.items.size(); i += kPickleAppendBatch) {
           op('(');
-          for (std::size_t k = i; k < v.items.size() && k < i + kPickleAppendBatch; ++k)
-            value(*v.items[k], depth + 1);
+          for (std::size_t k = i; k < v.items.size() && k < i + kPickleAppendBatch; ++k) value(*v.items[k], depth + 1);
           op('e');
         }
         return;

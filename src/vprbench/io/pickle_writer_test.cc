@@ -54,29 +54,31 @@ bool pw_numpy_available() {
 }
 
 TEST(PickleWriter, BytesOfAOneElementArrayAsWorkedOutByHand) {
-  // np.array([5], dtype=object) as Python 2 pickled it, protocol 2, no memo:
+  // np.array([5], dtype=object) in the opcodes Python 2 pickled it with (protocol 2), less its memo entries:
   const std::string expected =
-      "\x80\x02"                                   // PROTO 2
-      "cnumpy.core.multiarray\n_reconstruct\n"     // GLOBAL
-      "cnumpy\nndarray\n"                          // GLOBAL
-      "K\x00\x85"                                  // (0,)
-      "U\x01" "b"                                  // 'b'
-      "\x87R"                                      // TUPLE3 REDUCE
-      "(K\x01"                                     // MARK 1 (version)
-      "(K\x01t"                                    // shape (1,)
-      "cnumpy\ndtype\nU\x02O8\x89\x88\x87R"        // dtype('O8', False, True)
+      "\x80\x02"                                // PROTO 2
+      "cnumpy.core.multiarray\n_reconstruct\n"  // GLOBAL
+      "cnumpy\nndarray\n"                       // GLOBAL
+      "K\x00\x85"                               // (0,)
+      "U\x01"
+      "b"                                                        // 'b'
+      "\x87R"                                                    // TUPLE3 REDUCE
+      "(K\x01"                                                   // MARK 1 (version)
+      "(K\x01t"                                                  // shape (1,)
+      "cnumpy\ndtype\nU\x02O8\x89\x88\x87R"                      // dtype('O8', False, True)
       "(K\x03U\x01|NNNJ\xff\xff\xff\xffJ\xff\xff\xff\xffK\x3ft"  // its state
-      "b"                                          // BUILD
-      "\x89"                                       // is_fortran False
-      "](K\x05" "e"                                // [5]
-      "tb."s;                                      // TUPLE BUILD STOP
+      "b"                                                        // BUILD
+      "\x89"                                                     // is_fortran False
+      "](K\x05"
+      "e"      // [5]
+      "tb."s;  // TUPLE BUILD STOP
   EXPECT_EQ(pickle_object_array({1}, {pw_int(5)}, "t"), expected);
 }
 
 TEST(PickleWriter, EveryIntegerEncodingReadsBack) {
-  const std::vector<std::int64_t> values = {0,       1,          255,         256,         65535,
-                                            65536,   -1,         -129,        2147483647,  -2147483648LL,
-                                            1LL << 40, -(1LL << 40), INT64_MAX, INT64_MIN, 128};
+  const std::vector<std::int64_t> values = {0,         1,         255,        256,           65535,     65536,
+                                            -1,        -129,      2147483647, -2147483648LL, 1LL << 40, -(1LL << 40),
+                                            INT64_MAX, INT64_MIN, 128};
   std::vector<PyValue> items;
   for (auto v : values) items.push_back(pw_int(v));
   items.push_back(pw_list({-1}));
@@ -110,7 +112,9 @@ TEST(PickleWriter, RefusesWhatItCannotWriteAndAWrongCount) {
   dict.type = PyValue::Type::kDict;
   EXPECT_EQ(testing::error_of([&] { pickle_object_array({1}, {dict}, "f.npy"); }),
             "f.npy: only None, bool, int, float, str, list and tuple elements can be pickled here");
-  EXPECT_EQ(testing::error_of([&] { pickle_object_array({2, 2}, {pw_int(1)}, "f.npy"); }),
+  EXPECT_EQ(testing::error_of([&] {
+              pickle_object_array({2, 2}, {pw_int(1)}, "f.npy");
+            }),
             "f.npy: an object array of 4 elements given 1 items");
 }
 
@@ -123,14 +127,15 @@ TEST(PickleWriter, NumpyLoadsTheFileAsTheObjectArrayWritten) {
   real.type = PyValue::Type::kFloat;
   real.number = -2.5;
   const fs::path file = dir.path() / "a.npy";
-  write_npy_object_array(file, {3, 2},
-                         {pw_int(0), pw_list({3, 70000, -1}), pw_int(1LL << 40), text, real, none});
+  write_npy_object_array(file, {3, 2}, {pw_int(0), pw_list({3, 70000, -1}), pw_int(1LL << 40), text, real, none});
   const std::string out = pw_python(
       "import numpy as np\n"
-      "a = np.load('" + file.string() + "', allow_pickle=True)\n"
-      "print(a.dtype, a.shape, a.flags['C_CONTIGUOUS'])\n"
-      "print([type(x).__name__ for x in a.flat])\n"
-      "print(a[0, 1], a[1, 0], a[1, 1] == 'caf\\u00e9', a[2, 0], a[2, 1])\n",
+      "a = np.load('" +
+          file.string() +
+          "', allow_pickle=True)\n"
+          "print(a.dtype, a.shape, a.flags['C_CONTIGUOUS'])\n"
+          "print([type(x).__name__ for x in a.flat])\n"
+          "print(a[0, 1], a[1, 0], a[1, 1] == 'caf\\u00e9', a[2, 0], a[2, 1])\n",
       dir.path());
   EXPECT_EQ(out,
             "object (3, 2) True\n"

@@ -30,8 +30,9 @@ void check_convert_out(const fs::path& out, bool force) {
   if (!fs::is_directory(out, ec)) throw Error(out.string() + ": --out exists and is not a folder");
   if (fs::is_empty(out, ec)) return;
   if (!force)
-    throw Error(out.string() + ": --out is not empty; give a new or empty folder, or --force to replace what an "
-                               "earlier convert wrote there");
+    throw Error(out.string() +
+                ": --out is not empty; give a new or empty folder, or --force to replace what an "
+                "earlier convert wrote there");
   if (!fs::is_regular_file(out / "convert.json", ec))
     throw Error(out.string() +
                 ": --force replaces only a folder that convert wrote (it holds convert.json), and this one has none; "
@@ -90,7 +91,9 @@ nlohmann::json convert_provenance(const ConvertOptions& options, const Dataset& 
           {"command", options.command},
           {"machine", results::machine_to_json()},
           {"to", s.to},
-          {"images", s.images_placed == 0 ? "none" : options.copy_images ? "copies" : "symbolic links"},
+          {"images", s.images_placed == 0  ? "none"
+                     : options.copy_images ? "copies"
+                                           : "symbolic links"},
           {"images_placed", s.images_placed},
           {"source",
            {{"path", source.root.string()},

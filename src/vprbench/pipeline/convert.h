@@ -15,8 +15,8 @@ struct ConvertOptions {
   DatasetLoadOptions load;  // --format and the other dataset flags
   std::string to;           // a writer's name: vprbench, gmberton, csv
   bool copy_images = false;
-  bool force = false;          // replace an OUT that an earlier convert wrote (it holds convert.json)
-  std::string command;         // the command line, for convert.json
+  bool force = false;   // replace an OUT that an earlier convert wrote (it holds convert.json)
+  std::string command;  // the command line, for convert.json
 };
 
 struct ConvertSummary {

@@ -49,8 +49,9 @@ std::string export_image_name(const fs::path& image, const fs::path& root) {
   const fs::path relative = absolute.lexically_relative(root);
   const std::string name = (relative.empty() || *relative.begin() == "..") ? absolute.string() : relative.string();
   if (name.find_first_of(" \t\r\n") != std::string::npos)
-    throw Error(image.string() + ": the image's name holds white space, which a pairs file (split on white "
-                                 "space) cannot carry");
+    throw Error(image.string() +
+                ": the image's name holds white space, which a pairs file (split on white "
+                "space) cannot carry");
   return name;
 }
 

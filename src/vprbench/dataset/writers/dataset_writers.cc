@@ -76,8 +76,8 @@ void place_dataset_image(const fs::path& source, const fs::path& target, bool co
   else
     fs::create_symlink(absolute_source, target, ec);
   if (ec)
-    throw Error(target.string() + ": cannot " + (copy ? "copy " : "link to ") + source.string() + " (" +
-                ec.message() + ")");
+    throw Error(target.string() + ": cannot " + (copy ? "copy " : "link to ") + source.string() + " (" + ec.message() +
+                ")");
 }
 
 std::string indexed_image_name(std::size_t index, const fs::path& source) {

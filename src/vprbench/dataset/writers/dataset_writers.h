@@ -22,7 +22,8 @@ struct DatasetWriter {
   // Writes `dataset` into `out`, an existing empty folder, and returns how many images it linked or copied.
   // Throws vprbench::Error (one line naming the file or the dataset and the problem) when the dataset cannot
   // be written in this layout.
-  std::function<std::size_t(const Dataset& dataset, const std::filesystem::path& out, const DatasetWriteOptions& options)>
+  std::function<std::size_t(const Dataset& dataset, const std::filesystem::path& out,
+                            const DatasetWriteOptions& options)>
       write;
 };
 

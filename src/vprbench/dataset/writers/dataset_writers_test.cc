@@ -47,9 +47,11 @@ TEST(DatasetWriters, VprbenchGroundTruthLoadsInNumpyAsTheOriginalsDo) {
   // [-1] for a new place.
   const std::string out = dw_python(
       "import numpy as np\n"
-      "a = np.load('" + file.string() + "', allow_pickle=True)\n"
-      "print(a.dtype, a.shape)\n"
-      "for q, refs in a: print(type(q).__name__, q, type(refs).__name__, refs)\n",
+      "a = np.load('" +
+          file.string() +
+          "', allow_pickle=True)\n"
+          "print(a.dtype, a.shape)\n"
+          "for q, refs in a: print(type(q).__name__, q, type(refs).__name__, refs)\n",
       dir.path());
   EXPECT_EQ(out,
             "object (3, 2)\n"
@@ -87,12 +89,16 @@ TEST(DatasetWriters, CorridorGroundTruthWrittenAgainEqualsVprBenchsFileInNumpy) 
   write_vprbench_ground_truth(file, gt);
   const std::string out = dw_python(
       "import numpy as np\n"
-      "a = np.load('" + original.string() + "', allow_pickle=True)\n"
-      "b = np.load('" + file.string() + "', allow_pickle=True)\n"
-      "same = a.shape == b.shape and a.dtype == b.dtype and all(\n"
-      "    a[i][0] == b[i][0] and list(a[i][1]) == list(b[i][1]) and type(a[i][1]) == type(b[i][1])\n"
-      "    for i in range(len(a)))\n"
-      "print(a.shape, b.shape, same)\n",
+      "a = np.load('" +
+          original.string() +
+          "', allow_pickle=True)\n"
+          "b = np.load('" +
+          file.string() +
+          "', allow_pickle=True)\n"
+          "same = a.shape == b.shape and a.dtype == b.dtype and all(\n"
+          "    a[i][0] == b[i][0] and list(a[i][1]) == list(b[i][1]) and type(a[i][1]) == type(b[i][1])\n"
+          "    for i in range(len(a)))\n"
+          "print(a.shape, b.shape, same)\n",
       dir.path());
   EXPECT_EQ(out, "(111, 2) (111, 2) True\n");
 }

@@ -10,8 +10,9 @@ namespace vprbench {
 namespace {
 
 std::size_t write_gmberton(const Dataset& dataset, const std::filesystem::path&, const DatasetWriteOptions&) {
-  throw Error(dataset.root.string() + ": cannot write the gmberton layout: its file names carry each image's UTM "
-                                      "coordinates (@east@north@zone@letter@lat@lon@), and this dataset (layout " +
+  throw Error(dataset.root.string() +
+              ": cannot write the gmberton layout: its file names carry each image's UTM "
+              "coordinates (@east@north@zone@letter@lat@lon@), and this dataset (layout " +
               dataset.layout + ") has no coordinates; convert it --to vprbench or --to csv instead");
 }
 

@@ -6,7 +6,8 @@ namespace vprbench {
 
 namespace {
 
-std::size_t write_template(const Dataset& dataset, const std::filesystem::path& out, const DatasetWriteOptions& options) {
+std::size_t write_template(const Dataset& dataset, const std::filesystem::path& out,
+                           const DatasetWriteOptions& options) {
   for (std::size_t i = 0; i < dataset.query_images.size(); ++i)
     place_dataset_image(dataset.query_images[i], out / "query" / indexed_image_name(i, dataset.query_images[i]),
                         options.copy_images);
