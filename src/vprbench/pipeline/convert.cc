@@ -112,6 +112,12 @@ ConvertSummary convert_dataset(const ConvertOptions& options) {
   const DatasetWriter& writer = dataset_writer_named(options.to);  // an unknown --to fails before any reading
   check_convert_out(out, options.force);
   const Dataset source = load_dataset(options.from, options.load);
+  // The written layouts hold one set of positives per query: dropping the soft band would change the metrics.
+  for (const auto& soft : source.ground_truth.soft_refs)
+    if (!soft.empty())
+      throw Error(options.from.string() +
+                  ": has a soft ground truth (--soft-radius / --soft-tolerance), which the written layouts cannot "
+                  "hold; convert without it");
   std::error_code ec;
   const fs::path out_absolute = fs::absolute(out, ec).lexically_normal();
   if (convert_path_within(out_absolute, source.root))
