@@ -18,6 +18,8 @@ void register_commands(CLI::App& app) {
   add_gt_sweep_command(app, actions());
   add_techniques_command(app, actions());
   add_formats_command(app, actions());
+  add_datasets_command(app, actions());
+  add_download_command(app, actions());
   add_train_vocabulary_command(app, actions());
   add_train_regionvlad_vocabulary_command(app, actions());
   add_demo_command(app, actions());

@@ -25,6 +25,8 @@ void add_gt_sweep_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action
 void add_train_vocabulary_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_train_regionvlad_vocabulary_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_demo_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
+void add_datasets_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
+void add_download_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_make_dataset_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 
 }  // namespace vprbench::cli
