@@ -118,6 +118,21 @@ TEST_F(Download, ResumesAPartialFileFromAnEarlierRun) {
   EXPECT_EQ(server_->requests(), std::vector<std::string>{"GET /good.tar.gz range=bytes=1000-"});
 }
 
+TEST_F(Download, RestartsWhenTheServerIgnoresRange) {
+  // Bytes that are not the archive's: appended, they would fail the checksum.
+  const auto part = partial_file_for(to(), server_->url("norange/good.tar.gz"), "Tiny");
+  fs::create_directories(part.parent_path());
+  std::ofstream(part, std::ios::binary) << std::string(1000, 'x');
+  const auto outcome = download_dataset(entry(good_sha256_), options("norange/good.tar.gz"));
+  EXPECT_TRUE(outcome.checksum_verified);
+  EXPECT_EQ(outcome.bytes, fs::file_size(served() / "good.tar.gz"));
+  EXPECT_EQ(server_->requests(), (std::vector<std::string>{"GET /norange/good.tar.gz range=bytes=1000-",
+                                                           "GET /norange/good.tar.gz range=none"}));
+  EXPECT_EQ(outcome.attempts, 2);
+  ASSERT_EQ(notes_.size(), 1u);
+  EXPECT_NE(notes_[0].find(": the server ignores Range requests; starting again from byte 0"), std::string::npos);
+}
+
 TEST_F(Download, RefusesAWrongChecksumAndLeavesNothing) {
   const std::string wrong(64, '0');
   const auto error = error_of([&] { download_dataset(entry(wrong), options("good.tar.gz")); });

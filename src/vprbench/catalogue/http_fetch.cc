@@ -46,7 +46,8 @@ std::size_t fetch_write_callback(char* data, std::size_t size, std::size_t count
     long status = 0;
     curl_easy_getinfo(attempt.curl, CURLINFO_RESPONSE_CODE, &status);
     if (attempt.offset > 0 && status == 200) {
-      // The server ignored the Range header: what comes is the whole file.
+      // The server ignored the Range header: what comes is the whole file (libcurl usually stops first, with
+      // CURLE_RANGE_ERROR, handled below).
       attempt.out = std::freopen(attempt.file.c_str(), "wb", attempt.out);
       if (!attempt.out) {
         attempt.write_error = attempt.file.string() + ": cannot restart the partial file";
@@ -154,6 +155,15 @@ FetchResult fetch_resumable(const std::string& url, const fs::path& part_file, c
       // The range starts at or past the end: the partial file already holds everything.
       result.bytes = attempt.offset;
       return result;
+    }
+    if (code == CURLE_RANGE_ERROR && attempt.offset > 0 && attempt_number < options.max_attempts) {
+      // libcurl stops when the answer to a Range request is the whole file (200): begin again from byte 0.
+      std::error_code ec;
+      fs::remove(part_file, ec);
+      std::string line = "download: ";
+      line.append(url).append(": the server ignores Range requests; starting again from byte 0");
+      note(line);
+      continue;
     }
     std::string reason = curl_error[0] ? curl_error : curl_easy_strerror(code);
     if (code == CURLE_HTTP_RETURNED_ERROR) reason = std::string("HTTP status ").append(std::to_string(status));

@@ -24,8 +24,8 @@ struct FetchResult {
 };
 
 // Appends the rest of `url` to `part_file` (created when absent). A server that ignores the Range header
-// (200 instead of 206) restarts the file from zero; 416 on a non-empty file means it was complete. Throws
-// vprbench::Error with one line naming the URL and what failed (HTTP status, curl's reason).
+// (200 instead of 206) makes the file start again from zero (one more attempt); 416 on a non-empty file means it was
+// complete. Throws vprbench::Error with one line naming the URL and what failed (HTTP status, curl's reason).
 FetchResult fetch_resumable(const std::string& url, const std::filesystem::path& part_file,
                             const FetchOptions& options);
 

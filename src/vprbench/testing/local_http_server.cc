@@ -40,6 +40,9 @@ class Handler(http.server.BaseHTTPRequestHandler):
         drop = path.startswith("/drop/")
         if drop:
             path = path[len("/drop"):]
+        if path.startswith("/norange/"):
+            path = path[len("/norange"):]
+            rng = None
         file = os.path.join(root, path.lstrip("/"))
         if not os.path.isfile(file):
             self.send_response(404)

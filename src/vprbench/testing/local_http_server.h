@@ -1,7 +1,8 @@
 #pragma once
 // A small HTTP server on 127.0.0.1 for the downloader's tests (/usr/bin/python3, started and stopped by the
 // test): it serves a folder with HTTP Range support, and a path under /drop/ sends the first response only
-// half-way before closing the connection, as a flaky network would. Every request is logged (path and Range
+// half-way before closing the connection, as a flaky network would, and one under /norange/ ignores Range
+// (answers 200 with the whole file), as some servers do. Every request is logged (path and Range
 // header) so that a test can check that a resume asked for the right bytes. Nothing but 127.0.0.1 is touched.
 #include <sys/types.h>
 #include <filesystem>
