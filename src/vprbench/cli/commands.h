@@ -27,6 +27,8 @@ void add_train_regionvlad_vocabulary_command(CLI::App& app, std::vector<std::pai
 void add_demo_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_convert_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_export_predictions_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
+void add_datasets_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
+void add_download_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_make_dataset_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 
 }  // namespace vprbench::cli
