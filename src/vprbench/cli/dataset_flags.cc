@@ -52,7 +52,7 @@ void add_dataset_flags(CLI::App* sub, const std::shared_ptr<DatasetFlags>& flags
   flags->heading_option = sub->add_option(
       "--heading-threshold", flags->heading_threshold,
       "GPS CSV with headings: a positive must also face within this many degrees of the query");
-  sub->add_option("--msls-subset", flags->msls_subset, "MSLS: keep only these queries (e.g. night, day, sideways)");
+  sub->add_option("--msls-subset", flags->msls_subset, "MSLS: keep only these queries: all (default), night, day, sideways, forward, backward");
 }
 
 }  // namespace vprbench::cli

@@ -7,7 +7,9 @@ namespace vprbench {
 
 const std::vector<DatasetLayout>& dataset_layouts() {
   static const std::vector<DatasetLayout> entries = {
+      msls_layout(),  // before the template: an MSLS city has a query/ folder too
       vprbench_template_layout(),
+      dbstruct_mat_layout(),
       ground_truth_only_layout(),
   };
   return entries;

@@ -27,7 +27,7 @@ TEST(DatasetLayouts, TableListsEachLayoutOnceInTheOrderTried) {
     names.push_back(layout.name);
     EXPECT_TRUE(!layout.description.empty() && !layout.looks_for.empty()) << layout.name;
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"vprbench-template", "ground-truth-only"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"msls", "vprbench-template", "dbstruct-mat", "ground-truth-only"}));
 }
 
 TEST(DatasetLayouts, GroundTruthOnlyFolderPicksTheGroundTruthOnlyLayout) {

@@ -11,4 +11,6 @@ GroundTruthFormat csv_ground_truth();
 
 DatasetLayout vprbench_template_layout();
 DatasetLayout ground_truth_only_layout();
+DatasetLayout dbstruct_mat_layout();
+DatasetLayout msls_layout();
 }  // namespace vprbench

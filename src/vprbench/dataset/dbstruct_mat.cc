@@ -1,0 +1,214 @@
+#include "vprbench/dataset/dbstruct_mat.h"
+
+#include <hdf5.h>
+#include <matio.h>
+
+#include <cmath>
+#include <cstdint>
+#include <memory>
+
+#include "vprbench/core/error.h"
+
+namespace vprbench {
+
+namespace {
+
+// libmatio reports through a log function (stderr by default): keep its last message for our one-line error.
+std::string& dbstruct_matio_last_message() {
+  static thread_local std::string message;
+  return message;
+}
+
+void dbstruct_matio_log(int, char* message) { dbstruct_matio_last_message() = message ? message : ""; }
+
+struct DbStructMatCloser {
+  void operator()(mat_t* mat) const { Mat_Close(mat); }
+};
+struct DbStructVarFreer {
+  void operator()(matvar_t* var) const { Mat_VarFree(var); }
+};
+
+[[noreturn]] void dbstruct_fail(const std::filesystem::path& file, const std::string& problem) {
+  throw Error(file.string() + ": " + problem);
+}
+
+std::size_t dbstruct_num_elements(const matvar_t* var) {
+  std::size_t n = 1;
+  for (int i = 0; i < var->rank; ++i) n *= var->dims[i];
+  return n;
+}
+
+std::string dbstruct_dims(const matvar_t* var) {
+  std::string text;
+  for (int i = 0; i < var->rank; ++i) text.append(i ? " x " : "").append(std::to_string(var->dims[i]));
+  return text;
+}
+
+// Every element of a real numeric array, in MATLAB's column-major order, as double.
+std::vector<double> dbstruct_numbers(const std::filesystem::path& file, const std::string& field, const matvar_t* var) {
+  if (var->isComplex) dbstruct_fail(file, "dbStruct." + field + " is complex, expected real numbers");
+  const std::size_t n = dbstruct_num_elements(var);
+  std::vector<double> out(n);
+  if (n > 0 && var->data == nullptr) dbstruct_fail(file, "dbStruct." + field + " has no data");
+  auto copy = [&](auto* data) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<double>(data[i]);
+  };
+  switch (var->class_type) {
+    case MAT_C_DOUBLE: copy(static_cast<const double*>(var->data)); break;
+    case MAT_C_SINGLE: copy(static_cast<const float*>(var->data)); break;
+    case MAT_C_INT8: copy(static_cast<const std::int8_t*>(var->data)); break;
+    case MAT_C_UINT8: copy(static_cast<const std::uint8_t*>(var->data)); break;
+    case MAT_C_INT16: copy(static_cast<const std::int16_t*>(var->data)); break;
+    case MAT_C_UINT16: copy(static_cast<const std::uint16_t*>(var->data)); break;
+    case MAT_C_INT32: copy(static_cast<const std::int32_t*>(var->data)); break;
+    case MAT_C_UINT32: copy(static_cast<const std::uint32_t*>(var->data)); break;
+    case MAT_C_INT64: copy(static_cast<const std::int64_t*>(var->data)); break;
+    case MAT_C_UINT64: copy(static_cast<const std::uint64_t*>(var->data)); break;
+    default: dbstruct_fail(file, "dbStruct." + field + " is not a numeric array");
+  }
+  for (double v : out)
+    if (!std::isfinite(v)) dbstruct_fail(file, "dbStruct." + field + " holds a value that is not finite");
+  return out;
+}
+
+void dbstruct_append_utf8(std::string& out, std::uint32_t c) {
+  if (c < 0x80) {
+    out += static_cast<char>(c);
+  } else if (c < 0x800) {
+    out += static_cast<char>(0xC0 | (c >> 6));
+    out += static_cast<char>(0x80 | (c & 0x3F));
+  } else if (c < 0x10000) {
+    out += static_cast<char>(0xE0 | (c >> 12));
+    out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (c & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (c >> 18));
+    out += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (c & 0x3F));
+  }
+}
+
+// A MATLAB char row (1 x L) as UTF-8: v5 files (scipy) hold UTF-8 bytes, v7.3 files UTF-16 code units.
+std::string dbstruct_text(const std::filesystem::path& file, const std::string& what, const matvar_t* var) {
+  if (var == nullptr || var->class_type != MAT_C_CHAR) dbstruct_fail(file, what + " is not a character array");
+  const std::size_t n = dbstruct_num_elements(var);
+  if (n > 0 && (var->rank != 2 || var->dims[0] != 1))
+    dbstruct_fail(file, what + " is a " + dbstruct_dims(var) + " character array, expected one row");
+  if (n == 0) return "";
+  if (var->data == nullptr) dbstruct_fail(file, what + " has no data");
+  std::string out;
+  switch (var->data_type) {
+    case MAT_T_UTF8:
+    case MAT_T_UINT8:
+    case MAT_T_INT8: {
+      // matio counts UTF-8 bytes in nbytes; dims count characters.
+      const std::size_t bytes = var->nbytes > 0 ? var->nbytes : n;
+      out.assign(static_cast<const char*>(var->data), bytes);
+      break;
+    }
+    case MAT_T_UINT16:
+    case MAT_T_INT16:
+    case MAT_T_UTF16: {
+      const auto* units = static_cast<const std::uint16_t*>(var->data);
+      for (std::size_t i = 0; i < n; ++i) {
+        std::uint32_t c = units[i];
+        if (c >= 0xD800 && c < 0xDC00 && i + 1 < n && units[i + 1] >= 0xDC00 && units[i + 1] < 0xE000)
+          c = 0x10000 + ((c - 0xD800) << 10) + (units[++i] - 0xDC00);
+        dbstruct_append_utf8(out, c);
+      }
+      break;
+    }
+    default: dbstruct_fail(file, what + " has characters of an unsupported encoding");
+  }
+  while (!out.empty() && out.back() == '\0') out.pop_back();
+  return out;
+}
+
+const matvar_t* dbstruct_field(const std::filesystem::path& file, matvar_t* db, const char* name, bool required) {
+  const matvar_t* field = Mat_VarGetStructFieldByName(db, name, 0);
+  if (field == nullptr && required) dbstruct_fail(file, std::string("dbStruct has no field ") + name);
+  return field;
+}
+
+std::vector<std::string> dbstruct_names(const std::filesystem::path& file, matvar_t* db, const char* name) {
+  matvar_t* cell = const_cast<matvar_t*>(dbstruct_field(file, db, name, true));
+  if (cell->class_type != MAT_C_CELL)
+    dbstruct_fail(file, std::string("dbStruct.") + name + " is not a cell array of image names");
+  const std::size_t n = dbstruct_num_elements(cell);
+  if (n > 0 && (cell->rank != 2 || (cell->dims[0] != 1 && cell->dims[1] != 1)))
+    dbstruct_fail(file, std::string("dbStruct.") + name + " is " + dbstruct_dims(cell) + ", expected N x 1");
+  std::vector<std::string> names(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string what = std::string("dbStruct.") + name + "{" + std::to_string(i + 1) + "}";
+    names[i] = dbstruct_text(file, what, Mat_VarGetCell(cell, static_cast<int>(i)));
+    if (names[i].empty()) dbstruct_fail(file, what + " is an empty image name");
+  }
+  return names;
+}
+
+std::vector<PlanarPosition> dbstruct_utm(const std::filesystem::path& file, matvar_t* db, const char* name,
+                                         const char* names_field, std::size_t count) {
+  const matvar_t* var = dbstruct_field(file, db, name, true);
+  const std::vector<double> v = dbstruct_numbers(file, name, var);
+  if (!(count == 0 && v.empty()) && (var->rank != 2 || var->dims[0] != 2 || var->dims[1] != count))
+    dbstruct_fail(file, std::string("dbStruct.") + name + " is " + dbstruct_dims(var) + ", expected 2 x " +
+                            std::to_string(count) + " (easting; northing of each of the " + std::to_string(count) +
+                            " " + names_field + " names)");
+  std::vector<PlanarPosition> out(count);
+  for (std::size_t i = 0; i < count; ++i) out[i] = {v[2 * i], v[2 * i + 1]};
+  return out;
+}
+
+std::optional<double> dbstruct_scalar(const std::filesystem::path& file, matvar_t* db, const char* name) {
+  const matvar_t* var = dbstruct_field(file, db, name, false);
+  if (var == nullptr) return std::nullopt;
+  const std::vector<double> v = dbstruct_numbers(file, name, var);
+  if (v.size() != 1) dbstruct_fail(file, std::string("dbStruct.") + name + " is " + dbstruct_dims(var) + ", expected a scalar");
+  return v[0];
+}
+
+void dbstruct_check_count(const std::filesystem::path& file, matvar_t* db, const char* name, const char* names_field,
+                          std::size_t count) {
+  const auto value = dbstruct_scalar(file, db, name);
+  if (value && *value != static_cast<double>(count))
+    dbstruct_fail(file, std::string("dbStruct.") + name + " is " + std::to_string(static_cast<long long>(*value)) +
+                            " but dbStruct." + names_field + " lists " + std::to_string(count) + " images");
+}
+
+}  // namespace
+
+DbStruct read_dbstruct_mat(const std::filesystem::path& file) {
+  // libmatio's messages are kept for our error line, and HDF5's own error stack (v7.3 files), printed to
+  // stderr by default, is silenced: the one-line error says what is wrong.
+  static const bool log_installed =
+      (Mat_LogInitFunc("vprbench", dbstruct_matio_log), H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr), true);
+  (void)log_installed;
+  dbstruct_matio_last_message().clear();
+  std::unique_ptr<mat_t, DbStructMatCloser> mat(Mat_Open(file.c_str(), MAT_ACC_RDONLY));
+  if (!mat) {
+    const std::string why = dbstruct_matio_last_message();
+    dbstruct_fail(file, "cannot read as a MATLAB .mat file (v5 or v7.3)" + (why.empty() ? "" : ": " + why));
+  }
+  std::unique_ptr<matvar_t, DbStructVarFreer> db(Mat_VarRead(mat.get(), "dbStruct"));
+  if (!db) dbstruct_fail(file, "has no variable dbStruct (a NetVLAD dbStruct .mat, as Pittsburgh and Tokyo 24/7 ship)");
+  if (db->class_type != MAT_C_STRUCT) dbstruct_fail(file, "dbStruct is not a struct");
+  if (dbstruct_num_elements(db.get()) != 1)
+    dbstruct_fail(file, "dbStruct is a " + dbstruct_dims(db.get()) + " struct array, expected 1 x 1");
+
+  DbStruct out;
+  if (const matvar_t* which = dbstruct_field(file, db.get(), "whichSet", false))
+    out.which_set = dbstruct_text(file, "dbStruct.whichSet", which);
+  out.db_images = dbstruct_names(file, db.get(), "dbImage");
+  out.q_images = dbstruct_names(file, db.get(), "qImage");
+  out.utm_db = dbstruct_utm(file, db.get(), "utmDb", "dbImage", out.db_images.size());
+  out.utm_q = dbstruct_utm(file, db.get(), "utmQ", "qImage", out.q_images.size());
+  dbstruct_check_count(file, db.get(), "numImages", "dbImage", out.db_images.size());
+  dbstruct_check_count(file, db.get(), "numQueries", "qImage", out.q_images.size());
+  out.pos_dist_thr = dbstruct_scalar(file, db.get(), "posDistThr");
+  if (out.pos_dist_thr && !(*out.pos_dist_thr >= 0))
+    dbstruct_fail(file, "dbStruct.posDistThr is negative, expected a distance in metres");
+  return out;
+}
+
+}  // namespace vprbench

@@ -1,0 +1,207 @@
+// Mapillary Street-level Sequences (MSLS): one city folder train_val/<city>/ with database/ and query/,
+// each holding postprocessed.csv (key, easting, northing, night, view_direction, ... read by header name),
+// optionally raw.csv (key, lon, lat, ..., pano) and images/<key>.jpg. Positives are database images within
+// 25 m in UTM (--positive-radius), as mapillary_sls's radius_neighbors gives them; --msls-subset keeps the
+// queries of one kind.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <map>
+
+#include "vprbench/core/error.h"
+#include "vprbench/dataset/formats/entries.h"
+#include "vprbench/dataset/geo_positives.h"
+#include "vprbench/io/text_fields.h"
+
+namespace vprbench {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kMslsPositiveRadiusM = 25.0;  // mapillary_sls's posDistThr
+
+struct MslsRow {
+  std::string key;
+  PlanarPosition utm;
+  bool night = false;
+  std::string view_direction;  // Forward, Backward, Sideways
+  bool pano = false;           // from raw.csv, when it exists
+};
+
+std::string msls_lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+bool has_msls_csv(const fs::path& dir) {
+  return entry_exists(dir / "database" / "postprocessed.csv") || entry_exists(dir / "query" / "postprocessed.csv");
+}
+
+// A CSV of simple fields (no quoting, as MSLS writes them) as a header and rows; pandas' unnamed index
+// column is kept like any other.
+struct MslsTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::size_t> line_of_row;
+};
+
+MslsTable msls_read_table(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error(file.string() + ": cannot open file");
+  MslsTable table;
+  std::string line;
+  std::size_t line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (trim_field(line).empty()) continue;
+    std::vector<std::string> fields = split_fields(line);
+    for (auto& f : fields) f = std::string(trim_field(f));
+    if (table.header.empty()) {
+      if (!fields.empty() && fields[0].rfind("\xEF\xBB\xBF", 0) == 0) fields[0].erase(0, 3);  // a UTF-8 BOM
+      table.header = std::move(fields);
+      continue;
+    }
+    if (fields.size() != table.header.size())
+      throw Error(file.string() + ": line " + std::to_string(line_no) + " has " + std::to_string(fields.size()) +
+                  " fields, the header " + std::to_string(table.header.size()));
+    table.rows.push_back(std::move(fields));
+    table.line_of_row.push_back(line_no);
+  }
+  if (table.header.empty()) throw Error(file.string() + ": empty file (expected a header line)");
+  return table;
+}
+
+std::size_t msls_column(const fs::path& file, const MslsTable& table, const std::string& name) {
+  for (std::size_t i = 0; i < table.header.size(); ++i)
+    if (table.header[i] == name) return i;
+  throw Error(file.string() + ": no column '" + name + "' in the header");
+}
+
+bool msls_bool(const fs::path& file, std::size_t line, const std::string& column, const std::string& text) {
+  const std::string v = msls_lower(text);
+  if (v == "true" || v == "1" || v == "1.0") return true;
+  if (v == "false" || v == "0" || v == "0.0") return false;
+  throw Error(file.string() + ": line " + std::to_string(line) + ": " + column + " '" + text +
+              "' is not True or False");
+}
+
+double msls_number(const fs::path& file, std::size_t line, const std::string& column, const std::string& text) {
+  const auto v = parse_number(text);
+  if (!v || !std::isfinite(*v))
+    throw Error(file.string() + ": line " + std::to_string(line) + ": " + column + " '" + text +
+                "' is not a finite number");
+  return *v;
+}
+
+// One side (database/ or query/): its postprocessed.csv, with raw.csv's pano flag where raw.csv exists.
+std::vector<MslsRow> msls_read_side(const fs::path& side_dir) {
+  const fs::path file = side_dir / "postprocessed.csv";
+  if (!entry_exists(file)) throw Error(file.string() + ": not found (an MSLS city has database/ and query/ CSVs)");
+  const MslsTable table = msls_read_table(file);
+  const std::size_t key = msls_column(file, table, "key"), east = msls_column(file, table, "easting"),
+                    north = msls_column(file, table, "northing"), night = msls_column(file, table, "night"),
+                    view = msls_column(file, table, "view_direction");
+  std::vector<MslsRow> rows;
+  std::map<std::string, std::size_t> line_of_key;
+  for (std::size_t i = 0; i < table.rows.size(); ++i) {
+    const auto& f = table.rows[i];
+    const std::size_t line = table.line_of_row[i];
+    MslsRow row;
+    row.key = f[key];
+    if (row.key.empty()) throw Error(file.string() + ": line " + std::to_string(line) + ": empty key");
+    if (const auto [it, fresh] = line_of_key.emplace(row.key, line); !fresh)
+      throw Error(file.string() + ": key " + row.key + " appears twice (lines " + std::to_string(it->second) +
+                  " and " + std::to_string(line) + ")");
+    row.utm = {msls_number(file, line, "easting", f[east]), msls_number(file, line, "northing", f[north])};
+    row.night = msls_bool(file, line, "night", f[night]);
+    row.view_direction = f[view];
+    rows.push_back(std::move(row));
+  }
+  const fs::path raw = side_dir / "raw.csv";
+  if (entry_exists(raw)) {
+    const MslsTable raw_table = msls_read_table(raw);
+    const std::size_t raw_key = msls_column(raw, raw_table, "key"), pano = msls_column(raw, raw_table, "pano");
+    std::map<std::string, bool> pano_of_key;
+    for (std::size_t i = 0; i < raw_table.rows.size(); ++i)
+      pano_of_key[raw_table.rows[i][raw_key]] =
+          msls_bool(raw, raw_table.line_of_row[i], "pano", raw_table.rows[i][pano]);
+    for (auto& row : rows) {
+      const auto it = pano_of_key.find(row.key);
+      if (it == pano_of_key.end())
+        throw Error(raw.string() + ": no row for key " + row.key + " of " + file.filename().string());
+      row.pano = it->second;
+    }
+  }
+  return rows;
+}
+
+// --msls-subset: which queries to keep. The values are mapillary_sls's: night is True/False, view_direction
+// is Forward, Backward or Sideways (compared without case).
+bool msls_keep_query(const MslsRow& row, const std::string& subset) {
+  if (subset.empty() || subset == "all") return true;
+  if (subset == "night") return row.night;
+  if (subset == "day") return !row.night;
+  return msls_lower(row.view_direction) == subset;
+}
+
+void load_msls(const fs::path& dir, const DatasetLoadOptions& options, Dataset& dataset) {
+  const std::string subset = msls_lower(options.msls_subset);
+  if (!(subset.empty() || subset == "all" || subset == "night" || subset == "day" || subset == "sideways" ||
+        subset == "forward" || subset == "backward"))
+    throw Error("--msls-subset: unknown subset \"" + options.msls_subset +
+                "\" (known: all, night, day, sideways, forward, backward)");
+  // Panoramas are left out on both sides, as mapillary_sls does by default (exclude_panos).
+  std::vector<MslsRow> db, queries;
+  for (auto& row : msls_read_side(dir / "database"))
+    if (!row.pano) db.push_back(std::move(row));
+  for (auto& row : msls_read_side(dir / "query"))
+    if (!row.pano && msls_keep_query(row, subset)) queries.push_back(std::move(row));
+  const fs::path db_csv = dir / "database" / "postprocessed.csv", q_csv = dir / "query" / "postprocessed.csv";
+  if (db.empty()) throw Error(db_csv.string() + ": no database images (after leaving out panoramas)");
+  if (queries.empty())
+    throw Error(q_csv.string() + ": no query images" +
+                (subset.empty() || subset == "all" ? std::string(" (after leaving out panoramas)")
+                                                   : " in --msls-subset " + subset));
+
+  std::vector<PlanarPosition> db_utm, q_utm;
+  std::vector<fs::path> ref_images, query_images;
+  for (const auto& row : db) {
+    db_utm.push_back(row.utm);
+    ref_images.push_back(dir / "database" / "images" / (row.key + ".jpg"));
+  }
+  for (const auto& row : queries) {
+    q_utm.push_back(row.utm);
+    query_images.push_back(dir / "query" / "images" / (row.key + ".jpg"));
+  }
+  // Images are all there or all absent (the metadata alone serves precomputed techniques).
+  std::error_code ec;
+  if (fs::is_regular_file(ref_images.front(), ec) || fs::is_regular_file(query_images.front(), ec)) {
+    for (const auto* side : {&ref_images, &query_images})
+      for (const auto& path : *side)
+        if (!fs::is_regular_file(path, ec))
+          throw Error(path.string() + ": image of a key listed in postprocessed.csv not found");
+    dataset.ref_images = std::move(ref_images);
+    dataset.query_images = std::move(query_images);
+  }
+  dataset.num_refs = db.size();
+  dataset.num_queries = queries.size();
+  dataset.ground_truth.refs =
+      geo_positives_within(db_utm, q_utm, options.positive_radius_m.value_or(kMslsPositiveRadiusM));
+  dataset.ground_truth_report = {};
+  dataset.ground_truth_report.file = q_csv;
+}
+
+}  // namespace
+
+DatasetLayout msls_layout() {
+  return {"msls",
+          "Mapillary Street-level Sequences, one city: positives within 25 m in UTM (--positive-radius), "
+          "--msls-subset night|day|sideways|forward|backward",
+          "database/postprocessed.csv and query/postprocessed.csv (train_val/<city>), images optional under "
+          "{database,query}/images/<key>.jpg",
+          has_msls_csv, load_msls};
+}
+
+}  // namespace vprbench
