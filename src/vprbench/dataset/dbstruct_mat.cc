@@ -54,17 +54,38 @@ std::vector<double> dbstruct_numbers(const std::filesystem::path& file, const st
     for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<double>(data[i]);
   };
   switch (var->class_type) {
-    case MAT_C_DOUBLE: copy(static_cast<const double*>(var->data)); break;
-    case MAT_C_SINGLE: copy(static_cast<const float*>(var->data)); break;
-    case MAT_C_INT8: copy(static_cast<const std::int8_t*>(var->data)); break;
-    case MAT_C_UINT8: copy(static_cast<const std::uint8_t*>(var->data)); break;
-    case MAT_C_INT16: copy(static_cast<const std::int16_t*>(var->data)); break;
-    case MAT_C_UINT16: copy(static_cast<const std::uint16_t*>(var->data)); break;
-    case MAT_C_INT32: copy(static_cast<const std::int32_t*>(var->data)); break;
-    case MAT_C_UINT32: copy(static_cast<const std::uint32_t*>(var->data)); break;
-    case MAT_C_INT64: copy(static_cast<const std::int64_t*>(var->data)); break;
-    case MAT_C_UINT64: copy(static_cast<const std::uint64_t*>(var->data)); break;
-    default: dbstruct_fail(file, "dbStruct." + field + " is not a numeric array");
+    case MAT_C_DOUBLE:
+      copy(static_cast<const double*>(var->data));
+      break;
+    case MAT_C_SINGLE:
+      copy(static_cast<const float*>(var->data));
+      break;
+    case MAT_C_INT8:
+      copy(static_cast<const std::int8_t*>(var->data));
+      break;
+    case MAT_C_UINT8:
+      copy(static_cast<const std::uint8_t*>(var->data));
+      break;
+    case MAT_C_INT16:
+      copy(static_cast<const std::int16_t*>(var->data));
+      break;
+    case MAT_C_UINT16:
+      copy(static_cast<const std::uint16_t*>(var->data));
+      break;
+    case MAT_C_INT32:
+      copy(static_cast<const std::int32_t*>(var->data));
+      break;
+    case MAT_C_UINT32:
+      copy(static_cast<const std::uint32_t*>(var->data));
+      break;
+    case MAT_C_INT64:
+      copy(static_cast<const std::int64_t*>(var->data));
+      break;
+    case MAT_C_UINT64:
+      copy(static_cast<const std::uint64_t*>(var->data));
+      break;
+    default:
+      dbstruct_fail(file, "dbStruct." + field + " is not a numeric array");
   }
   for (double v : out)
     if (!std::isfinite(v)) dbstruct_fail(file, "dbStruct." + field + " holds a value that is not finite");
@@ -119,7 +140,8 @@ std::string dbstruct_text(const std::filesystem::path& file, const std::string& 
       }
       break;
     }
-    default: dbstruct_fail(file, what + " has characters of an unsupported encoding");
+    default:
+      dbstruct_fail(file, what + " has characters of an unsupported encoding");
   }
   while (!out.empty() && out.back() == '\0') out.pop_back();
   return out;
@@ -164,7 +186,8 @@ std::optional<double> dbstruct_scalar(const std::filesystem::path& file, matvar_
   const matvar_t* var = dbstruct_field(file, db, name, false);
   if (var == nullptr) return std::nullopt;
   const std::vector<double> v = dbstruct_numbers(file, name, var);
-  if (v.size() != 1) dbstruct_fail(file, std::string("dbStruct.") + name + " is " + dbstruct_dims(var) + ", expected a scalar");
+  if (v.size() != 1)
+    dbstruct_fail(file, std::string("dbStruct.") + name + " is " + dbstruct_dims(var) + ", expected a scalar");
   return v[0];
 }
 

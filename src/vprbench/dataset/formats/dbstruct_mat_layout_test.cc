@@ -10,6 +10,7 @@
 #include "vprbench/dataset/dataset.h"
 #include "vprbench/dataset/dataset_layouts.h"
 #include "vprbench/testing/blank_png.h"
+#include "vprbench/testing/cli_support.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench {
@@ -156,9 +157,10 @@ TEST_P(DbStructMat, ImagesResolveUnderDatabaseAndQueriesFolders) {
   }
   // The queries are missing: a partial copy is an error naming the first missing image.
   EXPECT_EQ(error_of([&] { load_dataset(dir); }),
-            (dir / "q/q0.png").string() + ": image listed in pitts_good.mat not found (dbImage names are read under "
-                                          "DIR/database/ or DIR, qImage names under DIR/queries/, "
-                                          "DIR/queries_real/ or DIR)");
+            (dir / "q/q0.png").string() +
+                ": image listed in pitts_good.mat not found (dbImage names are read under "
+                "DIR/database/ or DIR, qImage names under DIR/queries/, "
+                "DIR/queries_real/ or DIR)");
   for (int i = 0; i < 4; ++i) {
     const fs::path file = dir / "queries_real" / "q" / ("q" + std::to_string(i) + ".png");
     fs::create_directories(file.parent_path());
@@ -176,7 +178,8 @@ TEST_P(DbStructMat, BadFilesNameTheFileAndTheField) {
   EXPECT_EQ(error_of([&] { load_dataset(variant("no_dbstruct")); }),
             (variant("no_dbstruct") / "other.mat").string() +
                 ": has no variable dbStruct (a NetVLAD dbStruct .mat, as Pittsburgh and Tokyo 24/7 ship)");
-  EXPECT_EQ(error_of([&] { load_dataset(variant("no_utmq")); }), mat("no_utmq").string() + ": dbStruct has no field utmQ");
+  EXPECT_EQ(error_of([&] { load_dataset(variant("no_utmq")); }),
+            mat("no_utmq").string() + ": dbStruct has no field utmQ");
   EXPECT_EQ(error_of([&] { load_dataset(variant("bad_shape")); }),
             mat("bad_shape").string() +
                 ": dbStruct.utmDb is 3 x 6, expected 2 x 6 (easting; northing of each of the 6 dbImage names)");
@@ -184,6 +187,24 @@ TEST_P(DbStructMat, BadFilesNameTheFileAndTheField) {
             mat("bad_count").string() + ": dbStruct.numImages is 7 but dbStruct.dbImage lists 6 images");
   EXPECT_EQ(error_of([&] { load_dataset(variant("numeric_names")); }),
             mat("numeric_names").string() + ": dbStruct.dbImage is not a cell array of image names");
+}
+
+TEST_P(DbStructMat, EvalReadsItInPlaceWithPrecomputedScores) {
+  // Scores best on the diagonal: q0 -> ref 0 (a positive), q1 -> ref 1 (not d4), q2 has no positive, q3 ->
+  // ref 3 (a positive). R@1 over the 3 queries with a positive = 2/3.
+  const fs::path scores = testing::write_scores(dir_.path() / "scores.npy", 4, 6);
+  const auto run = testing::run_cli_with_stdout("eval --dataset " + variant("good").string() +
+                                                    " --technique precomputed:" + scores.string() + " --out " +
+                                                    (dir_.path() / "out").string() + " --bootstrap 0 --no-report",
+                                                dir_.path());
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE((run.out + run.err).find("R@1 0.6667"), std::string::npos) << run.out << run.err;
+  const auto bad = testing::run_cli("eval --dataset " + variant("bad_count").string() + " --technique precomputed:" +
+                                        scores.string() + " --out " + (dir_.path() / "out2").string(),
+                                    dir_.path());
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_EQ(bad.err, "vprbench: error: " + mat("bad_count").string() +
+                         ": dbStruct.numImages is 7 but dbStruct.dbImage lists 6 images\n");
 }
 
 INSTANTIATE_TEST_SUITE_P(MatVersions, DbStructMat, ::testing::Values("v5", "v73"));
@@ -198,8 +219,9 @@ TEST(DbStructMatLayout, FolderErrors) {
   EXPECT_EQ(error.find('\n'), std::string::npos) << error;
   std::ofstream(dir.path() / "b.mat") << "another\n";
   EXPECT_EQ(error_of([&] { load_dataset(dir.path()); }),
-            dir.path().string() + ": has 2 .mat files (a.mat, b.mat); a dbStruct dataset folder holds exactly one "
-                                  "(make a folder per split, with links to the images)");
+            dir.path().string() +
+                ": has 2 .mat files (a.mat, b.mat); a dbStruct dataset folder holds exactly one "
+                "(make a folder per split, with links to the images)");
 }
 
 }  // namespace

@@ -112,8 +112,8 @@ std::vector<MslsRow> msls_read_side(const fs::path& side_dir) {
     row.key = f[key];
     if (row.key.empty()) throw Error(file.string() + ": line " + std::to_string(line) + ": empty key");
     if (const auto [it, fresh] = line_of_key.emplace(row.key, line); !fresh)
-      throw Error(file.string() + ": key " + row.key + " appears twice (lines " + std::to_string(it->second) +
-                  " and " + std::to_string(line) + ")");
+      throw Error(file.string() + ": key " + row.key + " appears twice (lines " + std::to_string(it->second) + " and " +
+                  std::to_string(line) + ")");
     row.utm = {msls_number(file, line, "easting", f[east]), msls_number(file, line, "northing", f[north])};
     row.night = msls_bool(file, line, "night", f[night]);
     row.view_direction = f[view];

@@ -8,6 +8,7 @@
 #include "vprbench/dataset/dataset.h"
 #include "vprbench/dataset/dataset_layouts.h"
 #include "vprbench/testing/blank_png.h"
+#include "vprbench/testing/cli_support.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench {
@@ -78,11 +79,11 @@ TEST(MslsLayout, SubsetsKeepTheQueriesOfOneKind) {
   const fs::path city = write_msls_city(dir.path());
   using Rows = std::vector<std::vector<int>>;
   EXPECT_EQ(load_dataset(city, msls_options("all")).ground_truth.refs, (Rows{{0, 1}, {0, 1, 2}, {}, {3}}));
-  EXPECT_EQ(load_dataset(city, msls_options("night")).ground_truth.refs, (Rows{{0, 1, 2}, {3}}));      // qB qD
-  EXPECT_EQ(load_dataset(city, msls_options("day")).ground_truth.refs, (Rows{{0, 1}, {}}));            // qA qC
-  EXPECT_EQ(load_dataset(city, msls_options("Sideways")).ground_truth.refs, (Rows{{0, 1, 2}}));        // qB
-  EXPECT_EQ(load_dataset(city, msls_options("forward")).ground_truth.refs, (Rows{{0, 1}, {3}}));       // qA qD
-  EXPECT_EQ(load_dataset(city, msls_options("backward")).ground_truth.refs, (Rows{{}}));               // qC
+  EXPECT_EQ(load_dataset(city, msls_options("night")).ground_truth.refs, (Rows{{0, 1, 2}, {3}}));  // qB qD
+  EXPECT_EQ(load_dataset(city, msls_options("day")).ground_truth.refs, (Rows{{0, 1}, {}}));        // qA qC
+  EXPECT_EQ(load_dataset(city, msls_options("Sideways")).ground_truth.refs, (Rows{{0, 1, 2}}));    // qB
+  EXPECT_EQ(load_dataset(city, msls_options("forward")).ground_truth.refs, (Rows{{0, 1}, {3}}));   // qA qD
+  EXPECT_EQ(load_dataset(city, msls_options("backward")).ground_truth.refs, (Rows{{}}));           // qC
   EXPECT_EQ(load_dataset(city, msls_options("night")).num_refs, 4u);  // the map is never filtered
   EXPECT_EQ(error_of([&] { load_dataset(city, msls_options("dusk")); }),
             "--msls-subset: unknown subset \"dusk\" (known: all, night, day, sideways, forward, backward)");
@@ -96,16 +97,16 @@ TEST(MslsLayout, ImagesAreKeyDotJpgUnderImages) {
     testing::write_blank_png(city / "database" / "images" / (std::string(key) + ".jpg"), 4, 4);
   }
   EXPECT_EQ(error_of([&] { load_dataset(city); }),
-            (city / "query" / "images" / "qA.jpg").string() +
-                ": image of a key listed in postprocessed.csv not found");
+            (city / "query" / "images" / "qA.jpg").string() + ": image of a key listed in postprocessed.csv not found");
   for (const char* key : {"qA", "qB", "qC", "qD"}) {
     fs::create_directories(city / "query" / "images");
     testing::write_blank_png(city / "query" / "images" / (std::string(key) + ".jpg"), 4, 4);
   }
   const Dataset dataset = load_dataset(city, msls_options("night"));
   ASSERT_TRUE(dataset.has_images());
-  EXPECT_EQ(dataset.ref_images, (std::vector<fs::path>{city / "database/images/dbA.jpg", city / "database/images/dbB.jpg",
-                                                        city / "database/images/dbC.jpg", city / "database/images/dbE.jpg"}));
+  EXPECT_EQ(dataset.ref_images,
+            (std::vector<fs::path>{city / "database/images/dbA.jpg", city / "database/images/dbB.jpg",
+                                   city / "database/images/dbC.jpg", city / "database/images/dbE.jpg"}));
   EXPECT_EQ(dataset.query_images, (std::vector<fs::path>{city / "query/images/qB.jpg", city / "query/images/qD.jpg"}));
 }
 
@@ -129,7 +130,8 @@ TEST(MslsLayout, BadCsvsNameTheFileAndTheLine) {
                        "1,qA,320000,5810000,False,Forward\n"),
             q.string() + ": key qA appears twice (lines 2 and 4)");
   EXPECT_EQ(error_with(""), q.string() + ": empty file (expected a header line)");
-  EXPECT_EQ(error_with(",key,easting,northing,night,view_direction\n"), q.string() + ": no query images (after leaving out panoramas)");
+  EXPECT_EQ(error_with(",key,easting,northing,night,view_direction\n"),
+            q.string() + ": no query images (after leaving out panoramas)");
   // raw.csv must cover every key of postprocessed.csv.
   write_msls_city(dir.path());
   write_msls_file(city / "database" / "raw.csv", ",key,pano\n0,dbA,False\n");
@@ -138,9 +140,45 @@ TEST(MslsLayout, BadCsvsNameTheFileAndTheLine) {
   // A city with only one side is named.
   fs::remove_all(city / "database");
   EXPECT_EQ(detect_dataset_layout(city).name, "msls");
-  EXPECT_EQ(error_of([&] { load_dataset(city); }),
-            (city / "database" / "postprocessed.csv").string() +
-                ": not found (an MSLS city has database/ and query/ CSVs)");
+  EXPECT_EQ(error_of([&] { load_dataset(city); }), (city / "database" / "postprocessed.csv").string() +
+                                                       ": not found (an MSLS city has database/ and query/ CSVs)");
+}
+
+// The text after "x hog: " on the run's progress line: its metrics.
+std::string msls_run_metrics(const std::string& text) {
+  const auto at = text.find(" x hog: ");
+  if (at == std::string::npos) return "(no run line)";
+  return text.substr(at + 8, text.find(" (", at) - at - 8);
+}
+
+TEST(MslsLayout, CorridorAsAnMslsCityGivesTheTemplateMetrics) {
+  VPRBENCH_REQUIRE_SHARED(corridor, "datasets/corridor");
+  // Corridor's ground truth is refs i-2..i+2 for query i (checked below through the metrics). Planted UTM:
+  // ref j at (10 j, 0), query i at (10 i + 1, 0): |10 (j - i) - 1| <= 25 exactly for j - i in -2..2.
+  TempDir dir;
+  const fs::path city = dir.path() / "train_val" / "corridor";
+  std::string db = ",key,easting,northing,night,view_direction\n", q = db;
+  fs::create_directories(city / "database" / "images");
+  fs::create_directories(city / "query" / "images");
+  for (int i = 0; i < 111; ++i) {
+    const std::string n = std::to_string(i);
+    db.append(n + ",r" + n + "," + std::to_string(500000 + 10 * i) + ",4000000,False,Forward\n");
+    q.append(n + ",q" + n + "," + std::to_string(500001 + 10 * i) + ",4000000,False,Forward\n");
+    fs::create_symlink(corridor / "ref" / (n + ".jpg"), city / "database" / "images" / ("r" + n + ".jpg"));
+    fs::create_symlink(corridor / "query" / (n + ".jpg"), city / "query" / "images" / ("q" + n + ".jpg"));
+  }
+  write_msls_file(city / "database" / "postprocessed.csv", db);
+  write_msls_file(city / "query" / "postprocessed.csv", q);
+  auto eval = [&](const fs::path& dataset, const std::string& out) {
+    const auto run = testing::run_cli_with_stdout("eval --dataset " + dataset.string() + " --technique hog --out " +
+                                                      (dir.path() / out).string() + " --bootstrap 0 --no-report",
+                                                  dir.path());
+    EXPECT_EQ(run.status, 0) << run.err;
+    return msls_run_metrics(run.out + run.err);
+  };
+  const std::string template_metrics = eval(corridor, "template");
+  EXPECT_NE(template_metrics.find("R@1 "), std::string::npos) << template_metrics;
+  EXPECT_EQ(eval(city, "msls"), template_metrics);
 }
 
 }  // namespace
