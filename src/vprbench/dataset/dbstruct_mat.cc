@@ -3,6 +3,7 @@
 #include <hdf5.h>
 #include <matio.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -165,6 +166,11 @@ std::vector<std::string> dbstruct_names(const std::filesystem::path& file, matva
     const std::string what = std::string("dbStruct.") + name + "{" + std::to_string(i + 1) + "}";
     names[i] = dbstruct_text(file, what, Mat_VarGetCell(cell, static_cast<int>(i)));
     if (names[i].empty()) dbstruct_fail(file, what + " is an empty image name");
+    // Names are read under the dataset folder: one that leaves it (absolute, or through "..") is refused.
+    const std::filesystem::path name_path(names[i]);
+    if (name_path.is_absolute() ||
+        std::any_of(name_path.begin(), name_path.end(), [](const std::filesystem::path& part) { return part == ".."; }))
+      dbstruct_fail(file, what + " '" + names[i] + "' is not a path inside the dataset folder");
   }
   return names;
 }

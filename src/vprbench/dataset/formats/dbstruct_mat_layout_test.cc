@@ -48,6 +48,7 @@ variants = {
     'bad_shape': [(k, np.vstack([v, v[:1]]) if k == 'utmDb' else v) for k, v in fields()],
     'bad_count': [(k, 7.0 if k == 'numImages' else v) for k, v in fields()],
     'numeric_names': [(k, np.arange(6.0) if k == 'dbImage' else v) for k, v in fields()],
+    'escaping_name': [(k, v[:2] + ['../../etc/d2.png'] + v[3:] if k == 'dbImage' else v) for k, v in fields()],
 }
 def cell(names):
     c = np.empty((len(names), 1), dtype=object)
@@ -187,6 +188,9 @@ TEST_P(DbStructMat, BadFilesNameTheFileAndTheField) {
             mat("bad_count").string() + ": dbStruct.numImages is 7 but dbStruct.dbImage lists 6 images");
   EXPECT_EQ(error_of([&] { load_dataset(variant("numeric_names")); }),
             mat("numeric_names").string() + ": dbStruct.dbImage is not a cell array of image names");
+  EXPECT_EQ(error_of([&] { load_dataset(variant("escaping_name")); }),
+            mat("escaping_name").string() +
+                ": dbStruct.dbImage{3} '../../etc/d2.png' is not a path inside the dataset folder");
 }
 
 TEST_P(DbStructMat, EvalReadsItInPlaceWithPrecomputedScores) {

@@ -110,7 +110,9 @@ std::vector<MslsRow> msls_read_side(const fs::path& side_dir) {
     const std::size_t line = table.line_of_row[i];
     MslsRow row;
     row.key = f[key];
-    if (row.key.empty()) throw Error(file.string() + ": line " + std::to_string(line) + ": empty key");
+    if (row.key.empty() || row.key.find_first_of("/\\") != std::string::npos || row.key == "." || row.key == "..")
+      throw Error(file.string() + ": line " + std::to_string(line) + ": key '" + row.key +
+                  "' is not an image name (images are images/<key>.jpg)");
     if (const auto [it, fresh] = line_of_key.emplace(row.key, line); !fresh)
       throw Error(file.string() + ": key " + row.key + " appears twice (lines " + std::to_string(it->second) + " and " +
                   std::to_string(line) + ")");

@@ -130,6 +130,8 @@ TEST(MslsLayout, BadCsvsNameTheFileAndTheLine) {
                        "1,qA,320000,5810000,False,Forward\n"),
             q.string() + ": key qA appears twice (lines 2 and 4)");
   EXPECT_EQ(error_with(""), q.string() + ": empty file (expected a header line)");
+  EXPECT_EQ(error_with(",key,easting,northing,night,view_direction\n0,../qA,320000,5810000,False,Forward\n"),
+            q.string() + ": line 2: key '../qA' is not an image name (images are images/<key>.jpg)");
   EXPECT_EQ(error_with(",key,easting,northing,night,view_direction\n"),
             q.string() + ": no query images (after leaving out panoramas)");
   // raw.csv must cover every key of postprocessed.csv.
