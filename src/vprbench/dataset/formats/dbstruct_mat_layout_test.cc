@@ -127,7 +127,9 @@ class DbStructMat : public ::testing::TestWithParam<std::string> {
     if (!why.empty()) GTEST_SKIP() << why;
   }
   fs::path variant(const std::string& name) const { return dir_.path() / name; }
-  fs::path mat(const std::string& name) const { return variant(name) / ("pitts_" + name + ".mat"); }
+  fs::path mat(const std::string& name) const {
+    return variant(name) / (std::string("pitts_").append(name).append(".mat"));
+  }
   TempDir dir_;
 };
 
@@ -163,7 +165,7 @@ TEST_P(DbStructMat, ImagesResolveUnderDatabaseAndQueriesFolders) {
                 "DIR/database/ or DIR, qImage names under DIR/queries/, "
                 "DIR/queries_real/ or DIR)");
   for (int i = 0; i < 4; ++i) {
-    const fs::path file = dir / "queries_real" / "q" / ("q" + std::to_string(i) + ".png");
+    const fs::path file = dir / "queries_real" / "q" / (std::string("q").append(std::to_string(i)).append(".png"));
     fs::create_directories(file.parent_path());
     testing::write_blank_png(file, 4, 4);
   }

@@ -35,8 +35,16 @@ std::string msls_lower(std::string s) {
   return s;
 }
 
+// A readable postprocessed.csv on either side: a `query` that is a link loop or a file is the template's to
+// name, not MSLS's.
+bool msls_csv_present(const fs::path& file) {
+  std::error_code ec;
+  return fs::is_regular_file(fs::status(file, ec)) && !ec;
+}
+
 bool has_msls_csv(const fs::path& dir) {
-  return entry_exists(dir / "database" / "postprocessed.csv") || entry_exists(dir / "query" / "postprocessed.csv");
+  return msls_csv_present(dir / "database" / "postprocessed.csv") ||
+         msls_csv_present(dir / "query" / "postprocessed.csv");
 }
 
 // A CSV of simple fields (no quoting, as MSLS writes them) as a header and rows; pandas' unnamed index

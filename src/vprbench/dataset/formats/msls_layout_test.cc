@@ -166,8 +166,10 @@ TEST(MslsLayout, CorridorAsAnMslsCityGivesTheTemplateMetrics) {
     const std::string n = std::to_string(i);
     db.append(n + ",r" + n + "," + std::to_string(500000 + 10 * i) + ",4000000,False,Forward\n");
     q.append(n + ",q" + n + "," + std::to_string(500001 + 10 * i) + ",4000000,False,Forward\n");
-    fs::create_symlink(corridor / "ref" / (n + ".jpg"), city / "database" / "images" / ("r" + n + ".jpg"));
-    fs::create_symlink(corridor / "query" / (n + ".jpg"), city / "query" / "images" / ("q" + n + ".jpg"));
+    fs::create_symlink(corridor / "ref" / (n + ".jpg"),
+                       city / "database" / "images" / (std::string("r").append(n).append(".jpg")));
+    fs::create_symlink(corridor / "query" / (n + ".jpg"),
+                       city / "query" / "images" / (std::string("q").append(n).append(".jpg")));
   }
   write_msls_file(city / "database" / "postprocessed.csv", db);
   write_msls_file(city / "query" / "postprocessed.csv", q);
