@@ -7,8 +7,10 @@ namespace vprbench {
 
 const std::vector<DatasetLayout>& dataset_layouts() {
   static const std::vector<DatasetLayout> entries = {
-      vprbench_template_layout(), ground_truth_only_layout(), gmberton_layout(),
-      frame_aligned_layout(),     gps_csv_layout(),
+      // Each folder fits one layout (detect_dataset_layout refuses two), so the order is only the one
+      // `vprbench formats` lists them in.
+      msls_layout(),     vprbench_template_layout(), dbstruct_mat_layout(), ground_truth_only_layout(),
+      gmberton_layout(), frame_aligned_layout(),     gps_csv_layout(),
   };
   return entries;
 }

@@ -22,4 +22,9 @@ void check_soft_radius(double soft_radius_m, double positive_radius_m);
 // DIR/database.csv and DIR/queries.csv: a GPS CSV set, whose database/ and queries/ folders are not then read
 // as gmberton's or as frame-aligned traversals.
 bool has_gps_csv_files(const std::filesystem::path& dir);
+DatasetLayout dbstruct_mat_layout();
+// A .mat file in DIR: a dbStruct set, whose database/ and queries/ folders are not then read as gmberton's or as
+// frame-aligned traversals.
+bool has_dbstruct_mat(const std::filesystem::path& dir);
+DatasetLayout msls_layout();
 }  // namespace vprbench

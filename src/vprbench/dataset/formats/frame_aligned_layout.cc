@@ -21,7 +21,7 @@ struct FrameFolders {
 // database/ + queries/ whose names are not gmberton's (those start with '@'), or ref/ + query/ without a
 // ground-truth file (with one, they are the VPR-Bench template).
 std::optional<FrameFolders> frame_folders_of(const fs::path& dir) {
-  if (has_gps_csv_files(dir)) return std::nullopt;
+  if (has_gps_csv_files(dir) || has_dbstruct_mat(dir)) return std::nullopt;
   if (entry_exists(dir / "database") && entry_exists(dir / "queries")) {
     const fs::path first = first_image_name_in(dir / "database");
     if (!first.empty() && first.filename().string().rfind('@', 0) != 0)

@@ -40,7 +40,9 @@ void load_gmberton(const fs::path& dir, const DatasetLoadOptions& options, Datas
 }
 
 bool looks_like_gmberton(const fs::path& dir) {
-  if (!entry_exists(dir / "database") || !entry_exists(dir / "queries") || has_gps_csv_files(dir)) return false;
+  if (!entry_exists(dir / "database") || !entry_exists(dir / "queries") || has_gps_csv_files(dir) ||
+      has_dbstruct_mat(dir))
+    return false;
   // Frame-aligned traversals use the same folder names; gmberton's names start with '@'. A folder without
   // images is left to this layout, whose loader says what is missing.
   const fs::path first = first_image_name_in(dir / "database");
