@@ -175,16 +175,16 @@ std::vector<std::string> dbstruct_names(const std::filesystem::path& file, matva
   return names;
 }
 
-std::vector<PlanarPosition> dbstruct_utm(const std::filesystem::path& file, matvar_t* db, const char* name,
-                                         const char* names_field, std::size_t count) {
+std::vector<PlanarPoint> dbstruct_utm(const std::filesystem::path& file, matvar_t* db, const char* name,
+                                      const char* names_field, std::size_t count) {
   const matvar_t* var = dbstruct_field(file, db, name, true);
   const std::vector<double> v = dbstruct_numbers(file, name, var);
   if (!(count == 0 && v.empty()) && (var->rank != 2 || var->dims[0] != 2 || var->dims[1] != count))
     dbstruct_fail(file, std::string("dbStruct.") + name + " is " + dbstruct_dims(var) + ", expected 2 x " +
                             std::to_string(count) + " (easting; northing of each of the " + std::to_string(count) +
                             " " + names_field + " names)");
-  std::vector<PlanarPosition> out(count);
-  for (std::size_t i = 0; i < count; ++i) out[i] = {v[2 * i], v[2 * i + 1]};
+  std::vector<PlanarPoint> out(count);
+  for (std::size_t i = 0; i < count; ++i) out[i] = PlanarPoint{.east = v[2 * i], .north = v[2 * i + 1]};
   return out;
 }
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "vprbench/dataset/geo_positives.h"
+#include "vprbench/dataset/radius_positives.h"
 
 // NetVLAD's dbStruct, as Pittsburgh (pitts30k_*.mat, pitts250k_*.mat) and Tokyo 24/7 (tokyo247.mat) ship it:
 // a MATLAB struct `dbStruct` with whichSet, dbImage (cell of N names), utmDb (2 x N), qImage (cell of M
@@ -15,9 +15,9 @@ namespace vprbench {
 struct DbStruct {
   std::string which_set;  // "" when the file has no whichSet
   std::vector<std::string> db_images;
-  std::vector<PlanarPosition> utm_db;
+  std::vector<PlanarPoint> utm_db;
   std::vector<std::string> q_images;
-  std::vector<PlanarPosition> utm_q;
+  std::vector<PlanarPoint> utm_q;
   std::optional<double> pos_dist_thr;  // metres; absent when the file has no posDistThr
 };
 

@@ -50,8 +50,11 @@ std::vector<std::vector<int>> refs_within_radius(const std::vector<PlanarPoint>&
   for (const auto* side : {&refs, &queries})
     for (const auto& p : *side)
       largest = std::max({largest, std::fabs(p.east - mean_east), std::fabs(p.north - mean_north)});
+  // Faiss also computes the squared distance as |x|^2 + |y|^2 - 2 x.y in float32, whose cancellation error grows
+  // with the square of the set's extent: widen the squared radius by a bound on that too.
   const double slack = 1e-3 + radius_m * 1e-4 + 4.0 * largest * std::numeric_limits<float>::epsilon();
-  const float search_radius = static_cast<float>((radius_m + slack) * (radius_m + slack));
+  const double cancellation = 16.0 * largest * largest * std::numeric_limits<float>::epsilon();
+  const float search_radius = static_cast<float>((radius_m + slack) * (radius_m + slack) + cancellation);
   faiss::RangeSearchResult result(static_cast<faiss::Index::idx_t>(queries.size()));
   index.range_search(static_cast<faiss::Index::idx_t>(queries.size()), query_xy.data(), search_radius, &result);
   for (std::size_t q = 0; q < queries.size(); ++q) {

@@ -7,7 +7,7 @@
 #include "vprbench/core/error.h"
 #include "vprbench/dataset/dbstruct_mat.h"
 #include "vprbench/dataset/formats/entries.h"
-#include "vprbench/dataset/geo_positives.h"
+#include "vprbench/dataset/radius_positives.h"
 
 namespace vprbench {
 
@@ -88,7 +88,7 @@ void load_dbstruct_mat(const fs::path& dir, const DatasetLoadOptions& options, D
   }
   dataset.num_refs = db.db_images.size();
   dataset.num_queries = db.q_images.size();
-  dataset.ground_truth.refs = geo_positives_within(db.utm_db, db.utm_q, *radius);
+  dataset.ground_truth.refs = refs_within_radius(db.utm_db, db.utm_q, *radius);
   dataset.ground_truth_report = {};
   dataset.ground_truth_report.file = file;
 }

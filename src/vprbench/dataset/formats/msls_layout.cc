@@ -11,7 +11,7 @@
 
 #include "vprbench/core/error.h"
 #include "vprbench/dataset/formats/entries.h"
-#include "vprbench/dataset/geo_positives.h"
+#include "vprbench/dataset/radius_positives.h"
 #include "vprbench/io/text_fields.h"
 
 namespace vprbench {
@@ -24,7 +24,7 @@ constexpr double kMslsPositiveRadiusM = 25.0;  // mapillary_sls's posDistThr
 
 struct MslsRow {
   std::string key;
-  PlanarPosition utm;
+  PlanarPoint utm;
   bool night = false;
   std::string view_direction;  // Forward, Backward, Sideways
   bool pano = false;           // from raw.csv, when it exists
@@ -124,7 +124,8 @@ std::vector<MslsRow> msls_read_side(const fs::path& side_dir) {
     if (const auto [it, fresh] = line_of_key.emplace(row.key, line); !fresh)
       throw Error(file.string() + ": key " + row.key + " appears twice (lines " + std::to_string(it->second) + " and " +
                   std::to_string(line) + ")");
-    row.utm = {msls_number(file, line, "easting", f[east]), msls_number(file, line, "northing", f[north])};
+    row.utm = PlanarPoint{.east = msls_number(file, line, "easting", f[east]),
+                          .north = msls_number(file, line, "northing", f[north])};
     row.night = msls_bool(file, line, "night", f[night]);
     row.view_direction = f[view];
     rows.push_back(std::move(row));
@@ -175,7 +176,7 @@ void load_msls(const fs::path& dir, const DatasetLoadOptions& options, Dataset& 
                 (subset.empty() || subset == "all" ? std::string(" (after leaving out panoramas)")
                                                    : " in --msls-subset " + subset));
 
-  std::vector<PlanarPosition> db_utm, q_utm;
+  std::vector<PlanarPoint> db_utm, q_utm;
   std::vector<fs::path> ref_images, query_images;
   for (const auto& row : db) {
     db_utm.push_back(row.utm);
@@ -198,7 +199,7 @@ void load_msls(const fs::path& dir, const DatasetLoadOptions& options, Dataset& 
   dataset.num_refs = db.size();
   dataset.num_queries = queries.size();
   dataset.ground_truth.refs =
-      geo_positives_within(db_utm, q_utm, options.positive_radius_m.value_or(kMslsPositiveRadiusM));
+      refs_within_radius(db_utm, q_utm, options.positive_radius_m.value_or(kMslsPositiveRadiusM));
   dataset.ground_truth_report = {};
   dataset.ground_truth_report.file = q_csv;
 }

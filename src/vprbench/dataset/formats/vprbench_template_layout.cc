@@ -12,8 +12,10 @@ namespace fs = std::filesystem;
 // A folder with query/ or ref/ is this layout, or a broken copy of it that load() names the fault of:
 // whatever the entry is (a file, a dangling link, a link loop), so that a `query` file is reported as
 // not a folder rather than as missing.
-// Both folders without a ground-truth file are frame-aligned traversals (frame_aligned_layout.cc).
+// Both folders without a ground-truth file are frame-aligned traversals (frame_aligned_layout.cc); a query/
+// folder holding postprocessed.csv is an MSLS city (msls_layout.cc).
 bool has_an_image_folder(const fs::path& dir) {
+  if (entry_exists(dir / "query" / "postprocessed.csv")) return false;
   const bool query = entry_exists(dir / "query"), ref = entry_exists(dir / "ref");
   if (query && ref && ground_truth_file_in(dir).empty()) return false;
   return query || ref;
