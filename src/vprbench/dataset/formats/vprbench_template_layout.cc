@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 // Both folders without a ground-truth file are frame-aligned traversals (frame_aligned_layout.cc); a query/
 // folder holding postprocessed.csv is an MSLS city (msls_layout.cc).
 bool has_an_image_folder(const fs::path& dir) {
-  if (entry_exists(dir / "query" / "postprocessed.csv")) return false;
+  std::error_code ec;  // a query/ that cannot be opened is the template's to report, not an MSLS city
+  if (fs::is_regular_file(dir / "query" / "postprocessed.csv", ec)) return false;
   const bool query = entry_exists(dir / "query"), ref = entry_exists(dir / "ref");
   if (query && ref && ground_truth_file_in(dir).empty()) return false;
   return query || ref;
