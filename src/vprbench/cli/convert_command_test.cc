@@ -28,13 +28,6 @@ using testing::run_cli_with_stdout;
 using testing::write_scores;
 using testing::write_text;
 
-std::string cv_slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 void cv_expect_one_line_error(const CliResult& result, const std::string& must_contain) {
   EXPECT_EQ(result.status, 1) << result.err;
   EXPECT_NE(result.err.find("vprbench: error: "), std::string::npos) << result.err;
@@ -114,7 +107,7 @@ TEST_F(ConvertCommand, CopyWritesRegularFilesWithTheSourceBytes) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("11 images copied"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::is_symlink(out / "query" / "0000002.png"));
-  EXPECT_EQ(cv_slurp(out / "query" / "0000002.png"), cv_slurp(source / "query" / "2.png"));
+  EXPECT_EQ(testing::read_text(out / "query" / "0000002.png"), testing::read_text(source / "query" / "2.png"));
 }
 
 TEST_F(ConvertCommand, NumpyLoadsTheWrittenGroundTruth) {
@@ -126,8 +119,9 @@ TEST_F(ConvertCommand, NumpyLoadsTheWrittenGroundTruth) {
   const std::string command =
       "/usr/bin/python3 -c \"import numpy as np; a = np.load('" + (out / "ground_truth_new.npy").string() +
       "', allow_pickle=True); print(a.shape, a.tolist())\" > " + (dir.path() / "np.out").string() + " 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << cv_slurp(dir.path() / "np.out");
-  EXPECT_EQ(cv_slurp(dir.path() / "np.out"), "(5, 2) [[0, [0, 1]], [1, [-1]], [2, [2]], [3, [3, 4]], [4, [5]]]\n");
+  ASSERT_EQ(std::system(command.c_str()), 0) << testing::read_text(dir.path() / "np.out");
+  EXPECT_EQ(testing::read_text(dir.path() / "np.out"),
+            "(5, 2) [[0, [0, 1]], [1, [-1]], [2, [2]], [3, [3, 4]], [4, [5]]]\n");
 }
 
 TEST_F(ConvertCommand, ToCsvWritesListsAndAGroundTruthTheCsvReaderReads) {
@@ -135,11 +129,11 @@ TEST_F(ConvertCommand, ToCsvWritesListsAndAGroundTruthTheCsvReaderReads) {
   const fs::path out = dir.path() / "out";
   const CliResult r = convert("--from " + source.string() + " --to csv --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(cv_slurp(out / "ground_truth.csv"), "query,refs\n0,0 1\n1,\n2,2\n3,3 4\n4,5\n");
+  EXPECT_EQ(testing::read_text(out / "ground_truth.csv"), "query,refs\n0,0 1\n1,\n2,2\n3,3 4\n4,5\n");
   std::string refs;
   for (int i = 0; i < 6; ++i) refs += fs::absolute(source / "ref" / (std::to_string(i) + ".png")).string() + "\n";
-  EXPECT_EQ(cv_slurp(out / "database.txt"), refs);
-  const std::string queries = cv_slurp(out / "queries.txt");
+  EXPECT_EQ(testing::read_text(out / "database.txt"), refs);
+  const std::string queries = testing::read_text(out / "queries.txt");
   EXPECT_EQ(std::count(queries.begin(), queries.end(), '\n'), 5);
   EXPECT_EQ(load_ground_truth_file(out / "ground_truth.csv", 6).refs.size(), 5u);
   EXPECT_TRUE(fs::exists(out / "convert.json"));
@@ -223,8 +217,8 @@ TEST_F(ConvertCommand, GmbertonSetConvertedEvaluatesToTheSameMetrics) {
     const std::string command =
         "/usr/bin/python3 -c \"import numpy as np; a = np.load('" + (out / "ground_truth_new.npy").string() +
         "', allow_pickle=True); print(a.dtype, a.shape)\" > " + (dir.path() / "np.out").string() + " 2>&1";
-    ASSERT_EQ(std::system(command.c_str()), 0) << cv_slurp(dir.path() / "np.out");
-    EXPECT_EQ(cv_slurp(dir.path() / "np.out"), "object (5, 2)\n");
+    ASSERT_EQ(std::system(command.c_str()), 0) << testing::read_text(dir.path() / "np.out");
+    EXPECT_EQ(testing::read_text(dir.path() / "np.out"), "object (5, 2)\n");
   }
   const fs::path scores = write_scores(dir.path() / "s.npy", 5, 6);
   for (const auto& [dataset, result] : {std::pair{source, "e1"}, std::pair{out, "e2"}}) {

@@ -20,13 +20,6 @@ using testing::CliResult;
 using testing::run_cli;
 using testing::run_cli_with_stdout;
 
-std::string ep_slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 void ep_expect_one_line_error(const CliResult& result, const std::string& must_contain) {
   EXPECT_EQ(result.status, 1) << result.err;
   EXPECT_NE(result.err.find(must_contain), std::string::npos) << result.err;
@@ -48,7 +41,7 @@ class ExportPredictions : public ::testing::Test {
   }
   std::string technique() {
     // The technique's name as results.json has it.
-    return nlohmann::json::parse(ep_slurp(eval / "results.json"))
+    return nlohmann::json::parse(testing::read_text(eval / "results.json"))
         .at("runs")
         .at(0)
         .at("technique")
@@ -67,13 +60,14 @@ TEST_F(ExportPredictions, PairsListTheTopKByNamesRelativeToTheDatasetRoot) {
   ASSERT_EQ(r.status, 0) << r.err;
   // Query rows of the scores: q0 (1, .1, .2, .3) -> 0, 3; q1 (.1, 1, .3, .4) -> 1, 3; q2 (.2, .3, 1, 0) -> 2, 1;
   // q3 (.3, .4, 0, 1) -> 3, 1.
-  EXPECT_EQ(ep_slurp(pairs),
+  EXPECT_EQ(testing::read_text(pairs),
             "query/0.png ref/0.png\nquery/0.png ref/3.png\n"
             "query/1.png ref/1.png\nquery/1.png ref/3.png\n"
             "query/2.png ref/2.png\nquery/2.png ref/1.png\n"
             "query/3.png ref/3.png\nquery/3.png ref/1.png\n");
   EXPECT_NE(r.out.find("top 2 of 4 queries (8 predictions)"), std::string::npos) << r.out;
-  EXPECT_NE(ep_slurp(dir.path() / "pairs.txt.json").find("\"vprbench-export-predictions\""), std::string::npos);
+  EXPECT_NE(testing::read_text(dir.path() / "pairs.txt.json").find("\"vprbench-export-predictions\""),
+            std::string::npos);
 }
 
 TEST_F(ExportPredictions, VprMethodsWritesOneFilePerQueryAsItsSavePredsDoes) {
@@ -81,9 +75,9 @@ TEST_F(ExportPredictions, VprMethodsWritesOneFilePerQueryAsItsSavePredsDoes) {
   const CliResult r = run("--top-k 2 --to vpr-methods --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string root = fs::absolute(dataset).lexically_normal().string();
-  EXPECT_EQ(ep_slurp(out / "preds" / "002.txt"), "Query path:\n" + root + "/query/2.png\n\nPredictions paths:\n" +
-                                                     root + "/ref/2.png\n" + root + "/ref/1.png\n\nPositives paths:\n" +
-                                                     root + "/ref/2.png\n");
+  EXPECT_EQ(testing::read_text(out / "preds" / "002.txt"),
+            "Query path:\n" + root + "/query/2.png\n\nPredictions paths:\n" + root + "/ref/2.png\n" + root +
+                "/ref/1.png\n\nPositives paths:\n" + root + "/ref/2.png\n");
   EXPECT_TRUE(fs::exists(out / "preds" / "003.txt"));
   EXPECT_TRUE(fs::exists(out / "export_predictions.json"));
 }
@@ -91,7 +85,7 @@ TEST_F(ExportPredictions, VprMethodsWritesOneFilePerQueryAsItsSavePredsDoes) {
 TEST_F(ExportPredictions, WithoutTopKEveryKeptRefIsExported) {
   const fs::path pairs = dir.path() / "all.txt";
   ASSERT_EQ(run("--to pairs --out " + pairs.string()).status, 0);
-  const std::string text = ep_slurp(pairs);
+  const std::string text = testing::read_text(pairs);
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 16);  // R = 4 refs kept for each of 4 queries
 }
 
@@ -106,7 +100,7 @@ TEST_F(ExportPredictions, RefusedCasesAreOneLineEach) {
                            "did not run on dataset \"other\"");
   testing::write_text(dir.path() / "exists.txt", "keep");
   ep_expect_one_line_error(run("--to pairs --out " + (dir.path() / "exists.txt").string()), "--out exists");
-  EXPECT_EQ(ep_slurp(dir.path() / "exists.txt"), "keep");
+  EXPECT_EQ(testing::read_text(dir.path() / "exists.txt"), "keep");
   ASSERT_EQ(run("--to pairs --force --out " + (dir.path() / "exists.txt").string()).status, 0);
 
   // An evaluation that kept only the top 1 cannot give the top 3.

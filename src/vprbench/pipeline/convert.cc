@@ -1,13 +1,12 @@
 #include "vprbench/pipeline/convert.h"
 
-#include <unistd.h>
-
 #include <nlohmann/json.hpp>
 
 #include "vprbench/core/error.h"
 #include "vprbench/core/version.h"
 #include "vprbench/dataset/writers/dataset_writers.h"
 #include "vprbench/io/atomic_file.h"
+#include "vprbench/io/partial_folder.h"
 #include "vprbench/results/provenance.h"
 
 namespace vprbench::pipeline {
@@ -48,40 +47,6 @@ bool convert_path_within(const fs::path& inner, const fs::path& outer) {
   }
   return true;
 }
-
-// The hidden folder ".<OUT>.partial-<pid>" beside OUT, removed unless moved into place.
-class ConvertPartialFolder {
- public:
-  explicit ConvertPartialFolder(const fs::path& out) {
-    std::string name = ".";
-    name.append(out.filename().string()).append(".partial-").append(std::to_string(::getpid()));
-    path_ = out.parent_path() / name;
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-    fs::create_directories(path_, ec);
-    if (ec) throw Error(path_.string() + ": cannot create folder (" + ec.message() + ")");
-  }
-  ~ConvertPartialFolder() {
-    std::error_code ec;
-    if (!moved_) fs::remove_all(path_, ec);
-  }
-  ConvertPartialFolder(const ConvertPartialFolder&) = delete;
-  ConvertPartialFolder& operator=(const ConvertPartialFolder&) = delete;
-  const fs::path& path() const { return path_; }
-
-  void move_to(const fs::path& out) {
-    std::error_code ec;
-    if (fs::exists(fs::symlink_status(out, ec)) && fs::remove_all(out, ec) == static_cast<std::uintmax_t>(-1))
-      throw Error(out.string() + ": cannot remove the earlier conversion (" + ec.message() + ")");
-    fs::rename(path_, out, ec);
-    if (ec) throw Error(out.string() + ": cannot move the converted dataset into place (" + ec.message() + ")");
-    moved_ = true;
-  }
-
- private:
-  fs::path path_;
-  bool moved_ = false;
-};
 
 nlohmann::json convert_provenance(const ConvertOptions& options, const Dataset& source, const ConvertSummary& s) {
   return {{"format", "vprbench-convert"},
@@ -133,7 +98,7 @@ ConvertSummary convert_dataset(const ConvertOptions& options) {
   summary.true_negatives = source.ground_truth.num_true_negatives();
 
   if (!out.parent_path().empty()) fs::create_directories(out.parent_path(), ec);
-  ConvertPartialFolder partial(out);
+  PartialFolder partial(out, "conversion");
   summary.images_placed = writer.write(source, partial.path(), DatasetWriteOptions{options.copy_images});
   write_file_atomically(partial.path() / "convert.json", convert_provenance(options, source, summary).dump(1) + "\n");
   partial.move_to(out);

@@ -167,14 +167,7 @@ GtSweepLevel gt_sweep_read_level(const GtSweepReader& r, const json& l, const st
 
 GtSweepDocument gt_sweep_from_json(const json& root, const std::string& source) {
   const GtSweepReader r{source};
-  if (!root.is_object()) r.fail("top level", "expected a JSON object");
-  const std::string format = r.string(root, "format", "");
-  if (format != kGtSweepFormat) r.fail("format", "\"" + format + "\" is not \"" + kGtSweepFormat + "\"");
-  const json& version = r.at(root, "version", "");
-  if (!version.is_number_integer()) r.fail("version", "expected an integer");
-  if (version.get<long long>() != kGtSweepVersion)
-    r.fail("version", std::to_string(version.get<long long>()) + " is not a version this vprbench reads (" +
-                          std::to_string(kGtSweepVersion) + ")");
+  r.expect_format(root, kGtSweepFormat, kGtSweepVersion);
   GtSweepDocument out;
   out.vprbench_version = r.string(root, "vprbench_version", "");
   out.created_utc = r.string(root, "created_utc", "");

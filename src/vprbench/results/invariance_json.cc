@@ -188,14 +188,7 @@ VariationSetFacts read_set(const InvarianceReader& r, const json& s, const std::
 
 InvarianceDocument from_json(const json& root, const std::string& source) {
   const InvarianceReader r{source};
-  if (!root.is_object()) r.fail("top level", "expected a JSON object");
-  const std::string format = r.string(root, "format", "");
-  if (format != kFormat) r.fail("format", "\"" + format + "\" is not \"" + kFormat + "\"");
-  const json& version = r.at(root, "version", "");
-  if (!version.is_number_integer()) r.fail("version", "expected an integer");
-  if (version.get<long long>() != kVersion)
-    r.fail("version", std::to_string(version.get<long long>()) + " is not a version this vprbench reads (" +
-                          std::to_string(kVersion) + ")");
+  r.expect_format(root, kFormat, kVersion);
 
   InvarianceDocument out;
   out.vprbench_version = r.string(root, "vprbench_version", "");

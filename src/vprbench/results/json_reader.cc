@@ -12,6 +12,17 @@ void StrictJsonReader::fail(const std::string& where, const std::string& what) c
   throw Error(source + ": " + where + ": " + what);
 }
 
+void StrictJsonReader::expect_format(const json& root, const std::string& format, long long version) const {
+  if (!root.is_object()) fail("top level", "expected a JSON object");
+  const std::string found = string(root, "format", "");
+  if (found != format) fail("format", "\"" + found + "\" is not \"" + format + "\"");
+  const json& v = at(root, "version", "");
+  if (!v.is_number_integer()) fail("version", "expected an integer");
+  if (v.get<long long>() != version)
+    fail("version", std::to_string(v.get<long long>()) + " is not a version this vprbench reads (" +
+                        std::to_string(version) + ")");
+}
+
 std::string StrictJsonReader::key_path(const std::string& where, const std::string& key) {
   return where.empty() ? key : where + "." + key;
 }

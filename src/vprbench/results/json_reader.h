@@ -18,6 +18,9 @@ class StrictJsonReader {
 
   const std::string& source;  // the file, named in every error
 
+  // The document's head: `root` is an object whose "format" is `format` and whose "version" is `version`.
+  void expect_format(const nlohmann::json& root, const std::string& format, long long version) const;
+
   [[noreturn]] void fail(const std::string& where, const std::string& what) const;
   static std::string key_path(const std::string& where, const std::string& key);
   static std::string indexed(const std::string& where, std::size_t i);

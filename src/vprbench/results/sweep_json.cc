@@ -74,13 +74,7 @@ SweepPoint read_param_sweep_point(const ParamSweepReader& r, const json& p, cons
 
 SweepDocument param_sweep_from_json(const json& root, const std::string& source) {
   const ParamSweepReader r{source};
-  if (!root.is_object()) r.fail("top level", "expected a JSON object");
-  const std::string format = r.string(root, "format", "");
-  if (format != kParamSweepFormat) r.fail("format", "\"" + format + "\" is not \"" + kParamSweepFormat + "\"");
-  const json& version = r.at(root, "version", "");
-  if (!version.is_number_integer() || version.get<long long>() != kParamSweepVersion)
-    r.fail("version",
-           version.dump() + " is not a version this vprbench reads (" + std::to_string(kParamSweepVersion) + ")");
+  r.expect_format(root, kParamSweepFormat, kParamSweepVersion);
   SweepDocument out;
   out.vprbench_version = r.string(root, "vprbench_version", "");
   out.created_utc = r.string(root, "created_utc", "");

@@ -180,12 +180,7 @@ TimingMachine read_timing_machine(const TimingReader& r, const json& m, const st
 
 TimingDocument read_timing_document(const json& root, const std::string& source) {
   const TimingReader r{source};
-  if (!root.is_object()) r.fail("top level", "expected a JSON object");
-  const std::string format = r.string(root, "format", "");
-  if (format != kTimingFormat) r.fail("format", "\"" + format + "\" is not \"" + kTimingFormat + "\"");
-  if (const int version = r.integer(root, "version", ""); version != kTimingFormatVersion)
-    r.fail("version", std::to_string(version) + " is not a version this vprbench reads (" +
-                          std::to_string(kTimingFormatVersion) + ")");
+  r.expect_format(root, kTimingFormat, kTimingFormatVersion);
   TimingDocument out;
   out.vprbench_version = r.string(root, "vprbench_version", "");
   out.created_utc = r.string(root, "created_utc", "");

@@ -45,6 +45,13 @@ void write_text(const fs::path& file, const std::string& text) {
   std::ofstream(file) << text;
 }
 
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 fs::path make_dataset(const fs::path& root, int n, bool with_images) {
   fs::create_directories(root);
   std::string gt = "query,refs\n";

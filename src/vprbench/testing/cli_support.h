@@ -20,6 +20,8 @@ CliResult run_cli(const std::string& args, const std::filesystem::path& scratch)
 CliResult run_cli_with_stdout(const std::string& args, const std::filesystem::path& scratch);
 
 void write_text(const std::filesystem::path& file, const std::string& text);
+// The whole file as text ("" when it cannot be read).
+std::string read_text(const std::filesystem::path& file);
 
 // A tiny dataset of n queries and n refs (plain 8x8 images), ground truth q -> q, in ground_truth.csv.
 std::filesystem::path make_dataset(const std::filesystem::path& root, int n, bool with_images = true);

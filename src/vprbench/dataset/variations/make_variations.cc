@@ -1,7 +1,5 @@
 #include "vprbench/dataset/variations/make_variations.h"
 
-#include <unistd.h>
-
 #include <charconv>
 #include <fstream>
 #include <sstream>
@@ -20,6 +18,7 @@
 #include "vprbench/dataset/variations/render_variation.h"
 #include "vprbench/io/atomic_file.h"
 #include "vprbench/io/image_io.h"
+#include "vprbench/io/partial_folder.h"
 
 namespace vprbench {
 
@@ -57,44 +56,6 @@ void check_out(const fs::path& out, bool force) {
                 ": --force replaces only a set that make-dataset wrote (it holds variations.csv), and this folder "
                 "has none; remove it yourself or give another --out");
 }
-
-// ".<name>.partial-<pid>" beside `out` (built with append: GCC 12 warns falsely on "literal" + std::string).
-fs::path partial_name(const fs::path& out) {
-  std::string name = ".";
-  name.append(out.filename().string()).append(".partial-").append(std::to_string(::getpid()));
-  return out.parent_path() / name;
-}
-
-// The hidden folder the set is written into, beside `out`, and removed unless moved into place.
-class PartialFolder {
- public:
-  explicit PartialFolder(const fs::path& out) : path_(partial_name(out)) {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-    fs::create_directories(path_, ec);
-    if (ec) throw Error(path_.string() + ": cannot create folder (" + ec.message() + ")");
-  }
-  ~PartialFolder() {
-    std::error_code ec;
-    if (!moved_) fs::remove_all(path_, ec);
-  }
-  PartialFolder(const PartialFolder&) = delete;
-  PartialFolder& operator=(const PartialFolder&) = delete;
-  const fs::path& path() const { return path_; }
-
-  void move_to(const fs::path& out) {
-    std::error_code ec;
-    if (fs::exists(fs::symlink_status(out, ec)) && fs::remove_all(out, ec) == static_cast<std::uintmax_t>(-1))
-      throw Error(out.string() + ": cannot remove the earlier set (" + ec.message() + ")");
-    fs::rename(path_, out, ec);
-    if (ec) throw Error(out.string() + ": cannot move the finished set into place (" + ec.message() + ")");
-    moved_ = true;
-  }
-
- private:
-  fs::path path_;
-  bool moved_ = false;
-};
 
 std::size_t place_index(long long given, std::size_t fallback, std::size_t refs, const char* option) {
   if (given < 0) return fallback;
@@ -246,7 +207,7 @@ MakeVariationsSummary make_variations(const MakeVariationsOptions& options) {
   summary.width = size.width;
   summary.height = size.height;
 
-  PartialFolder partial(out);
+  PartialFolder partial(out, "set");
   for (const auto& image : plan.images) {
     std::error_code ec;
     fs::create_directories((partial.path() / image.file).parent_path(), ec);

@@ -10,19 +10,13 @@
 #include <sstream>
 
 #include "vprbench/core/error.h"
+#include "vprbench/testing/cli_support.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string dw_slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 bool dw_numpy_available() {
   return fs::exists("/usr/bin/python3") && std::system("/usr/bin/python3 -c 'import numpy' >/dev/null 2>&1") == 0;
@@ -32,7 +26,7 @@ std::string dw_python(const std::string& script, const fs::path& scratch) {
   const fs::path file = scratch / "check.py", out = scratch / "check.out";
   std::ofstream(file) << script;
   const int status = std::system(("/usr/bin/python3 " + file.string() + " > " + out.string() + " 2>&1").c_str());
-  return (status == 0 ? "" : "FAILED: ") + dw_slurp(out);
+  return (status == 0 ? "" : "FAILED: ") + testing::read_text(out);
 }
 
 // Query 0 sees refs 0 and 1, query 1 is a new place (true negative), query 2 sees ref 300 (a BININT2).
@@ -75,7 +69,7 @@ TEST(DatasetWriters, CsvGroundTruthHasTheReadersFormatAndReadsBack) {
   testing::TempDir dir;
   const fs::path file = dir.path() / "ground_truth.csv";
   write_csv_ground_truth(file, dw_hand_ground_truth());
-  EXPECT_EQ(dw_slurp(file), "query,refs\n0,0 1\n1,\n2,300\n");
+  EXPECT_EQ(testing::read_text(file), "query,refs\n0,0 1\n1,\n2,300\n");
   EXPECT_EQ(load_ground_truth_file(file, 301).refs, dw_hand_ground_truth().refs);
 }
 

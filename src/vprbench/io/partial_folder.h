@@ -1,0 +1,29 @@
+#pragma once
+// A folder written whole or not at all: the writer fills the hidden folder ".<OUT>.partial-<pid>" beside OUT
+// and moves it into place when complete; if it never gets there (an error, a signal), the folder is removed.
+// The folder counterpart of atomic_file.h, for `vprbench make-dataset` and `vprbench convert`.
+#include <filesystem>
+#include <string>
+
+namespace vprbench {
+
+class PartialFolder {
+ public:
+  // `what` names the contents in errors ("set", "conversion"). Throws vprbench::Error when the folder cannot
+  // be created.
+  PartialFolder(const std::filesystem::path& out, std::string what);
+  ~PartialFolder();
+  PartialFolder(const PartialFolder&) = delete;
+  PartialFolder& operator=(const PartialFolder&) = delete;
+
+  const std::filesystem::path& path() const { return path_; }
+  // Replaces whatever `out` holds with the finished folder. Throws vprbench::Error naming `out`.
+  void move_to(const std::filesystem::path& out);
+
+ private:
+  std::filesystem::path path_;
+  std::string what_;
+  bool moved_ = false;
+};
+
+}  // namespace vprbench
