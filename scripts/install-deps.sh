@@ -2,12 +2,14 @@
 # Installs the Debian 12 packages vprbench needs, only those that are missing.
 #   scripts/install-deps.sh          build + run
 #   scripts/install-deps.sh --test   also what the tests use (scikit-learn oracles, clang for fuzzing,
-#                                    clang-format for the style check)
+#                                    clang-format for the style check, slurm-wlm and munge for the Slurm
+#                                    integration test: scripts/slurm-local.sh)
 set -euo pipefail
 
 build_packages=(build-essential cmake ninja-build pkg-config libopencv-dev libopenblas-dev libvlfeat-dev
   libcli11-dev nlohmann-json3-dev libarchive-dev libmatio-dev libgeographiclib-dev libfaiss-dev libcurl4-openssl-dev libgtest-dev libgmock-dev libbenchmark-dev libplplot-dev plplot-driver-cairo)
-test_packages=(python3-numpy python3-scipy python3-h5py python3-sklearn python3-skimage clang-14 libclang-rt-14-dev clang-format-14)
+test_packages=(python3-numpy python3-scipy python3-h5py python3-sklearn python3-skimage clang-14 libclang-rt-14-dev clang-format-14
+  slurm-wlm munge)
 
 wanted=("${build_packages[@]}")
 if [[ "${1:-}" == "--test" ]]; then wanted+=("${test_packages[@]}"); fi

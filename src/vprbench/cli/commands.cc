@@ -23,6 +23,8 @@ void register_commands(CLI::App& app) {
   add_train_vocabulary_command(app, actions());
   add_train_regionvlad_vocabulary_command(app, actions());
   add_demo_command(app, actions());
+  add_encode_command(app, actions());
+  add_slurm_script_command(app, actions());
   add_make_dataset_command(app, actions());
   add_convert_command(app, actions());
   add_export_predictions_command(app, actions());

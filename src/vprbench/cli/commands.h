@@ -29,6 +29,8 @@ void add_convert_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>
 void add_export_predictions_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_datasets_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_download_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
+void add_encode_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
+void add_slurm_script_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_make_dataset_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 
 }  // namespace vprbench::cli

@@ -35,7 +35,7 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
   auto* sub = app.add_subcommand("eval", "Evaluate techniques on datasets: every metric, results.json, CSVs, report");
   struct Args {
     std::vector<std::string> datasets, techniques;
-    std::string protocol = "standard", recall_at, out;
+    std::string protocol = "standard", recall_at, out, cache;
     bool save_scores = false, no_report = false, resume = false, append = false;
     int threads = 0;
     long long top_k = 0;
@@ -62,6 +62,9 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
   auto* append = sub->add_flag("--append", args->append, "add techniques or datasets to the complete results in --out");
   resume->excludes(append);
   sub->add_option("--out", args->out, "output folder")->required();
+  sub->add_option("--cache", args->cache,
+                  "descriptor cache folder: reuse descriptors encoded before (any metric, protocol), write new ones, "
+                  "resume a killed encode; refuses incomplete shards of vprbench encode (docs/cache.md)");
   add_image_read_flags(sub, args->images);
   auto statistics = std::make_shared<StatisticsFlags>();
   add_statistics_flags(sub, statistics);
@@ -86,6 +89,7 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
     // Always on: a terminal gets one line updated in place, a log gets a plain line every few seconds.
     options.show_progress = true;
     options.images = args->images;
+    options.cache_dir = args->cache;
     const EvaluateSummary summary = evaluate(options);
     std::printf("%zu runs; results in %s\n", summary.runs, summary.results_json.c_str());
     if (options.write_report) std::printf("report: %s\n", (options.out / "report.html").c_str());

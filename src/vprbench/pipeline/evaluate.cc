@@ -184,6 +184,7 @@ EvaluateSummary evaluate(const EvaluateOptions& options) {
   context.show_progress = options.show_progress;
   context.images = options.images;
   context.protocol = options.metrics.protocol;
+  context.cache_dir = options.cache_dir;
   const std::size_t top_k = options.top_k ? options.top_k : pipeline::ranking_depth(options.metrics);
 
   std::size_t index = 0;

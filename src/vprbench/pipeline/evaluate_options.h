@@ -34,6 +34,8 @@ struct EvaluateOptions {
   bool show_progress = false;
   // Pixel cap and damaged images (--max-image-pixels, --allow-damaged-images), handed to the techniques.
   ImageReadOptions images;
+  // --cache DIR: descriptors reused from and written to this cache (technique/descriptor_cache.h); empty = none.
+  std::filesystem::path cache_dir;
   std::string command_line;  // recorded in results.json as "command"
   // Bootstrap intervals and paired tests after the last run (--bootstrap, --seed, --block-length, --confidence);
   // replicates 0 turns them off. Its `threads` follows `threads`.

@@ -11,6 +11,7 @@
 #include "vprbench/core/parallel.h"
 #include "vprbench/core/progress.h"
 #include "vprbench/io/image_io.h"
+#include "vprbench/technique/encode_stage.h"
 
 namespace vprbench {
 namespace {
@@ -18,10 +19,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-// Images are decoded and encoded in chunks so that only one chunk of decoded pixels is in memory at a
-// time (a 10k-image map of 640x480 would otherwise hold 9 GB of pixels before the first encode).
-constexpr std::size_t kChunk = 256;
 
 // t_m is measured the original's way: one query against the whole map, one thread, divided by R. Timing
 // every query costs as much as a single-threaded run of the whole matching, so queries are timed in an
@@ -83,23 +80,6 @@ std::string depth_name(int depth) {
   }
 }
 
-// "2 damaged images decoded anyway (--allow-damaged-images): FILE (why), FILE (why)", naming the first
-// few; nothing when every image was whole.
-std::optional<std::string> damaged_images_note(
-    const std::vector<std::string>& damage, const std::function<const std::filesystem::path&(std::size_t)>& path_of) {
-  constexpr std::size_t kNamed = 3;
-  std::size_t count = 0;
-  std::string named;
-  for (std::size_t i = 0; i < damage.size(); ++i) {
-    if (damage[i].empty()) continue;
-    if (++count <= kNamed) named += (count > 1 ? ", " : "") + path_of(i).string() + " (" + damage[i] + ")";
-  }
-  if (count == 0) return std::nullopt;
-  if (count > kNamed) named += ", and " + std::to_string(count - kNamed) + " more";
-  return std::to_string(count) + (count == 1 ? " damaged image" : " damaged images") +
-         " decoded anyway (--allow-damaged-images): " + named;
-}
-
 }  // namespace
 
 void ImageTechnique::match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
@@ -139,54 +119,14 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
   const int threads = resolve_threads(context.threads);
   const std::size_t num_queries = dataset.query_images.size();
   const std::size_t num_refs = dataset.ref_images.size();
-  const std::size_t total = num_queries + num_refs;
   const ProgressStyle progress_style = ProgressStyle::for_stderr(context.show_progress);
-  auto path_of = [&](std::size_t i) -> const std::filesystem::path& {
-    return i < num_queries ? dataset.query_images[i] : dataset.ref_images[i - num_queries];
-  };
 
-  // Decode and encode, chunk by chunk, each image on one thread with the libraries single-threaded, so
-  // that the per-image encode timer is the paper's single-thread t_e.
-  std::vector<Descriptor> descriptors(total);
-  std::vector<double> decode_s(total), encode_s(total);
-  std::vector<std::string> damage(total);  // why an image decoded anyway is not whole (--allow-damaged-images)
-  double encode_wall_s = 0;
-  {
-    ScopedLibraryThreads single(1, 1);
-    Progress progress(name() + ": encoding", "images", total, progress_style);
-    std::vector<cv::Mat> images;
-    for (std::size_t begin = 0; begin < total; begin += kChunk) {
-      const std::size_t count = std::min(kChunk, total - begin);
-      images.assign(count, cv::Mat());
-      parallel_for_index(count, threads, [&](std::size_t k) {
-        const auto t0 = Clock::now();
-        DecodedImage image = read_image(path_of(begin + k), context.images);
-        decode_s[begin + k] = seconds_since(t0);
-        images[k] = std::move(image.bgr);
-        damage[begin + k] = std::move(image.damage);
-      });
-      const auto wall0 = Clock::now();
-      parallel_for_index(count, threads, [&](std::size_t k) {
-        const auto t0 = Clock::now();
-        descriptors[begin + k] = encode(images[k]);
-        encode_s[begin + k] = seconds_since(t0);
-        images[k].release();
-        progress.advance();
-      });
-      encode_wall_s += seconds_since(wall0);
-    }
-    progress.finish();
-  }
+  // The encoding half (technique/encode_stage.h): decode -> encode -> write on all cores, through the cache.
+  EncodedDataset encoded = encode_dataset(*this, dataset, context);
   TechniqueOutput output;
-  if (auto note = damaged_images_note(damage, path_of)) {
-    std::fprintf(stderr, "vprbench: warning: %s on %s: %s\n", name().c_str(), dataset.name.c_str(), note->c_str());
-    output.notes.push_back(std::move(*note));
-  }
-  std::vector<Descriptor> queries(std::make_move_iterator(descriptors.begin()),
-                                  std::make_move_iterator(descriptors.begin() + static_cast<long>(num_queries)));
-  std::vector<Descriptor> refs(std::make_move_iterator(descriptors.begin() + static_cast<long>(num_queries)),
-                               std::make_move_iterator(descriptors.end()));
-  descriptors.clear();
+  output.notes = std::move(encoded.notes);
+  std::vector<Descriptor> queries = std::move(encoded.queries);
+  std::vector<Descriptor> refs = std::move(encoded.refs);
 
   output.scores = ScoreMatrix(num_queries, num_refs);
   const auto match0 = Clock::now();
@@ -212,13 +152,10 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
     }
   }
 
-  const double query_encode_sum =
-      std::accumulate(encode_s.begin(), encode_s.begin() + static_cast<long>(num_queries), 0.0);
-  output.timing.encode_s_per_image = query_encode_sum / static_cast<double>(num_queries);
-  output.timing.decode_s_per_image =
-      std::accumulate(decode_s.begin(), decode_s.end(), 0.0) / static_cast<double>(total);
-  output.timing.encode_wall_s = encode_wall_s;
-  output.timing.source = "measured";
+  output.timing.encode_s_per_image = encoded.timing.encode_s_per_image;
+  output.timing.decode_s_per_image = encoded.timing.decode_s_per_image;
+  output.timing.encode_wall_s = encoded.timing.encode_wall_s;
+  output.timing.source = encoded.timing.source;
   output.descriptor = describe(queries.front());
   return output;
 }

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstddef>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
@@ -30,6 +31,8 @@ struct RunContext {
   bool show_progress = false;               // progress on stderr (a line in place on a terminal, else lines)
   ImageReadOptions images;                  // pixel cap, damaged images refused or decoded and noted
   Protocol protocol = Protocol::kStandard;  // some techniques score differently under vprbench (e.g. L1)
+  // --cache DIR: descriptors reused from and written to this cache (technique/descriptor_cache.h); empty = none.
+  std::filesystem::path cache_dir;
 };
 
 // One VPR technique. Built-in image techniques derive from ImageTechnique (image_technique.h), which
