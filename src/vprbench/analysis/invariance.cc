@@ -15,6 +15,7 @@
 #include "vprbench/core/number_text.h"
 #include "vprbench/core/parallel.h"
 #include "vprbench/metrics/invariance.h"
+#include "vprbench/technique/encode_stage.h"
 
 namespace vprbench::analysis {
 
@@ -25,9 +26,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-// As ImageTechnique::evaluate: images are decoded, then encoded, a chunk at a time, so that only one chunk
-// of decoded pixels is held at once.
-constexpr std::size_t kChunk = 256;
 // Missing and damaged images named in a note, before "and N more".
 constexpr std::size_t kNamed = 3;
 
@@ -132,42 +130,27 @@ results::InvarianceRun analyse_invariance(const VariationSet& set, const ImageTe
   for (std::size_t i = 0; i < list.paths.size(); ++i)
     if (!list.missing[i]) present.push_back(i);
 
-  // Decode and encode each present image once, one image per thread with the libraries single-threaded, so
-  // that the per-image encode timer is the paper's single-thread t_e.
+  // Decode and encode each present image once (technique/encode_stage.h: one image per thread with the libraries
+  // single-threaded, so that the per-image encode timer is the paper's single-thread t_e; through --cache DIR).
   std::vector<Descriptor> descriptors(list.paths.size());
-  std::vector<double> decode_s(present.size()), encode_s(present.size());
+  std::vector<std::filesystem::path> present_paths;
+  present_paths.reserve(present.size());
+  for (const std::size_t i : present) present_paths.push_back(set.resolve(list.paths[i]));
+  EncodeStageOptions stage;
+  stage.threads = options.threads;
+  stage.show_progress = options.show_progress;
+  stage.images = options.images;
+  stage.cache_dir = options.cache_dir;
+  stage.producer = "invariance";
+  stage.label = technique_name + ": encoding " + set.name;
+  EncodedImages encoded = encode_images(technique, present_paths, stage);
+  for (std::size_t k = 0; k < present.size(); ++k) descriptors[present[k]] = std::move(encoded.descriptors[k]);
+  const std::vector<double>& decode_s = encoded.decode_s;
+  const std::vector<double>& encode_s = encoded.encode_s;
+  const double encode_wall_s = encoded.encode_wall_s;
   std::vector<std::string> damaged;
-  double encode_wall_s = 0;
-  {
-    ScopedLibraryThreads single(1, 1);
-    Progress progress(technique_name + ": encoding " + set.name, "images", present.size(), progress_style);
-    std::vector<cv::Mat> images;
-    std::vector<std::string> damage;
-    for (std::size_t begin = 0; begin < present.size(); begin += kChunk) {
-      const std::size_t count = std::min(kChunk, present.size() - begin);
-      images.assign(count, cv::Mat());
-      damage.assign(count, std::string());
-      parallel_for_index(count, threads, [&](std::size_t k) {
-        const auto t0 = Clock::now();
-        DecodedImage image = read_image(set.resolve(list.paths[present[begin + k]]), options.images);
-        decode_s[begin + k] = seconds_since(t0);
-        images[k] = std::move(image.bgr);
-        damage[k] = std::move(image.damage);
-      });
-      for (std::size_t k = 0; k < count; ++k)
-        if (!damage[k].empty()) damaged.push_back(list.paths[present[begin + k]] + " (" + damage[k] + ")");
-      const auto wall0 = Clock::now();
-      parallel_for_index(count, threads, [&](std::size_t k) {
-        const auto t0 = Clock::now();
-        descriptors[present[begin + k]] = technique.encode(images[k]);
-        encode_s[begin + k] = seconds_since(t0);
-        images[k].release();
-        progress.advance();
-      });
-      encode_wall_s += seconds_since(wall0);
-    }
-    progress.finish();
-  }
+  for (std::size_t k = 0; k < present.size(); ++k)
+    if (!encoded.damage[k].empty()) damaged.push_back(list.paths[present[k]] + " (" + encoded.damage[k] + ")");
 
   // Every present image against the keyframe (the keyframe itself included: its self-score), each match
   // timed on its own thread, single-threaded libraries: t_m per pair with a single-image map.
@@ -242,7 +225,18 @@ results::InvarianceRun analyse_invariance(const VariationSet& set, const ImageTe
   run.timing.decode_s_per_image = mean(decode_s);
   run.timing.encode_wall_s = encode_wall_s;
   run.timing.match_wall_s = match_wall_s;
-  run.timing.source = "measured";
+  run.timing.source = encoded.from_cache == 0 ? "measured"
+                      : encoded.encoded == 0  ? "measured (descriptor cache)"
+                                              : "measured (partly from the descriptor cache)";
+  if (encoded.from_cache > 0)
+    run.notes.push_back(std::string("descriptor cache ")
+                            .append(encoded.cache_folder.string())
+                            .append(": ")
+                            .append(std::to_string(encoded.from_cache))
+                            .append(" of ")
+                            .append(std::to_string(present.size()))
+                            .append(" images read from it; t_e and the decode time are those measured when each image "
+                                    "was encoded"));
 
   if (list.count_missing() > 0) run.notes.push_back(missing_note(list, protocol));
   if (!damaged.empty())

@@ -1,4 +1,5 @@
 #pragma once
+#include <filesystem>
 // The invariance analysis of VPR-Bench (paper §4.2-4.3, §5.3): a technique matches place A's keyframe
 // against every varied image of A and every image of place B along each axis of a variation set, and the
 // two curves are compared (metrics/invariance.h). docs/invariance.md describes it.
@@ -18,6 +19,7 @@ struct InvarianceOptions {
   int threads = 0;  // 0 = all cores
   bool show_progress = false;
   ImageReadOptions images;
+  std::filesystem::path cache_dir;  // --cache DIR (technique/descriptor_cache.h); empty = none
 };
 
 // The facts of a set as the document records them (images named, images missing).

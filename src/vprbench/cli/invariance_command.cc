@@ -13,7 +13,7 @@ void add_invariance_command(CLI::App& app, std::vector<std::pair<CLI::App*, Acti
       "Invariance analysis: a keyframe against varied images of its place and of another, per axis of variation");
   struct Args {
     std::vector<std::string> datasets, techniques;
-    std::string layout, protocol = "standard", out;
+    std::string layout, protocol = "standard", out, cache;
     int threads = 0;
     bool force = false, no_report = false;
     ImageReadOptions images;  // --allow-damaged-images, --max-image-pixels
@@ -34,6 +34,7 @@ void add_invariance_command(CLI::App& app, std::vector<std::pair<CLI::App*, Acti
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--out", args->out, "output folder (may already hold an eval's results)")->required();
+  sub->add_option("--cache", args->cache, "descriptor cache folder: reuse and write descriptors (docs/cache.md)");
   sub->add_flag("--force", args->force, "replace an earlier invariance.json and invariance.csv in --out");
   sub->add_flag("--no-report", args->no_report, "do not write the report's invariance section");
   add_image_read_flags(sub, args->images);
@@ -50,6 +51,7 @@ void add_invariance_command(CLI::App& app, std::vector<std::pair<CLI::App*, Acti
     options.command_line = invoked_command_line();
     options.show_progress = true;  // a terminal gets one line updated in place, a log a plain line now and then
     options.images = args->images;
+    options.cache_dir = args->cache;
     const InvarianceSummary summary = run_invariance(options);
     std::printf("\n%zu runs; results in %s and %s\n", summary.runs, summary.invariance_json.c_str(),
                 summary.invariance_csv.c_str());

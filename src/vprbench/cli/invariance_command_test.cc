@@ -253,6 +253,25 @@ TEST_F(InvarianceCommand, MissingImageScoresZeroAndIsCounted) {
   EXPECT_EQ(lateral[3].point.different, 0);
 }
 
+TEST_F(InvarianceCommand, ASecondRunWithACacheEncodesNothingAndKeepsTheMeasuredTe) {
+  const fs::path set = make_layout_set(dir.path() / "drawn");
+  const fs::path cache = dir.path() / "cache";
+  const std::string command =
+      "invariance --dataset " + set.string() + " --technique hog --no-report --cache " + cache.string() + " --out ";
+  ASSERT_EQ(run_cli(command + out.string(), dir.path()).status, 0);
+  const CliResult second = run_cli(command + (dir.path() / "out2").string() + " --protocol vprbench", dir.path());
+  ASSERT_EQ(second.status, 0) << second.err;
+  const auto first_run = results::read_invariance_json(out / "invariance.json").runs[0];
+  const auto second_run = results::read_invariance_json(dir.path() / "out2" / "invariance.json").runs[0];
+  EXPECT_EQ(first_run.timing.source, "measured");
+  EXPECT_EQ(second_run.timing.source, "measured (descriptor cache)");
+  EXPECT_EQ(first_run.timing.encode_s_per_image, second_run.timing.encode_s_per_image);
+  EXPECT_EQ(first_run.self_score, second_run.self_score);
+  std::string notes;
+  for (const auto& note : second_run.notes) notes += note;
+  EXPECT_NE(notes.find("23 of 23 images read from it"), std::string::npos) << notes;
+}
+
 TEST_F(InvarianceCommand, NoTechniqueIsAUsageError) {
   const fs::path set = make_layout_set(dir.path() / "drawn");
   const CliResult result = run_cli("invariance --dataset " + set.string() + " --out " + out.string(), dir.path());

@@ -116,6 +116,7 @@ InvarianceSummary run_invariance(const InvarianceCommandOptions& options) {
   analysis_options.threads = options.threads;
   analysis_options.show_progress = options.show_progress;
   analysis_options.images = options.images;
+  analysis_options.cache_dir = options.cache_dir;
 
   const std::size_t total = sets.size() * techniques.size();
   std::size_t index = 0;

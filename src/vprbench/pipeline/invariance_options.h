@@ -18,8 +18,9 @@ struct InvarianceCommandOptions {
   bool force = false;        // replace an earlier invariance.json / invariance.csv in `out`
   bool write_report = true;  // the report's invariance section (report/invariance_report.h)
   bool show_progress = false;
-  ImageReadOptions images;   // --max-image-pixels, --allow-damaged-images
-  std::string command_line;  // recorded as "command"
+  ImageReadOptions images;          // --max-image-pixels, --allow-damaged-images
+  std::filesystem::path cache_dir;  // --cache DIR: descriptors reused and written (docs/cache.md); empty = none
+  std::string command_line;         // recorded as "command"
 
   // Throws vprbench::Error naming the first bad option (no technique, no set, an unknown protocol, a set
   // folder that is not there, a bad thread count or pixel cap).

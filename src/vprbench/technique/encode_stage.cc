@@ -7,6 +7,7 @@
 #include <deque>
 #include <exception>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <numeric>
 #include <thread>
@@ -113,18 +114,24 @@ EncodedImages encode_images(const ImageTechnique& technique, const std::vector<s
 
   std::optional<DescriptorCache> cache;
   std::vector<std::size_t> todo;
+  // With a cache, images are content-addressed: a file present twice (a query that is also a ref) is encoded once
+  // and its descriptor, encode and decode time go to every copy, so that a rerun reads back the same figures.
+  std::vector<std::pair<std::size_t, std::size_t>> copies;  // (copy, first) among the images encoded now
   if (!options.cache_dir.empty()) {
     cache.emplace(options.cache_dir, technique.name(), technique.spec(), kVersion);
     out.cache_folder = cache->folder();
     out.fingerprints = options.fingerprints.size() == total ? options.fingerprints : image_fingerprints(paths, threads);
     std::vector<std::string> hits;
     std::vector<std::size_t> hit_index;
+    std::map<std::string, std::size_t> first_of;
     for (std::size_t i = 0; i < total; ++i) {
       if (cache->contains(out.fingerprints[i])) {
         hits.push_back(out.fingerprints[i]);
         hit_index.push_back(i);
-      } else {
+      } else if (const auto [it, fresh] = first_of.emplace(out.fingerprints[i], i); fresh) {
         todo.push_back(i);
+      } else {
+        copies.emplace_back(i, it->second);
       }
     }
     out.from_cache = hits.size();
@@ -200,7 +207,14 @@ EncodedImages encode_images(const ImageTechnique& technique, const std::vector<s
   if (writer_error) std::rethrow_exception(writer_error);
   if (worker_error) std::rethrow_exception(worker_error);
   progress.finish();
+  for (const auto& [copy, first] : copies) {
+    if (options.keep_descriptors) out.descriptors[copy] = out.descriptors[first];
+    out.encode_s[copy] = out.encode_s[first];
+    out.decode_s[copy] = out.decode_s[first];
+    out.damage[copy] = out.damage[first];
+  }
   out.encoded = todo.size();
+  out.duplicates = copies.size();
   out.encode_wall_s = encode_seconds_since(wall0);
   return out;
 }
@@ -232,9 +246,13 @@ EncodedDataset encode_dataset(const ImageTechnique& technique, const Dataset& da
     out.notes.push_back(std::move(*note));
   }
   if (!context.cache_dir.empty()) {
-    std::fprintf(stderr, "vprbench: %s on %s: %zu images encoded, %zu read from the cache %s\n",
+    const std::string duplicates =
+        images.duplicates
+            ? std::string(", ").append(std::to_string(images.duplicates)).append(" copies of other images")
+            : std::string();
+    std::fprintf(stderr, "vprbench: %s on %s: %zu images encoded, %zu read from the cache %s%s\n",
                  technique.name().c_str(), dataset.name.c_str(), images.encoded, images.from_cache,
-                 images.cache_folder.c_str());
+                 images.cache_folder.c_str(), duplicates.c_str());
     if (images.from_cache > 0)
       out.notes.push_back("descriptor cache " + images.cache_folder.string() + ": " +
                           std::to_string(images.from_cache) + " of " + std::to_string(paths.size()) +

@@ -33,6 +33,7 @@ struct EncodedImages {
   double encode_wall_s = 0;                // wall time of this stage
   std::size_t encoded = 0;                 // images decoded and encoded now
   std::size_t from_cache = 0;              // images read from the cache
+  std::size_t duplicates = 0;              // with a cache: copies of an image encoded now (same content), not encoded
   std::filesystem::path cache_folder;      // DIR/<key>, with a cache
 };
 
