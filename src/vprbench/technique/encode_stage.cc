@@ -206,7 +206,7 @@ EncodedImages encode_images(const ImageTechnique& technique, const std::vector<s
   writer.join();
   if (writer_error) std::rethrow_exception(writer_error);
   if (worker_error) std::rethrow_exception(worker_error);
-  progress.finish();
+  if (!todo.empty()) progress.finish();  // nothing to say when every image came from the cache
   for (const auto& [copy, first] : copies) {
     if (options.keep_descriptors) out.descriptors[copy] = out.descriptors[first];
     out.encode_s[copy] = out.encode_s[first];
