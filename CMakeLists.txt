@@ -50,6 +50,22 @@ find_package(BLAS REQUIRED)
 
 configure_file(src/vprbench/core/version.h.in ${CMAKE_BINARY_DIR}/generated/vprbench/core/version.h)
 
+# The Python module (python/, docs/python.md) links the static module libraries into one shared object, so with
+# it on every library is built position-independent. Debian's pybind11, numpy and pytest are packages of
+# /usr/bin/python3, which a pyenv or venv python3 earlier in PATH would hide: prefer it unless told otherwise.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.6 CONFIG QUIET)
+option(VPRBENCH_PYTHON "Build the Python module build/python/vprbench (needs pybind11-dev)" ${pybind11_FOUND})
+if(VPRBENCH_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "VPRBENCH_PYTHON=ON needs pybind11 (apt-get install pybind11-dev python3-dev)")
+  endif()
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 # One static library per module of src/vprbench/, each linking only the modules cmake/modules.cmake allows it
 # to use; the layering check fails the configure step on an include that breaks them. Tests live beside
 # the code they test as *_test.cc; fuzz targets in fuzz/; benchmarks in bench/.
@@ -163,6 +179,11 @@ if(VPRBENCH_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/check_layering.cmake)
   add_test(NAME ModuleLayering.BackwardIncludeFails
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/test_layering_check.cmake)
+endif()
+
+# import vprbench: build/python/vprbench (python/CMakeLists.txt); its pytest suite runs under ctest.
+if(VPRBENCH_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(VPRBENCH_BUILD_BENCH)

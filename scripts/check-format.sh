@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 formatter=$(command -v clang-format-14 || command -v clang-format || true)
 [[ -n "$formatter" ]] || { echo "check-format: clang-format-14 not installed (apt-get install clang-format-14)" >&2; exit 1; }
-mapfile -t files < <(git ls-files -- 'src/*.cc' 'src/*.h' 'bench/*.cc' 'bench/*.h' 'fuzz/*.cc' 'fuzz/*.h')
+mapfile -t files < <(git ls-files -- 'src/*.cc' 'src/*.h' 'bench/*.cc' 'bench/*.h' 'fuzz/*.cc' 'fuzz/*.h' 'python/*.cc' 'python/*.h')
 if [[ "${1:-}" == "--fix" ]]; then
   "$formatter" -i "${files[@]}"
   exit 0

@@ -102,6 +102,7 @@ struct RunState {
   std::vector<Slot> slots;
   const Slot* current = nullptr;
   bool finished = false;
+  std::string interrupted;  // the line said when an interruption was recorded (exit_on_interrupt false)
 
   ResultsDocument snapshot() const {
     ResultsDocument doc = document;
@@ -166,18 +167,24 @@ EvaluateSummary evaluate(const EvaluateOptions& options) {
         std::fprintf(stderr, "vprbench: error while recording the interruption: %s\n", e.what());
       }
       remove_temporary_files(options.out);
-      std::fprintf(stderr,
-                   "vprbench: %s: stopped%s%s; the %zu finished runs are in %s (complete: false); `vprbench eval "
-                   "--resume` with the same options finishes it\n",
-                   pipeline::signal_name(signal), doc.interrupted->technique.empty() ? "" : " during ",
-                   doc.interrupted->technique.empty()
-                       ? ""
-                       : (doc.interrupted->technique + " on " + doc.interrupted->dataset).c_str(),
-                   doc.runs.size(), results_file.c_str());
+      std::string line = std::string(pipeline::signal_name(signal)) + ": stopped";
+      if (!doc.interrupted->technique.empty())
+        line.append(" during ").append(doc.interrupted->technique).append(" on ").append(doc.interrupted->dataset);
+      line.append("; the ").append(std::to_string(doc.runs.size())).append(" finished runs are in ");
+      line.append(results_file.string()).append(" (complete: false); ");
+      line.append(options.exit_on_interrupt ? "`vprbench eval --resume` with the same options finishes it"
+                                            : "the same call with resume=True finishes it");
+      if (options.exit_on_interrupt) std::fprintf(stderr, "vprbench: %s\n", line.c_str());
+      state.interrupted = line;
+      state.finished = true;  // nothing more is written
     }
     std::fflush(stderr);
-    _exit(128 + signal);
+    if (options.exit_on_interrupt) _exit(128 + signal);
   });
+  // Without exit_on_interrupt the loop stops at the first check after the watcher has recorded the folder.
+  const auto stop_if_interrupted = [&state] {
+    if (!state.interrupted.empty()) throw pipeline::RunInterrupted(state.interrupted);
+  };
 
   RunContext context;
   context.threads = options.threads;
@@ -193,6 +200,7 @@ EvaluateSummary evaluate(const EvaluateOptions& options) {
     if (slot.record) continue;
     {
       std::lock_guard lock(state.mutex);
+      stop_if_interrupted();
       state.current = &slot;
     }
     auto& dataset = *slot.dataset;
@@ -211,6 +219,7 @@ EvaluateSummary evaluate(const EvaluateOptions& options) {
                    record.metrics.num_nan_scores, record.metrics.num_infinite_scores);
 
     std::lock_guard lock(state.mutex);
+    stop_if_interrupted();
     const std::string stem = free_stem(state.slots, dataset.file_stem + "/" + technique.file_stem);
     record.per_query_csv = "per_query/" + stem + ".csv";
     results::write_per_query_csv(options.out / record.per_query_csv,
@@ -229,6 +238,7 @@ EvaluateSummary evaluate(const EvaluateOptions& options) {
   }
 
   std::lock_guard lock(state.mutex);
+  stop_if_interrupted();
   ResultsDocument doc = state.snapshot();
   fill_pcu(doc);
   if (options.statistics.enabled()) {

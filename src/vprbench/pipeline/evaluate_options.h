@@ -1,5 +1,7 @@
 #pragma once
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -7,6 +9,7 @@
 #include "vprbench/dataset/dataset.h"
 #include "vprbench/io/image_io.h"
 #include "vprbench/metrics/metrics.h"
+#include "vprbench/technique/technique.h"
 
 namespace vprbench {
 
@@ -24,6 +27,9 @@ struct EvaluateOptions {
   // Display names chosen by the caller, one per spec (`vprbench sweep`: "hog cell=8"); empty = each technique's
   // own name(). Repeats still get "-2", "-3" (prepare.h).
   std::vector<std::string> technique_names;
+  // Builds the technique of one spec of `techniques`; empty = the registry's create_technique. The Python
+  // module's vprbench.run hands its Python objects in this way, known for that run only.
+  std::function<std::unique_ptr<Technique>(const std::string& spec)> technique_factory;
   MetricsOptions metrics;
   bool save_scores = false;
   std::size_t top_k = 0;               // refs per query kept in the per-query CSV; 0 = the largest RecallRate@N
@@ -35,6 +41,10 @@ struct EvaluateOptions {
   // Pixel cap and damaged images (--max-image-pixels, --allow-damaged-images), handed to the techniques.
   ImageReadOptions images;
   std::string command_line;  // recorded in results.json as "command"
+  // SIGINT/SIGTERM: the finished runs are recorded ("complete": false, "interrupted") and then the process exits
+  // with 128 + signal (the CLI), or, when false (the Python module), evaluate() throws pipeline::RunInterrupted
+  // once the technique in progress returns (a technique may stop early on pipeline::interrupt_pending()).
+  bool exit_on_interrupt = true;
   // Bootstrap intervals and paired tests after the last run (--bootstrap, --seed, --block-length, --confidence);
   // replicates 0 turns them off. Its `threads` follows `threads`.
   analysis::StatisticsOptions statistics;

@@ -16,6 +16,7 @@ namespace {
 
 int g_pipe[2] = {-1, -1};
 std::atomic<int> g_signals{0};
+std::atomic<bool> g_watching{false};
 
 extern "C" void on_signal_handler(int signal) {
   if (g_signals.fetch_add(1) > 0) _exit(128 + signal);  // second signal: the user insists
@@ -26,6 +27,8 @@ extern "C" void on_signal_handler(int signal) {
 }
 
 }  // namespace
+
+bool interrupt_pending() { return g_watching.load() && g_signals.load() > 0; }
 
 const char* signal_name(int signal) {
   if (signal == SIGINT) return "SIGINT";
@@ -52,9 +55,11 @@ InterruptWatch::InterruptWatch(std::function<void(int)> on_signal) {
   action.sa_flags = SA_RESTART;
   sigaction(SIGINT, &action, &old_int_);
   sigaction(SIGTERM, &action, &old_term_);
+  g_watching = true;
 }
 
 InterruptWatch::~InterruptWatch() {
+  g_watching = false;
   sigaction(SIGINT, &old_int_, nullptr);
   sigaction(SIGTERM, &old_term_, nullptr);
   const unsigned char stop = 0;

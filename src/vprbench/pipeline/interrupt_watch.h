@@ -6,6 +6,8 @@
 #include <functional>
 #include <thread>
 
+#include "vprbench/core/error.h"
+
 #include <signal.h>
 
 namespace vprbench::pipeline {
@@ -22,6 +24,17 @@ class InterruptWatch {
   std::thread watcher_;
   struct sigaction old_int_ {
   }, old_term_{};
+};
+
+// True once a signal has reached the InterruptWatch in force (false when none is): long work that runs
+// under a watch which does not exit (EvaluateOptions::exit_on_interrupt false) checks it to stop early.
+bool interrupt_pending();
+
+// What evaluate() throws, after recording the interruption, when EvaluateOptions::exit_on_interrupt is false
+// (the Python module turns it into KeyboardInterrupt). The message is the CLI's line.
+class RunInterrupted : public Error {
+ public:
+  using Error::Error;
 };
 
 // "SIGINT", "SIGTERM", or "signal N".

@@ -31,7 +31,7 @@ Prepared prepare(const EvaluateOptions& options) {
   for (std::size_t i = 0; i < options.techniques.size(); ++i) {
     const std::string& spec = options.techniques[i];
     PreparedTechnique t;
-    t.technique = create_technique(spec);
+    t.technique = options.technique_factory ? options.technique_factory(spec) : create_technique(spec);
     t.spec_as_given = spec;
     raw_names.push_back(options.technique_names.empty() ? t.technique->name() : options.technique_names[i]);
     prepared.techniques.push_back(std::move(t));

@@ -1,0 +1,162 @@
+#include "python_technique.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <pybind11/numpy.h>
+
+#include "convert.h"
+#include "vprbench/core/error.h"
+#include "vprbench/pipeline/interrupt_watch.h"
+
+namespace vprbench::python {
+
+namespace {
+
+// The first line of a Python exception (pybind11 appends the traceback), so the message stays one line.
+std::string first_line(const char* what) {
+  std::string text(what);
+  return text.substr(0, text.find('\n'));
+}
+
+// A torch tensor (or anything with .detach/.cpu/.numpy) as a numpy array; other objects as they are.
+py::object numpy_of(py::object value) {
+  if (py::hasattr(value, "detach")) value = value.attr("detach")();
+  if (py::hasattr(value, "cpu")) value = value.attr("cpu")();
+  if (py::hasattr(value, "numpy") && !py::isinstance<py::array>(value)) value = value.attr("numpy")();
+  return value;
+}
+
+// Runs `call` with the GIL held, turning a Python exception into the engine's: KeyboardInterrupt (Ctrl-C seen by
+// Python inside the call) stops the run; any other is vprbench::Error naming the technique and the method.
+template <class Fn>
+auto call_python(const std::string& what, Fn&& call) {
+  py::gil_scoped_acquire gil;
+  if (pipeline::interrupt_pending()) throw pipeline::RunInterrupted(what + ": interrupted (SIGINT)");
+  try {
+    return call();
+  } catch (py::error_already_set& e) {
+    if (e.matches(PyExc_KeyboardInterrupt)) throw pipeline::RunInterrupted(what + ": interrupted (KeyboardInterrupt)");
+    throw Error(what + " raised " + first_line(e.what()));
+  }
+}
+
+py::array descriptor_array(const Descriptor& d) {
+  py::array a = mat_to_array(d.values);
+  if (d.values.rows == 1) a = a.attr("reshape")(-1).cast<py::array>();
+  return a;
+}
+
+}  // namespace
+
+PythonTechnique::PythonTechnique(py::object object) : object_(std::move(object)) {
+  if (!py::hasattr(object_, "encode") || !PyCallable_Check(object_.attr("encode").ptr()))
+    throw Error("technique " + std::string(py::repr(object_)) +
+                ": a Python technique needs a method encode(image) -> numpy array");
+  name_ = py::hasattr(object_, "name") && py::isinstance<py::str>(object_.attr("name"))
+              ? object_.attr("name").cast<std::string>()
+              : py::type::of(object_).attr("__name__").cast<std::string>();
+  if (name_.empty()) throw Error("technique " + std::string(py::repr(object_)) + ": its name is empty");
+  if (py::hasattr(object_, "params") && !object_.attr("params").is_none()) {
+    const py::object params = object_.attr("params");
+    if (!py::isinstance<py::dict>(params)) throw Error("technique '" + name_ + "': params must be a dict");
+    for (const auto& [key, value] : params.cast<py::dict>())
+      params_.emplace_back(py::str(key).cast<std::string>(), py::str(value).cast<std::string>());
+    std::sort(params_.begin(), params_.end());
+  }
+  has_match_ = py::hasattr(object_, "match") && PyCallable_Check(object_.attr("match").ptr());
+}
+
+PythonTechnique::~PythonTechnique() {
+  if (!Py_IsInitialized()) {
+    (void)object_.release();  // the interpreter is gone: nothing to give back
+    (void)stacked_refs_.release();
+    return;
+  }
+  py::gil_scoped_acquire gil;
+  object_ = py::object();
+  stacked_refs_ = py::object();
+}
+
+std::string PythonTechnique::spec() const {
+  std::string spec = "python:" + name_;
+  for (std::size_t i = 0; i < params_.size(); ++i)
+    spec.append(i ? "," : ":").append(params_[i].first).append("=").append(params_[i].second);
+  return spec;
+}
+
+Descriptor PythonTechnique::encode(const cv::Mat& bgr) const {
+  return call_python(name_ + ".encode", [&] {
+    Descriptor d;
+    d.values = array_to_mat(numpy_of(object_.attr("encode")(rgb_array_of(bgr))), name_ + ".encode's result");
+    return d;
+  });
+}
+
+void PythonTechnique::match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row,
+                                Protocol) const {
+  if (has_match_) {
+    call_python(name_ + ".match", [&] {
+      std::lock_guard lock(refs_mutex_);
+      if (stacked_for_ != refs.data() || stacked_count_ != refs.size() || !stacked_refs_) {
+        py::list rows;
+        for (const auto& ref : refs) rows.append(descriptor_array(ref).attr("reshape")(-1));
+        stacked_refs_ = py::module_::import("numpy").attr("stack")(rows);
+        stacked_for_ = refs.data();
+        stacked_count_ = refs.size();
+      }
+      const py::object scores = numpy_of(object_.attr("match")(descriptor_array(query), stacked_refs_));
+      const auto row = py::module_::import("numpy")
+                           .attr("ravel")(py::module_::import("numpy").attr("asarray")(scores, "float64"))
+                           .cast<py::array_t<double>>();
+      if (static_cast<std::size_t>(row.size()) != refs.size())
+        throw Error(name_ + ".match returned " + std::to_string(row.size()) + " scores for " +
+                    std::to_string(refs.size()) + " refs");
+      std::copy(row.data(), row.data() + row.size(), out_row);
+      return 0;
+    });
+    return;
+  }
+  // Cosine of the flattened descriptors, in float64; a zero descriptor has no cosine (NaN, reported).
+  cv::Mat q;
+  query.values.reshape(1, 1).convertTo(q, CV_64F);
+  const double qn = std::sqrt(q.dot(q));
+  for (std::size_t r = 0; r < refs.size(); ++r) {
+    cv::Mat v;
+    refs[r].values.reshape(1, 1).convertTo(v, CV_64F);
+    if (v.cols != q.cols)
+      throw Error(name_ + ": descriptors differ in size (" + std::to_string(q.cols) + " and " + std::to_string(v.cols) +
+                  " values)");
+    const double vn = std::sqrt(v.dot(v));
+    out_row[r] = qn > 0 && vn > 0 ? q.dot(v) / (qn * vn) : std::nan("");
+  }
+}
+
+void PythonTechnique::match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
+                                ScoreMatrix& out, int threads, Protocol protocol, Progress* progress) const {
+  if (!has_match_) {
+    ImageTechnique::match_all(queries, refs, out, match_threads_ ? match_threads_ : threads, protocol, progress);
+    return;
+  }
+  for (std::size_t q = 0; q < queries.size(); ++q) {  // Python's match: one thread (the GIL)
+    match_one(queries[q], refs, out.row(q), protocol);
+    if (progress) progress->advance();
+  }
+}
+
+TechniqueOutput PythonTechnique::evaluate(const Dataset& dataset, const RunContext& context) {
+  match_threads_ = context.threads;
+  RunContext one_thread = context;
+  one_thread.threads = 1;
+  TechniqueOutput output = ImageTechnique::evaluate(dataset, one_thread);
+  output.notes.push_back("Python technique " + spec() + ": encoded on one thread (the GIL); matched by " +
+                         (has_match_ ? "its own match()" : "cosine similarity in C++"));
+  {
+    py::gil_scoped_acquire gil;
+    stacked_refs_ = py::object();
+    stacked_for_ = nullptr;
+  }
+  return output;
+}
+
+}  // namespace vprbench::python

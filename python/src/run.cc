@@ -1,0 +1,109 @@
+// run: `vprbench eval` from Python, with built-in spec strings, Technique objects and Python techniques mixed.
+#include <map>
+#include <memory>
+
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include "bindings.h"
+#include "convert.h"
+#include "python_technique.h"
+#include "vprbench/core/error.h"
+#include "vprbench/pipeline/evaluate.h"
+#include "vprbench/technique/registry.h"
+
+namespace vprbench::python {
+
+namespace {
+
+std::string run_command_line(py::handle datasets, py::handle techniques, const std::filesystem::path& out) {
+  return "python: vprbench.run(datasets=" + std::string(py::repr(datasets)) +
+         ", techniques=" + std::string(py::repr(techniques)) + ", out=" + std::string(py::repr(py::str(out.string()))) +
+         ")";
+}
+
+std::string run_stringify(py::handle item) {
+  if (py::isinstance<py::str>(item)) return item.cast<std::string>();
+  if (py::hasattr(item, "__fspath__")) return py::str(item.attr("__fspath__")()).cast<std::string>();
+  throw Error("datasets: expected paths, got " + std::string(py::repr(item)));
+}
+
+std::string run_evaluate(py::object datasets, py::object techniques, const std::filesystem::path& out,
+                         const std::string& protocol, py::object recall_at, bool resume, bool append, bool report,
+                         int threads, bool progress, bool save_scores, std::size_t top_k, std::size_t bootstrap,
+                         std::optional<std::string> format) {
+  EvaluateOptions options;
+  if (py::isinstance<py::str>(datasets) || py::hasattr(datasets, "__fspath__")) datasets = py::make_tuple(datasets);
+  for (const auto item : datasets) options.datasets.emplace_back(run_stringify(item));
+  if (!py::isinstance<py::sequence>(techniques) || py::isinstance<py::str>(techniques))
+    techniques = py::make_tuple(techniques);
+
+  // Python objects become PythonTechniques now, with the GIL held; the factory hands each to prepare() by its
+  // placeholder spec, for this run only.
+  const py::object builtin_type = py::module_::import("vprbench._vprbench").attr("Technique");
+  auto python_techniques = std::make_shared<std::map<std::string, std::unique_ptr<Technique>>>();
+  for (const auto item : techniques) {
+    if (py::isinstance<py::str>(item)) {
+      options.techniques.push_back(item.cast<std::string>());
+    } else if (py::isinstance(item, builtin_type)) {
+      options.techniques.push_back(item.attr("spec").cast<std::string>());  // a vprbench.Technique
+    } else {
+      auto technique = std::make_unique<PythonTechnique>(py::reinterpret_borrow<py::object>(item));
+      std::string key = technique->spec();
+      for (int i = 2; python_techniques->count(key); ++i) key = technique->spec() + "#" + std::to_string(i);
+      options.techniques.push_back(key);
+      (*python_techniques)[key] = std::move(technique);
+    }
+  }
+  options.technique_factory = [python_techniques](const std::string& spec) -> std::unique_ptr<Technique> {
+    const auto found = python_techniques->find(spec);
+    if (found == python_techniques->end()) return create_technique(spec);
+    if (!found->second) throw Error("technique '" + spec + "' is given twice");
+    return std::move(found->second);
+  };
+  options.metrics = metrics_options_from(protocol, recall_at);
+  if (resume && append) throw Error("resume, append: give one of them");
+  options.mode = resume ? OutputMode::kResume : append ? OutputMode::kAppend : OutputMode::kNew;
+  options.write_report = report;
+  options.out = out;
+  options.threads = threads;
+  options.show_progress = progress;
+  options.save_scores = save_scores;
+  options.top_k = top_k;
+  options.statistics.replicates = bootstrap;
+  options.dataset_options.format = format.value_or("");
+  options.command_line = run_command_line(datasets, techniques, out);
+  options.exit_on_interrupt = false;
+  EvaluateSummary summary;
+  {
+    py::gil_scoped_release release;
+    summary = evaluate(options);
+    options.technique_factory = nullptr;
+  }
+  {
+    // The PythonTechniques left unused (an error before prepare took them) give their objects back with the GIL.
+    python_techniques->clear();
+  }
+  return summary.results_json.string();
+}
+
+}  // namespace
+
+void bind_run(py::module_& m) {
+  m.def("run", &run_evaluate, py::arg("datasets"), py::arg("techniques"), py::arg("out"),
+        py::arg("protocol") = "standard", py::arg("recall_at") = py::none(), py::arg("resume") = false,
+        py::arg("append") = false, py::arg("report") = true, py::arg("threads") = 0, py::arg("progress") = true,
+        py::arg("save_scores") = false, py::arg("top_k") = 0, py::arg("bootstrap") = 1000,
+        py::arg("format") = py::none(),
+        R"doc(`vprbench eval` from Python: every technique on every dataset, written to `out` (results.json,
+summary.csv, per_query/, report.html) exactly as the CLI writes it. Returns the path of results.json.
+
+techniques: built-in spec strings ("hog", "cohog:et=0.4"), vprbench.Technique objects, and Python techniques: any
+object with encode(image) -> array (image: (H, W, 3) uint8 RGB), and optionally match(query, refs) -> (R,) scores,
+name and params (a dict). A Python technique is timed like a built-in (t_e per query image, t_m per pair) and
+encodes on one thread (the GIL). resume=True finishes an interrupted run; append=True adds pairs. Ctrl-C records
+the finished runs (complete: false) and raises KeyboardInterrupt once the technique in progress returns (a Python
+technique stops at its next call). bootstrap: replicates of the statistics (0: none).)doc");
+}
+
+}  // namespace vprbench::python
