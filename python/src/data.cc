@@ -81,11 +81,12 @@ true negative, as in VPR-Bench's files); with num_refs every index is checked to
       .def("__len__", &GroundTruth::num_queries)
       .def(
           "__getitem__",
-          [](const GroundTruth& gt, long q) {
+          [](const GroundTruth& gt, long q) -> py::object {
             const long n = static_cast<long>(gt.num_queries());
             if (q < 0) q += n;
             if (q < 0 || q >= n) throw py::index_error("GroundTruth index out of range");
-            return index_arrays_of({gt.refs[static_cast<std::size_t>(q)]})[0];
+            const py::list one = index_arrays_of({gt.refs[static_cast<std::size_t>(q)]});
+            return one[0];
           },
           "The positives of query q as an int64 array.")
       .def("to_matrix", &bool_matrix_of, py::arg("num_refs"), "The (Q, num_refs) boolean matrix of positives.")
