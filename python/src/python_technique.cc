@@ -41,6 +41,25 @@ auto call_python(const std::string& what, Fn&& call) {
   }
 }
 
+// The dot product of two descriptors of the same size (float32 or float64 each, continuous: array_to_mat makes
+// them so), in float64.
+template <class A, class B>
+double python_dot_as(const cv::Mat& a, const cv::Mat& b) {
+  const A* x = a.ptr<A>();
+  const B* y = b.ptr<B>();
+  double sum = 0;
+  for (std::size_t i = 0, n = a.total(); i < n; ++i) sum += static_cast<double>(x[i]) * static_cast<double>(y[i]);
+  return sum;
+}
+
+double python_dot(const cv::Mat& a, const cv::Mat& b) {
+  const bool a64 = a.depth() == CV_64F, b64 = b.depth() == CV_64F;
+  if (a64 && b64) return python_dot_as<double, double>(a, b);
+  if (a64) return python_dot_as<double, float>(a, b);
+  if (b64) return python_dot_as<float, double>(a, b);
+  return python_dot_as<float, float>(a, b);
+}
+
 py::array descriptor_array(const Descriptor& d) {
   py::array a = mat_to_array(d.values);
   if (d.values.rows == 1) a = a.attr("reshape")(-1).cast<py::array>();
@@ -118,17 +137,15 @@ void PythonTechnique::match_one(const Descriptor& query, const std::vector<Descr
     return;
   }
   // Cosine of the flattened descriptors, in float64; a zero descriptor has no cosine (NaN, reported).
-  cv::Mat q;
-  query.values.reshape(1, 1).convertTo(q, CV_64F);
-  const double qn = std::sqrt(q.dot(q));
+  const std::size_t n = query.values.total();
+  const double qn = std::sqrt(python_dot(query.values, query.values));
   for (std::size_t r = 0; r < refs.size(); ++r) {
-    cv::Mat v;
-    refs[r].values.reshape(1, 1).convertTo(v, CV_64F);
-    if (v.cols != q.cols)
-      throw Error(name_ + ": descriptors differ in size (" + std::to_string(q.cols) + " and " + std::to_string(v.cols) +
+    const cv::Mat& v = refs[r].values;
+    if (v.total() != n)
+      throw Error(name_ + ": descriptors differ in size (" + std::to_string(n) + " and " + std::to_string(v.total()) +
                   " values)");
-    const double vn = std::sqrt(v.dot(v));
-    out_row[r] = qn > 0 && vn > 0 ? q.dot(v) / (qn * vn) : std::nan("");
+    const double vn = std::sqrt(python_dot(v, v));
+    out_row[r] = qn > 0 && vn > 0 ? python_dot(query.values, v) / (qn * vn) : std::nan("");
   }
 }
 
