@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
+#include <optional>
 #include <set>
 
 #include "vprbench/core/error.h"
@@ -10,6 +12,7 @@
 #include "vprbench/metrics/statistics/kendall_tau.h"
 #include "vprbench/results/metric_table.h"
 #include "vprbench/search/query_ranking.h"
+#include "vprbench/search/soft_exclusion.h"
 
 namespace vprbench::analysis {
 
@@ -167,6 +170,13 @@ GroundTruth inverted_ground_truth(const GroundTruth& given, std::size_t num_refs
   for (std::size_t q = 0; q < given.refs.size(); ++q)
     for (const int r : given.refs[q])
       if (r >= 0 && static_cast<std::size_t>(r) < num_refs) gt.refs[r].push_back(static_cast<int>(q));
+  // Soft pairs are symmetric too: query q soft for ref r is ref r soft for query q.
+  if (!given.soft_refs.empty()) {
+    gt.soft_refs.resize(num_refs);
+    for (std::size_t q = 0; q < given.soft_refs.size(); ++q)
+      for (const int r : given.soft_refs[q])
+        if (r >= 0 && static_cast<std::size_t>(r) < num_refs) gt.soft_refs[r].push_back(static_cast<int>(q));
+  }
   return gt;
 }
 
@@ -180,18 +190,37 @@ ScoreMatrix transposed_scores(const ScoreMatrix& scores) {
 GroundTruth sweep_ground_truth(const GroundTruth& given, std::size_t num_refs, GtCentre centre,
                                std::optional<int> tolerance) {
   if (!tolerance) return given;
-  if (centre == GtCentre::kGiven) return widened_ground_truth(given, num_refs, *tolerance);
-  if (given.num_queries() != num_refs)
-    throw Error("--centre diagonal: the dataset has " + std::to_string(given.num_queries()) + " queries but " +
-                std::to_string(num_refs) +
-                " references; the diagonal (ref q for query q) only means the same place on frame-aligned "
-                "traversals of equal length; use --centre given to widen the dataset's own ground truth instead");
-  return diagonal_ground_truth(given.num_queries(), num_refs, *tolerance);
+  GroundTruth gt;
+  if (centre == GtCentre::kGiven) {
+    gt = widened_ground_truth(given, num_refs, *tolerance);
+  } else {
+    if (given.num_queries() != num_refs)
+      throw Error("--centre diagonal: the dataset has " + std::to_string(given.num_queries()) + " queries but " +
+                  std::to_string(num_refs) +
+                  " references; the diagonal (ref q for query q) only means the same place on frame-aligned "
+                  "traversals of equal length; use --centre given to widen the dataset's own ground truth instead");
+    gt = diagonal_ground_truth(given.num_queries(), num_refs, *tolerance);
+  }
+  // The dataset's soft refs (--soft-radius, --soft-tolerance) stay soft at every level, but for those that the
+  // level has made positives.
+  if (!given.soft_refs.empty()) {
+    gt.soft_refs.resize(gt.refs.size());
+    for (std::size_t q = 0; q < gt.refs.size() && q < given.soft_refs.size(); ++q)
+      std::set_difference(given.soft_refs[q].begin(), given.soft_refs[q].end(), gt.refs[q].begin(), gt.refs[q].end(),
+                          std::back_inserter(gt.soft_refs[q]));
+  }
+  return gt;
 }
 
 results::GtSweepScores sweep_scores(const ScoreMatrix& scores, const GroundTruth& gt, const TechniqueTiming& timing,
                                     const MetricsOptions& metrics, std::size_t depth) {
-  const auto rankings = rank_queries(scores, gt, depth);
+  // Soft refs count neither way, as in an eval (pipeline/evaluate_one.cc): ranked below every other ref, from a copy.
+  std::optional<ScoreMatrix> moved;
+  if (!gt.soft_refs.empty()) {
+    moved = scores;
+    move_soft_refs_to_bottom(*moved, gt.soft_refs);
+  }
+  const auto rankings = rank_queries(moved ? *moved : scores, gt, depth);
   results::RunRecord record;
   record.metrics = compute_metrics(rankings, gt, scores.cols, timing, metrics);
   record.timing = timing;

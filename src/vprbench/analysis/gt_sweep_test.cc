@@ -1,5 +1,6 @@
 #include "vprbench/analysis/gt_sweep.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -227,6 +228,31 @@ TEST(GtSweepStability, UndefinedTauSaysWhy) {
   auto tied_given = orientation_of({{0.5, 0.5}, {0.9, 0.4}});
   fill_rank_stability(tied_given, {"A", "B"});
   EXPECT_NE(tied_given.levels[1].stability.tau_b.undefined_reason.find("at the given ground truth"), std::string::npos);
+}
+
+// Soft refs (a dataset's --soft-radius / --soft-tolerance) count neither way at every level. On the hand scores,
+// with positives q and soft refs q-2..q+2 (but q): q1's top ref 2 and q2's top ref 0 are soft, so the next refs
+// (all tied at 0, lower index first) are their own places, hits; q3's top ref 5 is soft, but its next, ref 0, is a
+// miss; q4's top ref 1 is 3 away, not soft: a miss. R@1 = 4/6 (2/6 without the soft refs). At k = 1 the soft
+// refs that became positives stop being soft (q0 keeps only ref 2), and R@1 is again 4/6 (3/6 without).
+TEST(GtSweepSoft, SoftRefsCountNeitherWayAtEveryLevel) {
+  GroundTruth given = diagonal_ground_truth(6, 6, 0);
+  given.soft_refs.resize(6);
+  for (int q = 0; q < 6; ++q)
+    for (int r = std::max(0, q - 2); r <= std::min(5, q + 2); ++r)
+      if (r != q) given.soft_refs[q].push_back(r);
+  EXPECT_EQ(sweep_ground_truth(given, 6, GtCentre::kDiagonal, 1).soft_refs[0], (std::vector<int>{2}));
+  EXPECT_EQ(sweep_ground_truth(given, 6, GtCentre::kGiven, 1).soft_refs[3], (std::vector<int>{1, 5}));
+  const ScoreMatrix scores = hand_scores();
+  const auto o = sweep_orientation("original", {{"T", &scores, {}}}, given, 6, settings_of(GtCentre::kDiagonal, {1}));
+  ASSERT_EQ(o.levels.size(), 2u);
+  for (const auto& level : o.levels) {
+    ASSERT_EQ(level.scores.size(), 1u);
+    ASSERT_TRUE(level.scores[0].recall_at_1.value) << level.scores[0].recall_at_1.undefined_reason;
+    EXPECT_NEAR(*level.scores[0].recall_at_1.value, 4.0 / 6, 1e-12) << level.tolerance_text();
+  }
+  // The swap keeps them: the soft pairs of this hand case are symmetric.
+  EXPECT_EQ(inverted_ground_truth(given, 6).soft_refs, given.soft_refs);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "vprbench/catalogue/download.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <fstream>
@@ -41,6 +42,65 @@ void ensure_writable_folder(const fs::path& dir) {
   fs::remove(probe, ec);
 }
 
+// What one run fetches: the catalogue's files, or the one archive (the entry's, or --url).
+struct DownloadPlanItem {
+  CatalogueFile file;
+  std::string url;
+  fs::path part;
+};
+
+std::vector<DownloadPlanItem> download_plan(const DatasetEntry& entry, const DownloadOptions& options,
+                                            const fs::path& to) {
+  std::vector<DownloadPlanItem> plan;
+  if (!options.url.empty()) {
+    if (!entry.files.empty())
+      throw Error("--url: " + entry.name + " is an entry of " + std::to_string(entry.files.size()) +
+                  " files; --url replaces the one archive of a single-file entry (use --catalogue FILE for mirrors)");
+    CatalogueFile file;
+    file.urls = {options.url};
+    file.sha256 = options.sha256 ? options.sha256 : entry.sha256;
+    plan.push_back({file, options.url, partial_file_for(to, options.url, entry.name)});
+    return plan;
+  }
+  if (entry.access != "direct") {
+    std::string message = entry.name;
+    message.append(": no direct download (access: ").append(entry.access).append("; see `vprbench datasets ");
+    message.append(entry.name).append("`); fetch the archive's address from there and pass it with --url");
+    throw Error(message);
+  }
+  if (entry.files.empty()) {
+    CatalogueFile file;
+    file.urls = entry.urls;
+    file.size_bytes = entry.size_bytes;
+    file.sha256 = options.sha256 ? options.sha256 : entry.sha256;
+    plan.push_back({file, entry.urls.front(), partial_file_for(to, entry.urls.front(), entry.name)});
+    return plan;
+  }
+  if (options.sha256)
+    throw Error("--sha256: " + entry.name + " is an entry of several files, each with its own checksum");
+  for (const auto& file : entry.files)
+    plan.push_back({file, file.urls.front(), to / ".partial" / (entry.name + "-" + file.name + ".part")});
+  return plan;
+}
+
+// Moves everything under `from` into `into`, merging folders; a file both hold is refused (two archives of one
+// entry overlapping). `from` is left empty.
+void merge_extracted(const fs::path& from, const fs::path& into, const std::string& archive) {
+  for (const auto& item : fs::directory_iterator(from)) {
+    const fs::path target = into / item.path().filename();
+    std::error_code ec;
+    const auto target_status = fs::symlink_status(target, ec);
+    if (target_status.type() == fs::file_type::not_found) {
+      fs::rename(item.path(), target);
+    } else if (fs::is_directory(target_status) && !item.is_symlink() && item.is_directory()) {
+      merge_extracted(item.path(), target, archive);
+    } else {
+      throw Error(archive + ": holds " + fs::relative(target, into.parent_path()).string() +
+                  ", which an earlier file of the entry holds too");
+    }
+  }
+}
+
 }  // namespace
 
 fs::path partial_file_for(const fs::path& to, const std::string& url, const std::string& dataset_name) {
@@ -54,75 +114,117 @@ DownloadOutcome download_dataset(const DatasetEntry& entry, const DownloadOption
     else
       std::fprintf(stderr, "%s\n", line.c_str());
   };
-  std::string url = options.url;
-  if (url.empty()) {
-    if (entry.access != "direct") {
-      std::string message = entry.name;
-      message.append(": no direct download (access: ").append(entry.access).append("; see `vprbench datasets ");
-      message.append(entry.name).append("`); fetch the archive's address from there and pass it with --url");
-      throw Error(message);
-    }
-    url = entry.urls.front();
-  }
   if (options.to.empty()) throw Error("--to: a destination folder is needed");
   const fs::path to = fs::absolute(options.to).lexically_normal();
+  std::vector<DownloadPlanItem> plan = download_plan(entry, options, to);
   const fs::path final_dir = to / entry.name;
   std::error_code ec;
   if (fs::exists(final_dir, ec)) throw Error(final_dir.string() + ": already exists; remove it or choose another --to");
   ensure_writable_folder(to);
   ensure_writable_folder(to / ".partial");
+  const auto remove_parts = [&] {
+    for (const auto& item : plan) fs::remove(item.part, ec);
+    fs::remove(to / ".partial", ec);  // only when empty: other downloads may be resuming there
+  };
 
-  const fs::path part = partial_file_for(to, url, entry.name);
-  FetchOptions fetch;
-  fetch.max_attempts = options.max_attempts;
-  fetch.progress = options.progress;
-  fetch.progress_label = std::string("download ").append(entry.name);
-  fetch.note = note;
-  FetchResult fetched;
-  try {
-    fetched = fetch_resumable(url, part, fetch);
-  } catch (const Error&) {
-    // Keep what arrived, for the next run to resume; an empty file (no connection) is no use to it.
-    if (fs::file_size(part, ec) == 0 && !ec) {
-      fs::remove(part, ec);
+  // Every file fetched first: an interrupted transfer keeps what arrived of it (and the complete files before
+  // it), so that the next run resumes where this one stopped.
+  DownloadOutcome outcome;
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const auto& item = plan[i];
+    FetchOptions fetch;
+    fetch.max_attempts = options.max_attempts;
+    fetch.progress = options.progress;
+    fetch.progress_label = std::string("download ").append(entry.name);
+    if (plan.size() > 1)
+      fetch.progress_label.append(" ")
+          .append(item.file.name)
+          .append(" (")
+          .append(std::to_string(i + 1))
+          .append("/")
+          .append(std::to_string(plan.size()))
+          .append(")");
+    fetch.note = note;
+    FetchResult fetched;
+    try {
+      fetched = fetch_resumable(item.url, item.part, fetch);
+    } catch (const Error&) {
+      // An empty file (no connection) is no use to a resume.
+      if (fs::file_size(item.part, ec) == 0 && !ec) fs::remove(item.part, ec);
       fs::remove(to / ".partial", ec);
+      throw;
     }
-    throw;
+    DownloadedFile done;
+    done.name = item.file.name.empty() ? item.part.filename().string() : item.file.name;
+    done.url = item.url;
+    done.bytes = fetched.bytes;
+    done.attempts = fetched.attempts;
+    done.resumed_from = fetched.resumed_from;
+    done.extracted = item.file.extract;
+    outcome.files.push_back(done);
   }
 
-  DownloadOutcome outcome;
-  outcome.url = url;
-  outcome.bytes = fetched.bytes;
-  outcome.attempts = fetched.attempts;
-  outcome.resumed_from = fetched.resumed_from;
-  outcome.sha256 = sha256_file_hex(part);
-  const auto expected = options.sha256 ? options.sha256 : entry.sha256;
-  if (expected) {
-    if (outcome.sha256 != *expected) {
-      fs::remove(part, ec);
-      fs::remove(to / ".partial", ec);
-      std::string message = entry.name;
-      message.append(": checksum mismatch for ").append(url).append(" (sha256 ").append(outcome.sha256);
-      message.append(", expected ").append(*expected).append("); the download was removed, nothing was extracted");
-      throw Error(message);
+  // Then every checksum, before anything is extracted.
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    auto& done = outcome.files[i];
+    done.sha256 = sha256_file_hex(plan[i].part);
+    if (const auto& expected = plan[i].file.sha256) {
+      if (done.sha256 != *expected) {
+        fs::remove(plan[i].part, ec);  // complete, and wrong: no use to a resume
+        fs::remove(to / ".partial", ec);
+        std::string message = entry.name;
+        message.append(": checksum mismatch for ").append(done.url).append(" (sha256 ").append(done.sha256);
+        message.append(", expected ").append(*expected).append("); the download was removed, nothing was extracted");
+        throw Error(message);
+      }
+      done.checksum_verified = true;
+    } else {
+      std::string line = "warning: ";
+      line.append(entry.name).append(": the catalogue has no sha256 for ");
+      line.append(plan.size() > 1 ? done.name : std::string("this archive"));
+      line.append(", so it is not verified (sha256 ").append(done.sha256).append(")");
+      note(line);
     }
-    outcome.checksum_verified = true;
-  } else {
-    std::string line = "warning: ";
-    line.append(entry.name).append(": the catalogue has no sha256 for this archive, so it is not verified (sha256 ");
-    line.append(outcome.sha256).append(")");
-    note(line);
   }
 
   // Extract beside the destination, on the same file system, so that the final rename is atomic.
   const fs::path staging = to / std::string(".extract-").append(entry.name);
   fs::remove_all(staging, ec);  // what a killed earlier run left
   try {
-    outcome.entries = extract_archive_safely(part, staging).entries;
+    if (plan.size() == 1 && plan.front().file.extract) {
+      outcome.entries = extract_archive_safely(plan.front().part, staging).entries;
+    } else {
+      fs::create_directories(staging);
+      for (std::size_t i = 0; i < plan.size(); ++i) {
+        const auto& item = plan[i];
+        if (!item.file.extract) {
+          const fs::path target = staging / item.file.name;
+          if (fs::exists(fs::symlink_status(target, ec)))
+            throw Error(item.url + ": " + item.file.name + " is also a name an archive of the entry holds");
+          fs::copy_file(item.part, target);
+          ++outcome.entries;
+          continue;
+        }
+        const fs::path one = to / (".extract-" + entry.name + "-" + std::to_string(i));
+        fs::remove_all(one, ec);
+        outcome.entries += extract_archive_safely(item.part, one).entries;
+        try {
+          merge_extracted(one, staging, item.url);
+        } catch (...) {
+          fs::remove_all(one, ec);
+          throw;
+        }
+        fs::remove_all(one, ec);
+      }
+    }
   } catch (const Error&) {
-    fs::remove(part, ec);
-    fs::remove(to / ".partial", ec);
+    fs::remove_all(staging, ec);
+    remove_parts();
     throw;
+  } catch (const fs::filesystem_error& e) {
+    fs::remove_all(staging, ec);
+    remove_parts();
+    throw Error(e.path1().string() + ": cannot place the downloaded files (" + e.code().message() + ")");
   }
   fs::rename(staging, final_dir, ec);
   if (ec) {
@@ -130,9 +232,18 @@ DownloadOutcome download_dataset(const DatasetEntry& entry, const DownloadOption
     fs::remove_all(staging, ec);
     throw Error(final_dir.string() + ": cannot move the extracted folder into place (" + reason + ")");
   }
-  fs::remove(part, ec);
-  fs::remove(to / ".partial", ec);  // only when empty: other downloads may be resuming there
+  remove_parts();
+
   outcome.dataset_dir = final_dir;
+  outcome.url = outcome.files.front().url;
+  outcome.sha256 = outcome.files.front().sha256;
+  outcome.checksum_verified = true;
+  for (const auto& f : outcome.files) {
+    outcome.bytes += f.bytes;
+    outcome.attempts += f.attempts;
+    outcome.resumed_from = std::max(outcome.resumed_from, f.resumed_from);
+    outcome.checksum_verified = outcome.checksum_verified && f.checksum_verified;
+  }
   return outcome;
 }
 

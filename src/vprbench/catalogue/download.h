@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "vprbench/catalogue/catalogue.h"
 
@@ -20,8 +21,21 @@ struct DownloadOptions {
   std::function<void(const std::string&)> note;  // warnings and resume notes; stderr when empty
 };
 
+// One fetched file of an entry.
+struct DownloadedFile {
+  std::string name, url;
+  std::uint64_t bytes = 0;
+  std::string sha256;
+  bool checksum_verified = false;
+  int attempts = 0;
+  std::uint64_t resumed_from = 0;
+  bool extracted = true;
+};
+
 struct DownloadOutcome {
   std::filesystem::path dataset_dir;
+  // For the one archive of a single-file entry, as below; for an entry of several files, the first file's url and
+  // sha256, bytes/attempts/entries summed, resumed_from the largest, checksum_verified only when every file's was.
   std::string url;
   std::uint64_t bytes = 0;
   std::string sha256;  // of the archive as downloaded
@@ -29,12 +43,18 @@ struct DownloadOutcome {
   int attempts = 0;
   std::uint64_t resumed_from = 0;
   std::size_t entries = 0;
+  std::vector<DownloadedFile> files;  // every file, in the catalogue's order
 };
 
 // The partial file for a URL: to/.partial/<last path component, sanitised>.part.
 std::filesystem::path partial_file_for(const std::filesystem::path& to, const std::string& url,
                                        const std::string& dataset_name);
 
+// An entry of several files (DatasetEntry::files) has each fetched (resumable, each into its own partial file)
+// and checked before any is extracted; the archives are extracted side by side into one folder (two holding
+// the same file name is refused), the plain files put beside them. --url replaces the one archive of a
+// single-file entry only.
+//
 // Throws vprbench::Error (one line) when the entry has no direct URL and none is given, the destination exists
 // or is not writable, the download fails, the checksum differs, or extraction refuses the archive. A failed
 // checksum or extraction removes the downloaded file (it is complete, and wrong); an interrupted transfer keeps

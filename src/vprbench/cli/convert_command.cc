@@ -19,16 +19,17 @@ void add_convert_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>
   auto args = std::make_shared<Args>();
   std::string writers;
   for (const auto& writer : dataset_writers()) writers += (writers.empty() ? "" : ", ") + writer.name;
-  sub->add_option("--from", args->from, "source dataset folder, in any layout `vprbench formats` lists")->required();
+  auto* from_option =
+      sub->add_option("--from", args->from, "source dataset folder, in any layout `vprbench formats` lists");
   sub->add_option("--to", args->to, "the layout to write: " + writers)->required();
   sub->add_option("--out", args->out, "output folder (new or empty)")->required();
   sub->add_flag("--copy", args->copy, "copy the images instead of linking to them");
   sub->add_flag("--force", args->force, "replace what an earlier convert wrote in --out");
   auto dataset_flags = std::make_shared<DatasetFlags>();
-  add_dataset_flags(sub, dataset_flags);
+  add_dataset_flags(sub, dataset_flags, from_option);
   actions.emplace_back(sub, [args, dataset_flags] {
     pipeline::ConvertOptions options;
-    options.from = args->from;
+    options.from = dataset_flags->loose() ? dataset_flags->loose_dataset_path() : std::filesystem::path(args->from);
     options.to = args->to;
     options.out = args->out;
     options.copy_images = args->copy;
@@ -37,7 +38,7 @@ void add_convert_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>
     options.command = invoked_command_line();
     const pipeline::ConvertSummary s = pipeline::convert_dataset(options);
     std::string line = "convert: ";
-    line.append(args->from)
+    line.append(options.from.string())
         .append(" (")
         .append(s.source_layout)
         .append(", ")

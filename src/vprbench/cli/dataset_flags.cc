@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "vprbench/core/error.h"
+#include "vprbench/dataset/dataset.h"
 
 namespace vprbench::cli {
 
@@ -29,10 +30,45 @@ DatasetLoadOptions DatasetFlags::options() const {
   if (soft_tolerance_option && soft_tolerance_option->count()) out.soft_tolerance_frames = soft_tolerance;
   if (out.soft_tolerance_frames && out.frame_tolerance && *out.soft_tolerance_frames < *out.frame_tolerance)
     throw Error("--soft-tolerance: must be at least --frame-tolerance");
+  if (loose()) {
+    // CLI11 has checked that both are given; what they name is checked here, before any other work.
+    for (const auto& [flag, dir] : {std::pair{"--database", database}, std::pair{"--queries", queries}}) {
+      std::error_code ec;
+      const auto status = std::filesystem::status(dir, ec);
+      if (status.type() == std::filesystem::file_type::not_found)
+        throw Error(std::string(flag).append(": ").append(dir).append(": folder does not exist"));
+      if (!std::filesystem::is_directory(status))
+        throw Error(std::string(flag).append(": ").append(dir).append(": is not a folder"));
+    }
+    if (!format.empty() && format != "gmberton")
+      throw Error("--format: " + format + " cannot read --database/--queries, which are gmberton's loose folders");
+    out.database_dir = database;
+    out.queries_dir = queries;
+  }
   return out;
 }
 
-void add_dataset_flags(CLI::App* sub, const std::shared_ptr<DatasetFlags>& flags) {
+std::filesystem::path DatasetFlags::loose_dataset_path() const { return loose_dataset_root(database, queries); }
+
+void add_dataset_flags(CLI::App* sub, const std::shared_ptr<DatasetFlags>& flags, CLI::Option* dataset_option) {
+  flags->database_option = sub->add_option(
+      "--database", flags->database,
+      "with --queries: a loose folder of database images named in gmberton's way (@utm_east@utm_north@...), read "
+      "with --queries as one dataset, no dataset folder needed");
+  flags->queries_option =
+      sub->add_option("--queries", flags->queries, "with --database: the loose folder of query images");
+  flags->database_option->needs(flags->queries_option);
+  flags->queries_option->needs(flags->database_option);
+  if (dataset_option) {
+    flags->database_option->excludes(dataset_option);
+    flags->queries_option->excludes(dataset_option);
+    const std::string dataset_name = dataset_option->get_name();
+    sub->parse_complete_callback([dataset_option, flags, dataset_name] {
+      if (dataset_option->count() == 0 && flags->database_option->count() == 0)
+        throw CLI::RequiredError(dataset_name + " is required (or --database with --queries)",
+                                 CLI::ExitCodes::RequiredError);
+    });
+  }
   sub->add_option("--format", flags->format,
                   "read every --dataset with this layout instead of detecting it (`vprbench formats` lists them)");
   flags->positive_radius_option = sub->add_option(

@@ -42,7 +42,8 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
     ImageReadOptions images;  // --allow-damaged-images, --max-image-pixels
   };
   auto args = std::make_shared<Args>();
-  sub->add_option("--dataset", args->datasets, "dataset folder in the VPR-Bench template (repeatable)")->required();
+  auto* dataset_option = sub->add_option("--dataset", args->datasets,
+                                         "dataset folder in any layout `vprbench formats` lists (repeatable)");
   sub->add_option("--technique", args->techniques,
                   "technique spec, e.g. hog, cohog:et=0.4, precomputed:PATH (repeatable)")
       ->required();
@@ -66,12 +67,13 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
   auto statistics = std::make_shared<StatisticsFlags>();
   add_statistics_flags(sub, statistics);
   auto dataset_flags = std::make_shared<DatasetFlags>();
-  add_dataset_flags(sub, dataset_flags);
+  add_dataset_flags(sub, dataset_flags, dataset_option);
   actions.emplace_back(sub, [args, statistics, dataset_flags] {
     EvaluateOptions options;
     options.dataset_options = dataset_flags->options();
     options.statistics = statistics->options();
     for (const auto& d : args->datasets) options.datasets.emplace_back(d);
+    if (dataset_flags->loose()) options.datasets.push_back(dataset_flags->loose_dataset_path());
     options.techniques = args->techniques;
     options.metrics.protocol = parse_protocol(args->protocol);
     if (!args->recall_at.empty()) options.metrics.recall_at = parse_recall_list(args->recall_at);

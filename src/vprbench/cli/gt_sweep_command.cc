@@ -3,6 +3,7 @@
 
 #include "vprbench/analysis/gt_sweep.h"
 #include "vprbench/cli/commands.h"
+#include "vprbench/cli/dataset_flags.h"
 #include "vprbench/cli/image_flags.h"
 #include "vprbench/core/error.h"
 #include "vprbench/pipeline/gt_sweep.h"
@@ -22,7 +23,7 @@ void add_gt_sweep_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action
     ImageReadOptions images;  // --allow-damaged-images, --max-image-pixels
   };
   auto args = std::make_shared<Args>();
-  sub->add_option("--dataset", args->dataset, "dataset folder (one)")->required();
+  auto* dataset_option = sub->add_option("--dataset", args->dataset, "dataset folder (one)");
   sub->add_option("--technique", args->techniques,
                   "technique spec, e.g. precomputed:DIR, hog (repeatable; each is evaluated once)")
       ->required();
@@ -32,7 +33,10 @@ void add_gt_sweep_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action
         try {
           (void)analysis::parse_tolerances(text);
         } catch (const Error& e) {
-          return std::string(e.what());
+          // CLI11 puts the option's name in front of the message: say it once.
+          std::string message = e.what();
+          if (message.rfind("--tolerance ", 0) == 0) message.erase(0, 12);
+          return message;
         }
         return std::string();
       },
@@ -56,9 +60,13 @@ void add_gt_sweep_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action
   sub->add_flag("--force", args->force, "replace an earlier gt_sweep.json and gt_sweep.csv in --out");
   sub->add_flag("--no-report", args->no_report, "do not write OUTDIR/report.html");
   add_image_read_flags(sub, args->images);
-  actions.emplace_back(sub, [args] {
+  auto dataset_flags = std::make_shared<DatasetFlags>();
+  add_dataset_flags(sub, dataset_flags, dataset_option);
+  actions.emplace_back(sub, [args, dataset_flags] {
     GtSweepCommandOptions options;
-    options.dataset = args->dataset;
+    options.dataset_options = dataset_flags->options();
+    options.dataset =
+        dataset_flags->loose() ? dataset_flags->loose_dataset_path() : std::filesystem::path(args->dataset);
     options.techniques = args->techniques;
     options.tolerance = args->tolerance;
     options.centre = args->centre;

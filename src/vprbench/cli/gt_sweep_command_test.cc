@@ -77,8 +77,10 @@ TEST(GtSweepCommand, BadInputIsRefusedWithOneLine) {
   const fs::path scores = testing::write_scores(dir.path() / "s.npy", 4, 4);
   const std::string base = "gt-sweep --dataset " + dataset.string() + " --technique precomputed:" + scores.string() +
                            " --out " + (dir.path() / "out").string();
-  expect_one_line(run_cli(base + " --tolerance 5..2", dir.path()), 2,
-                  "--tolerance '5..2': the range 5..2 starts after");
+  const auto reversed = run_cli(base + " --tolerance 5..2", dir.path());
+  expect_one_line(reversed, 2, "--tolerance: '5..2': the range 5..2 starts after");
+  // The flag is named once (CLI11 puts it in front of the parser's message).
+  EXPECT_EQ(reversed.err.find("--tolerance"), reversed.err.rfind("--tolerance")) << reversed.err;
   expect_one_line(run_cli(base + " --tolerance x", dir.path()), 2, "'x' is not a whole number");
   expect_one_line(run_cli(base + " --tolerance 1,1", dir.path()), 2, "1 is listed twice");
   expect_one_line(run_cli(base + " --centre middle", dir.path()), 2, "--centre");

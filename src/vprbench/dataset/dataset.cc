@@ -7,6 +7,7 @@
 #include "vprbench/core/error.h"
 #include "vprbench/core/file_error.h"
 #include "vprbench/dataset/dataset_layouts.h"
+#include "vprbench/dataset/formats/entries.h"
 
 namespace vprbench {
 
@@ -80,8 +81,53 @@ bool entry_exists(const std::filesystem::path& path) {
   return std::filesystem::symlink_status(path, ec).type() != std::filesystem::file_type::not_found;
 }
 
+std::filesystem::path loose_dataset_root(const std::filesystem::path& database_dir,
+                                         const std::filesystem::path& queries_dir) {
+  namespace fs = std::filesystem;
+  const fs::path db = fs::absolute(database_dir).lexically_normal(), q = fs::absolute(queries_dir).lexically_normal();
+  const auto without_slash = [](const fs::path& p) { return p.filename().empty() ? p.parent_path() : p; };
+  const fs::path a = without_slash(db).parent_path(), b = without_slash(q).parent_path();
+  fs::path common;
+  for (auto ia = a.begin(), ib = b.begin(); ia != a.end() && ib != b.end() && *ia == *ib; ++ia, ++ib) common /= *ia;
+  return common;
+}
+
+namespace {
+
+Dataset load_loose_gmberton(const std::filesystem::path& root, const DatasetLoadOptions& options) {
+  namespace fs = std::filesystem;
+  if (options.database_dir.empty() || options.queries_dir.empty())
+    throw Error("--database and --queries: give both loose folders (database images and query images)");
+  for (const fs::path& dir : {options.database_dir, options.queries_dir}) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw Error(dir.string() + ": is not a folder of images");
+  }
+  Dataset dataset;
+  dataset.root = root.empty() ? loose_dataset_root(options.database_dir, options.queries_dir)
+                              : fs::absolute(root).lexically_normal();
+  const auto without_slash = [](const fs::path& p) {
+    const fs::path n = fs::absolute(p).lexically_normal();
+    return n.filename().empty() ? n.parent_path() : n;
+  };
+  const fs::path db = without_slash(options.database_dir), q = without_slash(options.queries_dir);
+  dataset.name = db.parent_path() == q.parent_path() && !db.parent_path().filename().empty()
+                     ? db.parent_path().filename().string()
+                     : db.filename().string() + "+" + q.filename().string();
+  dataset.load_options = options;
+  dataset.layout = "gmberton";
+  try {
+    load_gmberton_folders(options.database_dir, options.queries_dir, options, dataset);
+  } catch (const fs::filesystem_error& e) {
+    throw Error((e.path1().empty() ? options.database_dir : e.path1()).string() + ": " + describe_file_error(e.code()));
+  }
+  return dataset;
+}
+
+}  // namespace
+
 Dataset load_dataset(const std::filesystem::path& dir, const DatasetLoadOptions& options) {
   namespace fs = std::filesystem;
+  if (!options.database_dir.empty() || !options.queries_dir.empty()) return load_loose_gmberton(dir, options);
   std::error_code ec;
   const fs::file_status status = fs::status(dir, ec);
   if (status.type() == fs::file_type::not_found) throw Error(dir.string() + ": dataset folder does not exist");

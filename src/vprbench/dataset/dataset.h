@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "vprbench/dataset/ground_truth.h"
+#include "vprbench/dataset/image_position.h"
 
 namespace vprbench {
 
@@ -26,6 +27,9 @@ struct DatasetLoadOptions {
   std::optional<std::size_t> frame_tolerance;
   std::optional<double> heading_threshold_deg;  // GPS CSV with headings: positives also within this angle
   std::string msls_subset;                      // MSLS: --msls-subset (e.g. night, day, sideways)
+  // --database DIR --queries DIR: two loose folders in gmberton's naming, read as one gmberton dataset in place of
+  // the folder given to load_dataset (both set or neither).
+  std::filesystem::path database_dir, queries_dir;
 };
 
 // A dataset as loaded from a folder in one of the layouts of dataset/dataset_layouts.h: the VPR-Bench
@@ -42,16 +46,28 @@ struct Dataset {
   std::size_t num_queries = 0;
   std::size_t num_refs = 0;  // 0 when there are no ref images and no other source of the size yet
 
+  // Geo-tagged layouts (gmberton, gps-csv, dbstruct-mat, msls) keep each image's position here, besides the
+  // ground truth they build from it: UTM east/north always, zone/letter, lat/lon and heading where the layout
+  // has them (dataset/image_position.h). nullopt for the layouts without coordinates (template, frame-aligned).
+  std::optional<DatasetPositions> positions;
+
   std::string layout;               // the layout that read it (dataset/dataset_layouts.h)
   DatasetLoadOptions load_options;  // as given, so that a reload reads it the same way
 
   bool has_images() const { return !query_images.empty() && !ref_images.empty(); }
 };
 
-// Loads a dataset folder through the first layout that fits it. Throws vprbench::Error (one line naming
-// the file and the problem) when the folder, a ground-truth file or an image name is wrong, or when no
-// layout fits.
+// Loads a dataset folder through the first layout that fits it (or options.database_dir and queries_dir, when
+// set, through the gmberton layout: `dir` is then only the dataset's root, as loose_dataset_root gives it). Throws
+// vprbench::Error (one line naming the file and the problem) when the folder, a ground-truth file or an image name is
+// wrong, or when no layout fits.
 Dataset load_dataset(const std::filesystem::path& dir, const DatasetLoadOptions& options = {});
+
+// The folder that stands for loose --database/--queries folders: their parent when they share one, else the
+// deepest folder holding both. load_dataset names the dataset after it when the parent is shared, else
+// "<database folder>+<queries folder>".
+std::filesystem::path loose_dataset_root(const std::filesystem::path& database_dir,
+                                         const std::filesystem::path& queries_dir);
 
 // Lists the images of one folder ordered by their integer names; throws on a non-integer name or two
 // files with the same integer. Accepts jpg/jpeg/png/bmp in any case; other files are ignored. An entry

@@ -48,8 +48,15 @@ std::string built_ground_truth_note(const Dataset& d) {
     note = "ground truth built by the " + d.layout + " layout: refs within " +
            number_text(o.positive_radius_m.value_or(25.0)) + " m of the query in UTM" +
            (d.layout == "gmberton" ? " (from the image names)" : " (GPS projected with GeographicLib)");
-    if (o.heading_threshold_deg) note += ", heading within " + number_text(*o.heading_threshold_deg) + " degrees";
+    if (o.heading_threshold_deg && d.layout == "gps-csv")
+      note += ", heading within " + number_text(*o.heading_threshold_deg) + " degrees";
     if (o.soft_radius_m) note += "; soft ground truth within " + number_text(*o.soft_radius_m) + " m";
+    if (!o.database_dir.empty())
+      note += "; read from the loose folders --database " + o.database_dir.string() + " --queries " +
+              o.queries_dir.string();
+  } else if ((d.layout == "dbstruct-mat" || d.layout == "msls") && o.soft_radius_m) {
+    note = "soft ground truth (" + d.layout + "): refs beyond the positives but within " +
+           number_text(*o.soft_radius_m) + " m of the query count neither way";
   } else if (d.layout == "frame-aligned" && o.frame_tolerance) {
     note = "ground truth built by the frame-aligned layout: query i matches refs i-" +
            std::to_string(*o.frame_tolerance) + "..i+" + std::to_string(*o.frame_tolerance);

@@ -34,6 +34,7 @@ GtSweepSummary run_gt_sweep(const GtSweepCommandOptions& options) {
   // The same preparation as an eval's: every technique built and the dataset loaded before anything is written.
   EvaluateOptions eval;
   eval.datasets = {options.dataset};
+  eval.dataset_options = options.dataset_options;
   eval.techniques = options.techniques;
   eval.metrics = settings.metrics;
   eval.out = options.out;

@@ -4,12 +4,14 @@
 #include <string>
 #include <vector>
 
+#include "vprbench/dataset/dataset.h"
 #include "vprbench/io/image_io.h"
 
 namespace vprbench {
 
 struct GtSweepCommandOptions {
   std::filesystem::path dataset;
+  DatasetLoadOptions dataset_options;   // --format, --soft-radius, --database/--queries, ... (cli/dataset_flags.h)
   std::vector<std::string> techniques;  // spec strings
   std::string tolerance = "0..5";       // analysis::parse_tolerances
   std::string centre = "diagonal";      // "diagonal" | "given"

@@ -88,7 +88,17 @@ void load_dbstruct_mat(const fs::path& dir, const DatasetLoadOptions& options, D
   }
   dataset.num_refs = db.db_images.size();
   dataset.num_queries = db.q_images.size();
-  dataset.ground_truth.refs = refs_within_radius(db.utm_db, db.utm_q, *radius);
+  // A dbStruct gives bare UTM metres: zone, lat/lon and heading stay unknown.
+  const auto dbstruct_positions = [](const std::vector<PlanarPoint>& points) {
+    std::vector<ImagePosition> out(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i)
+      out[i].utm_east = points[i].east, out[i].utm_north = points[i].north;
+    return out;
+  };
+  DatasetLoadOptions geo = options;
+  geo.heading_threshold_deg.reset();  // no headings in a dbStruct
+  fill_geo_ground_truth(dataset, DatasetPositions{dbstruct_positions(db.utm_q), dbstruct_positions(db.utm_db)}, *radius,
+                        geo, file.string());
   dataset.ground_truth_report = {};
   dataset.ground_truth_report.file = file;
 }

@@ -150,6 +150,26 @@ TEST_P(DbStructMat, GroundTruthEqualsTheHandComputation) {
             mat("no_posdist").string() + ": dbStruct has no field posDistThr (give --positive-radius METRES)");
 }
 
+// --soft-radius 36 beyond posDistThr 25: q0 gains d3 (30 m), q3 gains d2 (35.3) and d5 (35.36); q1 and q2 none.
+TEST_P(DbStructMat, SoftRadiusAndPositions) {
+  DatasetLoadOptions options;
+  options.soft_radius_m = 36;
+  const Dataset d = load_dataset(variant("good"), options);
+  EXPECT_EQ(d.ground_truth.refs, kWithin25);
+  EXPECT_EQ(d.ground_truth.soft_refs, (std::vector<std::vector<int>>{{3}, {}, {}, {2, 5}}));
+  options.soft_radius_m = 20;
+  EXPECT_EQ(error_of([&] { load_dataset(variant("good"), options); }),
+            "--soft-radius: 20 m must be more than the positive radius (25 m)");
+  ASSERT_TRUE(d.positions);
+  ASSERT_EQ(d.positions->refs.size(), 6u);
+  ASSERT_EQ(d.positions->queries.size(), 4u);
+  EXPECT_DOUBLE_EQ(d.positions->refs[2].utm_east, 585000.0);
+  EXPECT_NEAR(d.positions->refs[2].utm_north, 4477024.9, 1e-6);
+  EXPECT_DOUBLE_EQ(d.positions->queries[3].utm_east, 585025.0);
+  EXPECT_FALSE(d.positions->refs[0].utm_zone);  // a dbStruct gives bare metres
+  EXPECT_FALSE(d.positions->refs[0].lat_deg);
+}
+
 TEST_P(DbStructMat, ImagesResolveUnderDatabaseAndQueriesFolders) {
   const fs::path dir = variant("good");
   const std::vector<std::string> db = {"000/d0.png", "000/d1.png", "001/d2.png",

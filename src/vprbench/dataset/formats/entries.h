@@ -12,13 +12,22 @@ GroundTruthFormat csv_ground_truth();
 DatasetLayout vprbench_template_layout();
 DatasetLayout ground_truth_only_layout();
 DatasetLayout gmberton_layout();
+// The gmberton loader on any two folders (DIR/database and DIR/queries, or --database/--queries).
+void load_gmberton_folders(const std::filesystem::path& database_dir, const std::filesystem::path& queries_dir,
+                           const DatasetLoadOptions& options, Dataset& dataset);
 DatasetLayout frame_aligned_layout();
 DatasetLayout gps_csv_layout();
 
-// Shared by the geo-tagged layouts (gmberton, GPS CSV).
+// Shared by the geo-tagged layouts (gmberton, GPS CSV, dbStruct .mat, MSLS).
 inline constexpr double kGeoDefaultPositiveRadiusM = 25.0;  // VPR-methods-evaluation's default
 // Throws vprbench::Error naming --soft-radius unless it is wider than the positives' radius.
 void check_soft_radius(double soft_radius_m, double positive_radius_m);
+// For every geo-tagged layout (geo_ground_truth.cc): the ground truth of `positions` (refs within
+// `positive_radius_m` in UTM, and within --heading-threshold when given), its soft band (--soft-radius; refs
+// beyond the positives but within that radius), and the positions kept on `dataset`. --soft-tolerance is refused,
+// naming `what` (the folder or file).
+void fill_geo_ground_truth(Dataset& dataset, DatasetPositions positions, double positive_radius_m,
+                           const DatasetLoadOptions& options, const std::string& what);
 // DIR/database.csv and DIR/queries.csv: a GPS CSV set, whose database/ and queries/ folders are not then read
 // as gmberton's or as frame-aligned traversals.
 bool has_gps_csv_files(const std::filesystem::path& dir);

@@ -1,8 +1,6 @@
 // gmberton's layout (VPR-datasets-downloader, VPR-methods-evaluation): DIR/database/ and DIR/queries/ with
 // images named @utm_east@utm_north@...; the ground truth is every database image within --positive-radius
 // metres (25 by default, as there) of the query, in UTM.
-#include "vprbench/core/error.h"
-#include "vprbench/core/number_text.h"
 #include "vprbench/dataset/formats/entries.h"
 #include "vprbench/dataset/gmberton_names.h"
 #include "vprbench/dataset/image_search.h"
@@ -14,29 +12,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<PlanarPoint> gmberton_points_of(const std::vector<fs::path>& images) {
-  std::vector<PlanarPoint> points;
-  points.reserve(images.size());
-  for (const auto& image : images) points.push_back(utm_of_gmberton_name(image));
-  return points;
+std::vector<ImagePosition> gmberton_positions_of(const std::vector<fs::path>& images) {
+  std::vector<ImagePosition> positions;
+  positions.reserve(images.size());
+  for (const auto& image : images) positions.push_back(position_of_gmberton_name(image));
+  return positions;
 }
 
 void load_gmberton(const fs::path& dir, const DatasetLoadOptions& options, Dataset& dataset) {
-  dataset.ref_images = list_images_like_vpr_methods_evaluation(dir / "database");
-  dataset.query_images = list_images_like_vpr_methods_evaluation(dir / "queries");
-  const auto refs = gmberton_points_of(dataset.ref_images);
-  const auto queries = gmberton_points_of(dataset.query_images);
-  const double radius = options.positive_radius_m.value_or(kGeoDefaultPositiveRadiusM);
-  dataset.ground_truth.refs = refs_within_radius(refs, queries, radius);
-  if (options.soft_radius_m) {
-    check_soft_radius(*options.soft_radius_m, radius);
-    dataset.ground_truth.soft_refs =
-        refs_beyond(refs_within_radius(refs, queries, *options.soft_radius_m), dataset.ground_truth.refs);
-  }
-  if (options.soft_tolerance_frames)
-    throw Error("--soft-tolerance: " + dir.string() + " is a gmberton (geo-tagged) set: use --soft-radius METRES");
-  dataset.num_refs = dataset.ref_images.size();
-  dataset.num_queries = dataset.query_images.size();
+  load_gmberton_folders(dir / "database", dir / "queries", options, dataset);
 }
 
 bool looks_like_gmberton(const fs::path& dir) {
@@ -51,10 +35,18 @@ bool looks_like_gmberton(const fs::path& dir) {
 
 }  // namespace
 
-void check_soft_radius(double soft_radius_m, double positive_radius_m) {
-  if (!(soft_radius_m > positive_radius_m))
-    throw Error("--soft-radius: " + number_text(soft_radius_m) + " m must be more than the positive radius (" +
-                number_text(positive_radius_m) + " m)");
+void load_gmberton_folders(const fs::path& database_dir, const fs::path& queries_dir, const DatasetLoadOptions& options,
+                           Dataset& dataset) {
+  dataset.ref_images = list_images_like_vpr_methods_evaluation(database_dir);
+  dataset.query_images = list_images_like_vpr_methods_evaluation(queries_dir);
+  DatasetPositions positions{gmberton_positions_of(dataset.query_images), gmberton_positions_of(dataset.ref_images)};
+  // Names carry a heading field, but gmberton's own code ignores it: --heading-threshold is the GPS CSV's.
+  DatasetLoadOptions geo = options;
+  geo.heading_threshold_deg.reset();
+  fill_geo_ground_truth(dataset, std::move(positions), options.positive_radius_m.value_or(kGeoDefaultPositiveRadiusM),
+                        geo, database_dir.parent_path().string() + " (gmberton)");
+  dataset.num_refs = dataset.ref_images.size();
+  dataset.num_queries = dataset.query_images.size();
 }
 
 DatasetLayout gmberton_layout() {

@@ -8,8 +8,8 @@
 
 #include "vprbench/core/error.h"
 #include "vprbench/dataset/formats/entries.h"
+#include "vprbench/dataset/image_position.h"
 #include "vprbench/dataset/radius_positives.h"
-#include "vprbench/dataset/utm_projection.h"
 #include "vprbench/io/text_fields.h"
 
 namespace vprbench {
@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 
 struct GpsSide {
   std::vector<fs::path> images;
-  std::vector<PlanarPoint> points;
+  std::vector<ImagePosition> points;
 };
 
 std::string gps_zone_text(int zone, bool northp) {
@@ -46,17 +46,14 @@ void read_gps_csv(const fs::path& csv, const fs::path& image_folder, GpsSide& si
     if (name.empty()) throw Error(where + ": empty image name");
     if (!lat || !(std::fabs(*lat) <= 90.0)) throw Error(where + ": lat is not a latitude in -90..90 degrees");
     if (!lon || !(std::fabs(*lon) <= 180.0)) throw Error(where + ": lon is not a longitude in -180..180 degrees");
-    PlanarPoint p;
+    ImagePosition p = position_of_wgs84(*lat, *lon);
     if (fields.size() == 4) {
       const auto heading = parse_number(trim_field(fields[3]));
       if (!heading || !std::isfinite(*heading)) throw Error(where + ": heading is not a number of degrees");
       p.heading_deg = *heading;
     }
-    const UtmPosition utm = utm_of_wgs84(*lat, *lon);
-    const int point_zone = utm.zone;
-    const bool point_northp = utm.northp;
-    p.east = utm.east;
-    p.north = utm.north;
+    const int point_zone = *p.utm_zone;
+    const bool point_northp = *lat >= 0;
     if (zone < 0) {
       zone = point_zone, northp = point_northp, zone_where = where;
     } else if (point_zone != zone || point_northp != northp) {
@@ -89,16 +86,9 @@ void load_gps_csv(const fs::path& dir, const DatasetLoadOptions& options, Datase
           throw Error((side == &refs ? dir / "database.csv" : dir / "queries.csv").string() + ": " +
                       side->images[i].filename().string() + " has no heading, which --heading-threshold needs");
   }
-  const double radius = options.positive_radius_m.value_or(kGeoDefaultPositiveRadiusM);
-  dataset.ground_truth.refs = refs_within_radius(refs.points, queries.points, radius, options.heading_threshold_deg);
-  if (options.soft_radius_m) {
-    check_soft_radius(*options.soft_radius_m, radius);
-    dataset.ground_truth.soft_refs = refs_beyond(
-        refs_within_radius(refs.points, queries.points, *options.soft_radius_m, options.heading_threshold_deg),
-        dataset.ground_truth.refs);
-  }
-  if (options.soft_tolerance_frames)
-    throw Error("--soft-tolerance: " + dir.string() + " is a GPS CSV (geo-tagged) set: use --soft-radius METRES");
+  fill_geo_ground_truth(dataset, DatasetPositions{std::move(queries.points), std::move(refs.points)},
+                        options.positive_radius_m.value_or(kGeoDefaultPositiveRadiusM), options,
+                        dir.string() + " (GPS CSV)");
   dataset.ref_images = std::move(refs.images);
   dataset.query_images = std::move(queries.images);
   dataset.num_refs = dataset.ref_images.size();

@@ -11,6 +11,7 @@
 
 #include "vprbench/core/error.h"
 #include "vprbench/dataset/formats/entries.h"
+#include "vprbench/dataset/image_position.h"
 #include "vprbench/dataset/radius_positives.h"
 #include "vprbench/io/text_fields.h"
 
@@ -28,6 +29,8 @@ struct MslsRow {
   bool night = false;
   std::string view_direction;  // Forward, Backward, Sideways
   bool pano = false;           // from raw.csv, when it exists
+  // From raw.csv's lat, lon and ca (compass angle) columns, where it has them: kept on the Dataset.
+  std::optional<double> lat, lon, heading;
 };
 
 std::string msls_lower(std::string s) {
@@ -134,15 +137,28 @@ std::vector<MslsRow> msls_read_side(const fs::path& side_dir) {
   if (entry_exists(raw)) {
     const MslsTable raw_table = msls_read_table(raw);
     const std::size_t raw_key = msls_column(raw, raw_table, "key"), pano = msls_column(raw, raw_table, "pano");
-    std::map<std::string, bool> pano_of_key;
-    for (std::size_t i = 0; i < raw_table.rows.size(); ++i)
-      pano_of_key[raw_table.rows[i][raw_key]] =
-          msls_bool(raw, raw_table.line_of_row[i], "pano", raw_table.rows[i][pano]);
+    const auto optional_column = [&](const std::string& name) -> std::optional<std::size_t> {
+      for (std::size_t i = 0; i < raw_table.header.size(); ++i)
+        if (raw_table.header[i] == name) return i;
+      return std::nullopt;
+    };
+    const auto lat = optional_column("lat"), lon = optional_column("lon"), ca = optional_column("ca");
+    std::map<std::string, std::size_t> raw_row_of_key;
+    for (std::size_t i = 0; i < raw_table.rows.size(); ++i) raw_row_of_key[raw_table.rows[i][raw_key]] = i;
     for (auto& row : rows) {
-      const auto it = pano_of_key.find(row.key);
-      if (it == pano_of_key.end())
+      const auto it = raw_row_of_key.find(row.key);
+      if (it == raw_row_of_key.end())
         throw Error(raw.string() + ": no row for key " + row.key + " of " + file.filename().string());
-      row.pano = it->second;
+      const auto& f = raw_table.rows[it->second];
+      const std::size_t line = raw_table.line_of_row[it->second];
+      row.pano = msls_bool(raw, line, "pano", f[pano]);
+      if (lat && lon) {
+        row.lat = msls_number(raw, line, "lat", f[*lat]);
+        row.lon = msls_number(raw, line, "lon", f[*lon]);
+        if (!(std::fabs(*row.lat) <= 90.0 && std::fabs(*row.lon) <= 180.0))
+          throw Error(raw.string() + ": line " + std::to_string(line) + ": lat/lon out of range");
+      }
+      if (ca) row.heading = msls_number(raw, line, "ca", f[*ca]);
     }
   }
   return rows;
@@ -176,14 +192,30 @@ void load_msls(const fs::path& dir, const DatasetLoadOptions& options, Dataset& 
                 (subset.empty() || subset == "all" ? std::string(" (after leaving out panoramas)")
                                                    : " in --msls-subset " + subset));
 
-  std::vector<PlanarPoint> db_utm, q_utm;
+  // Positions: easting/northing as postprocessed.csv gives them (the ground truth's), zone and band from raw.csv's
+  // lat/lon where it has them.
+  const auto msls_position = [](const MslsRow& row) {
+    ImagePosition p;
+    p.utm_east = row.utm.east;
+    p.utm_north = row.utm.north;
+    if (row.lat && row.lon) {
+      const ImagePosition wgs = position_of_wgs84(*row.lat, *row.lon);
+      p.utm_zone = wgs.utm_zone;
+      p.utm_letter = wgs.utm_letter;
+      p.lat_deg = row.lat;
+      p.lon_deg = row.lon;
+    }
+    p.heading_deg = row.heading;
+    return p;
+  };
+  DatasetPositions positions;
   std::vector<fs::path> ref_images, query_images;
   for (const auto& row : db) {
-    db_utm.push_back(row.utm);
+    positions.refs.push_back(msls_position(row));
     ref_images.push_back(dir / "database" / "images" / (row.key + ".jpg"));
   }
   for (const auto& row : queries) {
-    q_utm.push_back(row.utm);
+    positions.queries.push_back(msls_position(row));
     query_images.push_back(dir / "query" / "images" / (row.key + ".jpg"));
   }
   // Images are all there or all absent (the metadata alone serves precomputed techniques).
@@ -198,8 +230,10 @@ void load_msls(const fs::path& dir, const DatasetLoadOptions& options, Dataset& 
   }
   dataset.num_refs = db.size();
   dataset.num_queries = queries.size();
-  dataset.ground_truth.refs =
-      refs_within_radius(db_utm, q_utm, options.positive_radius_m.value_or(kMslsPositiveRadiusM));
+  DatasetLoadOptions geo = options;
+  geo.heading_threshold_deg.reset();  // mapillary_sls's positives are by distance alone
+  fill_geo_ground_truth(dataset, std::move(positions), options.positive_radius_m.value_or(kMslsPositiveRadiusM), geo,
+                        dir.string() + " (MSLS)");
   dataset.ground_truth_report = {};
   dataset.ground_truth_report.file = q_csv;
 }

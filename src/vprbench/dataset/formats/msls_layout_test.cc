@@ -59,6 +59,33 @@ DatasetLoadOptions msls_options(const std::string& subset, std::optional<double>
   return options;
 }
 
+// --soft-radius 30 (positives within 25 m): qA's dbC (26 m) is soft; qB's three refs are all positives, qD's dbE
+// too. Database positions keep raw.csv's lat/lon (Melbourne: UTM 55H) and compass angle; the queries have no
+// raw.csv, so only their metres.
+TEST(MslsLayout, SoftRadiusAndPositions) {
+  TempDir dir;
+  const fs::path city = write_msls_city(dir.path());
+  DatasetLoadOptions options;
+  options.soft_radius_m = 30;
+  const Dataset d = load_dataset(city, options);
+  EXPECT_EQ(d.ground_truth.refs, (std::vector<std::vector<int>>{{0, 1}, {0, 1, 2}, {}, {3}}));
+  EXPECT_EQ(d.ground_truth.soft_refs, (std::vector<std::vector<int>>{{2}, {}, {}, {}}));
+  options.soft_radius_m = 20;
+  EXPECT_EQ(error_of([&] { load_dataset(city, options); }),
+            "--soft-radius: 20 m must be more than the positive radius (25 m)");
+  ASSERT_TRUE(d.positions);
+  ASSERT_EQ(d.positions->refs.size(), 4u);
+  const ImagePosition& dbE = d.positions->refs[3];
+  EXPECT_DOUBLE_EQ(dbE.utm_east, 320515.0);
+  EXPECT_DOUBLE_EQ(dbE.utm_north, 5810500.0);
+  EXPECT_EQ(dbE.utm_zone, 55);
+  EXPECT_EQ(dbE.utm_letter, "H");
+  EXPECT_DOUBLE_EQ(*dbE.lat_deg, -37.8);
+  EXPECT_DOUBLE_EQ(*dbE.heading_deg, 0.0);
+  EXPECT_FALSE(d.positions->queries[0].utm_zone);
+  EXPECT_DOUBLE_EQ(d.positions->queries[1].utm_east, 320010.0);
+}
+
 TEST(MslsLayout, CityGroundTruthEqualsTheHandComputation) {
   TempDir dir;
   const fs::path city = write_msls_city(dir.path());
