@@ -54,8 +54,7 @@ class DownloadConvert : public ::testing::Test {
   std::string sha(const std::string& name) const { return testing::read_text(served() / (name + ".sha256")); }
   // A catalogue of one entry, its database archive fetched over a connection dropped halfway.
   fs::path write_catalogue(const std::string& q_sha256) const {
-    const auto file = [&](const std::string& name, const std::string& path, const std::string& sha256,
-                          bool extract) {
+    const auto file = [&](const std::string& name, const std::string& path, const std::string& sha256, bool extract) {
       return std::string("{\"name\": \"") + name + "\", \"urls\": [\"" + server_->url(path) +
              "\"], \"size_bytes\": null, \"sha256\": \"" + sha256 + "\", \"extract\": " + (extract ? "true" : "false") +
              "}";
@@ -93,7 +92,8 @@ TEST_F(DownloadConvert, EveryFileFetchedCheckedExtractedAndConverted) {
   // The dropped transfer was resumed with a Range request.
   bool resumed = false;
   for (const auto& line : server_->requests())
-    resumed = resumed || (line.find("/drop/db.tar.gz") != std::string::npos && line.find("range=bytes=") != std::string::npos);
+    resumed = resumed ||
+              (line.find("/drop/db.tar.gz") != std::string::npos && line.find("range=bytes=") != std::string::npos);
   EXPECT_TRUE(resumed);
   // Refs at 0, 100, 200 m; queries at 10 (ref 0), 190 (ref 2) and 9000 m (none).
   const Dataset source = load_dataset(to / "TwoPart");

@@ -35,10 +35,11 @@ std::vector<std::string> gw_names_in(const fs::path& folder) {
   return names;
 }
 
-CliResult gw_eval(const std::string& dataset_args, const fs::path& scores, const fs::path& out, const fs::path& scratch) {
-  return run_cli("eval --no-report " + dataset_args + " --technique precomputed:" + scores.string() + " --out " +
-                     out.string(),
-                 scratch);
+CliResult gw_eval(const std::string& dataset_args, const fs::path& scores, const fs::path& out,
+                  const fs::path& scratch) {
+  return run_cli(
+      "eval --no-report " + dataset_args + " --technique precomputed:" + scores.string() + " --out " + out.string(),
+      scratch);
 }
 
 // Six refs and five queries near Baghdad (33.3 N, 44.4 E: 38N 444140.54 3684706.36 in GeographicLib's example),
@@ -132,7 +133,8 @@ TEST(GmbertonWriter, TwoImagesAtOnePlaceKeepTheirOwnNames) {
   testing::write_blank_png(source / "database" / "b" / "@0000010.00@0000020.00@.png", 4, 4);
   testing::write_blank_png(source / "queries" / "@0000011.00@0000020.00@.png", 4, 4);
   const fs::path out = dir.path() / "out";
-  ASSERT_EQ(run_cli("convert --from " + source.string() + " --to gmberton --out " + out.string(), dir.path()).status, 0);
+  ASSERT_EQ(run_cli("convert --from " + source.string() + " --to gmberton --out " + out.string(), dir.path()).status,
+            0);
   EXPECT_EQ(gw_names_in(out / "database"),
             (std::vector<std::string>{"@0000010.00@0000020.00@@@@@@@@@@@@@.png",
                                       "@0000010.00@0000020.00@@@@@@@@@@@@vprbench1@.png"}));
@@ -165,9 +167,10 @@ TEST(LooseFolders, EvalReadsTwoFoldersAsOneDataset) {
   EXPECT_EQ(loose_results["runs"][0]["metrics"], gw_results(dir.path() / "e2")["runs"][0]["metrics"]);
   EXPECT_EQ(loose_results["runs"][0]["dataset"]["name"], "city");
   EXPECT_EQ(loose_results["runs"][0]["dataset"]["path"], fs::absolute(set).lexically_normal().string());
-  EXPECT_NE(loose_results["runs"][0]["notes"].dump().find("read from the loose folders --database " +
-                                                          (set / "db").string() + " --queries " + (set / "qs").string()),
-            std::string::npos)
+  EXPECT_NE(
+      loose_results["runs"][0]["notes"].dump().find("read from the loose folders --database " + (set / "db").string() +
+                                                    " --queries " + (set / "qs").string()),
+      std::string::npos)
       << loose_results["runs"][0]["notes"].dump();
 
   // Errors: one of the two alone, a missing folder, mixed with --dataset, neither.

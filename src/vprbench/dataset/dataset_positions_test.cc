@@ -57,7 +57,8 @@ TEST(GmbertonNames, WrittenNameIsGmbertonsFormat) {
   p.heading_deg = 359.6;  // whole degrees, 360 wraps to 0
   EXPECT_EQ(gmberton_image_name(p, ".jpg"), "@0549619.67@4181226.85@10@S@037.77542@-0122.51192@@@000@@@@@@.jpg");
   p.heading_deg = -90;
-  EXPECT_EQ(gmberton_image_name(p, ".png", "n7"), "@0549619.67@4181226.85@10@S@037.77542@-0122.51192@@@270@@@@@n7@.png");
+  EXPECT_EQ(gmberton_image_name(p, ".png", "n7"),
+            "@0549619.67@4181226.85@10@S@037.77542@-0122.51192@@@270@@@@@n7@.png");
   ImagePosition bare;  // a dbStruct's: metres only
   bare.utm_east = 1.0;
   bare.utm_north = 12345678.0;  // eight integer digits: more than the padding, kept whole
