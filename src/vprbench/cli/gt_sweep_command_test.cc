@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "vprbench/io/npy.h"
 #include "vprbench/results/gt_sweep_csv.h"
 #include "vprbench/results/gt_sweep_json.h"
 #include "vprbench/results/metric_table.h"
@@ -205,6 +206,32 @@ TEST(GtSweepCorridor, GivenGroundTruthMatchesAPlainEvalAndTheDiagonalBand) {
   // The original orientation's given row equals the eval too.
   for (std::size_t t = 0; t < 3; ++t)
     expect_same_scores(d.orientations[0].levels[0].scores[t], o.levels[0].scores[t], "diagonal run, given row");
+}
+
+// Soft ground truth reaches gt-sweep through the dataset flags (here on loose --database/--queries folders):
+// refs at 0, 10, 20, 30 m, queries at 1 and 21 m; positives within 5 m (ref 0; ref 2), soft within 15 m (ref 1;
+// refs 1 and 3). Query 0's best score is ref 1 (soft: passed over, its next is ref 2, wrong); query 1's best is
+// ref 3 (soft: its next is ref 2, right). R@1 = 1/2 with the soft refs, 0 without.
+TEST(GtSweepCommand, SoftRefsOfTheDatasetFlagsCountNeitherWay) {
+  TempDir dir;
+  const fs::path db = dir.path() / "set" / "db", q = dir.path() / "set" / "q";
+  for (const char* e : {"400000", "400010", "400020", "400030"})
+    write_text(db / (std::string("@") + e + ".00@5000000.00@.jpg"), "");
+  for (const char* e : {"400001", "400021"}) write_text(q / (std::string("@") + e + ".00@5000000.00@.jpg"), "");
+  const double values[] = {0.1, 0.9, 0.2, 0.0, 0.0, 0.1, 0.5, 0.8};
+  write_npy(dir.path() / "s.npy", values, {2, 4});
+  const auto r1_given = [&](const std::string& extra) {
+    const fs::path out = dir.path() / "out";
+    const CliResult r = run_cli("gt-sweep --database " + db.string() + " --queries " + q.string() +
+                                    " --technique precomputed:" + (dir.path() / "s.npy").string() +
+                                    " --positive-radius 5 --centre given --tolerance 0 --no-report --force --out " +
+                                    out.string() + " " + extra,
+                                dir.path());
+    EXPECT_EQ(r.status, 0) << r.err;
+    return results::read_gt_sweep_json(out / "gt_sweep.json").orientations.at(0).levels.at(0).scores.at(0).recall_at_1;
+  };
+  EXPECT_DOUBLE_EQ(*r1_given("").value, 0.0);
+  EXPECT_DOUBLE_EQ(*r1_given("--soft-radius 15").value, 0.5);
 }
 
 }  // namespace
