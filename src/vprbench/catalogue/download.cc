@@ -205,7 +205,7 @@ DownloadOutcome download_dataset(const DatasetEntry& entry, const DownloadOption
           ++outcome.entries;
           continue;
         }
-        const fs::path one = to / (".extract-" + entry.name + "-" + std::to_string(i));
+        const fs::path one = to / std::string(".extract-").append(entry.name).append("-").append(std::to_string(i));
         fs::remove_all(one, ec);
         outcome.entries += extract_archive_safely(item.part, one).entries;
         try {

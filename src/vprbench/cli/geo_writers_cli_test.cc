@@ -49,7 +49,7 @@ CliResult gw_eval(const std::string& dataset_args, const fs::path& scores, const
 fs::path gw_make_gps_set(const fs::path& root) {
   std::string db = "name,lat,lon,heading\n", q = "name,lat,lon\n";
   for (int j = 0; j < 6; ++j) {
-    const std::string name = "r" + std::to_string(j) + ".png";
+    const std::string name = std::string("r").append(std::to_string(j)).append(".png");
     char line[128];
     std::snprintf(line, sizeof line, "%s,33.3,%.4f%s\n", name.c_str(), 44.4 + 0.0002 * j, j == 0 ? ",10" : "");
     db += line;
@@ -57,7 +57,7 @@ fs::path gw_make_gps_set(const fs::path& root) {
     testing::write_blank_png(root / "database" / name, 4, 4);
   }
   for (int j = 0; j < 5; ++j) {
-    const std::string name = "q" + std::to_string(j) + ".png";
+    const std::string name = std::string("q").append(std::to_string(j)).append(".png");
     char line[128];
     std::snprintf(line, sizeof line, "%s,33.3,%.4f\n", name.c_str(), j == 4 ? 44.5 : 44.4001 + 0.0002 * j);
     q += line;

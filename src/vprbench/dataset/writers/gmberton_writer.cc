@@ -30,7 +30,7 @@ std::vector<PlanarPoint> write_gmberton_side(const std::vector<fs::path>& images
     const std::string extension = images[i].extension().string();
     std::string name = gmberton_image_name(positions[i], extension);
     if (!used.insert(name).second) {
-      name = gmberton_image_name(positions[i], extension, "vprbench" + std::to_string(i));
+      name = gmberton_image_name(positions[i], extension, std::string("vprbench").append(std::to_string(i)));
       used.insert(name);
     }
     place_dataset_image(images[i], folder / name, copy);
