@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "vprbench/io/npy.h"
 #include "vprbench/results/gt_sweep_csv.h"
 #include "vprbench/results/gt_sweep_json.h"
 #include "vprbench/results/metric_table.h"
@@ -77,8 +78,10 @@ TEST(GtSweepCommand, BadInputIsRefusedWithOneLine) {
   const fs::path scores = testing::write_scores(dir.path() / "s.npy", 4, 4);
   const std::string base = "gt-sweep --dataset " + dataset.string() + " --technique precomputed:" + scores.string() +
                            " --out " + (dir.path() / "out").string();
-  expect_one_line(run_cli(base + " --tolerance 5..2", dir.path()), 2,
-                  "--tolerance '5..2': the range 5..2 starts after");
+  const auto reversed = run_cli(base + " --tolerance 5..2", dir.path());
+  expect_one_line(reversed, 2, "--tolerance: '5..2': the range 5..2 starts after");
+  // The flag is named once (CLI11 puts it in front of the parser's message).
+  EXPECT_EQ(reversed.err.find("--tolerance"), reversed.err.rfind("--tolerance")) << reversed.err;
   expect_one_line(run_cli(base + " --tolerance x", dir.path()), 2, "'x' is not a whole number");
   expect_one_line(run_cli(base + " --tolerance 1,1", dir.path()), 2, "1 is listed twice");
   expect_one_line(run_cli(base + " --centre middle", dir.path()), 2, "--centre");
@@ -203,6 +206,32 @@ TEST(GtSweepCorridor, GivenGroundTruthMatchesAPlainEvalAndTheDiagonalBand) {
   // The original orientation's given row equals the eval too.
   for (std::size_t t = 0; t < 3; ++t)
     expect_same_scores(d.orientations[0].levels[0].scores[t], o.levels[0].scores[t], "diagonal run, given row");
+}
+
+// Soft ground truth reaches gt-sweep through the dataset flags (here on loose --database/--queries folders):
+// refs at 0, 10, 20, 30 m, queries at 1 and 21 m; positives within 5 m (ref 0; ref 2), soft within 15 m (ref 1;
+// refs 1 and 3). Query 0's best score is ref 1 (soft: passed over, its next is ref 2, wrong); query 1's best is
+// ref 3 (soft: its next is ref 2, right). R@1 = 1/2 with the soft refs, 0 without.
+TEST(GtSweepCommand, SoftRefsOfTheDatasetFlagsCountNeitherWay) {
+  TempDir dir;
+  const fs::path db = dir.path() / "set" / "db", q = dir.path() / "set" / "q";
+  for (const char* e : {"400000", "400010", "400020", "400030"})
+    write_text(db / (std::string("@") + e + ".00@5000000.00@.jpg"), "");
+  for (const char* e : {"400001", "400021"}) write_text(q / (std::string("@") + e + ".00@5000000.00@.jpg"), "");
+  const double values[] = {0.1, 0.9, 0.2, 0.0, 0.0, 0.1, 0.5, 0.8};
+  write_npy(dir.path() / "s.npy", values, {2, 4});
+  const auto r1_given = [&](const std::string& extra) {
+    const fs::path out = dir.path() / "out";
+    const CliResult r = run_cli("gt-sweep --database " + db.string() + " --queries " + q.string() +
+                                    " --technique precomputed:" + (dir.path() / "s.npy").string() +
+                                    " --positive-radius 5 --centre given --tolerance 0 --no-report --force --out " +
+                                    out.string() + " " + extra,
+                                dir.path());
+    EXPECT_EQ(r.status, 0) << r.err;
+    return results::read_gt_sweep_json(out / "gt_sweep.json").orientations.at(0).levels.at(0).scores.at(0).recall_at_1;
+  };
+  EXPECT_DOUBLE_EQ(*r1_given("").value, 0.0);
+  EXPECT_DOUBLE_EQ(*r1_given("--soft-radius 15").value, 0.5);
 }
 
 }  // namespace
