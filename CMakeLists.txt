@@ -111,7 +111,7 @@ file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/generated/vprbench/catalogue/datasets_
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS data/datasets.json)
 vprbench_module(catalogue LIBS nlohmann_json::nlohmann_json PkgConfig::LIBCURL PkgConfig::LIBARCHIVE PkgConfig::LIBCRYPTO)
 vprbench_module(dataset LIBS nlohmann_json::nlohmann_json PkgConfig::MATIO PkgConfig::GEOGRAPHICLIB faiss)
-vprbench_module(search)
+vprbench_module(search LIBS ${BLAS_LIBRARIES} Threads::Threads faiss)
 vprbench_module(metrics)
 vprbench_module(technique LIBS ${OpenCV_LIBS} vl ${BLAS_LIBRARIES})
 vprbench_module(results LIBS nlohmann_json::nlohmann_json)

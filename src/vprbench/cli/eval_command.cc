@@ -35,7 +35,7 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
   auto* sub = app.add_subcommand("eval", "Evaluate techniques on datasets: every metric, results.json, CSVs, report");
   struct Args {
     std::vector<std::string> datasets, techniques;
-    std::string protocol = "standard", recall_at, out;
+    std::string protocol = "standard", recall_at, out, search = "exact";
     bool save_scores = false, no_report = false, resume = false, append = false;
     int threads = 0;
     long long top_k = 0;
@@ -50,6 +50,10 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
       ->capture_default_str();
   sub->add_option("--recall-at", args->recall_at, "RecallRate@N values, e.g. 1,5,10,20 (default: protocol's range)");
   sub->add_flag("--save-scores", args->save_scores, "also write scores/<dataset>/<technique>.npy (Q x R float32)");
+  sub->add_option("--search", args->search,
+                  "exact (every score, by our blocked kernels) or faiss:FACTORY[;nprobe=N][;efSearch=N], e.g. "
+                  "'faiss:IVF1024,Flat;nprobe=16' (dense-descriptor techniques; docs/search.md)")
+      ->capture_default_str();
   sub->add_flag("--no-report", args->no_report, "do not write report.html");
   sub->add_option("--top-k", args->top_k,
                   "best refs per query saved in the per-query CSV (default: the largest RecallRate@N)");
@@ -76,6 +80,7 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
     options.metrics.protocol = parse_protocol(args->protocol);
     if (!args->recall_at.empty()) options.metrics.recall_at = parse_recall_list(args->recall_at);
     options.save_scores = args->save_scores;
+    options.search = parse_search_backend(args->search);
     options.write_report = !args->no_report;
     options.threads = args->threads;
     if (args->top_k < 0) throw Error("--top-k: expected a positive number of refs, got " + std::to_string(args->top_k));

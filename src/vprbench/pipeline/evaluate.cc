@@ -198,8 +198,17 @@ EvaluateSummary evaluate(const EvaluateOptions& options) {
     auto& dataset = *slot.dataset;
     auto& technique = *slot.technique;
     const auto start = std::chrono::steady_clock::now();
+    std::string stem;
+    {
+      std::lock_guard lock(state.mutex);
+      stem = free_stem(state.slots, dataset.file_stem + "/" + technique.file_stem);
+    }
+    pipeline::EvaluateOneOptions one;
+    one.search = options.search;
+    // The scores go into the .npy block by block as the search makes them (a memory-mapped file).
+    if (options.save_scores) one.save_scores_npy = options.out / ("scores/" + stem + ".npy");
     pipeline::EvaluatedRun run = pipeline::evaluate_one(dataset.dataset, *technique.technique, technique.spec_as_given,
-                                                        context, options.metrics, top_k);
+                                                        context, options.metrics, top_k, one);
     RunRecord& record = run.record;
     record.dataset.name = dataset.name;
     record.technique.name = technique.name;
@@ -211,15 +220,10 @@ EvaluateSummary evaluate(const EvaluateOptions& options) {
                    record.metrics.num_nan_scores, record.metrics.num_infinite_scores);
 
     std::lock_guard lock(state.mutex);
-    const std::string stem = free_stem(state.slots, dataset.file_stem + "/" + technique.file_stem);
     record.per_query_csv = "per_query/" + stem + ".csv";
     results::write_per_query_csv(options.out / record.per_query_csv,
                                  results::per_query_rows(run.rankings, dataset.dataset.ground_truth, top_k));
-    if (options.save_scores) {
-      const std::vector<float> scores(run.scores.values.begin(), run.scores.values.end());
-      record.scores_npy = "scores/" + stem + ".npy";
-      write_npy(options.out / record.scores_npy, scores.data(), {run.scores.rows, run.scores.cols});
-    }
+    if (options.save_scores) record.scores_npy = "scores/" + stem + ".npy";
     slot.record = std::move(record);
     state.current = nullptr;
     // Keep what is finished on disk at every step: a later failure loses nothing already computed.

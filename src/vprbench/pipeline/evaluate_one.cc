@@ -1,11 +1,18 @@
 #include "vprbench/pipeline/evaluate_one.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include "vprbench/core/error.h"
 #include "vprbench/core/number_text.h"
-#include "vprbench/search/soft_exclusion.h"
+#include "vprbench/core/progress.h"
+#include "vprbench/io/npy_block_file.h"
+#include "vprbench/search/block_scorer.h"
+#include "vprbench/search/dense_scorer.h"
+#include "vprbench/search/faiss_search.h"
+#include "vprbench/search/stream_search.h"
 
 namespace vprbench::pipeline {
 
@@ -59,6 +66,36 @@ std::string built_ground_truth_note(const Dataset& d) {
   return note;
 }
 
+// The Faiss search of a dense-descriptor technique: its top K, gt_ranks within it (a rank beyond K unknown, recorded
+// as K: "K or later", which RecallRate@N for N <= K reads rightly). mAP, which needs every rank, is then undefined.
+std::vector<QueryRanking> faiss_rankings(TechniqueOutput& output, const Technique& technique, const Dataset& dataset,
+                                         std::size_t keep, const EvaluateOneOptions& options, const RunContext& context,
+                                         results::SearchRecord& record) {
+  const auto* dense = dynamic_cast<const DenseScorer*>(output.scorer.get());
+  if (!dense)
+    throw Error("--search " + options.search.text() + ": technique '" + technique.name() +
+                "' has no dense descriptor per image (only dot/cosine techniques: cnn, precomputed descriptors); use "
+                "--search exact");
+  if (options.keep_scores || !options.save_scores_npy.empty())
+    throw Error("--search " + options.search.text() + " returns the top K only; the scores need --search exact");
+  const auto start = std::chrono::steady_clock::now();
+  FaissSearchResult found = faiss_search(*dense, dataset.ground_truth, keep, options.search, context.threads);
+  output.timing.match_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  record.backend = "faiss";
+  record.factory = options.search.faiss_factory;
+  record.parameters = options.search.parameters;
+  record.metric = found.metric;
+  record.train_s = found.train_s;
+  record.add_s = found.add_s;
+  record.search_s = found.search_s;
+  record.top_k = std::min(keep, dense->num_refs());
+  for (std::size_t q = 0; q < found.rankings.size(); ++q)
+    found.rankings[q].gt_ranks.resize(dataset.ground_truth.refs[q].size(), record.top_k);
+  if (output.match_time_from_scorer && dense->num_queries() != 0)
+    output.timing.match_s_per_pair.reset();  // no Q x R pairs were scored
+  return found.rankings;
+}
+
 }  // namespace
 
 results::DatasetFacts facts_of(const Dataset& d) {
@@ -74,39 +111,91 @@ results::DatasetFacts facts_of(const Dataset& d) {
 }
 
 EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::string& spec_as_given,
-                          const RunContext& context, const MetricsOptions& metrics, std::size_t depth) {
-  TechniqueOutput output = technique.evaluate(dataset, context);
+                          const RunContext& context, const MetricsOptions& metrics, std::size_t depth,
+                          const EvaluateOneOptions& options) {
+  TechniqueOutput output = technique.evaluate_streamed(dataset, context);
+  // A whole matrix (precomputed scores) is streamed from memory like any scorer.
+  std::optional<MatrixScorer> matrix;
+  if (!output.scorer) matrix.emplace(output.scores);
+  BlockScorer& scorer = output.scorer ? *output.scorer : *matrix;
+  const std::size_t rows = scorer.num_queries(), cols = scorer.num_refs();
   if (dataset.num_refs == 0) {
     // Ground truth alone: the map size comes from the first technique's scores; reload so that
     // out-of-range ground-truth refs are dropped (and counted) against it.
     DatasetLoadOptions load_options = dataset.load_options;
-    load_options.num_refs_hint = output.scores.cols;
+    load_options.num_refs_hint = cols;
     dataset = load_dataset(dataset.root, load_options);
     const std::string warning = ground_truth_cleaning_warning(dataset.ground_truth_report, dataset.num_refs);
     if (!warning.empty()) std::fprintf(stderr, "vprbench: warning: %s\n", warning.c_str());
-  } else if (output.scores.rows != dataset.num_queries || output.scores.cols != dataset.num_refs) {
-    throw Error("technique '" + spec_as_given + "' produced " + std::to_string(output.scores.rows) + " x " +
-                std::to_string(output.scores.cols) + " scores for dataset '" + dataset.name + "' of " +
-                std::to_string(dataset.num_queries) + " queries x " + std::to_string(dataset.num_refs) + " refs");
+  } else if (rows != dataset.num_queries || cols != dataset.num_refs) {
+    throw Error("technique '" + spec_as_given + "' produced " + std::to_string(rows) + " x " + std::to_string(cols) +
+                " scores for dataset '" + dataset.name + "' of " + std::to_string(dataset.num_queries) + " queries x " +
+                std::to_string(dataset.num_refs) + " refs");
   }
   EvaluatedRun run;
   const std::size_t keep = std::max(depth, ranking_depth(metrics));
-  std::size_t soft_moved = 0;
-  if (dataset.ground_truth.soft_refs.empty()) {
-    run.rankings = rank_queries(output.scores, dataset.ground_truth, keep);
+
+  if (!options.search.exact()) {
+    run.rankings = faiss_rankings(output, technique, dataset, keep, options, context, run.record.search);
   } else {
-    // Soft ground truth: ranked from a copy, so that --save-scores keeps the technique's own scores.
-    ScoreMatrix ranked = output.scores;
-    soft_moved = move_soft_refs_to_bottom(ranked, dataset.ground_truth.soft_refs);
-    run.rankings = rank_queries(ranked, dataset.ground_truth, keep);
+    // What the blocks also go to: the --save-scores file, the full matrix where asked for (and not already here).
+    std::optional<NpyBlockFile> npy;
+    if (!options.save_scores_npy.empty()) npy.emplace(options.save_scores_npy, rows, cols);
+    const bool assemble = options.keep_scores && output.scorer;
+    if (assemble) run.scores = ScoreMatrix(rows, cols);
+    StreamSearchOptions stream;
+    stream.threads = context.threads;
+    if (npy || assemble)
+      stream.on_block = [&](std::size_t q0, std::size_t q1, std::size_t r0, std::size_t r1, const double* block,
+                            std::size_t ld) {
+        if (npy) npy->write_block(q0, q1, r0, r1, block, ld);
+        if (assemble)
+          for (std::size_t q = q0; q < q1; ++q)
+            std::copy(block + (q - q0) * ld, block + (q - q0) * ld + (r1 - r0), run.scores.row(q) + r0);
+      };
+    Progress progress(technique.name() + ": matching " + std::to_string(rows) + " x " + std::to_string(cols), "queries",
+                      rows, ProgressStyle::for_stderr(context.show_progress));
+    std::size_t reported = 0;
+    stream.on_queries_done = [&](std::size_t done) {
+      progress.advance(done - reported);
+      reported = done;
+    };
+    const StreamSearchResult searched = stream_search(scorer, dataset.ground_truth, keep, stream);
+    progress.finish();
+    run.rankings = searched.rankings;
+    if (npy) npy->commit();
+    if (output.scorer) {
+      output.timing.match_wall_s = searched.wall_s;
+      if (output.match_time_from_scorer && rows * cols != 0)
+        output.timing.match_s_per_pair = searched.kernel_s / static_cast<double>(rows * cols);
+    }
+    if (context.show_progress)
+      std::fprintf(stderr, "%s: searched %zu x %zu in blocks of %zu x %zu: kernel %.2f s, ranking %.2f s, all %.2f s\n",
+                   technique.name().c_str(), rows, cols, searched.query_block, searched.ref_block, searched.kernel_s,
+                   searched.rank_s, searched.wall_s);
   }
+  // move_soft_refs_to_bottom's count: every in-range soft entry of a row that has a finite score.
+  std::size_t soft_moved = 0;
+  for (std::size_t q = 0; q < dataset.ground_truth.soft_refs.size() && q < run.rankings.size(); ++q)
+    if (run.rankings[q].top1_ref >= 0)
+      for (const int r : dataset.ground_truth.soft_refs[q]) soft_moved += r >= 0 && static_cast<std::size_t>(r) < cols;
   run.record.metrics = compute_metrics(run.rankings, dataset.ground_truth, dataset.num_refs, output.timing, metrics);
+  if (!run.record.search.exact()) {
+    run.record.metrics.map = MetricValue::undefined(
+        "not computed: the Faiss search (--search " + options.search.text() +
+        ") knows ground-truth ranks within the top " + std::to_string(run.record.search.top_k) + " only");
+    run.record.notes.push_back(
+        "searched by Faiss (" + options.search.text() + ", " + run.record.search.metric +
+        ", trained on the map): RecallRate@N for N <= " + std::to_string(run.record.search.top_k) +
+        " is the index's; a ground-truth ref outside its top K has rank 'K or later' in the "
+        "per-query CSV; mAP is not computed (docs/search.md)");
+  }
   run.record.dataset = facts_of(dataset);
   run.record.technique.spec = technique.spec();
   run.record.protocol = protocol_name(metrics.protocol);
   run.record.timing = output.timing;
   run.record.descriptor = output.descriptor;
-  run.record.notes = run.record.metrics.notes;
+  run.record.notes.insert(run.record.notes.begin(), run.record.metrics.notes.begin(), run.record.metrics.notes.end());
   run.record.notes.insert(run.record.notes.end(), output.notes.begin(), output.notes.end());
   if (auto note = built_ground_truth_note(dataset); !note.empty()) run.record.notes.push_back(std::move(note));
   if (!dataset.ground_truth.soft_refs.empty())
@@ -115,7 +204,7 @@ EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::str
                                "(neither correct nor wrong; docs/metrics.md)");
   if (auto note = all_queries_recall_note(run.record.metrics, dataset.ground_truth, metrics.protocol); !note.empty())
     run.record.notes.push_back(std::move(note));
-  run.scores = std::move(output.scores);
+  if (options.keep_scores && !output.scorer) run.scores = std::move(output.scores);
   return run;
 }
 

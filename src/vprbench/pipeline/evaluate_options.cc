@@ -18,6 +18,12 @@ void EvaluateOptions::check() const {
   if (threads < 0)
     throw Error("eval: --threads must be 0 (all cores) or a positive number, got " + std::to_string(threads));
   statistics.check();
+  if (!search.exact() && save_scores)
+    throw Error("eval: --search " + search.text() + " returns the top K only; --save-scores needs --search exact");
+  if (!search.exact() && statistics.enabled())
+    throw Error("eval: --search " + search.text() +
+                ": give --bootstrap 0 (the bootstrap resamples mAP, which needs every ground-truth rank; a Faiss "
+                "search knows those within the top K only)");
   if (images.max_pixels == 0) throw Error("eval: --max-image-pixels must be a positive number of pixels, got 0");
 }
 

@@ -7,6 +7,7 @@
 #include "vprbench/dataset/dataset.h"
 #include "vprbench/io/image_io.h"
 #include "vprbench/metrics/metrics.h"
+#include "vprbench/search/search_backend.h"
 
 namespace vprbench {
 
@@ -26,6 +27,7 @@ struct EvaluateOptions {
   std::vector<std::string> technique_names;
   MetricsOptions metrics;
   bool save_scores = false;
+  SearchBackend search;                // --search: exact (default) or a Faiss index (docs/search.md)
   std::size_t top_k = 0;               // refs per query kept in the per-query CSV; 0 = the largest RecallRate@N
   OutputMode mode = OutputMode::kNew;  // --resume, --append
   bool write_report = true;            // OUTDIR/report.html and OUTDIR/figures/ (report/html_report.h)

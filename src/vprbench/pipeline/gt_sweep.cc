@@ -85,8 +85,10 @@ GtSweepSummary run_gt_sweep(const GtSweepCommandOptions& options) {
     auto& t = prepared.techniques[i];
     const auto start = std::chrono::steady_clock::now();
     // Evaluated once; every ground truth of the sweep reuses these scores.
+    pipeline::EvaluateOneOptions keep;
+    keep.keep_scores = true;
     pipeline::EvaluatedRun run =
-        pipeline::evaluate_one(dataset, *t.technique, t.spec_as_given, context, settings.metrics, settings.depth);
+        pipeline::evaluate_one(dataset, *t.technique, t.spec_as_given, context, settings.metrics, settings.depth, keep);
     if (!original) {
       // Built after the first run: a dataset of ground truth alone knows its map size only now.
       original = analysis::gt_sweep_skeleton("original", dataset.ground_truth, dataset.num_refs, settings);

@@ -248,6 +248,27 @@ void read_curves(const Reader& r, const json& c, const std::string& where, Metri
   }
 }
 
+// "search" of a run (written for a Faiss search only): strict about the backend's name and every field's type.
+SearchRecord search_from_json(const json& s, const Reader& r, const std::string& where) {
+  SearchRecord out;
+  out.backend = r.string_or(s, "backend", where);
+  if (out.backend != "exact" && out.backend != "faiss")
+    r.fail(where + ".backend", "expected \"exact\" or \"faiss\", got \"" + out.backend + "\"");
+  out.factory = r.string_or(s, "factory", where);
+  if (out.backend == "faiss" && out.factory.empty()) r.fail(where + ".factory", "empty Faiss factory string");
+  if (const json* p = r.optional_object(s, "parameters", where))
+    for (const auto& [key, value] : p->items()) {
+      if (!value.is_string()) r.fail(where + ".parameters." + key, "expected a string");
+      out.parameters.emplace_back(key, value.get<std::string>());
+    }
+  out.metric = r.string_or(s, "metric", where);
+  out.top_k = r.count_or_zero(s, "top_k", where);
+  out.train_s = r.optional_number(s, "train_s", where);
+  out.add_s = r.optional_number(s, "add_s", where);
+  out.search_s = r.optional_number(s, "search_s", where);
+  return out;
+}
+
 RunRecord read_run(const Reader& r, const json& run, const std::string& where, const std::string& top_protocol) {
   if (!run.is_object()) r.fail(where, "expected an object");
   RunRecord out;
@@ -300,6 +321,7 @@ RunRecord read_run(const Reader& r, const json& run, const std::string& where, c
   if (const json* intervals = r.optional_object(run, "intervals", where))
     out.intervals = intervals_from_json(*intervals, r.source, where + ".intervals");
   out.scores_npy = r.string_or(run, "scores_npy", where);
+  if (const json* s = r.optional_object(run, "search", where)) out.search = search_from_json(*s, r, where + ".search");
   if (run.contains("notes") && !run.at("notes").is_null()) {
     if (!run.at("notes").is_array()) r.fail(where + ".notes", "expected an array of strings");
     for (const auto& note : run.at("notes")) {
@@ -310,6 +332,21 @@ RunRecord read_run(const Reader& r, const json& run, const std::string& where, c
   return out;
 }
 
+}  // namespace
+
+namespace {
+json search_to_json(const SearchRecord& s) {
+  json parameters = json::object();
+  for (const auto& [key, value] : s.parameters) parameters[key] = value;
+  return {{"backend", s.backend},
+          {"factory", s.factory},
+          {"parameters", parameters},
+          {"metric", s.metric},
+          {"top_k", s.top_k},
+          {"train_s", json_number(s.train_s)},
+          {"add_s", json_number(s.add_s)},
+          {"search_s", json_number(s.search_s)}};
+}
 }  // namespace
 
 json run_to_json(const RunRecord& run) {
@@ -327,6 +364,7 @@ json run_to_json(const RunRecord& run) {
                          {"dtype", run.descriptor->dtype},
                          {"note", run.descriptor->note}};
   if (!run.scores_npy.empty()) out["scores_npy"] = run.scores_npy;
+  if (!run.search.exact()) out["search"] = search_to_json(run.search);
   if (!run.intervals.empty()) out["intervals"] = intervals_to_json(run.intervals);
   return out;
 }

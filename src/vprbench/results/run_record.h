@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -32,6 +33,18 @@ struct TechniqueFacts {
   std::string spec;  // every parameter, defaults included
 };
 
+// How each query's best refs were found (--search, docs/search.md). results.json writes it only for a Faiss
+// search; a run without it was searched exactly.
+struct SearchRecord {
+  std::string backend = "exact";                                // "exact" | "faiss"
+  std::string factory;                                          // the Faiss index_factory string
+  std::vector<std::pair<std::string, std::string>> parameters;  // search-time parameters (nprobe, efSearch), as given
+  std::string metric;                                           // "inner product"
+  std::optional<double> train_s, add_s, search_s;               // the index's phases
+  std::size_t top_k = 0;  // refs Faiss returned per query: a ground-truth rank beyond it is unknown
+  bool exact() const { return backend == "exact"; }
+};
+
 struct RunRecord {
   DatasetFacts dataset;
   TechniqueFacts technique;
@@ -43,6 +56,7 @@ struct RunRecord {
   std::optional<DescriptorInfo> descriptor;
   std::string per_query_csv;  // relative to the output folder; empty when absent
   std::string scores_npy;     // relative to the output folder; empty unless --save-scores
+  SearchRecord search;
   // Bootstrap intervals of the bootstrapped metrics (statistics_record.h); empty when statistics are off.
   MetricIntervals intervals;
   std::vector<std::string> notes;

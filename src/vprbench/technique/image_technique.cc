@@ -11,6 +11,7 @@
 #include "vprbench/core/parallel.h"
 #include "vprbench/core/progress.h"
 #include "vprbench/io/image_io.h"
+#include "vprbench/technique/image_scorer.h"
 
 namespace vprbench {
 namespace {
@@ -126,6 +127,8 @@ DescriptorInfo ImageTechnique::describe(const Descriptor& descriptor) const {
 
 Descriptor ImageTechnique::to_float64(const Descriptor&) const { return {}; }
 
+std::optional<DenseSimilarity> ImageTechnique::dense_similarity(Protocol) const { return std::nullopt; }
+
 double measure_match_s_per_pair(const ImageTechnique& technique, const std::vector<Descriptor>& queries,
                                 const std::vector<Descriptor>& refs, Protocol protocol) {
   if (queries.empty() || refs.empty()) throw Error(technique.name() + ": t_m needs at least one query and one ref");
@@ -134,6 +137,12 @@ double measure_match_s_per_pair(const ImageTechnique& technique, const std::vect
 }
 
 TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContext& context) {
+  TechniqueOutput output = evaluate_streamed(dataset, context);
+  materialise_scores(output);
+  return output;
+}
+
+TechniqueOutput ImageTechnique::evaluate_streamed(const Dataset& dataset, const RunContext& context) {
   if (!dataset.has_images())
     throw Error(dataset.root.string() + ": technique '" + name() + "' needs the query/ and ref/ images, found none");
   const int threads = resolve_threads(context.threads);
@@ -188,16 +197,8 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
                                std::make_move_iterator(descriptors.end()));
   descriptors.clear();
 
-  output.scores = ScoreMatrix(num_queries, num_refs);
-  const auto match0 = Clock::now();
-  {
-    Progress progress(name() + ": matching " + std::to_string(num_queries) + " x " + std::to_string(num_refs),
-                      "queries", num_queries, progress_style);
-    match_all(queries, refs, output.scores, threads, context.protocol, &progress);
-    progress.finish();
-  }
-  output.timing.match_wall_s = seconds_since(match0);
-
+  // t_m the paper's way, then the descriptors go to the scorer that the pipeline streams (matching is timed
+  // there: match_wall_s).
   {
     ScopedLibraryThreads single(1, 1);
     output.timing.match_s_per_pair = time_match_one(*this, queries, refs, context.protocol, kMatchTimingBudgetS,
@@ -211,6 +212,8 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
                          kMatchTimingMinQueriesFloat64, [&](std::size_t q) { return to_float64(queries[q]); });
     }
   }
+  output.descriptor = describe(queries.front());
+  output.scorer = make_image_scorer(*this, std::move(queries), std::move(refs), threads, context.protocol);
 
   const double query_encode_sum =
       std::accumulate(encode_s.begin(), encode_s.begin() + static_cast<long>(num_queries), 0.0);
@@ -219,7 +222,6 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
       std::accumulate(decode_s.begin(), decode_s.end(), 0.0) / static_cast<double>(total);
   output.timing.encode_wall_s = encode_wall_s;
   output.timing.source = "measured";
-  output.descriptor = describe(queries.front());
   return output;
 }
 

@@ -1,9 +1,11 @@
 #pragma once
+#include <optional>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
 #include "vprbench/core/progress.h"
+#include "vprbench/search/dense_scorer.h"
 #include "vprbench/technique/technique.h"
 
 namespace vprbench {
@@ -18,7 +20,8 @@ struct Descriptor {
 // Base of every technique that turns images into descriptors: the paper's three-function template
 // (compute_map_features = encode over the refs, compute_query_desc = encode, perform_VPR = match_one).
 // `evaluate` decodes every image (RunContext::images: pixel cap, damaged images refused or noted), encodes
-// on all threads, matches (progress for both on stderr), and times it the paper's way:
+// on all threads (progress on stderr), hands the descriptors over as a BlockScorer (image_scorer.h: the pipeline
+// streams the matching), and times it the paper's way:
 //   t_e = mean single-thread encode time of one query image (decode excluded, reported apart);
 //   t_m = mean over queries of (time of match_one against the whole map) / R.
 class ImageTechnique : public Technique {
@@ -35,12 +38,19 @@ class ImageTechnique : public Technique {
   // matching shows life.
   virtual void match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs, ScoreMatrix& out,
                          int threads, Protocol protocol, Progress* progress) const;
+  // Techniques whose descriptor is one dense row compared by a kernel of search/ (dot, cosine, L1) say which,
+  // under `protocol`: they are then matched in blocks by sgemm or the blocked L1 kernel (docs/search.md), and
+  // may be searched by a Faiss index. Their match_one must compute the same score (up to float rounding).
+  // Default: none (match_all on blocks of refs).
+  virtual std::optional<DenseSimilarity> dense_similarity(Protocol protocol) const;
   // Size of one descriptor, for the descriptor-size analysis.
   virtual DescriptorInfo describe(const Descriptor& descriptor) const;
   // A float64 copy of a descriptor for the paper's float64 t_m row; return an empty Descriptor (the
   // default) when the technique has no float64 variant.
   virtual Descriptor to_float64(const Descriptor& descriptor) const;
 
+  // Encodes and hands the descriptors over as a scorer (image_scorer.h); evaluate() also matches them all.
+  TechniqueOutput evaluate_streamed(const Dataset& dataset, const RunContext& context) override;
   TechniqueOutput evaluate(const Dataset& dataset, const RunContext& context) override;
 };
 

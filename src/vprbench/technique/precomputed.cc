@@ -8,12 +8,11 @@
 #include <sstream>
 #include <string_view>
 
-#include <cblas.h>
-
 #include "vprbench/core/error.h"
 #include "vprbench/io/npy.h"
 #include "vprbench/io/npz.h"
 #include "vprbench/io/pickle.h"
+#include "vprbench/search/dense_scorer.h"
 #include "vprbench/technique/entries.h"
 
 namespace vprbench {
@@ -77,36 +76,26 @@ TechniqueOutput load_matrix_array(const NpyArray& array, const std::string& name
   return output;
 }
 
-// An (N, D) float descriptor matrix as row-normalised doubles; zero rows stay zero (their cosine is
-// undefined and scored NaN).
+// An (N, D) float descriptor matrix as float32 (the search normalises the rows for cosine; a zero row scores
+// NaN, its cosine being undefined). `name` names the array in messages: the file, or "FILE.npz: array 'query'".
 struct Descriptors {
-  std::vector<double> values;
-  std::size_t rows = 0, dims = 0, item_size = 4;
-  std::vector<bool> zero_row;
+  DenseMatrix matrix;
+  std::size_t item_size = 4;
 };
 
-// `name` names the array in messages: the file, or "FILE.npz: array 'query'".
-Descriptors normalised_descriptors(const NpyArray& array, const std::string& name) {
+Descriptors dense_descriptors(const NpyArray& array, const std::string& name) {
   if (array.shape.size() != 2 || array.kind != NpyArray::Kind::kFloat)
     throw Error(name + ": expected a 2-d float16/float32/float64 (N, D) descriptor matrix, got dtype '" + array.descr +
                 "' with " + std::to_string(array.shape.size()) + " dimensions");
   Descriptors d;
   d.item_size = array.item_size;
-  d.rows = array.shape[0];
-  d.dims = array.shape[1];
-  d.values = array.to_doubles();
-  d.zero_row.assign(d.rows, false);
-  for (std::size_t i = 0; i < d.rows; ++i) {
-    double* row = d.values.data() + i * d.dims;
-    double norm = 0;
-    for (std::size_t k = 0; k < d.dims; ++k) norm += row[k] * row[k];
-    if (!std::isfinite(norm)) throw Error(name + ": row " + std::to_string(i) + " holds NaN or infinity");
-    if (norm == 0) {
-      d.zero_row[i] = true;
-      continue;
-    }
-    const double inv = 1.0 / std::sqrt(norm);
-    for (std::size_t k = 0; k < d.dims; ++k) row[k] *= inv;
+  d.matrix.rows = array.shape[0];
+  d.matrix.dims = array.shape[1];
+  d.matrix.values = array.to_floats();
+  for (std::size_t i = 0; i < d.matrix.rows; ++i) {
+    const float* row = d.matrix.row(i);
+    for (std::size_t k = 0; k < d.matrix.dims; ++k)
+      if (!std::isfinite(row[k])) throw Error(name + ": row " + std::to_string(i) + " holds NaN or infinity");
   }
   return d;
 }
@@ -131,35 +120,29 @@ std::vector<std::string> with_npy(const std::vector<std::string>& names) {
   return out;
 }
 
-// Form (c): descriptors matched by cosine similarity. `source` says where they came from (DescriptorInfo).
-TechniqueOutput match_descriptors(const Descriptors& queries, const std::string& query_name, const Descriptors& refs,
+// Form (c): descriptors matched by cosine similarity, streamed by the search (float32 sgemm in blocks). `source`
+// says where they came from (DescriptorInfo).
+TechniqueOutput match_descriptors(Descriptors queries, const std::string& query_name, Descriptors refs,
                                   const std::string& ref_name, const std::string& source) {
-  const std::size_t q = queries.rows, r = refs.rows, dq = queries.dims;
-  if (dq != refs.dims)
+  const std::size_t dq = queries.matrix.dims;
+  if (dq != refs.matrix.dims)
     throw Error(query_name + ": descriptors have " + std::to_string(dq) + " dims but " + ref_name + " has " +
-                std::to_string(refs.dims));
+                std::to_string(refs.matrix.dims));
   TechniqueOutput output;
-  output.scores = ScoreMatrix(q, r);
-  const auto start = std::chrono::steady_clock::now();
-  cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, static_cast<int>(q), static_cast<int>(r), static_cast<int>(dq),
-              1.0, queries.values.data(), static_cast<int>(dq), refs.values.data(), static_cast<int>(dq), 0.0,
-              output.scores.values.data(), static_cast<int>(r));
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (std::size_t i = 0; i < q; ++i)
-    for (std::size_t j = 0; j < r; ++j)
-      if (queries.zero_row[i] || refs.zero_row[j]) output.scores.at(i, j) = std::nan("");
-  output.timing.match_s_per_pair = q * r != 0 ? seconds / static_cast<double>(q * r) : 0.0;
-  output.timing.match_wall_s = seconds;
-  output.timing.source = "matching measured here (cosine, float64 BLAS, all pairs at once); encoding unknown";
-  output.descriptor =
-      DescriptorInfo{dq, dq * queries.item_size, float_dtype_name(queries.item_size), "loaded from " + source};
+  const std::size_t item_size = queries.item_size;
+  output.scorer = std::make_shared<DenseScorer>(std::move(queries.matrix), std::move(refs.matrix),
+                                                DenseSimilarity::kCosine, /*threads=*/0);
+  output.match_time_from_scorer = true;
+  output.timing.source = "matching measured here (cosine, float32 BLAS sgemm in blocks); encoding unknown";
+  output.descriptor = DescriptorInfo{dq, dq * item_size, float_dtype_name(item_size), "loaded from " + source};
   return output;
 }
 
 TechniqueOutput load_descriptor_pair(const fs::path& query_file, const fs::path& ref_file) {
-  const Descriptors queries = normalised_descriptors(read_npy(query_file, false), query_file.string());
-  const Descriptors refs = normalised_descriptors(read_npy(ref_file, false), ref_file.string());
-  return match_descriptors(queries, query_file.string(), refs, ref_file.string(), query_file.filename().string());
+  Descriptors queries = dense_descriptors(read_npy(query_file, false), query_file.string());
+  Descriptors refs = dense_descriptors(read_npy(ref_file, false), ref_file.string());
+  return match_descriptors(std::move(queries), query_file.string(), std::move(refs), ref_file.string(),
+                           query_file.filename().string());
 }
 
 // A .npz bundle (np.savez / np.savez_compressed): descriptor arrays under the names a folder's files have
@@ -178,8 +161,8 @@ TechniqueOutput load_npz(const fs::path& file, bool distance) {
   const std::string query = first_of(kQueryNames), ref = first_of(kRefNames);
   const auto array_name = [&file](const std::string& name) { return file.string() + ": array '" + name + "'"; };
   if (!query.empty() && !ref.empty())
-    return match_descriptors(normalised_descriptors(npz.arrays.at(query), array_name(query)), array_name(query),
-                             normalised_descriptors(npz.arrays.at(ref), array_name(ref)), array_name(ref),
+    return match_descriptors(dense_descriptors(npz.arrays.at(query), array_name(query)), array_name(query),
+                             dense_descriptors(npz.arrays.at(ref), array_name(ref)), array_name(ref),
                              file.filename().string() + " (" + query + ", " + ref + ")");
   if (npz.arrays.count("similarity"))
     return load_matrix_array(npz.arrays.at("similarity"), array_name("similarity"), distance);
@@ -193,6 +176,12 @@ TechniqueOutput load_npz(const fs::path& file, bool distance) {
 }  // namespace
 
 TechniqueOutput load_precomputed(const PrecomputedOptions& options, const std::string& dataset_name) {
+  TechniqueOutput output = load_precomputed_streamed(options, dataset_name);
+  materialise_scores(output);
+  return output;
+}
+
+TechniqueOutput load_precomputed_streamed(const PrecomputedOptions& options, const std::string& dataset_name) {
   const fs::path path = resolve(options.path, dataset_name);
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(path.string() + ": precomputed data not found");
@@ -233,14 +222,21 @@ std::string PrecomputedTechnique::spec() const {
   return spec;
 }
 
-TechniqueOutput PrecomputedTechnique::evaluate(const Dataset& dataset, const RunContext&) {
-  TechniqueOutput output = load_precomputed(options_, dataset.name);
+TechniqueOutput PrecomputedTechnique::evaluate(const Dataset& dataset, const RunContext& context) {
+  TechniqueOutput output = evaluate_streamed(dataset, context);
+  materialise_scores(output);
+  return output;
+}
+
+TechniqueOutput PrecomputedTechnique::evaluate_streamed(const Dataset& dataset, const RunContext&) {
+  TechniqueOutput output = load_precomputed_streamed(options_, dataset.name);
   const auto resolved = resolve(options_.path, dataset.name);
-  if (output.scores.rows != dataset.num_queries || (dataset.num_refs != 0 && output.scores.cols != dataset.num_refs))
-    throw Error(resolved + ": scores are " + std::to_string(output.scores.rows) + " x " +
-                std::to_string(output.scores.cols) + " (queries x refs) but dataset '" + dataset.name + "' has " +
-                std::to_string(dataset.num_queries) + " queries x " +
-                (dataset.num_refs ? std::to_string(dataset.num_refs) : std::string("?")) + " refs");
+  const std::size_t rows = output.scorer ? output.scorer->num_queries() : output.scores.rows;
+  const std::size_t cols = output.scorer ? output.scorer->num_refs() : output.scores.cols;
+  if (rows != dataset.num_queries || (dataset.num_refs != 0 && cols != dataset.num_refs))
+    throw Error(resolved + ": scores are " + std::to_string(rows) + " x " + std::to_string(cols) +
+                " (queries x refs) but dataset '" + dataset.name + "' has " + std::to_string(dataset.num_queries) +
+                " queries x " + (dataset.num_refs ? std::to_string(dataset.num_refs) : std::string("?")) + " refs");
   return output;
 }
 

@@ -11,7 +11,8 @@ namespace vprbench {
 //      top-1 refs, top-1 scores, Q x R scores, mean encoding time, mean matching time), or a folder
 //      holding one;
 //  (b) a plain (Q, R) float .npy similarity matrix (`distance=true`: lower is better, negated on load);
-//  (c) a folder with descriptor matrices query.npy (Q, D) and ref.npy (R, D), matched by cosine, or a
+//  (c) a folder with descriptor matrices query.npy (Q, D) and ref.npy (R, D), matched by cosine (float32 sgemm
+//      in blocks, docs/search.md), or a
 //      .npz bundle (np.savez, np.savez_compressed) holding them as arrays `query` and `ref` (or a
 //      `similarity` matrix). Descriptors may be float16, float32 or float64.
 // A `{dataset}` in the path is replaced by the dataset's name, so one spec serves several datasets.
@@ -28,6 +29,8 @@ class PrecomputedTechnique : public Technique {
   std::string spec() const override;
   bool needs_images() const override { return false; }
   TechniqueOutput evaluate(const Dataset& dataset, const RunContext& context) override;
+  // Descriptor files come as a scorer (cosine by sgemm in blocks); score matrices whole.
+  TechniqueOutput evaluate_streamed(const Dataset& dataset, const RunContext& context) override;
 
  private:
   PrecomputedOptions options_;
@@ -36,5 +39,7 @@ class PrecomputedTechnique : public Technique {
 // Loads a precomputed source for a dataset of the given name (resolving {dataset}). Scores are checked
 // only for their own consistency here; the caller checks them against the dataset's sizes.
 TechniqueOutput load_precomputed(const PrecomputedOptions& options, const std::string& dataset_name);
+// The same, descriptors left as a scorer (TechniqueOutput::scorer) for a streamed search.
+TechniqueOutput load_precomputed_streamed(const PrecomputedOptions& options, const std::string& dataset_name);
 
 }  // namespace vprbench

@@ -27,11 +27,12 @@ TEST(Precomputed, DescriptorPairIsMatchedByCosine) {
   const auto output = load_precomputed({dir.path().string(), false, ""}, "any");
   ASSERT_EQ(output.scores.rows, 2u);
   ASSERT_EQ(output.scores.cols, 3u);
+  // Matched in float32 (sgemm, docs/search.md): equal to the float64 cosine to float rounding.
   const double h = 1.0 / std::sqrt(2.0);
-  EXPECT_NEAR(output.scores.at(0, 0), h, 1e-15);
-  EXPECT_NEAR(output.scores.at(0, 1), 0.0, 1e-15);
-  EXPECT_NEAR(output.scores.at(1, 0), h, 1e-15);
-  EXPECT_NEAR(output.scores.at(1, 1), -1.0, 1e-15);
+  EXPECT_NEAR(output.scores.at(0, 0), h, 1e-7);
+  EXPECT_NEAR(output.scores.at(0, 1), 0.0, 1e-7);
+  EXPECT_NEAR(output.scores.at(1, 0), h, 1e-7);
+  EXPECT_NEAR(output.scores.at(1, 1), -1.0, 1e-7);
   EXPECT_TRUE(std::isnan(output.scores.at(0, 2)));  // cosine with a zero vector is undefined
   ASSERT_TRUE(output.descriptor);
   EXPECT_EQ(output.descriptor->dims, 2u);
@@ -162,7 +163,8 @@ TEST(Precomputed, NumpyWrittenNpzOfHalfDescriptors) {
     SCOPED_TRACE(name);
     const auto output = load_precomputed({(dir.path() / name).string(), false, ""}, "any");
     ASSERT_EQ(output.scores.values.size(), expected.size());
-    for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(output.scores.values[i], expected[i], 1e-12) << i;
+    // float32 sgemm against numpy's float64 product: float rounding.
+    for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(output.scores.values[i], expected[i], 1e-6) << i;
   }
 }
 

@@ -12,17 +12,27 @@
 #include "vprbench/core/timing.h"
 #include "vprbench/dataset/dataset.h"
 #include "vprbench/io/image_io.h"
+#include "vprbench/search/block_scorer.h"
 #include "vprbench/search/score_matrix.h"
 
 namespace vprbench {
 
 // Everything a technique produces on one dataset.
+// The scores come one of two ways: a `scorer` that the pipeline streams in blocks (image techniques, descriptor
+// files: no Q x R matrix is ever held, docs/search.md), or, where a file held the whole matrix, `scores`.
 struct TechniqueOutput {
-  ScoreMatrix scores;  // Q x R similarities, higher = better
+  ScoreMatrix scores;                   // Q x R similarities, higher = better (when `scorer` is null)
+  std::shared_ptr<BlockScorer> scorer;  // scores on demand, in blocks (when set, `scores` is empty)
+  // The scorer's kernel time over Q x R is the matching time per pair (descriptor files: nothing else timed it).
+  bool match_time_from_scorer = false;
   TechniqueTiming timing;
   std::optional<DescriptorInfo> descriptor;
   std::vector<std::string> notes;  // for the run's notes in results.json (e.g. damaged images decoded anyway)
 };
+
+// Fills output.scores from output.scorer (one block of every query x every ref) and drops the scorer; adds the
+// time it took to timing.match_wall_s. Nothing when there is no scorer.
+void materialise_scores(TechniqueOutput& output);
 
 // Run-wide settings a technique may use.
 struct RunContext {
@@ -44,8 +54,13 @@ class Technique {
   virtual std::string spec() const = 0;
   // True when the technique needs the dataset's images (false for precomputed scores).
   virtual bool needs_images() const { return true; }
-  // Scores every query of `dataset` against every reference.
+  // Scores every query of `dataset` against every reference: the full matrix in `scores`.
   virtual TechniqueOutput evaluate(const Dataset& dataset, const RunContext& context) = 0;
+  // The same, but the scores may come as a `scorer` for the pipeline to stream in blocks (no Q x R matrix):
+  // what `vprbench eval` calls. Default: evaluate().
+  virtual TechniqueOutput evaluate_streamed(const Dataset& dataset, const RunContext& context) {
+    return evaluate(dataset, context);
+  }
 };
 
 }  // namespace vprbench

@@ -91,8 +91,13 @@ Descriptor CnnTechnique::to_float64(const Descriptor& descriptor) const {
   return d;
 }
 
-TechniqueOutput CnnTechnique::evaluate(const Dataset& dataset, const RunContext& context) {
-  TechniqueOutput output = ImageTechnique::evaluate(dataset, context);
+std::optional<DenseSimilarity> CnnTechnique::dense_similarity(Protocol protocol) const {
+  if (pipeline_.score == Score::kDot) return DenseSimilarity::kDot;
+  return protocol == Protocol::kVprBench ? DenseSimilarity::kL1VprBench : DenseSimilarity::kL1Standard;
+}
+
+TechniqueOutput CnnTechnique::evaluate_streamed(const Dataset& dataset, const RunContext& context) {
+  TechniqueOutput output = ImageTechnique::evaluate_streamed(dataset, context);
   output.timing.model_load_s = load_s_;
   return output;
 }

@@ -49,7 +49,9 @@ class CnnTechnique : public ImageTechnique {
                  Protocol protocol) const override;
   Descriptor to_float64(const Descriptor& descriptor) const override;
   // ImageTechnique's evaluate plus model_load_s (the model was read when the technique was built).
-  TechniqueOutput evaluate(const Dataset& dataset, const RunContext& context) override;
+  TechniqueOutput evaluate_streamed(const Dataset& dataset, const RunContext& context) override;
+  // Dot or L1 by the search kernels (sgemm, blocked L1): one dense row per image.
+  std::optional<DenseSimilarity> dense_similarity(Protocol protocol) const override;
 
   // The steps of encode, for tests and benchmarks.
   cv::Mat input_blob(const cv::Mat& bgr) const { return pipeline_.preprocess.blob(bgr); }
