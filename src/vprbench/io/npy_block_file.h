@@ -18,8 +18,7 @@ class NpyBlockFile {
 
   // Rows [r0, r1) x columns [c0, c1) from `block` (row stride ld), as float32. Blocks of different rows may be
   // written at once.
-  void write_block(std::size_t r0, std::size_t r1, std::size_t c0, std::size_t c1, const double* block,
-                   std::size_t ld);
+  void write_block(std::size_t r0, std::size_t r1, std::size_t c0, std::size_t c1, const double* block, std::size_t ld);
   // Unmaps, and renames the finished file into place.
   void commit();
 

@@ -52,7 +52,8 @@ TEST(StreamSearchCorridor, TenPrecomputedMatricesInBlocksGiveTheSameRankingsAndM
   for (const auto& entry : std::filesystem::directory_iterator(precomputed)) {
     if (!std::filesystem::exists(entry.path() / "similarity.npy")) continue;
     ++matrices;
-    const TechniqueOutput output = load_precomputed({(entry.path() / "similarity.npy").string(), false, ""}, "corridor");
+    const TechniqueOutput output =
+        load_precomputed({(entry.path() / "similarity.npy").string(), false, ""}, "corridor");
     for (const Protocol protocol : {Protocol::kStandard, Protocol::kVprBench}) {
       MetricsOptions options;
       options.protocol = protocol;

@@ -91,11 +91,12 @@ void DenseScorer::score_block(std::size_t q0, std::size_t q1, std::size_t r0, st
   if (m == 0 || n == 0) return;
   if (is_inner_product(similarity_)) {
     gemm_.resize(m * n);
-    if (d == 0) std::fill(gemm_.begin(), gemm_.end(), 0.0f);
+    if (d == 0)
+      std::fill(gemm_.begin(), gemm_.end(), 0.0f);
     else
       cblas_sgemm(CblasRowMajor, CblasNoTrans, CblasTrans, static_cast<int>(m), static_cast<int>(n),
-                  static_cast<int>(d), 1.0f, queries_.row(q0), static_cast<int>(d), refs_.row(r0),
-                  static_cast<int>(d), 0.0f, gemm_.data(), static_cast<int>(n));
+                  static_cast<int>(d), 1.0f, queries_.row(q0), static_cast<int>(d), refs_.row(r0), static_cast<int>(d),
+                  0.0f, gemm_.data(), static_cast<int>(n));
     const double nan = std::nan("");
     for (std::size_t i = 0; i < m; ++i) {
       double* row = out + i * ld;

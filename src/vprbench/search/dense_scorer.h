@@ -11,11 +11,11 @@ namespace vprbench {
 
 // How two dense descriptors are compared; higher = more similar in every case.
 enum class DenseSimilarity {
-  kDot,          // q . r
-  kCosine,       // q . r / (|q| |r|): rows are normalised here (in float64, then stored as float32); a zero row
-                 // scores NaN with everything
-  kL1VprBench,   // 1 - sum |q - r| / 65536 (the original's cnn L1 under the vprbench protocol)
-  kL1Standard,   // 1 / (1 + sum |q - r| / D)
+  kDot,         // q . r
+  kCosine,      // q . r / (|q| |r|): rows are normalised here (in float64, then stored as float32); a zero row
+                // scores NaN with everything
+  kL1VprBench,  // 1 - sum |q - r| / 65536 (the original's cnn L1 under the vprbench protocol)
+  kL1Standard,  // 1 / (1 + sum |q - r| / D)
 };
 
 std::string dense_similarity_name(DenseSimilarity similarity);

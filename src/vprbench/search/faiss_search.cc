@@ -58,8 +58,8 @@ FaissSearchResult faiss_search(const DenseScorer& dense, const GroundTruth& gt, 
   std::fill(labels.get(), labels.get() + distances.size(), faiss::Index::idx_t{-1});
   omp_set_num_threads(resolve_threads(threads));
   try {
-    std::unique_ptr<faiss::Index> index(faiss::index_factory(static_cast<int>(refs.dims), backend.faiss_factory.c_str(),
-                                                             faiss::METRIC_INNER_PRODUCT));
+    std::unique_ptr<faiss::Index> index(
+        faiss::index_factory(static_cast<int>(refs.dims), backend.faiss_factory.c_str(), faiss::METRIC_INNER_PRODUCT));
     faiss::ParameterSpace space;
     for (const auto& [key, value] : backend.parameters) space.set_index_parameter(index.get(), key, std::stod(value));
     auto t0 = std::chrono::steady_clock::now();
@@ -70,8 +70,8 @@ FaissSearchResult faiss_search(const DenseScorer& dense, const GroundTruth& gt, 
     result.add_s = faiss_seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
     if (keep > 0 && num_queries > 0)
-      index->search(static_cast<faiss::Index::idx_t>(num_queries), queries.values.data(), static_cast<faiss::Index::idx_t>(keep),
-                    distances.data(), labels.get());
+      index->search(static_cast<faiss::Index::idx_t>(num_queries), queries.values.data(),
+                    static_cast<faiss::Index::idx_t>(keep), distances.data(), labels.get());
     result.search_s = faiss_seconds_since(t0);
   } catch (const faiss::FaissException& e) {
     throw Error(name + ": Faiss refused it: " + faiss_reason(e));

@@ -53,7 +53,8 @@ TEST(FaissSearch, RefusesL1ZeroRowsAndBadFactoriesInOneLine) {
   const std::string e1 = testing::error_of([&] { faiss_search(l1, gt, 3, parse_search_backend("faiss:Flat"), 1); });
   EXPECT_NE(e1.find("which no Faiss index serves"), std::string::npos) << e1;
   DenseScorer dot(random_rows(rng, 2, 8), random_rows(rng, 10, 8), DenseSimilarity::kDot, 1);
-  const std::string e2 = testing::error_of([&] { faiss_search(dot, gt, 3, parse_search_backend("faiss:Nonsense7"), 1); });
+  const std::string e2 =
+      testing::error_of([&] { faiss_search(dot, gt, 3, parse_search_backend("faiss:Nonsense7"), 1); });
   EXPECT_NE(e2.find("--search faiss:Nonsense7: Faiss refused it"), std::string::npos) << e2;
   EXPECT_EQ(e2.find('\n'), std::string::npos) << e2;
   DenseMatrix zero = random_rows(rng, 10, 8);
@@ -79,8 +80,8 @@ TEST(SearchBackend, ParsesExactAndFaissWithParameters) {
 TEST(DenseScorer, KernelsAgreeWithThePairwiseDefinitions) {
   std::mt19937 rng(8);
   const DenseMatrix q = random_rows(rng, 5, 33), r = random_rows(rng, 70, 33);
-  for (const auto kind : {DenseSimilarity::kDot, DenseSimilarity::kCosine, DenseSimilarity::kL1VprBench,
-                          DenseSimilarity::kL1Standard}) {
+  for (const auto kind :
+       {DenseSimilarity::kDot, DenseSimilarity::kCosine, DenseSimilarity::kL1VprBench, DenseSimilarity::kL1Standard}) {
     DenseScorer scorer(q, r, kind, 2);
     std::vector<double> block(5 * 70);
     scorer.score_block(0, 5, 0, 70, block.data(), 70);
@@ -92,8 +93,8 @@ TEST(DenseScorer, KernelsAgreeWithThePairwiseDefinitions) {
           const double a = q.row(i)[k], b = r.row(j)[k];
           dot += a * b, qq += a * a, rr += b * b, l1 += std::abs(a - b);
         }
-        const double want = kind == DenseSimilarity::kDot      ? dot
-                            : kind == DenseSimilarity::kCosine ? dot / std::sqrt(qq * rr)
+        const double want = kind == DenseSimilarity::kDot          ? dot
+                            : kind == DenseSimilarity::kCosine     ? dot / std::sqrt(qq * rr)
                             : kind == DenseSimilarity::kL1VprBench ? 1.0 - l1 / 65536.0
                                                                    : 1.0 / (1.0 + l1 / 33.0);
         EXPECT_NEAR(block[i * 70 + j], want, 1e-5 * (1 + std::abs(want))) << dense_similarity_name(kind);

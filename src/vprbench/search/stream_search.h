@@ -25,9 +25,9 @@ struct StreamSearchOptions {
 
 struct StreamSearchResult {
   std::vector<QueryRanking> rankings;
-  double kernel_s = 0;      // in the scorer's kernel
-  double rank_s = 0;        // in the ranker (wall, over threads)
-  double wall_s = 0;        // the whole search
+  double kernel_s = 0;        // in the scorer's kernel
+  double rank_s = 0;          // in the ranker (wall, over threads)
+  double wall_s = 0;          // the whole search
   std::size_t recounted = 0;  // queries fed twice because a guessed ground-truth score differed
   std::size_t query_block = 0, ref_block = 0;
 };

@@ -189,7 +189,7 @@ QueryRanking StreamingRanker::finish_query(QueryState& s, std::size_t q) const {
   // among themselves, so ordered by index. (When that smallest score is -DBL_MAX itself the soft refs tie with it
   // there; here they stay below: a row holding -DBL_MAX is not a similarity.)
   const bool soft_tier = s.any_finite && !s.soft.empty();
-  const double bottom = !s.any_finite                                      ? 0.0
+  const double bottom = !s.any_finite                                        ? 0.0
                         : s.row_min == std::numeric_limits<double>::lowest() ? s.row_min
                                                                              : std::nextafter(s.row_min, -kInf);
   ranking.num_nan = s.nan + (s.any_finite ? 0 : s.soft_nan);
@@ -206,7 +206,8 @@ QueryRanking StreamingRanker::finish_query(QueryState& s, std::size_t q) const {
   }
 
   // Top-K: the finite refs best first, then the soft refs by index, then the non-finite ones by index.
-  std::sort(s.heap.begin(), s.heap.end(), [](const Candidate& a, const Candidate& b) { return stream_ranks_before(a, b); });
+  std::sort(s.heap.begin(), s.heap.end(),
+            [](const Candidate& a, const Candidate& b) { return stream_ranks_before(a, b); });
   std::vector<Candidate> tail;  // below the finite refs
   if (soft_tier) {
     for (const int r : s.soft) tail.push_back({bottom, r});
