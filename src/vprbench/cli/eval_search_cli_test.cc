@@ -36,8 +36,9 @@ fs::path planted_descriptors(const fs::path& root) {
 TEST(EvalSearchCli, FaissFlatEqualsExactAndIsRecorded) {
   testing::TempDir dir;
   const fs::path root = planted_descriptors(dir.path());
-  const std::string common = "eval --dataset " + (root / "data").string() + " --technique precomputed:" +
-                             (root / "desc").string() + " --bootstrap 0 --no-report --recall-at 1,5 --out ";
+  const std::string common = "eval --dataset " + (root / "data").string() +
+                             " --technique precomputed:" + (root / "desc").string() +
+                             " --bootstrap 0 --no-report --recall-at 1,5 --out ";
   const auto exact = run_cli(common + (root / "exact").string(), dir.path());
   ASSERT_EQ(exact.status, 0) << exact.err;
   const auto flat = run_cli(common + (root / "flat").string() + " --search faiss:Flat", dir.path());
@@ -60,8 +61,9 @@ TEST(EvalSearchCli, FaissFlatEqualsExactAndIsRecorded) {
 TEST(EvalSearchCli, BadBackendsAreOneLineErrors) {
   testing::TempDir dir;
   const fs::path root = planted_descriptors(dir.path());
-  const std::string common = "eval --dataset " + (root / "data").string() + " --technique precomputed:" +
-                             (root / "desc").string() + " --no-report --out " + (root / "o").string();
+  const std::string common = "eval --dataset " + (root / "data").string() +
+                             " --technique precomputed:" + (root / "desc").string() + " --no-report --out " +
+                             (root / "o").string();
   const auto syntax = run_cli(common + " --search fast", dir.path());
   EXPECT_NE(syntax.status, 0);
   EXPECT_NE(syntax.err.find("--search 'fast': expected exact or faiss:"), std::string::npos) << syntax.err;

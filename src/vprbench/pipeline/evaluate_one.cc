@@ -145,6 +145,8 @@ EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::str
     if (assemble) run.scores = ScoreMatrix(rows, cols);
     StreamSearchOptions stream;
     stream.threads = context.threads;
+    // Progress and the phase times for a search that scores (a matrix read from a file has nothing to show).
+    const bool show_matching = context.show_progress && output.scorer != nullptr;
     if (npy || assemble)
       stream.on_block = [&](std::size_t q0, std::size_t q1, std::size_t r0, std::size_t r1, const double* block,
                             std::size_t ld) {
@@ -154,7 +156,7 @@ EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::str
             std::copy(block + (q - q0) * ld, block + (q - q0) * ld + (r1 - r0), run.scores.row(q) + r0);
       };
     Progress progress(technique.name() + ": matching " + std::to_string(rows) + " x " + std::to_string(cols), "queries",
-                      rows, ProgressStyle::for_stderr(context.show_progress));
+                      rows, ProgressStyle::for_stderr(show_matching));
     std::size_t reported = 0;
     stream.on_queries_done = [&](std::size_t done) {
       progress.advance(done - reported);
@@ -169,7 +171,7 @@ EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::str
       if (output.match_time_from_scorer && rows * cols != 0)
         output.timing.match_s_per_pair = searched.kernel_s / static_cast<double>(rows * cols);
     }
-    if (context.show_progress)
+    if (show_matching)
       std::fprintf(stderr, "%s: searched %zu x %zu in blocks of %zu x %zu: kernel %.2f s, ranking %.2f s, all %.2f s\n",
                    technique.name().c_str(), rows, cols, searched.query_block, searched.ref_block, searched.kernel_s,
                    searched.rank_s, searched.wall_s);
