@@ -78,6 +78,10 @@ std::vector<QueryRanking> faiss_rankings(TechniqueOutput& output, const Techniqu
                 "--search exact");
   if (options.keep_scores || !options.save_scores_npy.empty())
     throw Error("--search " + options.search.text() + " returns the top K only; the scores need --search exact");
+  if (!dataset.ground_truth.soft_refs.empty())
+    throw Error("--search " + options.search.text() + ": dataset '" + dataset.name +
+                "' has soft ground truth, whose refs the exact search ranks last; a Faiss index would return them: use "
+                "--search exact");
   const auto start = std::chrono::steady_clock::now();
   FaissSearchResult found = faiss_search(*dense, dataset.ground_truth, keep, options.search, context.threads);
   output.timing.match_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
