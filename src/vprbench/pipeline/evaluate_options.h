@@ -10,6 +10,7 @@
 #include "vprbench/io/image_io.h"
 #include "vprbench/metrics/metrics.h"
 #include "vprbench/technique/technique.h"
+#include "vprbench/search/search_backend.h"
 
 namespace vprbench {
 
@@ -32,6 +33,7 @@ struct EvaluateOptions {
   std::function<std::unique_ptr<Technique>(const std::string& spec)> technique_factory;
   MetricsOptions metrics;
   bool save_scores = false;
+  SearchBackend search;                // --search: exact (default) or a Faiss index (docs/search.md)
   std::size_t top_k = 0;               // refs per query kept in the per-query CSV; 0 = the largest RecallRate@N
   OutputMode mode = OutputMode::kNew;  // --resume, --append
   bool write_report = true;            // OUTDIR/report.html and OUTDIR/figures/ (report/html_report.h)

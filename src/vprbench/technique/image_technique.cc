@@ -12,6 +12,7 @@
 #include "vprbench/core/progress.h"
 #include "vprbench/io/image_io.h"
 #include "vprbench/technique/encode_stage.h"
+#include "vprbench/technique/image_scorer.h"
 
 namespace vprbench {
 namespace {
@@ -106,6 +107,8 @@ DescriptorInfo ImageTechnique::describe(const Descriptor& descriptor) const {
 
 Descriptor ImageTechnique::to_float64(const Descriptor&) const { return {}; }
 
+std::optional<DenseSimilarity> ImageTechnique::dense_similarity(Protocol) const { return std::nullopt; }
+
 double measure_match_s_per_pair(const ImageTechnique& technique, const std::vector<Descriptor>& queries,
                                 const std::vector<Descriptor>& refs, Protocol protocol) {
   if (queries.empty() || refs.empty()) throw Error(technique.name() + ": t_m needs at least one query and one ref");
@@ -114,12 +117,15 @@ double measure_match_s_per_pair(const ImageTechnique& technique, const std::vect
 }
 
 TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContext& context) {
+  TechniqueOutput output = evaluate_streamed(dataset, context);
+  materialise_scores(output);
+  return output;
+}
+
+TechniqueOutput ImageTechnique::evaluate_streamed(const Dataset& dataset, const RunContext& context) {
   if (!dataset.has_images())
     throw Error(dataset.root.string() + ": technique '" + name() + "' needs the query/ and ref/ images, found none");
   const int threads = resolve_threads(context.threads);
-  const std::size_t num_queries = dataset.query_images.size();
-  const std::size_t num_refs = dataset.ref_images.size();
-  const ProgressStyle progress_style = ProgressStyle::for_stderr(context.show_progress);
 
   // The encoding half (technique/encode_stage.h): decode -> encode -> write on all cores, through the cache.
   EncodedDataset encoded = encode_dataset(*this, dataset, context);
@@ -128,16 +134,8 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
   std::vector<Descriptor> queries = std::move(encoded.queries);
   std::vector<Descriptor> refs = std::move(encoded.refs);
 
-  output.scores = ScoreMatrix(num_queries, num_refs);
-  const auto match0 = Clock::now();
-  {
-    Progress progress(name() + ": matching " + std::to_string(num_queries) + " x " + std::to_string(num_refs),
-                      "queries", num_queries, progress_style);
-    match_all(queries, refs, output.scores, threads, context.protocol, &progress);
-    progress.finish();
-  }
-  output.timing.match_wall_s = seconds_since(match0);
-
+  // t_m the paper's way, then the descriptors go to the scorer that the pipeline streams (matching is timed
+  // there: match_wall_s).
   {
     ScopedLibraryThreads single(1, 1);
     output.timing.match_s_per_pair = time_match_one(*this, queries, refs, context.protocol, kMatchTimingBudgetS,
@@ -151,12 +149,13 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
                          kMatchTimingMinQueriesFloat64, [&](std::size_t q) { return to_float64(queries[q]); });
     }
   }
+  output.descriptor = describe(queries.front());
+  output.scorer = make_image_scorer(*this, std::move(queries), std::move(refs), threads, context.protocol);
 
   output.timing.encode_s_per_image = encoded.timing.encode_s_per_image;
   output.timing.decode_s_per_image = encoded.timing.decode_s_per_image;
   output.timing.encode_wall_s = encoded.timing.encode_wall_s;
   output.timing.source = encoded.timing.source;
-  output.descriptor = describe(queries.front());
   return output;
 }
 
