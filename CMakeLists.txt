@@ -114,6 +114,34 @@ vprbench_module(dataset LIBS nlohmann_json::nlohmann_json PkgConfig::MATIO PkgCo
 vprbench_module(search)
 vprbench_module(metrics)
 vprbench_module(technique LIBS ${OpenCV_LIBS} vl ${BLAS_LIBRARIES})
+# ONNX graphs as PyTorch writes them are normalised before OpenCV reads them (technique/cnn/onnx_normalise.cc,
+# with libonnx's protobuf classes and shape inference). Its headers and definitions go to that file alone.
+find_package(Protobuf REQUIRED)
+find_package(ONNX CONFIG REQUIRED)
+set(VPRBENCH_ONNX_SOURCE ${CMAKE_SOURCE_DIR}/src/vprbench/technique/cnn/onnx_normalise.cc)
+set_source_files_properties(${VPRBENCH_ONNX_SOURCE} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
+                            COMPILE_DEFINITIONS "ONNX_NAMESPACE=onnx;ONNX_ML=1")
+target_link_libraries(vprbench_technique PRIVATE $<LINK_ONLY:onnx> $<LINK_ONLY:onnx_proto> $<LINK_ONLY:protobuf::libprotobuf>)
+# libtorch is optional: found, the torchscript technique runs TorchScript models; absent, it says in one line
+# that this build has none. Its headers are slow to compile: only torchscript/torch_model.cc includes them, out
+# of the unity batches, with libtorch's include folder as a system one (no warnings from its headers).
+find_package(Torch QUIET CONFIG)
+set(VPRBENCH_TORCH_SOURCE ${CMAKE_SOURCE_DIR}/src/vprbench/technique/torchscript/torch_model.cc)
+set_source_files_properties(${VPRBENCH_TORCH_SOURCE} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+if(Torch_FOUND)
+  set(VPRBENCH_TORCH_OPTIONS ${TORCH_CXX_FLAGS})
+  foreach(dir ${TORCH_INCLUDE_DIRS})
+    if(NOT dir STREQUAL "/usr/include")
+      list(APPEND VPRBENCH_TORCH_OPTIONS -isystem ${dir})
+    endif()
+  endforeach()
+  set_source_files_properties(${VPRBENCH_TORCH_SOURCE} PROPERTIES COMPILE_DEFINITIONS VPRBENCH_HAVE_TORCH=1
+                              COMPILE_OPTIONS "${VPRBENCH_TORCH_OPTIONS}")
+  target_link_libraries(vprbench_technique PRIVATE $<LINK_ONLY:torch>)
+  message(STATUS "libtorch ${Torch_VERSION}: the torchscript technique is built")
+else()
+  message(STATUS "libtorch not found: the torchscript technique will say so (install libtorch-dev)")
+endif()
 vprbench_module(results LIBS nlohmann_json::nlohmann_json)
 vprbench_module(report LIBS PkgConfig::PLPLOT ${OpenCV_LIBS})
 vprbench_module(analysis)

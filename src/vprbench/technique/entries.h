@@ -16,4 +16,5 @@ TechniqueEntry calc_entry();
 TechniqueEntry netvlad_entry();
 TechniqueEntry regionvlad_entry();
 TechniqueEntry apgem_entry();
+TechniqueEntry torchscript_entry();
 }  // namespace vprbench

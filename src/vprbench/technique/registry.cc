@@ -7,8 +7,9 @@ namespace vprbench {
 
 const std::vector<TechniqueEntry>& technique_registry() {
   static const std::vector<TechniqueEntry> entries = {
-      precomputed_entry(), hog_entry(),       cohog_entry(), densevlad_entry(), cnn_entry(),        alexnet_entry(),
-      amosnet_entry(),     hybridnet_entry(), calc_entry(),  netvlad_entry(),   regionvlad_entry(), apgem_entry(),
+      precomputed_entry(), hog_entry(),     cohog_entry(),       densevlad_entry(), cnn_entry(),
+      alexnet_entry(),     amosnet_entry(), hybridnet_entry(),   calc_entry(),      netvlad_entry(),
+      regionvlad_entry(),  apgem_entry(),   torchscript_entry(),
   };
   return entries;
 }

@@ -18,31 +18,8 @@ TechniqueEntry cnn_entry() {
                      .model_help = "model file: .onnx, .caffemodel (with config=.prototxt) or .pb",
                      .config_help = "network definition for Caffe (.prototxt) or TensorFlow (.pbtxt)"});
         p.output = params.get_string("layer", "", "output layer (ONNX/TF) or blob (Caffe) to read; empty = the last");
-        p.preprocess.size = parse_size(params.get_string("size", "224x224", "input WIDTHxHEIGHT"), "size", "cnn");
-        const std::string colour =
-            params.get_string("colour", "rgb", "channel order fed to the network: rgb, bgr or gray");
-        if (colour != "rgb" && colour != "bgr" && colour != "gray")
-          throw Error("cnn: parameter 'colour' must be rgb, bgr or gray, got '" + colour + "'");
-        p.preprocess.rgb = colour == "rgb";
-        p.preprocess.gray = colour == "gray";
-        p.preprocess.scale =
-            parse_fraction(params.get_string("scale", "1/255", "multiplies the 0..255 pixels"), "scale", "cnn");
-        p.preprocess.mean = parse_triple(
-            params.get_string("mean", "0", "per-channel mean after scaling, in network order (a/b/c)"), "mean", "cnn");
-        p.preprocess.std = parse_triple(
-            params.get_string("std", "1", "per-channel std after scaling, in network order (a/b/c)"), "std", "cnn");
-        const std::string mean_file =
-            params.get_string("mean_file", "", "per-pixel mean: .npy (C,H,W) or Caffe .binaryproto");
-        p.preprocess.interpolation =
-            parse_interpolation(params.get_string("interp", "linear", "resize: linear, cubic, area, nearest"), "cnn");
-        p.preprocess.resize_float =
-            params.get_bool("resize_float", false, "resize float values (Caffe Transformer) instead of 8-bit pixels");
-        p.preprocess.equalize_y = params.get_bool("equalize", false, "YUV histogram equalisation of Y first");
-        p.pooling = parse_pooling(
-            params.get_string("pool", "flatten", "flatten, gap, mac, gem[:p=3], rmac, spp, netvlad"), "cnn");
-        const std::string clusters = params.get_string("clusters", "", "netvlad: centroids .npy (K, C)");
-        const std::string assign = params.get_string("assign", "", "netvlad: assignment weights|bias .npy (K, C+1)");
-        const double alpha = params.get_double("alpha", 100.0, "netvlad: assignment sharpness without an assign file");
+        PreprocessParams input = read_preprocess_params(params, "cnn");
+        PoolingParams pooling = read_pooling_params(params, "cnn");
         p.pca_file = params.get_string("pca", "", "PCA/whitening .npy (D_out, D_in[+1]) applied after pooling");
         p.pca_mean_file = params.get_string("pca_mean", "", "mean .npy (D_in) subtracted before the PCA");
         p.project_dims = params.get_int("project", 0, "Gaussian random projection to this many dims (0 = none)");
@@ -55,12 +32,10 @@ TechniqueEntry cnn_entry() {
         finish_network_spec(params, p);
         if (p.network.model.empty())
           throw Error("cnn: parameter 'model' is required (an .onnx, .caffemodel or .pb file)");
-        if (!mean_file.empty()) p.preprocess.mean_image = read_mean_file(mean_file);
-        if (p.pooling.kind == Pooling::Kind::kNetVlad) {
-          if (clusters.empty()) throw Error("cnn: pool=netvlad needs clusters=<centroids .npy>");
-          read_netvlad_clusters(clusters, assign, alpha, p.pooling.centroids, p.pooling.assign_weights,
-                                p.pooling.assign_bias);
-        }
+        load_preprocess_files(input);
+        load_pooling_files(pooling, "cnn");
+        p.preprocess = std::move(input.preprocess);
+        p.pooling = std::move(pooling.pooling);
         return std::make_unique<CnnTechnique>(std::move(p));
       }};
 }

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "vprbench/core/error.h"
+#include "vprbench/technique/cnn/onnx_normalise.h"
 
 namespace vprbench::cnn {
 
@@ -131,7 +132,36 @@ std::string name_of(const std::map<std::string, int>& names, int value) {
   return std::to_string(value);
 }
 
+// What to do when OpenCV cannot run an ONNX export of a PyTorch model.
+constexpr const char* kTorchScriptHint =
+    "for a PyTorch model, save it with torch.jit.save(torch.jit.trace(model.eval(), example), 'model.pt') and use "
+    "torchscript:model=model.pt";
+
 }  // namespace
+
+std::string onnx_import_error(const std::string& file, const std::string& opencv_message,
+                              const std::string& normalisation) {
+  // OpenCV 4.6 names the failing node as "Node [Op@domain]:(onnx_node!name) parse error: reason".
+  const std::size_t node = opencv_message.find("Node [");
+  if (node != std::string::npos) {
+    const std::size_t at = opencv_message.find_first_of("@]", node);
+    const std::size_t open = opencv_message.find(":(", node);
+    const std::size_t close = open == std::string::npos ? open : opencv_message.find(')', open);
+    if (at != std::string::npos && close != std::string::npos) {
+      const std::string op = opencv_message.substr(node + 6, at - node - 6);
+      std::string name = opencv_message.substr(open + 2, close - open - 2);
+      if (name.rfind("onnx_node!", 0) == 0) name = name.substr(10);
+      std::string reason = opencv_message.substr(close + 1);
+      const std::size_t error = reason.rfind("error: ");
+      if (error != std::string::npos) reason = reason.substr(error + 7);
+      while (!reason.empty() && (reason.back() == ' ' || reason.back() == '>')) reason.pop_back();
+      return file + ": OpenCV " + CV_VERSION + " does not support node '" + name + "' (op " + op + ": " + reason +
+             ") after graph normalisation (" + normalisation + "); " + kTorchScriptHint;
+    }
+  }
+  return file + ": OpenCV " + CV_VERSION + " cannot load this ONNX model after graph normalisation (" + normalisation +
+         "): " + opencv_message + "; " + kTorchScriptHint;
+}
 
 std::pair<int, int> parse_backend_target(const std::string& backend, const std::string& target,
                                          const std::string& technique) {
@@ -194,6 +224,13 @@ Network::Network(const NetworkOptions& options, const ModelSource& source)
   } else if (!options.config.empty()) {
     config_bytes_ = read_bytes(options.config, source);
   }
+  if (framework_ == "onnx") {
+    // PyTorch's exports hold nodes OpenCV 4.6 refuses (Identity, Clip with min/max inputs, Shape chains):
+    // normalise the graph first (technique/cnn/onnx_normalise.h).
+    OnnxNormalisation normalised = normalise_onnx(model_bytes_, options.model.string());
+    normalisation_ = normalised.summary();
+    model_bytes_ = std::move(normalised.bytes);
+  }
   // Build one net now so that a malformed file fails here, with its name, not inside the timed encode.
   try {
     auto net = build();
@@ -209,6 +246,7 @@ Network::Network(const NetworkOptions& options, const ModelSource& source)
   } catch (const cv::Exception& e) {
     std::string what = e.what();
     std::replace(what.begin(), what.end(), '\n', ' ');
+    if (framework_ == "onnx") throw Error(onnx_import_error(options.model.string(), what, normalisation_));
     throw Error(options.model.string() + ": OpenCV cannot load this " + framework_ + " model for " + source.technique +
                 ": " + what);
   }
@@ -263,7 +301,11 @@ std::vector<cv::Mat> Network::forward(const cv::Mat& input, const std::vector<st
     release(std::move(net));
     std::string what = e.what();
     std::replace(what.begin(), what.end(), '\n', ' ');
-    throw Error(model_name_ + ": forward pass failed: " + what);
+    while (!what.empty() && what.back() == ' ') what.pop_back();
+    std::string line = model_name_ + ": forward pass failed: " + what;
+    if (framework_ == "onnx")
+      line.append(" (ONNX graph normalised: ").append(normalisation_).append("; ").append(kTorchScriptHint).append(")");
+    throw Error(line);
   }
   release(std::move(net));
   return results;

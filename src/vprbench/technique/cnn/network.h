@@ -62,6 +62,8 @@ class Network {
   std::vector<std::string> layer_names() const;
   const std::string& framework() const { return framework_; }
   const std::string& model_name() const { return model_name_; }
+  // ONNX: what the graph normalisation changed (OnnxNormalisation::summary); empty for other formats.
+  const std::string& normalisation() const { return normalisation_; }
 
  private:
   std::unique_ptr<cv::dnn::Net> build() const;
@@ -70,6 +72,7 @@ class Network {
 
   std::string framework_;
   std::string model_name_;
+  std::string normalisation_;
   std::vector<std::uint8_t> model_bytes_;
   std::vector<std::uint8_t> config_bytes_;
   // Caffe: blob -> last layer writing it; ONNX: value name -> OpenCV's layer name for it.
@@ -79,6 +82,11 @@ class Network {
   mutable std::mutex mutex_;
   mutable std::vector<std::unique_ptr<cv::dnn::Net>> idle_;
 };
+
+// The one-line error for an ONNX model OpenCV cannot import: names the node and op OpenCV stopped at (from its
+// message) and suggests torchscript:.
+std::string onnx_import_error(const std::string& file, const std::string& opencv_message,
+                              const std::string& normalisation);
 
 // Parses backend / target names and checks the OpenCV build offers the pair; throws vprbench::Error
 // listing what is available otherwise.

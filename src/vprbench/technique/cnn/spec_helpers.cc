@@ -48,6 +48,50 @@ double parse_fraction(const std::string& text, const std::string& key, const std
   throw Error(technique + ": parameter '" + key + "' must be a number or a fraction such as 1/255, got '" + text + "'");
 }
 
+PreprocessParams read_preprocess_params(SpecParams& params, const std::string& technique) {
+  PreprocessParams out;
+  Preprocess& p = out.preprocess;
+  p.size = parse_size(params.get_string("size", "224x224", "input WIDTHxHEIGHT"), "size", technique);
+  const std::string colour = params.get_string("colour", "rgb", "channel order fed to the network: rgb, bgr or gray");
+  if (colour != "rgb" && colour != "bgr" && colour != "gray")
+    throw Error(technique + ": parameter 'colour' must be rgb, bgr or gray, got '" + colour + "'");
+  p.rgb = colour == "rgb";
+  p.gray = colour == "gray";
+  p.scale = parse_fraction(params.get_string("scale", "1/255", "multiplies the 0..255 pixels"), "scale", technique);
+  p.mean = parse_triple(params.get_string("mean", "0", "per-channel mean after scaling, in network order (a/b/c)"),
+                        "mean", technique);
+  p.std = parse_triple(params.get_string("std", "1", "per-channel std after scaling, in network order (a/b/c)"), "std",
+                       technique);
+  out.mean_file = params.get_string("mean_file", "", "per-pixel mean: .npy (C,H,W) or Caffe .binaryproto");
+  p.interpolation =
+      parse_interpolation(params.get_string("interp", "linear", "resize: linear, cubic, area, nearest"), technique);
+  p.resize_float =
+      params.get_bool("resize_float", false, "resize float values (Caffe Transformer) instead of 8-bit pixels");
+  p.equalize_y = params.get_bool("equalize", false, "YUV histogram equalisation of Y first");
+  return out;
+}
+
+void load_preprocess_files(PreprocessParams& p) {
+  if (!p.mean_file.empty()) p.preprocess.mean_image = read_mean_file(p.mean_file);
+}
+
+PoolingParams read_pooling_params(SpecParams& params, const std::string& technique) {
+  PoolingParams out;
+  out.pooling = parse_pooling(params.get_string("pool", "flatten", "flatten, gap, mac, gem[:p=3], rmac, spp, netvlad"),
+                              technique);
+  out.clusters = params.get_string("clusters", "", "netvlad: centroids .npy (K, C)");
+  out.assign = params.get_string("assign", "", "netvlad: assignment weights|bias .npy (K, C+1)");
+  out.alpha = params.get_double("alpha", 100.0, "netvlad: assignment sharpness without an assign file");
+  return out;
+}
+
+void load_pooling_files(PoolingParams& p, const std::string& technique) {
+  if (p.pooling.kind != Pooling::Kind::kNetVlad) return;
+  if (p.clusters.empty()) throw Error(technique + ": pool=netvlad needs clusters=<centroids .npy>");
+  read_netvlad_clusters(p.clusters, p.assign, p.alpha, p.pooling.centroids, p.pooling.assign_weights,
+                        p.pooling.assign_bias);
+}
+
 CnnPipeline read_network_files(SpecParams& params, const NetworkFiles& files) {
   CnnPipeline p;
   p.name = files.technique;

@@ -28,6 +28,26 @@ CnnPipeline read_network_files(SpecParams& params, const NetworkFiles& files);
 // spec), rejects unknown parameters and records the canonical spec in `p`.
 void finish_network_spec(SpecParams& params, CnnPipeline& p);
 
+// The pre-processing keys of every generic network technique (`cnn:`, `torchscript:`), read in this order:
+// size, colour, scale, mean, std, mean_file, interp, resize_float, equalize. The mean file is only named here;
+// load_preprocess_files reads it once the spec is known to be valid.
+struct PreprocessParams {
+  Preprocess preprocess;
+  std::string mean_file;
+};
+PreprocessParams read_preprocess_params(SpecParams& params, const std::string& technique);
+void load_preprocess_files(PreprocessParams& p);
+
+// The pooling keys of those techniques: pool, clusters, assign, alpha (NetVLAD's files are read by
+// load_pooling_files).
+struct PoolingParams {
+  Pooling pooling;
+  std::string clusters, assign;
+  double alpha = 100.0;
+};
+PoolingParams read_pooling_params(SpecParams& params, const std::string& technique);
+void load_pooling_files(PoolingParams& p, const std::string& technique);
+
 // "640x480" -> (640, 480). Throws vprbench::Error naming the technique and key.
 cv::Size parse_size(const std::string& text, const std::string& key, const std::string& technique);
 // "1/255", "0.5" -> number. Throws vprbench::Error.
