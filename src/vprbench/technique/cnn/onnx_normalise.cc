@@ -174,7 +174,8 @@ std::optional<std::vector<std::int64_t>> onnx_broadcast_dims(const std::vector<c
 std::int64_t onnx_broadcast_index(const OnnxConst& c, const std::vector<std::int64_t>& out_index) {
   const std::size_t offset = out_index.size() - c.dims.size();
   std::int64_t flat = 0;
-  for (std::size_t k = 0; k < c.dims.size(); ++k) flat = flat * c.dims[k] + (c.dims[k] == 1 ? 0 : out_index[offset + k]);
+  for (std::size_t k = 0; k < c.dims.size(); ++k)
+    flat = flat * c.dims[k] + (c.dims[k] == 1 ? 0 : out_index[offset + k]);
   return flat;
 }
 
@@ -211,7 +212,9 @@ std::vector<std::int64_t> onnx_const_ints(const OnnxConst& c) {
   return v;
 }
 
-std::int64_t onnx_axis(std::int64_t axis, std::size_t rank) { return axis < 0 ? axis + static_cast<std::int64_t>(rank) : axis; }
+std::int64_t onnx_axis(std::int64_t axis, std::size_t rank) {
+  return axis < 0 ? axis + static_cast<std::int64_t>(rank) : axis;
+}
 
 // Evaluates one node of a simple op on constant inputs (empty names are absent optional inputs). nullopt: not
 // folded (another op, a case not handled, too large).
@@ -312,8 +315,9 @@ std::optional<OnnxConst> onnx_fold(const onnx::NodeProto& node, const std::vecto
     } else {
       std::vector<std::int64_t> dims;
       for (std::size_t k = 0; k < x.dims.size(); ++k) {
-        const bool listed = std::any_of(axes.begin(), axes.end(),
-                                        [&](std::int64_t a) { return onnx_axis(a, x.dims.size()) == static_cast<std::int64_t>(k); });
+        const bool listed = std::any_of(axes.begin(), axes.end(), [&](std::int64_t a) {
+          return onnx_axis(a, x.dims.size()) == static_cast<std::int64_t>(k);
+        });
         if ((axes.empty() && x.dims[k] == 1) || listed) continue;
         dims.push_back(x.dims[k]);
       }
@@ -410,7 +414,8 @@ std::optional<OnnxConst> onnx_fold(const onnx::NodeProto& node, const std::vecto
       e = s > 0 ? clampi(e, 0, d) : clampi(e, -1, d - 1);
       first[a] = b;
       step[a] = s;
-      dims[a] = s > 0 ? std::max<std::int64_t>(0, (e - b + s - 1) / s) : std::max<std::int64_t>(0, (b - e - s - 1) / -s);
+      dims[a] =
+          s > 0 ? std::max<std::int64_t>(0, (e - b + s - 1) / s) : std::max<std::int64_t>(0, (b - e - s - 1) / -s);
     }
     OnnxConst out;
     out.type = x.type;
@@ -616,7 +621,8 @@ OnnxNormalisation normalise_onnx(std::span<const std::uint8_t> bytes, const std:
     const std::string lo = node.input(1), hi = node.input_size() > 2 ? node.input(2) : "";
     const OnnxConst* lo_value = lo.empty() ? nullptr : constant(lo);
     const OnnxConst* hi_value = hi.empty() ? nullptr : constant(hi);
-    if ((!lo.empty() && (!lo_value || lo_value->count() != 1)) || (!hi.empty() && (!hi_value || hi_value->count() != 1)))
+    if ((!lo.empty() && (!lo_value || lo_value->count() != 1)) ||
+        (!hi.empty() && (!hi_value || hi_value->count() != 1)))
       continue;
     auto add_attribute = [&node](const char* key, double v) {
       onnx::AttributeProto* a = node.add_attribute();

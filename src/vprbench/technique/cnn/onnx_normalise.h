@@ -8,10 +8,10 @@ namespace vprbench::cnn {
 
 // What normalise_onnx changed, for messages and tests.
 struct OnnxNormalisation {
-  std::vector<std::uint8_t> bytes;  // the normalised ModelProto
-  int identities_removed = 0;       // Identity nodes, their consumers rewired
-  int clips_rewritten = 0;          // Clip nodes whose constant min/max inputs became attributes
-  int constants_folded = 0;         // nodes replaced by initializers (Constant, Shape of a static shape, ...)
+  std::vector<std::uint8_t> bytes;      // the normalised ModelProto
+  int identities_removed = 0;           // Identity nodes, their consumers rewired
+  int clips_rewritten = 0;              // Clip nodes whose constant min/max inputs became attributes
+  int constants_folded = 0;             // nodes replaced by initializers (Constant, Shape of a static shape, ...)
   std::vector<std::string> folded_ops;  // op types folded, each once, in the order first met
 
   bool changed() const { return identities_removed + clips_rewritten + constants_folded > 0; }

@@ -58,10 +58,11 @@ cv::Mat torch_pool_tokens(const cv::Mat& output, const TokenPooling& tokens, con
   const float* values = output.ptr<float>();
   if (tokens.kind == TokenPooling::Kind::kCls) return cv::Mat(1, c, CV_32F, const_cast<float*>(values)).clone();
   if (tokens.skip >= t)
-    throw Error(where + " has " + std::to_string(t) + " tokens, none left after skip_tokens=" +
-                std::to_string(tokens.skip));
+    throw Error(where + " has " + std::to_string(t) +
+                " tokens, none left after skip_tokens=" + std::to_string(tokens.skip));
   // Patch tokens as a C x N map, the layout the cnn: poolings take.
-  const cv::Mat patches(t - tokens.skip, c, CV_32F, const_cast<float*>(values + static_cast<std::size_t>(tokens.skip) * c));
+  const cv::Mat patches(t - tokens.skip, c, CV_32F,
+                        const_cast<float*>(values + static_cast<std::size_t>(tokens.skip) * c));
   const cv::Mat cxn = patches.t();
   return tokens.kind == TokenPooling::Kind::kMean ? cnn::pool_average(cxn) : cnn::pool_gem(cxn, tokens.p);
 }
@@ -77,15 +78,16 @@ cv::Mat pool_model_output(const cv::Mat& output, const cnn::Pooling& pooling, co
     if (tokens.kind == TokenPooling::Kind::kNone)
       throw Error(where + " is (N, T, C) tokens: set tokens=cls, mean or gem");
     if (!flat_pool)
-      throw Error(where + " is (N, T, C) tokens: they are pooled by tokens=" + tokens.name() + ", pool=" +
-                  pooling.name() + " takes (1, C, H, W) maps (use pool=flatten)");
+      throw Error(where + " is (N, T, C) tokens: they are pooled by tokens=" + tokens.name() +
+                  ", pool=" + pooling.name() + " takes (1, C, H, W) maps (use pool=flatten)");
     return torch_pool_tokens(output, tokens, where);
   }
   if (tokens.kind != TokenPooling::Kind::kNone)
     throw Error(where + ": tokens=" + tokens.name() + " takes (1, T, C) token outputs (use tokens=none)");
   if (output.dims == 2) {
     if (!flat_pool)
-      throw Error(where + " is already a vector: pool=" + pooling.name() + " takes (1, C, H, W) maps (use pool=flatten)");
+      throw Error(where + " is already a vector: pool=" + pooling.name() +
+                  " takes (1, C, H, W) maps (use pool=flatten)");
     return output.reshape(1, 1).clone();
   }
   return pooling.apply(output);

@@ -44,7 +44,8 @@ std::string TorchModel::version() { return TORCH_VERSION; }
 TorchModel::TorchModel(const std::filesystem::path& file) : impl_(std::make_unique<Impl>()) {
   impl_->name = file.string();
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw Error(file.string() + ": model file not found for torchscript");
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw Error(file.string() + ": model file not found for torchscript");
   try {
     impl_->module = torch::jit::load(file.string(), torch::kCPU);
     impl_->module.eval();

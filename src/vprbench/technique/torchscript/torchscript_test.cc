@@ -7,9 +7,9 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <iterator>
-#include <fstream>
 #include <memory>
 #include <optional>
 
@@ -89,8 +89,8 @@ const std::optional<TorchModels>& torch_models(std::string& why) {
   return models;
 }
 
-#define VPRBENCH_REQUIRE_TORCH(var)       \
-  std::string var##_why;                  \
+#define VPRBENCH_REQUIRE_TORCH(var)          \
+  std::string var##_why;                     \
   const auto& var = torch_models(var##_why); \
   if (!var) GTEST_SKIP() << var##_why << "; skipping"
 
