@@ -1,13 +1,13 @@
 #!/usr/bin/python3
 """The export recipes of docs/techniques.md, tried end to end with random weights (no downloads).
 
-Usage: /usr/bin/python3 scripts/torch_recipes.py OUT_DIR [MODEL...]    (MODEL: cosplace, mixvpr, vit_boq, vit_cls; default all)
+Usage: /usr/bin/python3 scripts/torch_recipes.py [--export-only] OUT_DIR [MODEL...]    (MODEL: cosplace, mixvpr, vit_boq, vit_cls; default all)
 
 For each model: OUT_DIR/NAME.pt (torch.jit.trace + torch.jit.save, for torchscript:), OUT_DIR/NAME.onnx
 (torch.onnx.export at opset 13, for cnn:), and OUT_DIR/NAME_torch_scores.npy, torch's own similarity matrix on
 shared/datasets/corridor (query x ref dot products of its descriptors), the images pre-processed here with cv2
 (bilinear resize to the model's size, RGB, /255, ImageNet mean/std) to compare with vprbench's
-`eval --save-scores` (scripts/torch_recipes.sh does both). Needs python3-torch, python3-torchvision,
+`eval --save-scores` (scripts/torch_recipes.sh does both); --export-only writes the two model files alone. Needs python3-torch, python3-torchvision,
 python3-opencv.
 """
 import glob
@@ -123,8 +123,11 @@ def corridor_images(kind):
 
 
 def main():
-    out_dir = sys.argv[1]
-    names = sys.argv[2:] or list(MODELS)
+    args = sys.argv[1:]
+    export_only = bool(args) and args[0] == "--export-only"
+    if export_only:
+        args = args[1:]
+    out_dir, names = args[0], args[1:] or list(MODELS)
     os.makedirs(out_dir, exist_ok=True)
     torch.set_num_threads(2)
     for name in names:
@@ -135,6 +138,9 @@ def main():
         torch.jit.save(torch.jit.trace(model, example, check_trace=False), os.path.join(out_dir, name + ".pt"))
         torch.onnx.export(model, example, os.path.join(out_dir, name + ".onnx"), opset_version=13,
                           input_names=["input"], output_names=["descriptor"])
+        if export_only:
+            print(name, "exported", flush=True)
+            continue
         with torch.no_grad():
             q = np.stack([model(preprocess(f, size))[0].numpy() for f in corridor_images("query")])
             r = np.stack([model(preprocess(f, size))[0].numpy() for f in corridor_images("ref")])
