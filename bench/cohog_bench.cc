@@ -45,9 +45,13 @@ void BM_CohogEncode(benchmark::State& state) {
 BENCHMARK(BM_CohogEncode)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // t_m the original's way: match_one of one query against all R refs on one thread; time / R per pair.
-// Arg kernel: 0 = the default (fused AVX-512 kernel where available), 1 = sgemm + row max.
+// Arg kernel: 0 = the default (the shared-cell kernel where available), 1 = sgemm + row max on blocks, 2 = the
+// fused AVX-512 block kernel. "GFLOPs" counts the block formulation's FLOPs (the same work for every
+// kernel, so rates compare as speeds); "GFLOPs_done" the FLOPs the kernel actually performs.
 void select_kernel(std::int64_t arg) {
-  cohog::set_match_kernel(arg == 0 ? cohog::MatchKernel::kAuto : cohog::MatchKernel::kSgemm);
+  cohog::set_match_kernel(arg == 0   ? cohog::MatchKernel::kAuto
+                          : arg == 1 ? cohog::MatchKernel::kSgemm
+                                     : cohog::MatchKernel::kBlocks);
 }
 
 void BM_CohogMatchOnePerPair(benchmark::State& state) {
@@ -56,16 +60,25 @@ void BM_CohogMatchOnePerPair(benchmark::State& state) {
   std::vector<double> row(set.refs.size());
   ScopedLibraryThreads single(1, 1);
   std::size_t q = 0;
-  double flops = 0;
+  double flops = 0, done = 0;
   for (auto _ : state) {
     technique().match_one(set.queries[q], set.refs, row.data(), Protocol::kStandard);
     flops += cohog::match_flops({set.queries[q]}, set.refs);
+    done += cohog::match_flops_done({set.queries[q]}, set.refs);
     q = (q + 1) % set.queries.size();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * set.refs.size()));  // pairs
   state.counters["GFLOPs"] = benchmark::Counter(flops * 1e-9, benchmark::Counter::kIsRate);
+  state.counters["GFLOPs_done"] = benchmark::Counter(done * 1e-9, benchmark::Counter::kIsRate);
+  cohog::set_match_kernel(cohog::MatchKernel::kAuto);
 }
-BENCHMARK(BM_CohogMatchOnePerPair)->ArgName("sgemm")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CohogMatchOnePerPair)
+    ->ArgName("kernel")
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The whole Q x R matrix, batched, on `threads` threads: the matcher's effective GFLOP/s.
 void BM_CohogMatchAll(benchmark::State& state) {
@@ -75,15 +88,21 @@ void BM_CohogMatchAll(benchmark::State& state) {
   ScoreMatrix out(set.queries.size(), set.refs.size());
   for (auto _ : state) technique().match_all(set.queries, set.refs, out, threads, Protocol::kStandard, nullptr);
   const double flops = cohog::match_flops(set.queries, set.refs);
+  const double done = cohog::match_flops_done(set.queries, set.refs);
+  cohog::set_match_kernel(cohog::MatchKernel::kAuto);
   state.counters["GFLOPs"] =
       benchmark::Counter(flops * 1e-9 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["GFLOPs_done"] =
+      benchmark::Counter(done * 1e-9 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["kept_blocks_per_query"] =
       static_cast<double>(stacked_kept_blocks().size() / 32) / static_cast<double>(set.queries.size());
 }
 BENCHMARK(BM_CohogMatchAll)
-    ->ArgNames({"threads", "sgemm"})
+    ->ArgNames({"threads", "kernel"})
     ->Args({1, 0})
+    ->Args({1, 2})
     ->Args({2, 0})
+    ->Args({2, 2})
     ->Args({2, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();

@@ -6,11 +6,13 @@
 #include <chrono>
 #include <cstdio>
 #include <mutex>
+#include <optional>
 #include <set>
 
 #include <unistd.h>
 
 #include "vprbench/core/error.h"
+#include "vprbench/core/phase_log.h"
 #include "vprbench/core/version.h"
 #include "vprbench/io/atomic_file.h"
 #include "vprbench/io/npy.h"
@@ -113,9 +115,11 @@ struct RunState {
 };
 
 void write_summaries(const EvaluateOptions& options, const ResultsDocument& doc) {
+  std::optional<PhaseTimer> phase(std::in_place, "summaries");
   results::write_summary_csv(options.out / "summary.csv", results::summary_of(doc));
   results::write_auc_pr_pivot_csv(options.out / "summary_auc_pr.csv", results::auc_pr_pivot_of(doc));
   // The report is drawn from results.json alone, so it is made last and a failure there loses no result.
+  phase.emplace("report (figures and HTML)");
   if (options.write_report) (void)write_report_files(options.out);
 }
 
@@ -232,6 +236,7 @@ EvaluateSummary evaluate(const EvaluateOptions& options) {
   ResultsDocument doc = state.snapshot();
   fill_pcu(doc);
   if (options.statistics.enabled()) {
+    const PhaseTimer phase("statistics");
     analysis::StatisticsOptions statistics = options.statistics;
     statistics.threads = options.threads;
     if (options.show_progress)
@@ -241,7 +246,10 @@ EvaluateSummary evaluate(const EvaluateOptions& options) {
       std::fprintf(stderr, "vprbench: warning: %s\n", note.c_str());
   }
   doc.complete = true;
-  results::write_results_json(results_file, doc);
+  {
+    const PhaseTimer phase("results.json");
+    results::write_results_json(results_file, doc);
+  }
   write_summaries(options, doc);
   state.finished = true;
   std::fprintf(stderr, "\n%s", pipeline::final_table(doc).c_str());

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 
 #include "vprbench/core/error.h"
 #include "vprbench/core/number_text.h"
+#include "vprbench/core/phase_log.h"
 #include "vprbench/search/soft_exclusion.h"
 
 namespace vprbench::pipeline {
@@ -75,7 +77,10 @@ results::DatasetFacts facts_of(const Dataset& d) {
 
 EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::string& spec_as_given,
                           const RunContext& context, const MetricsOptions& metrics, std::size_t depth) {
-  TechniqueOutput output = technique.evaluate(dataset, context);
+  TechniqueOutput output = [&] {
+    const PhaseTimer phase("technique " + technique.name() + " (decode, encode, match, t_m sampling)");
+    return technique.evaluate(dataset, context);
+  }();
   if (dataset.num_refs == 0) {
     // Ground truth alone: the map size comes from the first technique's scores; reload so that
     // out-of-range ground-truth refs are dropped (and counted) against it.
@@ -92,6 +97,7 @@ EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::str
   EvaluatedRun run;
   const std::size_t keep = std::max(depth, ranking_depth(metrics));
   std::size_t soft_moved = 0;
+  std::optional<PhaseTimer> phase(std::in_place, "ranking");
   if (dataset.ground_truth.soft_refs.empty()) {
     run.rankings = rank_queries(output.scores, dataset.ground_truth, keep);
   } else {
@@ -100,7 +106,9 @@ EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::str
     soft_moved = move_soft_refs_to_bottom(ranked, dataset.ground_truth.soft_refs);
     run.rankings = rank_queries(ranked, dataset.ground_truth, keep);
   }
+  phase.emplace("metrics");
   run.record.metrics = compute_metrics(run.rankings, dataset.ground_truth, dataset.num_refs, output.timing, metrics);
+  phase.reset();
   run.record.dataset = facts_of(dataset);
   run.record.technique.spec = technique.spec();
   run.record.protocol = protocol_name(metrics.protocol);

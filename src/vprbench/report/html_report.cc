@@ -1,11 +1,13 @@
 #include "vprbench/report/html_report.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
 #include "vprbench/core/error.h"
 #include "vprbench/core/file_names.h"
 #include "vprbench/core/number_text.h"
+#include "vprbench/core/phase_log.h"
 #include "vprbench/io/atomic_file.h"
 #include "vprbench/report/analysis_sections.h"
 #include "vprbench/report/comparison_matrix.h"
@@ -227,13 +229,16 @@ EvaluationParts evaluation_parts(const results::ResultsDocument& data, const std
   }
 
   body += "<h2 id=\"figures\">Figures</h2>\n";
+  double render_s = 0;  // drawing and writing the figures' PNG and SVG files, for VPRBENCH_PHASES
   for (std::size_t di = 0; di < datasets.size(); ++di) {
     const std::string& dataset = datasets[di];
     const std::string& slug = slugs[di];
     body += "<h3 id=\"ds-" + slug + "\">" + html_escape(dataset) + "</h3>\n";
     const auto emit = [&](const report::plots::Figure& fig, const std::string& name, const std::string& caption) {
       const auto stem = figures / (slug + "_" + name);
+      const auto render0 = std::chrono::steady_clock::now();
       report::plots::render_figure(fig, stem);
+      render_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - render0).count();
       out.figures.push_back(stem.string() + ".png");
       out.figures.push_back(stem.string() + ".svg");
       body += figure_html(stem.string() + ".png", fig.title,
@@ -280,8 +285,11 @@ EvaluationParts evaluation_parts(const results::ResultsDocument& data, const std
     }
     if (options.exemplars && (options.exemplar_count > 0 || !options.exemplar_queries.empty())) {
       const auto png = figures / (slug + "_exemplars.png");
+      const auto exemplars0 = std::chrono::steady_clock::now();
       const auto ex = report::write_exemplar_grid(
           data, dataset, outdir, png, report::ExemplarOptions{options.exemplar_queries, options.exemplar_count, 120});
+      log_phase("report exemplar grid " + dataset,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - exemplars0).count());
       if (ex.png) {
         out.figures.push_back(*ex.png);
         body += figure_html(*ex.png, dataset + ": exemplar matches",
@@ -294,6 +302,7 @@ EvaluationParts evaluation_parts(const results::ResultsDocument& data, const std
       }
     }
   }
+  log_phase("report figures (PNG + SVG, all datasets)", render_s);
   parts.provenance = provenance_html(data);
   return parts;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <numeric>
@@ -9,6 +10,7 @@
 
 #include "vprbench/core/error.h"
 #include "vprbench/core/parallel.h"
+#include "vprbench/core/phase_log.h"
 #include "vprbench/core/progress.h"
 #include "vprbench/io/image_io.h"
 
@@ -25,11 +27,15 @@ constexpr std::size_t kChunk = 256;
 
 // t_m is measured the original's way: one query against the whole map, one thread, divided by R. Timing
 // every query costs as much as a single-threaded run of the whole matching, so queries are timed in an
-// evenly spread order (0, Q/2, Q/4, 3Q/4, ...) until the budget is spent, with a minimum count.
+// evenly spread order (0, Q/2, Q/4, 3Q/4, ...) until the mean is known well enough: at least the minimum
+// count, then until the standard error of the mean is within kMatchTimingRelativeError of it (per-query
+// times of one technique vary little, so a few queries do) or the budget is spent. The estimate is the
+// same mean as before; only the number of queries averaged adapts (it was ~0.8 s of a corridor run).
 constexpr double kMatchTimingBudgetS = 0.2;
 constexpr std::size_t kMatchTimingMinQueries = 3;
 constexpr double kMatchTimingBudgetFloat64S = 0.15;
-constexpr std::size_t kMatchTimingMinQueriesFloat64 = 1;
+constexpr std::size_t kMatchTimingMinQueriesFloat64 = 2;
+constexpr double kMatchTimingRelativeError = 0.02;
 
 // 0, Q/2, Q/4, 3Q/4, ...: a van der Corput order, so that any prefix samples the whole sequence.
 std::vector<std::size_t> spread_order(std::size_t n) {
@@ -51,23 +57,36 @@ std::vector<std::size_t> spread_order(std::size_t n) {
   return order;
 }
 
+std::string depth_name(int depth);
+
 // Mean over the timed queries of (time of match_one against the whole map) / R, on the calling thread.
 double time_match_one(const ImageTechnique& technique, const std::vector<Descriptor>& queries,
                       const std::vector<Descriptor>& refs, Protocol protocol, double budget_s, std::size_t min_queries,
                       const std::function<Descriptor(std::size_t)>& query_at) {
   std::vector<double> row(refs.size());
-  double sum_per_pair = 0;
+  double mean = 0, m2 = 0;  // Welford: running mean and sum of squared deviations of the per-pair times
   std::size_t timed = 0;
   const auto start = Clock::now();
   for (const std::size_t q : spread_order(queries.size())) {
     const Descriptor query = query_at(q);
     const auto t0 = Clock::now();
     technique.match_one(query, refs, row.data(), protocol);
-    sum_per_pair += seconds_since(t0) / static_cast<double>(refs.size());
+    const double per_pair = seconds_since(t0) / static_cast<double>(refs.size());
     ++timed;
-    if (timed >= min_queries && seconds_since(start) > budget_s) break;
+    const double delta = per_pair - mean;
+    mean += delta / static_cast<double>(timed);
+    m2 += delta * (per_pair - mean);
+    if (timed < min_queries) continue;
+    if (seconds_since(start) > budget_s) break;
+    if (timed >= 2) {
+      const double standard_error = std::sqrt(m2 / static_cast<double>(timed - 1) / static_cast<double>(timed));
+      if (standard_error <= kMatchTimingRelativeError * mean) break;
+    }
   }
-  return sum_per_pair / static_cast<double>(timed);
+  log_phase(technique.name() + " t_m sampling (" + depth_name(refs.front().values.depth()) + ", " +
+                std::to_string(timed) + " queries)",
+            seconds_since(start));
+  return mean;
 }
 
 std::string depth_name(int depth) {

@@ -13,6 +13,9 @@ namespace vprbench {
 struct Descriptor {
   cv::Mat values;
   cv::Mat weights;  // optional
+  // Optional, technique-private: what a matcher may use to go faster (CoHOG: the cells its blocks are made
+  // of, cohog/cell_matcher.h). Not part of the descriptor's size; a copy without it matches the slow way.
+  cv::Mat aux{};  // (a default initializer: brace-initialised descriptors need not name it)
 };
 
 // Base of every technique that turns images into descriptors: the paper's three-function template

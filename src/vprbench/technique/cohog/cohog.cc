@@ -42,7 +42,7 @@ Descriptor CohogTechnique::encode(const cv::Mat& bgr) const {
   cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
   cv::resize(gray, resized, cv::Size(params_.size, params_.size), 0, 0, cv::INTER_LINEAR);
   Descriptor d;
-  d.values = cohog::regional_hog(resized, params_.cell, params_.bins);
+  d.values = cohog::regional_hog(resized, params_.cell, params_.bins, &d.aux);
   // Entropy map: on the 8-bit image shrunk to entropy_size (bilinear, 8-bit rounding), in bits, then
   // stretched back to the HOG image's size (bilinear, float64).
   cv::resize(resized, small, cv::Size(params_.entropy_size, params_.entropy_size), 0, 0, cv::INTER_LINEAR);

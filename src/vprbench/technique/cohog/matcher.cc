@@ -7,9 +7,11 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "vprbench/core/error.h"
 #include "vprbench/core/parallel.h"
+#include "vprbench/technique/cohog/cell_matcher.h"
 #include "vprbench/technique/cohog/max_dot_kernel.h"
 
 namespace vprbench::cohog {
@@ -68,6 +70,31 @@ void gemm_abt(int m, int n, int k, const double* a, const double* b, double* c) 
   cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, m, n, k, 1.0, a, k, b, k, 0.0, c, n);
 }
 
+// Whether every non-blank descriptor of the batch carries cell factors of one grid that the shared-cell
+// kernel handles, each matching its own block count.
+bool cells_match(const std::vector<Descriptor>& queries, std::size_t q_begin, std::size_t q_end,
+                 const std::vector<bool>& query_blank, const std::vector<Descriptor>& refs,
+                 const std::vector<bool>& ref_blank) {
+  int cy = -1, cx = -1, bins = -1;
+  auto fits = [&](const Descriptor& d) {
+    const ConstCellFactorsView v = cell_factors_view(d.aux);
+    if (v.cells_y == 0 || (v.cells_y - 1) * (v.cells_x - 1) != d.values.rows || 4 * v.bins != d.values.cols)
+      return false;
+    if (cy < 0) {
+      cy = v.cells_y;
+      cx = v.cells_x;
+      bins = v.bins;
+      if (!cell_kernel_available(v)) return false;
+    }
+    return v.cells_y == cy && v.cells_x == cx && v.bins == bins;
+  };
+  for (std::size_t q = q_begin; q < q_end; ++q)
+    if (!query_blank[q - q_begin] && !fits(queries[q])) return false;
+  for (std::size_t r = 0; r < refs.size(); ++r)
+    if (!ref_blank[r] && !fits(refs[r])) return false;
+  return cy > 0;
+}
+
 template <typename T>
 void match_range_typed(const std::vector<Descriptor>& queries, std::size_t q_begin, std::size_t q_end,
                        const std::vector<Descriptor>& refs, double* out, std::size_t out_stride) {
@@ -123,7 +150,31 @@ void match_range_typed(const std::vector<Descriptor>& queries, std::size_t q_beg
   std::vector<double> sums(num_q * num_r, 0.0);
   const std::size_t total_rows = row_weight.size();
   {
-    if (g_kernel.load() == MatchKernel::kAuto && max_dot_kernel_available() && total_rows > 0) {
+    if constexpr (std::is_same_v<T, float>) {
+      if (g_kernel.load() == MatchKernel::kAuto && total_rows > 0 &&
+          cells_match(queries, q_begin, q_end, query_blank, refs, ref_blank)) {
+        // Shared-cell kernel: one query at a time against each ref, the kept blocks summed in the block
+        // matcher's order.
+        std::vector<float> best(static_cast<std::size_t>(queries[q_begin].values.rows));
+        for (std::size_t q = 0; q < num_q; ++q) {
+          const Descriptor& d = queries[q_begin + q];
+          if (query_blank[q] || weight_sum[q] == 0) continue;
+          const CellQuery query(cell_factors_view(d.aux));
+          for (std::size_t r = 0; r < num_r; ++r) {
+            if (ref_blank[r]) continue;
+            query.max_dots(cell_factors_view(refs[r].aux), best.data());
+            double sum = 0;
+            for (int i = 0; i < d.values.rows; ++i) {
+              const float w = d.weights.empty() ? 1.0f : d.weights.at<float>(0, i);
+              if (w != 0) sum += static_cast<double>(w) * best[static_cast<std::size_t>(i)];
+            }
+            sums[q * num_r + r] = sum;
+          }
+        }
+        return finish(sums);
+      }
+    }
+    if (g_kernel.load() != MatchKernel::kSgemm && max_dot_kernel_available() && total_rows > 0) {
       // Fused kernel: the batch's rows transposed once, then one pass per ref.
       const std::size_t padded = (total_rows + kRowsPerGroup - 1) / kRowsPerGroup * kRowsPerGroup;
       std::vector<T> at(padded * static_cast<std::size_t>(depth), T(0));
@@ -167,7 +218,7 @@ std::size_t kept_blocks(const Descriptor& d) {
 
 void set_match_kernel(MatchKernel kernel) { g_kernel = kernel; }
 
-bool fused_kernel_in_use() { return g_kernel.load() == MatchKernel::kAuto && max_dot_kernel_available(); }
+bool fused_kernel_in_use() { return g_kernel.load() != MatchKernel::kSgemm && max_dot_kernel_available(); }
 
 void match_range(const std::vector<Descriptor>& queries, std::size_t q_begin, std::size_t q_end,
                  const std::vector<Descriptor>& refs, double* out, std::size_t out_stride) {
@@ -207,6 +258,21 @@ double match_flops(const std::vector<Descriptor>& queries, const std::vector<Des
   for (const auto& q : queries) query_blocks += static_cast<double>(kept_blocks(q));
   const double depth = queries.empty() ? 0 : queries.front().values.cols;
   return 2.0 * query_blocks * ref_blocks * depth;
+}
+
+double match_flops_done(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs) {
+  if (queries.empty() || refs.empty()) return 0;
+  std::vector<bool> query_blank(queries.size()), ref_blank(refs.size());
+  for (std::size_t q = 0; q < queries.size(); ++q) query_blank[q] = is_blank(queries[q]);
+  for (std::size_t r = 0; r < refs.size(); ++r) ref_blank[r] = is_blank(refs[r]);
+  if (g_kernel.load() != MatchKernel::kAuto || queries.front().values.depth() != CV_32F ||
+      !cells_match(queries, 0, queries.size(), query_blank, refs, ref_blank))
+    return match_flops(queries, refs);
+  double pairs_q = 0, pairs_r = 0;
+  for (std::size_t q = 0; q < queries.size(); ++q) pairs_q += (!query_blank[q] && kept_blocks(queries[q]) > 0) ? 1 : 0;
+  for (std::size_t r = 0; r < refs.size(); ++r) pairs_r += ref_blank[r] ? 0 : 1;
+  const ConstCellFactorsView v = cell_factors_view(queries.front().aux);
+  return pairs_q * pairs_r * cell_match_flops_per_pair(v.cells_y, v.cells_x, v.bins);
 }
 
 }  // namespace vprbench::cohog

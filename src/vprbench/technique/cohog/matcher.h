@@ -30,11 +30,15 @@ void match_all_threads(const std::vector<Descriptor>& queries, const std::vector
 // Floating-point operations the GEMMs of a full match perform (2 x kept query blocks x ref blocks x
 // depth, blank images excluded): the matcher's work, for its GFLOP/s.
 double match_flops(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs);
+// FLOPs actually performed by the kernel kAuto picks for these descriptors (the shared-cell kernel's count
+// where it applies, padded lanes included; else match_flops).
+double match_flops_done(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs);
 
-// Which float32 kernel matches: kAuto = the fused AVX-512 GEMM + row max (max_dot_kernel.h) where the
-// CPU has AVX-512, else sgemm + row max; kSgemm forces sgemm (tests and benchmarks compare the two).
-// The same choice applies to float64 descriptors (fused kernel in float64, or dgemm).
-enum class MatchKernel { kAuto, kSgemm };
+// Which float32 kernel matches: kAuto = the shared-cell kernel (cell_matcher.h) where every descriptor
+// carries its cells (Descriptor::aux) and the CPU has AVX-512, else the fused AVX-512 GEMM + row max on
+// blocks (max_dot_kernel.h), else sgemm + row max; kBlocks skips the shared-cell kernel, kSgemm forces sgemm
+// (tests and benchmarks compare them). Float64 descriptors: fused kernel in float64 (kAuto, kBlocks) or dgemm.
+enum class MatchKernel { kAuto, kBlocks, kSgemm };
 void set_match_kernel(MatchKernel kernel);
 bool fused_kernel_in_use();
 

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vprbench/core/error.h"
+#include "vprbench/technique/cohog/cell_matcher.h"
 
 namespace vprbench::cohog {
 namespace {
@@ -23,7 +24,7 @@ inline float float_mod(float a, int unit) {
 
 }  // namespace
 
-cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins) {
+cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins, cv::Mat* factors) {
   if (gray_u8.type() != CV_8UC1) throw Error("cohog: regional HOG needs an 8-bit single-channel image");
   const int cells_y = gray_u8.rows / cell, cells_x = gray_u8.cols / cell;
   if (cells_y < 2 || cells_x < 2) throw Error("cohog: image too small for 2x2-cell blocks");
@@ -35,6 +36,7 @@ cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins) {
   cv::minMaxLoc(gray_u8, nullptr, &max_value);
   if (max_value == 0) {
     out.setTo(std::numeric_limits<float>::quiet_NaN());
+    if (factors) factors->release();  // a blank image never reaches a matcher's products
     return out;
   }
   // Only 256 grey levels: a table gives exactly numpy's sqrt(img / float(max)) * 255.
@@ -82,6 +84,12 @@ cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins) {
       }
     }
 
+  CellFactorsView view;
+  if (factors) {
+    *factors = make_cell_factors(cells_y, cells_x, bins);
+    view = cell_factors_view(*factors);
+    for (std::size_t k = 0; k < cells.size(); ++k) view.cells[k] = static_cast<float>(cells[k]);
+  }
   for (int i = 0; i < blocks_y; ++i)
     for (int j = 0; j < blocks_x; ++j) {
       double block[256];
@@ -93,6 +101,7 @@ cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins) {
       double sum = 0;  // math.sqrt(sum(i ** 2 ...)), summed in order, stored in a float
       for (int k = 0; k < depth; ++k) sum += block[k] * block[k];
       const auto magnitude = static_cast<float>(std::sqrt(sum));
+      if (factors) view.inv_norms[i * blocks_x + j] = magnitude != 0 ? 1.0f / magnitude : 0.0f;
       float* row = out.ptr<float>(i * blocks_x + j);
       for (int k = 0; k < depth; ++k)
         row[k] = static_cast<float>(magnitude != 0 ? block[k] / static_cast<double>(magnitude) : block[k]);

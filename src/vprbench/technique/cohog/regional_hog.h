@@ -13,6 +13,8 @@ namespace vprbench::cohog {
 //   blocks of 2 x 2 cells at a stride of one cell, each L2-normalised by a float32 norm (zero blocks stay
 //   zero). Returns (n-1)^2 x 4*bins CV_32F, n = gray.rows / cell, blocks in row-major order.
 // A blank image (max 0) gives NaN everywhere, as the original's 0/0 does.
-cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins);
+// `factors`, where given, also receives the cell histograms and block norms the normalised blocks are made
+// of (cell_matcher.h: the shared-cell matcher multiplies cells, not blocks).
+cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins, cv::Mat* factors = nullptr);
 
 }  // namespace vprbench::cohog
