@@ -148,9 +148,7 @@ ConstCellFactorsView cell_factors_view(const cv::Mat& factors) {
     return v;
   const float* p = factors.ptr<float>();
   const int cy = static_cast<int>(p[0]), cx = static_cast<int>(p[1]), bins = static_cast<int>(p[2]);
-  if (cy < 2 || cx < 2 || bins < 1 ||
-      factors.cols != kCellHeader + cy * cx * bins + (cy - 1) * (cx - 1))
-    return v;
+  if (cy < 2 || cx < 2 || bins < 1 || factors.cols != kCellHeader + cy * cx * bins + (cy - 1) * (cx - 1)) return v;
   v.cells_y = cy;
   v.cells_x = cx;
   v.bins = bins;
@@ -181,8 +179,7 @@ void CellQuery::max_dots(const ConstCellFactorsView& ref, float* best) const {
   float* e_prev = row_best + static_cast<std::ptrdiff_t>(by) * kCellLanes;
   cell_kernel(transposed_.data(), cy, cx, query_.bins, ref.cells, ref.inv_norms, row_best, e_prev);
   for (int y = 0; y < by; ++y)
-    for (int x = 0; x < bx; ++x)
-      best[y * bx + x] = row_best[y * kCellLanes + x] * query_.inv_norms[y * bx + x];
+    for (int x = 0; x < bx; ++x) best[y * bx + x] = row_best[y * kCellLanes + x] * query_.inv_norms[y * bx + x];
 }
 
 double cell_match_flops_per_pair(int cells_y, int cells_x, int bins) {

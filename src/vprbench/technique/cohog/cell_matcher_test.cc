@@ -28,8 +28,7 @@ Descriptor cell_descriptor(int cells_y, int cells_x, int bins, unsigned seed, in
   const CellFactorsView f = cell_factors_view(d.aux);
   const int cells = cells_y * cells_x;
   for (int c = 0; c < cells; ++c)
-    for (int k = 0; k < bins; ++k)
-      f.cells[c * bins + k] = (zero_every > 0 && c % zero_every < 4) ? 0.0f : u(rng);
+    for (int k = 0; k < bins; ++k) f.cells[c * bins + k] = (zero_every > 0 && c % zero_every < 4) ? 0.0f : u(rng);
   const int by = cells_y - 1, bx = cells_x - 1;
   d.values.create(by * bx, 4 * bins, CV_32F);
   d.weights.create(1, by * bx, CV_32F);
@@ -155,9 +154,10 @@ void expect_same_as_blocks(const char* label, const std::filesystem::path& dir) 
     top1_equal += best_cell == best_block ? 1 : 0;
   }
   const double done = match_flops_done(queries, refs), blocks = match_flops(queries, refs);
-  std::printf("[ cohog ] %s: shared-cell vs block kernel max |diff| %.3g, top-1 equal %zu/%zu; %.1f GFLOP done "
-              "instead of %.1f (%.1f%% fewer)\n",
-              label, max_diff, top1_equal, queries.size(), done * 1e-9, blocks * 1e-9, 100.0 * (1 - done / blocks));
+  std::printf(
+      "[ cohog ] %s: shared-cell vs block kernel max |diff| %.3g, top-1 equal %zu/%zu; %.1f GFLOP done "
+      "instead of %.1f (%.1f%% fewer)\n",
+      label, max_diff, top1_equal, queries.size(), done * 1e-9, blocks * 1e-9, 100.0 * (1 - done / blocks));
   EXPECT_LE(max_diff, 1e-5);
   EXPECT_EQ(top1_equal, queries.size());
   EXPECT_LT(done, 0.5 * blocks);
