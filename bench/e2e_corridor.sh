@@ -27,14 +27,15 @@ if ((with_original)); then
     { cat "$tmp/original_build.log" >&2; exit 1; }
 fi
 median() { sort -n | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
-ours=() cpus=() originals=()
+ours=() cpus=() originals=() orig_cpus=()
 for i in $(seq 1 "$runs"); do
   if ((with_original)); then
-    wall=$(/usr/bin/python3 "$peer/run_peer.py" "$tmp/original" "$dataset" "$tmp/orig$i" HOG CoHOG 2> "$tmp/orig_log$i" |
-           tail -1) || { cat "$tmp/orig_log$i" >&2; exit 1; }
+    wall=$(/usr/bin/time -f '%U %S' -o "$tmp/orig_cpu$i" /usr/bin/python3 "$peer/run_peer.py" "$tmp/original" \
+           "$dataset" "$tmp/orig$i" HOG CoHOG 2> "$tmp/orig_log$i" | tail -1) || { cat "$tmp/orig_log$i" >&2; exit 1; }
     originals+=("$wall")
+    orig_cpus+=("$(awk '{print $1 + $2}' "$tmp/orig_cpu$i")")
     rm -rf "$tmp/orig$i"
-    printf 'run %d: original %.2f s wall\n' "$i" "$wall"
+    printf 'run %d: original %.2f s wall, %.2f s CPU\n' "$i" "$wall" "${orig_cpus[-1]}"
   fi
   start=$(date +%s.%N)
   VPRBENCH_PHASES=1 /usr/bin/time -f '%U %S' -o "$tmp/cpu$i" "$build/vprbench" eval --dataset "$dataset" \
@@ -52,8 +53,10 @@ printf 'vprbench median of %d: %.2f s wall, %.2f s CPU (hog + cohog on corridor,
   "$ours_median" "$(printf '%s\n' "${cpus[@]}" | median)"
 if ((with_original)); then
   orig_median=$(printf '%s\n' "${originals[@]}" | median)
-  printf 'original median of %d: %.2f s wall; ratio %.1fx\n' "$runs" "$orig_median" \
-    "$(echo "$orig_median / $ours_median" | bc -l)"
+  orig_cpu_median=$(printf '%s\n' "${orig_cpus[@]}" | median)
+  ours_cpu_median=$(printf '%s\n' "${cpus[@]}" | median)
+  printf 'original median of %d: %.2f s wall, %.2f s CPU; ratio %.1fx wall, %.1fx CPU\n' "$runs" "$orig_median" \
+    "$orig_cpu_median" "$(echo "$orig_median / $ours_median" | bc -l)" "$(echo "$orig_cpu_median / $ours_cpu_median" | bc -l)"
 fi
 printf 'load average at the end: %s\n' "$(cut -d' ' -f1-3 /proc/loadavg)"
 # Our phases, run 1 (wall seconds, as VPRBENCH_PHASES printed them) and the timings results.json records.

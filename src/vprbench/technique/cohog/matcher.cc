@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <type_traits>
+#include <utility>
 
 #include "vprbench/core/error.h"
 #include "vprbench/core/parallel.h"
@@ -160,14 +161,16 @@ void match_range_typed(const std::vector<Descriptor>& queries, std::size_t q_beg
           const Descriptor& d = queries[q_begin + q];
           if (query_blank[q] || weight_sum[q] == 0) continue;
           const CellQuery query(cell_factors_view(d.aux));
+          std::vector<std::pair<std::size_t, double>> kept;  // (block, goodness) of the kept blocks, in order
+          for (int i = 0; i < d.values.rows; ++i) {
+            const float w = d.weights.empty() ? 1.0f : d.weights.at<float>(0, i);
+            if (w != 0) kept.emplace_back(static_cast<std::size_t>(i), static_cast<double>(w));
+          }
           for (std::size_t r = 0; r < num_r; ++r) {
             if (ref_blank[r]) continue;
             query.max_dots(cell_factors_view(refs[r].aux), best.data());
             double sum = 0;
-            for (int i = 0; i < d.values.rows; ++i) {
-              const float w = d.weights.empty() ? 1.0f : d.weights.at<float>(0, i);
-              if (w != 0) sum += static_cast<double>(w) * best[static_cast<std::size_t>(i)];
-            }
+            for (const auto& [i, w] : kept) sum += w * best[i];
             sums[q * num_r + r] = sum;
           }
         }
@@ -271,8 +274,12 @@ double match_flops_done(const std::vector<Descriptor>& queries, const std::vecto
   double pairs_q = 0, pairs_r = 0;
   for (std::size_t q = 0; q < queries.size(); ++q) pairs_q += (!query_blank[q] && kept_blocks(queries[q]) > 0) ? 1 : 0;
   for (std::size_t r = 0; r < refs.size(); ++r) pairs_r += ref_blank[r] ? 0 : 1;
-  const ConstCellFactorsView v = cell_factors_view(queries.front().aux);
-  return pairs_q * pairs_r * cell_match_flops_per_pair(v.cells_y, v.cells_x, v.bins);
+  for (std::size_t q = 0; q < queries.size(); ++q) {
+    if (query_blank[q]) continue;  // a blank image carries no cells
+    const ConstCellFactorsView v = cell_factors_view(queries[q].aux);
+    return pairs_q * pairs_r * cell_match_flops_per_pair(v.cells_y, v.cells_x, v.bins);
+  }
+  return 0;
 }
 
 }  // namespace vprbench::cohog
