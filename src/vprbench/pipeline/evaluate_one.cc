@@ -13,6 +13,7 @@
 #include "vprbench/search/dense_scorer.h"
 #include "vprbench/search/faiss_search.h"
 #include "vprbench/search/stream_search.h"
+#include "vprbench/core/phase_log.h"
 
 namespace vprbench::pipeline {
 
@@ -124,7 +125,10 @@ results::DatasetFacts facts_of(const Dataset& d) {
 EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::string& spec_as_given,
                           const RunContext& context, const MetricsOptions& metrics, std::size_t depth,
                           const EvaluateOneOptions& options) {
-  TechniqueOutput output = technique.evaluate_streamed(dataset, context);
+  TechniqueOutput output = [&] {
+    const PhaseTimer phase("technique " + technique.name() + " (decode, encode, t_m sampling)");
+    return technique.evaluate_streamed(dataset, context);
+  }();
   // A whole matrix (precomputed scores) is streamed from memory like any scorer.
   std::optional<MatrixScorer> matrix;
   if (!output.scorer) matrix.emplace(output.scores);
@@ -192,7 +196,10 @@ EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::str
   for (std::size_t q = 0; q < dataset.ground_truth.soft_refs.size() && q < run.rankings.size(); ++q)
     if (run.rankings[q].top1_ref >= 0)
       for (const int r : dataset.ground_truth.soft_refs[q]) soft_moved += r >= 0 && static_cast<std::size_t>(r) < cols;
-  run.record.metrics = compute_metrics(run.rankings, dataset.ground_truth, dataset.num_refs, output.timing, metrics);
+  {
+    const PhaseTimer phase("metrics");
+    run.record.metrics = compute_metrics(run.rankings, dataset.ground_truth, dataset.num_refs, output.timing, metrics);
+  }
   if (!run.record.search.exact()) {
     run.record.metrics.map = MetricValue::undefined(
         "not computed: the Faiss search (--search " + options.search.text() +
