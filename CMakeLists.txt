@@ -104,6 +104,7 @@ function(vprbench_module name)
   cmake_parse_arguments(MODULE "" "" "LIBS" ${ARGN})
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS src/vprbench/${name}/*.cc)
   list(FILTER sources EXCLUDE REGEX "_test\\.cc$")
+  list(FILTER sources EXCLUDE REGEX "_plugin\\.cc$")  # a plugin is its own shared library (see libtorch below)
   if(sources)
     add_library(vprbench_${name} STATIC ${sources})
     set(scope PUBLIC)
@@ -144,22 +145,26 @@ set_source_files_properties(${VPRBENCH_ONNX_SOURCE} PROPERTIES SKIP_UNITY_BUILD_
                             COMPILE_DEFINITIONS "ONNX_NAMESPACE=onnx;ONNX_ML=1")
 target_link_libraries(vprbench_technique PRIVATE $<LINK_ONLY:onnx> $<LINK_ONLY:onnx_proto> $<LINK_ONLY:protobuf::libprotobuf>)
 # libtorch is optional: found, the torchscript technique runs TorchScript models; absent, it says in one line
-# that this build has none. Its headers are slow to compile: only torchscript/torch_model.cc includes them, out
-# of the unity batches, with libtorch's include folder as a system one (no warnings from its headers).
+# that this build has none. libtorch is never linked into vprbench: it takes about a second to load, which every
+# command would pay. It lives in a plugin, libvprbench_torch.so beside the executables (torch_plugin.cc, the only
+# file including its slow headers), that torch_model.cc dlopens the first time a torchscript model is loaded.
 find_package(Torch QUIET CONFIG)
-set(VPRBENCH_TORCH_SOURCE ${CMAKE_SOURCE_DIR}/src/vprbench/technique/torchscript/torch_model.cc)
-set_source_files_properties(${VPRBENCH_TORCH_SOURCE} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+target_link_libraries(vprbench_technique PUBLIC ${CMAKE_DL_LIBS})
 if(Torch_FOUND)
+  add_library(vprbench_torch MODULE ${CMAKE_SOURCE_DIR}/src/vprbench/technique/torchscript/torch_plugin.cc)
+  set_target_properties(vprbench_torch PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} UNITY_BUILD OFF)
+  target_include_directories(vprbench_torch PRIVATE ${CMAKE_SOURCE_DIR}/src)
   set(VPRBENCH_TORCH_OPTIONS ${TORCH_CXX_FLAGS})
   foreach(dir ${TORCH_INCLUDE_DIRS})
     if(NOT dir STREQUAL "/usr/include")
       list(APPEND VPRBENCH_TORCH_OPTIONS -isystem ${dir})
     endif()
   endforeach()
-  set_source_files_properties(${VPRBENCH_TORCH_SOURCE} PROPERTIES COMPILE_DEFINITIONS VPRBENCH_HAVE_TORCH=1
-                              COMPILE_OPTIONS "${VPRBENCH_TORCH_OPTIONS}")
-  target_link_libraries(vprbench_technique PRIVATE $<LINK_ONLY:torch>)
-  message(STATUS "libtorch ${Torch_VERSION}: the torchscript technique is built")
+  target_compile_options(vprbench_torch PRIVATE ${VPRBENCH_TORCH_OPTIONS})
+  target_link_libraries(vprbench_torch PRIVATE torch ${OpenCV_LIBS})
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/vprbench/technique/torchscript/torch_model.cc PROPERTIES
+                              COMPILE_DEFINITIONS VPRBENCH_TORCH_PLUGIN_DIR="${CMAKE_BINARY_DIR}")
+  message(STATUS "libtorch ${Torch_VERSION}: the torchscript technique is built (plugin libvprbench_torch.so)")
 else()
   message(STATUS "libtorch not found: the torchscript technique will say so (install libtorch-dev)")
 endif()
@@ -177,6 +182,9 @@ list(FILTER VPRBENCH_CLI_SOURCES EXCLUDE REGEX "_test\\.cc$")
 add_executable(vprbench ${VPRBENCH_CLI_SOURCES})
 target_link_libraries(vprbench PRIVATE vprbench_pipeline vprbench_catalogue CLI11::CLI11)
 set_target_properties(vprbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+if(TARGET vprbench_torch)
+  add_dependencies(vprbench vprbench_torch)  # dlopened at run time, so built with the binary
+endif()
 if(VPRBENCH_FAST_BUILD)
   set_target_properties(vprbench PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 endif()
@@ -196,6 +204,9 @@ if(VPRBENCH_BUILD_TESTS)
   file(GLOB_RECURSE VPRBENCH_TEST_SOURCES CONFIGURE_DEPENDS src/vprbench/*_test.cc)
   add_executable(vprbench_tests ${VPRBENCH_TEST_SOURCES})
   target_link_libraries(vprbench_tests PRIVATE vprbench_testing GTest::gtest GTest::gtest_main)
+  if(TARGET vprbench_torch)
+    add_dependencies(vprbench_tests vprbench_torch)
+  endif()
   target_compile_definitions(vprbench_tests PRIVATE
     VPRBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     VPRBENCH_BINARY="$<TARGET_FILE:vprbench>")

@@ -5,6 +5,9 @@ file(GLOB VPRBENCH_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 # NO_EXTRAS: no LTO over the static libraries (slow, and nothing to gain across a Python call).
 pybind11_add_module(_vprbench MODULE NO_EXTRAS ${VPRBENCH_PYTHON_SOURCES})
 target_link_libraries(_vprbench PRIVATE vprbench_lib)
+if(TARGET vprbench_torch)
+  add_dependencies(_vprbench vprbench_torch)  # torchscript: dlopens it from the build folder
+endif()
 target_include_directories(_vprbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set(VPRBENCH_PYTHON_PACKAGE ${CMAKE_BINARY_DIR}/python/vprbench)
 set_target_properties(_vprbench PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${VPRBENCH_PYTHON_PACKAGE}

@@ -84,9 +84,10 @@ Returns a dict with the keys of results.json's "metrics" (auc_pr, auc_roc, accur
         py::arg("recall_at") = py::make_tuple(1, 5, 10, 20), py::arg("threads") = 0,
         R"doc(Every metric of query (Q, D) and ref (R, D) descriptors, as evaluate() gives for their scores.
 
-similarity: "cosine" (rows normalised in float64; a zero row scores NaN) or "dot". search: "exact" only for now
-(float64 GEMM one block of queries at a time, ranked at once: no (Q, R) matrix is kept); the streaming search and
-the Faiss backends of issue 11 will be added behind the same argument.)doc");
+similarity: "cosine" (rows normalised in float64; a zero row scores NaN) or "dot". search: "exact" (float64 GEMM
+one block of queries at a time, ranked at once: no (Q, R) matrix is kept) or "faiss:FACTORY[;KEY=VALUE]...", as
+eval's --search takes it (e.g. "faiss:IVF1024,Flat;nprobe=16"): an index trained on the refs, top K only, so "map"
+is None and a ground-truth ref outside the top K has rank K (docs/search.md).)doc");
 }
 
 }  // namespace vprbench::python

@@ -115,14 +115,17 @@ Descriptor PythonTechnique::encode(const cv::Mat& bgr) const {
 void PythonTechnique::match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row,
                                 Protocol) const {
   if (has_match_) {
+    // The lock before the GIL, never after: Python may drop the GIL inside a call (numpy does), so a thread
+    // holding the GIL while waiting for this lock would deadlock with the one holding the lock.
+    std::lock_guard lock(refs_mutex_);
     call_python(name_ + ".match", [&] {
-      std::lock_guard lock(refs_mutex_);
-      if (stacked_for_ != refs.data() || stacked_count_ != refs.size() || !stacked_refs_) {
+      std::vector<const void*> from(refs.size());
+      for (std::size_t r = 0; r < refs.size(); ++r) from[r] = refs[r].values.data;
+      if (from != stacked_from_ || !stacked_refs_) {
         py::list rows;
         for (const auto& ref : refs) rows.append(descriptor_array(ref).attr("reshape")(-1));
         stacked_refs_ = py::module_::import("numpy").attr("stack")(rows);
-        stacked_for_ = refs.data();
-        stacked_count_ = refs.size();
+        stacked_from_ = std::move(from);
       }
       const py::object scores = numpy_of(object_.attr("match")(descriptor_array(query), stacked_refs_));
       const auto row = py::module_::import("numpy")
@@ -161,18 +164,20 @@ void PythonTechnique::match_all(const std::vector<Descriptor>& queries, const st
   }
 }
 
-TechniqueOutput PythonTechnique::evaluate(const Dataset& dataset, const RunContext& context) {
+TechniqueOutput PythonTechnique::evaluate_streamed(const Dataset& dataset, const RunContext& context) {
   match_threads_ = context.threads;
-  RunContext one_thread = context;
-  one_thread.threads = 1;
-  TechniqueOutput output = ImageTechnique::evaluate(dataset, one_thread);
-  output.notes.push_back("Python technique " + spec() + ": encoded on one thread (the GIL); matched by " +
-                         (has_match_ ? "its own match()" : "cosine similarity in C++"));
   {
+    // A map stacked for an earlier dataset is let go; the scorer returned below restacks on its first match.
+    std::lock_guard lock(refs_mutex_);
     py::gil_scoped_acquire gil;
     stacked_refs_ = py::object();
-    stacked_for_ = nullptr;
+    stacked_from_.clear();
   }
+  RunContext one_thread = context;
+  one_thread.threads = 1;
+  TechniqueOutput output = ImageTechnique::evaluate_streamed(dataset, one_thread);
+  output.notes.push_back("Python technique " + spec() + ": encoded on one thread (the GIL); matched by " +
+                         (has_match_ ? "its own match()" : "cosine similarity in C++"));
   return output;
 }
 

@@ -37,7 +37,8 @@ class PythonTechnique : public ImageTechnique {
                  Protocol protocol) const override;
   void match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs, ScoreMatrix& out,
                  int threads, Protocol protocol, Progress* progress) const override;
-  TechniqueOutput evaluate(const Dataset& dataset, const RunContext& context) override;
+  // The pipeline's entry (evaluate() goes through it too): encodes on one thread, matches through the scorer.
+  TechniqueOutput evaluate_streamed(const Dataset& dataset, const RunContext& context) override;
 
  private:
   py::object object_;
@@ -47,8 +48,9 @@ class PythonTechnique : public ImageTechnique {
   int match_threads_ = 0;
   // The refs stacked as one (R, D) array for the object's match, built once per map.
   mutable std::mutex refs_mutex_;
-  mutable const Descriptor* stacked_for_ = nullptr;
-  mutable std::size_t stacked_count_ = 0;
+  // The descriptors' pixel buffers that stacked_refs_ was made from, in order: the streamed search hands over
+  // blocks and selections of the map in short-lived vectors, so a vector's address says nothing.
+  mutable std::vector<const void*> stacked_from_;
   mutable py::object stacked_refs_;
 };
 

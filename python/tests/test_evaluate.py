@@ -127,9 +127,27 @@ def test_descriptors_equal_scores_of_their_cosine():
     assert vprbench.evaluate_descriptors(q, r, gt) == vprbench.evaluate(qn @ rn.T, gt)
     assert vprbench.evaluate_descriptors(q, r, gt, similarity="dot") == vprbench.evaluate(
         q.astype(np.float64) @ r.astype(np.float64).T, gt)
-    assert "unknown search 'faiss'" in error_of(lambda: vprbench.evaluate_descriptors(q, r, gt, search="faiss"))
+    assert "search 'faiss': expected exact or faiss:" in error_of(
+        lambda: vprbench.evaluate_descriptors(q, r, gt, search="faiss"))
     assert "unknown similarity 'l2'" in error_of(lambda: vprbench.evaluate_descriptors(q, r, gt, similarity="l2"))
     assert "16 dims but ref has 8" in error_of(lambda: vprbench.evaluate_descriptors(q, r[:, :8], gt))
+
+
+def test_descriptors_through_a_faiss_index():
+    """search="faiss:Flat" is eval's --search: an exhaustive inner-product index finds the exact top K, so every
+    RecallRate@N equals the exact search's (random data: no near-ties); mAP needs every rank and is undefined."""
+    rng = np.random.default_rng(11)
+    q = rng.standard_normal((25, 12)).astype(np.float32)
+    r = rng.standard_normal((40, 12)).astype(np.float32)
+    gt = [[i, (i + 7) % 40] for i in range(25)]
+    exact = vprbench.evaluate_descriptors(q, r, gt)
+    flat = vprbench.evaluate_descriptors(q, r, gt, search="faiss:Flat")
+    for n, value in exact["recall_at_n"].items():
+        assert flat["recall_at_n"][n] == pytest.approx(value, abs=1e-12), f"R@{n}"
+    assert flat["map"] is None and exact["map"] is not None
+    ivf = vprbench.evaluate_descriptors(q, r, gt, search="faiss:IVF4,Flat;nprobe=4")  # every list probed: exact
+    assert ivf["recall_at_n"][1] == pytest.approx(exact["recall_at_n"][1], abs=1e-12)
+    assert "Faiss" in error_of(lambda: vprbench.evaluate_descriptors(q, r, gt, search="faiss:NoSuchIndex"))
 
 
 def test_vprbench_reference_table(shared):

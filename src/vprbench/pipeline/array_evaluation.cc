@@ -8,6 +8,8 @@
 #include "vprbench/core/error.h"
 #include "vprbench/core/parallel.h"
 #include "vprbench/pipeline/evaluate_one.h"
+#include "vprbench/search/dense_scorer.h"
+#include "vprbench/search/faiss_search.h"
 #include "vprbench/search/soft_exclusion.h"
 
 namespace vprbench::pipeline {
@@ -46,6 +48,40 @@ std::vector<bool> array_normalise_rows(DescriptorRows& d, const std::string& nam
   return zero;
 }
 
+// The float32 rows a Faiss index is built from (DenseScorer normalises them for cosine, as eval does).
+DenseMatrix array_dense_rows(const DescriptorRows& d) {
+  DenseMatrix m;
+  m.rows = d.rows;
+  m.dims = d.dims;
+  m.values.assign(d.values.begin(), d.values.end());
+  return m;
+}
+
+ArrayEvaluation evaluate_descriptors_by_faiss(DescriptorRows& query, const std::string& query_name, DescriptorRows& ref,
+                                              const std::string& ref_name, const GroundTruth& gt, bool cosine,
+                                              const SearchBackend& search, const MetricsOptions& options, int threads) {
+  if (!gt.soft_refs.empty())
+    throw Error("search " + search.text() +
+                ": the ground truth has soft refs, which the exact search ranks last and a Faiss index would "
+                "return; use search=\"exact\"");
+  array_normalise_rows(query, query_name, false);  // the finiteness check only
+  array_normalise_rows(ref, ref_name, false);
+  const DenseScorer dense(array_dense_rows(query), array_dense_rows(ref),
+                          cosine ? DenseSimilarity::kCosine : DenseSimilarity::kDot, resolve_threads(threads));
+  const std::size_t depth = std::min(ranking_depth(options), ref.rows);
+  FaissSearchResult found = faiss_search(dense, gt, depth, search, threads);
+  // A ground-truth ref outside the top K has rank "K or later" (eval's rule), which RecallRate@N for N <= K reads
+  // rightly; mAP, which needs every rank, is undefined.
+  for (std::size_t q = 0; q < found.rankings.size(); ++q) found.rankings[q].gt_ranks.resize(gt.refs[q].size(), depth);
+  ArrayEvaluation out;
+  out.rankings = std::move(found.rankings);
+  out.metrics = compute_metrics(out.rankings, gt, ref.rows, {}, options);
+  out.metrics.map =
+      MetricValue::undefined("not computed: the Faiss search (" + search.text() +
+                             ") knows ground-truth ranks within the top " + std::to_string(depth) + " only");
+  return out;
+}
+
 }  // namespace
 
 ArrayEvaluation evaluate_score_rows(std::size_t rows, std::size_t cols, const ScoreRowSource& source,
@@ -80,23 +116,29 @@ DescriptorSimilarity descriptor_similarity_from(const std::string& text, const s
   throw Error(option + ": unknown similarity '" + text + "' (known: cosine, dot)");
 }
 
-DescriptorSearch descriptor_search_from(const std::string& text, const std::string& option) {
-  if (text == "exact") return DescriptorSearch::kExact;
-  throw Error(option + ": unknown search '" + text +
-              "' (known: exact; the streaming and Faiss searches come with "
-              "issue 11)");
+SearchBackend descriptor_search_from(const std::string& text, const std::string& option) {
+  try {
+    return parse_search_backend(text);
+  } catch (const Error& e) {
+    // parse_search_backend names eval's flag; here the caller's option is named instead.
+    std::string what = e.what();
+    const std::string flag = "--search";
+    if (what.rfind(flag, 0) == 0) what = option + what.substr(flag.size());
+    throw Error(what);
+  }
 }
 
 ArrayEvaluation evaluate_descriptor_rows(DescriptorRows query, const std::string& query_name, DescriptorRows ref,
                                          const std::string& ref_name, const GroundTruth& gt,
-                                         DescriptorSimilarity similarity, DescriptorSearch search,
+                                         DescriptorSimilarity similarity, const SearchBackend& search,
                                          const MetricsOptions& options, int threads) {
-  (void)search;  // kExact is the only one today
   if (query.dims != ref.dims)
     throw Error(query_name + ": descriptors have " + std::to_string(query.dims) + " dims but " + ref_name + " has " +
                 std::to_string(ref.dims));
   if (query.dims == 0) throw Error(query_name + ": descriptors have 0 dims");
   const bool cosine = similarity == DescriptorSimilarity::kCosine;
+  if (!search.exact())
+    return evaluate_descriptors_by_faiss(query, query_name, ref, ref_name, gt, cosine, search, options, threads);
   const std::vector<bool> zero_query = array_normalise_rows(query, query_name, cosine);
   const std::vector<bool> zero_ref = array_normalise_rows(ref, ref_name, cosine);
   const int dims = static_cast<int>(query.dims), num_refs = static_cast<int>(ref.rows);

@@ -13,6 +13,7 @@
 #include "vprbench/metrics/metrics.h"
 #include "vprbench/search/query_ranking.h"
 #include "vprbench/search/score_matrix.h"
+#include "vprbench/search/search_backend.h"
 
 namespace vprbench::pipeline {
 
@@ -40,20 +41,22 @@ struct DescriptorRows {
 };
 
 enum class DescriptorSimilarity { kCosine, kDot };
-enum class DescriptorSearch { kExact };
 
-// "cosine" / "dot", "exact"; throws vprbench::Error naming `option` and the accepted values otherwise.
+// "cosine" / "dot"; throws vprbench::Error naming `option` and the accepted values otherwise.
 DescriptorSimilarity descriptor_similarity_from(const std::string& text, const std::string& option);
-DescriptorSearch descriptor_search_from(const std::string& text, const std::string& option);
+// "exact" or "faiss:FACTORY[;KEY=VALUE]..." as eval's --search takes it (docs/search.md); throws vprbench::Error
+// naming `option` otherwise.
+SearchBackend descriptor_search_from(const std::string& text, const std::string& option);
 
-// THE descriptor search of the array interface, one function so that it can become issue 11's streaming search
-// and Faiss backends: today the exact path only, the precomputed technique's (cosine: rows normalised in float64,
-// a zero row scores NaN against everything; dot: as given), one float64 GEMM per block of queries into that
-// block's score rows, which are ranked at once (no Q x R matrix). Throws vprbench::Error on mismatched dims or a
-// non-finite descriptor, naming `query_name` / `ref_name`.
+// THE descriptor search of the array interface. Exact (cosine: rows normalised in float64, a zero row scores NaN
+// against everything; dot: as given): one float64 GEMM per block of queries into that block's score rows, which
+// are ranked at once (no Q x R matrix). A Faiss backend: eval's --search faiss:... (search/faiss_search.h) on the
+// descriptors as float32, trained on the refs; its top K only, so mAP is undefined and a ground-truth ref outside
+// the top K has rank K, as in eval (docs/search.md). Throws vprbench::Error on mismatched dims or a non-finite
+// descriptor, naming `query_name` / `ref_name`, and for a Faiss search with soft ground truth.
 ArrayEvaluation evaluate_descriptor_rows(DescriptorRows query, const std::string& query_name, DescriptorRows ref,
                                          const std::string& ref_name, const GroundTruth& gt,
-                                         DescriptorSimilarity similarity, DescriptorSearch search,
+                                         DescriptorSimilarity similarity, const SearchBackend& search,
                                          const MetricsOptions& options, int threads = 0);
 
 }  // namespace vprbench::pipeline

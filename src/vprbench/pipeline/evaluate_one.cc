@@ -7,13 +7,13 @@
 
 #include "vprbench/core/error.h"
 #include "vprbench/core/number_text.h"
+#include "vprbench/core/phase_log.h"
 #include "vprbench/core/progress.h"
 #include "vprbench/io/npy_block_file.h"
 #include "vprbench/search/block_scorer.h"
 #include "vprbench/search/dense_scorer.h"
 #include "vprbench/search/faiss_search.h"
 #include "vprbench/search/stream_search.h"
-#include "vprbench/core/phase_log.h"
 
 namespace vprbench::pipeline {
 

@@ -9,8 +9,8 @@
 #include "vprbench/dataset/dataset.h"
 #include "vprbench/io/image_io.h"
 #include "vprbench/metrics/metrics.h"
-#include "vprbench/technique/technique.h"
 #include "vprbench/search/search_backend.h"
+#include "vprbench/technique/technique.h"
 
 namespace vprbench {
 

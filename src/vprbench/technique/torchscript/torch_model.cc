@@ -1,120 +1,108 @@
-// The only file that includes libtorch (its headers take long to compile): compiled with VPRBENCH_HAVE_TORCH
-// when CMake found libtorch, as a stub that says so otherwise. Kept out of the unity batches.
+// The torchscript technique's model, through the libtorch plugin (torch_plugin_api.h): dlopened the first time a
+// model is loaded, so that no other command pays libtorch's second of start-up. Where no plugin can be loaded,
+// every function but `available` throws vprbench::Error saying why, in one line.
 #include "vprbench/technique/torchscript/torch_model.h"
 
-#include <algorithm>
+#include <dlfcn.h>
+
+#include <cstdlib>
+#include <mutex>
 #include <vector>
 
 #include "vprbench/core/error.h"
-
-#ifdef VPRBENCH_HAVE_TORCH
-#include <ATen/Parallel.h>
-#include <torch/script.h>
-#include <torch/version.h>
-#endif
+#include "vprbench/technique/torchscript/torch_plugin_api.h"
 
 namespace vprbench::torchscript {
-
-#ifdef VPRBENCH_HAVE_TORCH
-
 namespace {
-// c10::Error messages carry a backtrace after the first line: keep the message alone, on one line.
-std::string torch_one_line(const c10::Error& e) {
-  std::string text = e.what_without_backtrace();
-  const auto newline = text.find('\n');
-  if (newline != std::string::npos) text.resize(newline);
-  return text;
+
+constexpr const char* kTorchPluginFile = "libvprbench_torch.so";
+
+struct LoadedTorchPlugin {
+  const TorchPluginApi* api = nullptr;
+  std::string why_not;  // when api is null: the paths tried and what dlopen said
+};
+
+// Where the plugin may be, in order: $VPRBENCH_TORCH_PLUGIN (a file), beside the running executable (the build
+// folder's vprbench and vprbench_tests), and the build folder CMake configured (the Python module, a bench).
+std::vector<std::filesystem::path> torch_plugin_candidates() {
+  std::vector<std::filesystem::path> paths;
+  if (const char* env = std::getenv("VPRBENCH_TORCH_PLUGIN"); env && *env) paths.emplace_back(env);
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) paths.push_back(exe.parent_path() / kTorchPluginFile);
+#ifdef VPRBENCH_TORCH_PLUGIN_DIR
+  paths.push_back(std::filesystem::path(VPRBENCH_TORCH_PLUGIN_DIR) / kTorchPluginFile);
+#endif
+  return paths;
 }
 
-std::string torch_shape_text(const at::Tensor& t) {
-  std::string text = "(";
-  for (int i = 0; i < t.dim(); ++i) text += (i ? ", " : "") + std::to_string(t.size(i));
-  return text + ")";
+const LoadedTorchPlugin& torch_plugin() {
+  static const LoadedTorchPlugin loaded = [] {
+    LoadedTorchPlugin result;
+#ifndef VPRBENCH_TORCH_PLUGIN_DIR
+    result.why_not =
+        "this build of vprbench has no libtorch (install libtorch-dev, scripts/install-deps.sh, and re-run cmake)";
+    return result;
+#else
+    std::string tried;
+    for (const auto& path : torch_plugin_candidates()) {
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(path, ec)) continue;
+      void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+      const char* error = handle ? nullptr : dlerror();
+      auto* entry =
+          handle ? reinterpret_cast<const TorchPluginApi* (*)()>(dlsym(handle, "vprbench_torch_plugin_api")) : nullptr;
+      const TorchPluginApi* api = entry ? entry() : nullptr;
+      if (api && api->abi == kTorchPluginAbi) {
+        result.api = api;
+        return result;
+      }
+      tried.append(tried.empty() ? "" : "; ").append(path.string()).append(": ");
+      tried.append(error ? error : (api ? "another plugin version (rebuild)" : "no vprbench_torch_plugin_api"));
+    }
+    result.why_not = "this build's libtorch plugin (" + std::string(kTorchPluginFile) + ") could not be loaded" +
+                     (tried.empty() ? std::string(" (not found; set VPRBENCH_TORCH_PLUGIN=FILE)") : ": " + tried);
+    return result;
+#endif
+  }();
+  return loaded;
 }
+
+const TorchPluginApi& torch_api() {
+  const LoadedTorchPlugin& plugin = torch_plugin();
+  if (!plugin.api) throw Error("torchscript: " + plugin.why_not);
+  return *plugin.api;
+}
+
 }  // namespace
 
 struct TorchModel::Impl {
   std::string name;
-  torch::jit::Module module;
+  void* model = nullptr;
 };
 
-bool TorchModel::available() { return true; }
-std::string TorchModel::version() { return TORCH_VERSION; }
+bool TorchModel::available() { return torch_plugin().api != nullptr; }
+std::string TorchModel::version() { return available() ? torch_plugin().api->version() : ""; }
 
 TorchModel::TorchModel(const std::filesystem::path& file) : impl_(std::make_unique<Impl>()) {
+  const TorchPluginApi& api = torch_api();
   impl_->name = file.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
     throw Error(file.string() + ": model file not found for torchscript");
-  try {
-    impl_->module = torch::jit::load(file.string(), torch::kCPU);
-    impl_->module.eval();
-  } catch (const c10::Error& e) {
-    throw Error(file.string() + ": not a TorchScript file (torch.jit.load: " + torch_one_line(e) +
-                "); write one with torch.jit.save(torch.jit.trace(model.eval(), example), FILE)");
-  } catch (const std::exception& e) {
-    throw Error(file.string() + ": not a TorchScript file (torch.jit.load: " + std::string(e.what()) + ")");
-  }
+  impl_->model = api.load(file);
 }
 
-TorchModel::~TorchModel() = default;
+TorchModel::~TorchModel() {
+  if (impl_ && impl_->model) torch_plugin().api->destroy(impl_->model);
+}
 
-void TorchModel::set_threads(int threads) { at::set_num_threads(std::max(1, threads)); }
+void TorchModel::set_threads(int threads) {
+  if (available()) torch_plugin().api->set_threads(threads);
+}
 
 cv::Mat TorchModel::forward(const cv::Mat& input) const {
-  CV_Assert(input.isContinuous() && input.depth() == CV_32F);
-  std::vector<std::int64_t> sizes(input.size.p, input.size.p + input.dims);
-  try {
-    c10::InferenceMode guard;
-    // from_blob does not copy: `input` outlives the forward.
-    at::Tensor x = torch::from_blob(const_cast<float*>(input.ptr<float>()), sizes, torch::kFloat32);
-    // Module::forward is not const, but running a loaded module from several threads is supported.
-    auto& module = const_cast<torch::jit::Module&>(impl_->module);
-    c10::IValue out = module.forward({x});
-    if (out.isTuple()) {
-      const auto& items = out.toTupleRef().elements();
-      if (items.empty()) throw Error(impl_->name + ": the model returned an empty tuple");
-      out = items[0];
-    } else if (out.isList()) {
-      const auto items = out.toListRef();
-      if (items.empty()) throw Error(impl_->name + ": the model returned an empty list");
-      out = items[0];
-    }
-    if (!out.isTensor())
-      throw Error(impl_->name + ": the model returned a " + out.tagKind() +
-                  ", not a tensor (torchscript reads a tensor, or the first of a tuple or list)");
-    const at::Tensor y = out.toTensor().to(torch::kCPU, torch::kFloat32).contiguous();
-    if (y.dim() < 1 || y.dim() > 8)
-      throw Error(impl_->name + ": the model's output has shape " + torch_shape_text(y) + ", which no pooling takes");
-    std::vector<int> dims(y.sizes().begin(), y.sizes().end());
-    if (dims.size() == 1) dims.insert(dims.begin(), 1);
-    cv::Mat result(static_cast<int>(dims.size()), dims.data(), CV_32F);
-    std::copy_n(y.data_ptr<float>(), y.numel(), result.ptr<float>());
-    return result;
-  } catch (const c10::Error& e) {
-    throw Error(impl_->name + ": forward pass failed: " + torch_one_line(e));
-  }
+  return torch_api().forward(impl_->model, impl_->name, input);
 }
-
-#else  // no libtorch
-
-struct TorchModel::Impl {};
-
-namespace {
-[[noreturn]] void torch_missing() {
-  throw Error(
-      "torchscript: this build of vprbench has no libtorch (install libtorch-dev, scripts/install-deps.sh, and "
-      "re-run cmake)");
-}
-}  // namespace
-
-bool TorchModel::available() { return false; }
-std::string TorchModel::version() { return ""; }
-TorchModel::TorchModel(const std::filesystem::path&) { torch_missing(); }
-TorchModel::~TorchModel() = default;
-void TorchModel::set_threads(int) {}
-cv::Mat TorchModel::forward(const cv::Mat&) const { torch_missing(); }
-
-#endif
 
 }  // namespace vprbench::torchscript
