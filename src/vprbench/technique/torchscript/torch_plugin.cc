@@ -88,7 +88,7 @@ cv::Mat torch_plugin_forward(void* model, const std::string& name, const cv::Mat
 
 extern "C" const vprbench::torchscript::TorchPluginApi* vprbench_torch_plugin_api() {
   using namespace vprbench::torchscript;
-  static const TorchPluginApi api{kTorchPluginAbi,     torch_plugin_version,     torch_plugin_load,
-                                  torch_plugin_destroy, torch_plugin_forward,     torch_plugin_set_threads};
+  static const TorchPluginApi api{kTorchPluginAbi,      torch_plugin_version, torch_plugin_load,
+                                  torch_plugin_destroy, torch_plugin_forward, torch_plugin_set_threads};
   return &api;
 }
