@@ -143,7 +143,7 @@ results::ResultsDocument significance_example(double p) {
   results::ResultsDocument d;
   for (const auto& [name, auc] : std::vector<std::pair<std::string, double>>{{"X", 0.9}, {"Y", 0.7}, {"Z", 0.5}}) {
     RunRecord r;
-    r.dataset.name = "s";
+    r.dataset.name.assign(1, 's');  // not = "s": GCC 12 gives a false -Wstringop-overflow on it here
     r.technique.name = name;
     r.metrics.auc_pr = MetricValue::of(auc);
     r.intervals["auc_pr"] = {auc - 0.1, auc + 0.05, 1000};
