@@ -412,12 +412,31 @@ std::vector<double> NpyArray::to_doubles() const {
 }
 
 std::vector<float> NpyArray::to_floats() const {
+  if (kind == Kind::kFloat && item_size == 4) {  // already float32 in host order: one copy
+    std::vector<float> out(size());
+    std::memcpy(out.data(), data.data(), out.size() * sizeof(float));
+    return out;
+  }
   std::vector<float> out(size());
+  if (kind == Kind::kFloat && item_size == 8) {
+    const double* in = reinterpret_cast<const double*>(data.data());
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = static_cast<float>(in[i]);
+    return out;
+  }
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = static_cast<float>(as_double(i));
   return out;
 }
 
-NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& name, bool allow_objects) {
+namespace {
+
+// The header of an npy file whose first bytes are `bytes` (the whole file, or at least its header), and
+// where the payload starts.
+struct ParsedHeader {
+  Header header;
+  std::size_t payload_offset = 0;
+};
+
+ParsedHeader parse_npy_header(std::span<const std::uint8_t> bytes, const std::string& name) {
   static const std::uint8_t kMagic[6] = {0x93, 'N', 'U', 'M', 'P', 'Y'};
   if (bytes.size() < 6 || std::memcmp(bytes.data(), kMagic, 6) != 0) fail(name, "not an npy file (bad magic)");
   if (bytes.size() < 10) fail(name, "truncated npy header");
@@ -438,8 +457,15 @@ NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& name,
     fail(name, "truncated npy header: it claims " + std::to_string(header_len) + " bytes, the file has " +
                    std::to_string(bytes.size() - offset));
   const std::string_view header_text(reinterpret_cast<const char*>(bytes.data() + offset), header_len);
-  const Header header = HeaderParser(header_text, name).parse();
-  offset += header_len;
+  return {HeaderParser(header_text, name).parse(), offset + header_len};
+}
+
+}  // namespace
+
+NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& name, bool allow_objects) {
+  const ParsedHeader parsed = parse_npy_header(bytes, name);
+  const Header& header = parsed.header;
+  const std::size_t offset = parsed.payload_offset;
 
   NpyArray array = npy_array_of_dtype(header.descr, name);
   const auto payload = bytes.subspan(offset);
@@ -482,6 +508,56 @@ NpyArray read_npy(const std::filesystem::path& file, bool allow_objects) {
   in.seekg(0);
   if (!in.read(reinterpret_cast<char*>(bytes.data()), size)) fail(file.string(), "read error");
   return parse_npy(bytes, file.string(), allow_objects);
+}
+
+NpyFloatMatrix read_npy_float_matrix(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) fail(name, "file does not exist");
+  if (std::filesystem::is_directory(file, ec)) fail(name, "is a folder, not an npy file");
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  if (!in) fail(name, "cannot open file");
+  const std::streamoff file_size = in.tellg();
+  if (file_size < 0) fail(name, "cannot determine the file size");
+  // The header is at most 12 + 2^32 bytes in theory, a few hundred in practice: read up to 1 MiB of it.
+  std::vector<std::uint8_t> head(static_cast<std::size_t>(std::min<std::streamoff>(file_size, 1 << 20)));
+  in.seekg(0);
+  if (!in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size())))
+    fail(name, "read error");
+  const ParsedHeader parsed = parse_npy_header(head, name);
+  const Header& header = parsed.header;
+  const NpyArray dtype = npy_array_of_dtype(header.descr, name);
+  const char host = std::endian::native == std::endian::little ? '<' : '>';
+  const bool direct = dtype.kind == NpyArray::Kind::kFloat && dtype.item_size == 4 && !header.fortran_order &&
+                      header.shape.size() == 2 && dtype.descr[0] == host;
+  if (!direct) {
+    // Other float widths, byte orders and layouts are rare for descriptors: take the general path.
+    head.clear();
+    in.close();
+    NpyArray array = read_npy(file, /*allow_objects=*/false);
+    NpyFloatMatrix out;
+    out.descr = array.descr;
+    out.item_size = array.item_size;
+    out.is_float = array.kind == NpyArray::Kind::kFloat;
+    out.shape = array.shape;
+    if (out.is_float && array.shape.size() == 2) out.values = array.to_floats();
+    return out;
+  }
+  const std::size_t count = checked_count(header.shape, 4, name);
+  const std::size_t available = static_cast<std::size_t>(file_size) - parsed.payload_offset;
+  if (available < count * 4)
+    fail(name, "truncated npy data: " + std::to_string(available) + " bytes, shape needs " + std::to_string(count * 4));
+  NpyFloatMatrix out;
+  out.descr = dtype.descr;
+  out.item_size = 4;
+  out.is_float = true;
+  out.shape = header.shape;
+  // One read straight into the result: no byte buffer, no per-element conversion.
+  out.values.resize(count);
+  in.seekg(static_cast<std::streamoff>(parsed.payload_offset));
+  if (count > 0 && !in.read(reinterpret_cast<char*>(out.values.data()), static_cast<std::streamsize>(count * 4)))
+    fail(name, "read error");
+  return out;
 }
 
 namespace {

@@ -41,6 +41,19 @@ NpyArray read_npy(const std::filesystem::path& file, bool allow_objects = true);
 // The same from bytes already in memory; `name` is used in error messages.
 NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& name, bool allow_objects = true);
 
+// A numeric .npy read as float32, for descriptor matrices that can fill much of memory. A little-endian C-order
+// float32 file is read in one call straight into `values` (no byte buffer, no per-element conversion); any
+// other dtype or layout goes through read_npy. `values` is filled only for 2-d float arrays: the caller checks
+// `is_float` and `shape` and words its own error. Throws vprbench::Error "<file>: <problem>" as read_npy does.
+struct NpyFloatMatrix {
+  std::vector<float> values;
+  std::vector<std::size_t> shape;
+  std::string descr;  // as stored, e.g. "<f4", "<f8", "<i8"
+  std::size_t item_size = 4;
+  bool is_float = false;
+};
+NpyFloatMatrix read_npy_float_matrix(const std::filesystem::path& file);
+
 // Shared by read_npy and the unpickler (io/pickle.cc), which rebuilds arrays from numpy's pickled state.
 // An empty array of the numpy dtype `descr` ("<f8", ">u2", "|b1", "|O", "|S5", "<U3", "<c16"); throws
 // vprbench::Error "<name>: unsupported dtype ..." for anything else (structured, datetime, f16). float16

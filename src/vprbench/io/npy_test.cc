@@ -161,6 +161,42 @@ TEST_F(NpyNumpyFixtures, FortranOrderIsTransposedToCOrder) {
   for (std::size_t i = 0; i < 24; ++i) EXPECT_EQ(a.as_int64(i), static_cast<std::int64_t>(i));
 }
 
+// The descriptor reader (one read for float32, read_npy otherwise) gives numpy's values in C order for every float
+// width, byte order and layout, and says "not float" (without values) for integers and 1-d arrays.
+TEST_F(NpyNumpyFixtures, FloatMatrixReaderGivesArangeForEveryFloatLayout) {
+  for (const char* name : {"float32.npy", "float64.npy", "be_float32.npy", "be_float64.npy", "fortran_f8.npy",
+                           "be_fortran.npy", "v2.npy", "v3.npy"}) {
+    SCOPED_TRACE(name);
+    const NpyFloatMatrix m = read_npy_float_matrix(file(name));
+    ASSERT_TRUE(m.is_float);
+    ASSERT_EQ(m.shape, (std::vector<std::size_t>{3, 4}));
+    ASSERT_EQ(m.values.size(), 12u);
+    for (std::size_t i = 0; i < 12; ++i) EXPECT_EQ(m.values[i], static_cast<float>(i));
+  }
+  EXPECT_EQ(read_npy_float_matrix(file("float32.npy")).descr, "<f4");
+  EXPECT_EQ(read_npy_float_matrix(file("float64.npy")).item_size, 8u);
+  const NpyFloatMatrix ints = read_npy_float_matrix(file("int32.npy"));
+  EXPECT_FALSE(ints.is_float);
+  EXPECT_TRUE(ints.values.empty());
+  EXPECT_EQ(read_npy_float_matrix(file("vector.npy")).shape, (std::vector<std::size_t>{5}));
+}
+
+TEST(NpyFloatMatrix, TruncatedPayloadAndMissingFileAreOneLine) {
+  TempDir dir;
+  const std::vector<float> values = {1, 2, 3, 4, 5, 6};
+  write_npy(dir.path() / "m.npy", values.data(), {2, 3});
+  std::ifstream in(dir.path() / "m.npy", std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  bytes.resize(bytes.size() - 4);
+  std::ofstream(dir.path() / "short.npy", std::ios::binary) << bytes;
+  const std::string e = testing::error_of([&] { read_npy_float_matrix(dir.path() / "short.npy"); });
+  EXPECT_NE(e.find("short.npy: truncated npy data: 20 bytes, shape needs 24"), std::string::npos) << e;
+  const std::string missing = testing::error_of([&] { read_npy_float_matrix(dir.path() / "none.npy"); });
+  EXPECT_NE(missing.find("none.npy: file does not exist"), std::string::npos) << missing;
+  const NpyFloatMatrix m = read_npy_float_matrix(dir.path() / "m.npy");
+  EXPECT_EQ(m.values, values);
+}
+
 TEST_F(NpyNumpyFixtures, Version2And3Headers) {
   for (const char* name : {"v2.npy", "v3.npy"}) {
     SCOPED_TRACE(name);

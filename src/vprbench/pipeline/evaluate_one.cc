@@ -8,11 +8,13 @@
 #include "vprbench/core/error.h"
 #include "vprbench/core/number_text.h"
 #include "vprbench/core/phase_log.h"
+#include "vprbench/core/stderr_lock.h"
 #include "vprbench/core/progress.h"
 #include "vprbench/io/npy_block_file.h"
 #include "vprbench/search/block_scorer.h"
 #include "vprbench/search/dense_scorer.h"
 #include "vprbench/search/faiss_search.h"
+#include "vprbench/search/sgemm_reference.h"
 #include "vprbench/search/stream_search.h"
 
 namespace vprbench::pipeline {
@@ -108,6 +110,25 @@ std::vector<QueryRanking> faiss_rankings(TechniqueOutput& output, const Techniqu
   return found.rankings;
 }
 
+// With VPRBENCH_PHASES: the search's kernel and ranking times, and for a dense inner-product search its GEMM rate
+// against an sgemm measured here and now (bench/scale_search.sh reads these lines).
+void log_search_phases(const StreamSearchResult& searched, const TechniqueOutput& output) {
+  if (!phase_log_enabled()) return;
+  log_phase("search kernel", searched.kernel_s);
+  log_phase("search ranking", searched.rank_s);
+  log_phase("search (all)", searched.wall_s);
+  const auto* dense = dynamic_cast<const DenseScorer*>(output.scorer.get());
+  if (!dense || !is_inner_product(dense->similarity()) || searched.kernel_s <= 0) return;
+  const double flops = 2.0 * static_cast<double>(dense->num_queries()) * static_cast<double>(dense->num_refs()) *
+                       static_cast<double>(dense->queries().dims);
+  const double rate = flops / searched.kernel_s / 1e9, reference = sgemm_reference_gflops();
+  const std::lock_guard lock(stderr_mutex());
+  std::fprintf(stderr,
+               "vprbench rate: search GEMM %.1f GFLOP/s (%.0f GFLOP, float64 copy-out included) = %.0f%% of this "
+               "binary's sgemm reference, %.1f GFLOP/s (best of 3 square 2048 sgemm)\n",
+               rate, flops / 1e9, 100.0 * rate / reference, reference);
+}
+
 }  // namespace
 
 results::DatasetFacts facts_of(const Dataset& d) {
@@ -186,6 +207,7 @@ EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::str
       if (output.match_time_from_scorer && rows * cols != 0)
         output.timing.match_s_per_pair = searched.kernel_s / static_cast<double>(rows * cols);
     }
+    log_search_phases(searched, output);
     if (show_matching)
       std::fprintf(stderr, "%s: searched %zu x %zu in blocks of %zu x %zu: kernel %.2f s, ranking %.2f s, all %.2f s\n",
                    technique.name().c_str(), rows, cols, searched.query_block, searched.ref_block, searched.kernel_s,

@@ -98,15 +98,16 @@ void DenseScorer::score_block(std::size_t q0, std::size_t q1, std::size_t r0, st
                   static_cast<int>(d), 1.0f, queries_.row(q0), static_cast<int>(d), refs_.row(r0), static_cast<int>(d),
                   0.0f, gemm_.data(), static_cast<int>(n));
     const double nan = std::nan("");
-    for (std::size_t i = 0; i < m; ++i) {
+    // The copy-out to doubles writes 8 bytes per score: on all threads, it is a tenth of the GEMM's time.
+    parallel_for_index(m, resolve_threads(threads_), [&](std::size_t i) {
       double* row = out + i * ld;
       const float* g = gemm_.data() + i * n;
       if (zero_queries_[q0 + i]) {
         std::fill(row, row + n, nan);
-        continue;
+        return;
       }
       for (std::size_t j = 0; j < n; ++j) row[j] = zero_refs_[r0 + j] ? nan : static_cast<double>(g[j]);
-    }
+    });
   } else {
     const std::size_t tiles = (n + kL1RefTile - 1) / kL1RefTile;
     parallel_for_index(tiles, threads_, [&](std::size_t t) {

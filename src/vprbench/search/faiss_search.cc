@@ -30,6 +30,26 @@ std::string faiss_reason(const std::exception& e) {
   return what;
 }
 
+// `train=N`: train the index on N refs rather than all of them (k-means over a million 512-d refs into 4096
+// lists is most of an hour on two cores). N must be a whole number from 1 to the map's size.
+std::size_t faiss_training_size(const std::string& value, std::size_t num_refs, const std::string& name) {
+  const double n = std::stod(value);
+  if (!(n >= 1) || n != static_cast<double>(static_cast<std::size_t>(n)) || n > static_cast<double>(num_refs))
+    throw Error(name + ": train=" + value + " must be a whole number of refs from 1 to the map's " +
+                std::to_string(num_refs));
+  return static_cast<std::size_t>(n);
+}
+
+// Rows i * R / N for i < N: a deterministic sample spread over the whole map, whatever order it was written in.
+std::vector<float> evenly_spaced_rows(const DenseMatrix& m, std::size_t count) {
+  std::vector<float> out(count * m.dims);
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t row = i * m.rows / count;
+    std::copy(m.row(row), m.row(row) + m.dims, out.begin() + static_cast<std::ptrdiff_t>(i * m.dims));
+  }
+  return out;
+}
+
 }  // namespace
 
 FaissSearchResult faiss_search(const DenseScorer& dense, const GroundTruth& gt, std::size_t k,
@@ -61,9 +81,23 @@ FaissSearchResult faiss_search(const DenseScorer& dense, const GroundTruth& gt, 
     std::unique_ptr<faiss::Index> index(
         faiss::index_factory(static_cast<int>(refs.dims), backend.faiss_factory.c_str(), faiss::METRIC_INNER_PRODUCT));
     faiss::ParameterSpace space;
-    for (const auto& [key, value] : backend.parameters) space.set_index_parameter(index.get(), key, std::stod(value));
+    std::size_t train_refs = num_refs;
+    for (const auto& [key, value] : backend.parameters) {
+      if (key == "train") {
+        train_refs = faiss_training_size(value, num_refs, name);
+        continue;
+      }
+      space.set_index_parameter(index.get(), key, std::stod(value));
+    }
     auto t0 = std::chrono::steady_clock::now();
-    if (!index->is_trained) index->train(static_cast<faiss::Index::idx_t>(num_refs), refs.values.data());
+    if (!index->is_trained) {
+      if (train_refs == num_refs) {
+        index->train(static_cast<faiss::Index::idx_t>(num_refs), refs.values.data());
+      } else {
+        const std::vector<float> sample = evenly_spaced_rows(refs, train_refs);
+        index->train(static_cast<faiss::Index::idx_t>(train_refs), sample.data());
+      }
+    }
     result.train_s = faiss_seconds_since(t0);
     t0 = std::chrono::steady_clock::now();
     index->add(static_cast<faiss::Index::idx_t>(num_refs), refs.values.data());

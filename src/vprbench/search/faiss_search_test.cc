@@ -45,6 +45,25 @@ TEST(FaissSearch, FlatIndexFindsTheExactTopKAndRanksWithinIt) {
   EXPECT_EQ(got.metric, "inner product");
 }
 
+// train=N trains on a sample of the map; the index is still filled with every ref. An IVF with as many lists
+// as refs probed in full is exact whatever it was trained on, so the top K must equal Flat's.
+TEST(FaissSearch, TrainsOnASampleWhenAskedAndRefusesABadSize) {
+  std::mt19937 rng(8);
+  const std::size_t q = 20, r = 300, d = 8, k = 4;
+  GroundTruth gt;
+  for (std::size_t i = 0; i < q; ++i) gt.refs.push_back({static_cast<int>(i)});
+  DenseScorer exact(random_rows(rng, q, d), random_rows(rng, r, d), DenseSimilarity::kCosine, 1);
+  const auto flat = faiss_search(exact, gt, k, parse_search_backend("faiss:Flat"), 1);
+  const auto sampled = faiss_search(exact, gt, k, parse_search_backend("faiss:IVF4,Flat;nprobe=4;train=60"), 1);
+  for (std::size_t i = 0; i < q; ++i) EXPECT_EQ(sampled.rankings[i].top_refs, flat.rankings[i].top_refs) << i;
+  for (const std::string bad : {"0", "2.5", "301"}) {
+    const std::string e = testing::error_of(
+        [&] { faiss_search(exact, gt, k, parse_search_backend("faiss:IVF4,Flat;train=" + bad), 1); });
+    EXPECT_NE(e.find("train=" + bad + " must be a whole number of refs from 1 to the map's 300"), std::string::npos)
+        << e;
+  }
+}
+
 TEST(FaissSearch, RefusesL1ZeroRowsAndBadFactoriesInOneLine) {
   std::mt19937 rng(6);
   GroundTruth gt;

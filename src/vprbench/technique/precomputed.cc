@@ -83,21 +83,32 @@ struct Descriptors {
   std::size_t item_size = 4;
 };
 
-Descriptors dense_descriptors(const NpyArray& array, const std::string& name) {
-  if (array.shape.size() != 2 || array.kind != NpyArray::Kind::kFloat)
+Descriptors dense_descriptors(NpyFloatMatrix array, const std::string& name) {
+  if (array.shape.size() != 2 || !array.is_float)
     throw Error(name + ": expected a 2-d float16/float32/float64 (N, D) descriptor matrix, got dtype '" + array.descr +
                 "' with " + std::to_string(array.shape.size()) + " dimensions");
   Descriptors d;
   d.item_size = array.item_size;
   d.matrix.rows = array.shape[0];
   d.matrix.dims = array.shape[1];
-  d.matrix.values = array.to_floats();
+  d.matrix.values = std::move(array.values);
   for (std::size_t i = 0; i < d.matrix.rows; ++i) {
     const float* row = d.matrix.row(i);
     for (std::size_t k = 0; k < d.matrix.dims; ++k)
       if (!std::isfinite(row[k])) throw Error(name + ": row " + std::to_string(i) + " holds NaN or infinity");
   }
   return d;
+}
+
+// An array of an .npz bundle in the form a descriptor file is read in.
+NpyFloatMatrix float_matrix_of(const NpyArray& array) {
+  NpyFloatMatrix out;
+  out.shape = array.shape;
+  out.descr = array.descr;
+  out.item_size = array.item_size;
+  out.is_float = array.kind == NpyArray::Kind::kFloat;
+  if (out.is_float && array.shape.size() == 2) out.values = array.to_floats();
+  return out;
 }
 
 const char* float_dtype_name(std::size_t item_size) {
@@ -139,8 +150,8 @@ TechniqueOutput match_descriptors(Descriptors queries, const std::string& query_
 }
 
 TechniqueOutput load_descriptor_pair(const fs::path& query_file, const fs::path& ref_file) {
-  Descriptors queries = dense_descriptors(read_npy(query_file, false), query_file.string());
-  Descriptors refs = dense_descriptors(read_npy(ref_file, false), ref_file.string());
+  Descriptors queries = dense_descriptors(read_npy_float_matrix(query_file), query_file.string());
+  Descriptors refs = dense_descriptors(read_npy_float_matrix(ref_file), ref_file.string());
   return match_descriptors(std::move(queries), query_file.string(), std::move(refs), ref_file.string(),
                            query_file.filename().string());
 }
@@ -161,8 +172,9 @@ TechniqueOutput load_npz(const fs::path& file, bool distance) {
   const std::string query = first_of(kQueryNames), ref = first_of(kRefNames);
   const auto array_name = [&file](const std::string& name) { return file.string() + ": array '" + name + "'"; };
   if (!query.empty() && !ref.empty())
-    return match_descriptors(dense_descriptors(npz.arrays.at(query), array_name(query)), array_name(query),
-                             dense_descriptors(npz.arrays.at(ref), array_name(ref)), array_name(ref),
+    return match_descriptors(dense_descriptors(float_matrix_of(npz.arrays.at(query)), array_name(query)),
+                             array_name(query), dense_descriptors(float_matrix_of(npz.arrays.at(ref)), array_name(ref)),
+                             array_name(ref),
                              file.filename().string() + " (" + query + ", " + ref + ")");
   if (npz.arrays.count("similarity"))
     return load_matrix_array(npz.arrays.at("similarity"), array_name("similarity"), distance);
