@@ -108,10 +108,13 @@ def run_eval(binary, dataset, technique, out, extra=()):
         print(done.stderr[-3000:])
         sys.exit(f"scale_search.py: {' '.join(cmd)} failed ({done.returncode})")
     timing = [l for l in done.stderr.splitlines() if l.startswith("TIME ")][-1].split()
+    # The sgemm reference is measured only for the rate line: its time is not part of the run.
+    reference = sum(float(l.split()[-1]) for l in done.stderr.splitlines()
+                    if l.startswith("vprbench phase: sgemm reference"))
     runs = json.loads((out / "results.json").read_text())["runs"]
-    recall = runs[0]["metrics"].get("recall_at_n", {})
+    recall = {str(e["n"]): e["value"] for e in runs[0]["metrics"].get("recall_at_n", [])}
     return {
-        "wall_s": wall, "elapsed_s": float(timing[1]), "peak_rss_mb": int(timing[2]) / 1024,
+        "wall_s": wall - reference, "elapsed_s": float(timing[1]) - reference, "peak_rss_mb": int(timing[2]) / 1024,
         "cpu_s": float(timing[3]) + float(timing[4]),
         "phases": [l for l in done.stderr.splitlines() if l.startswith(("vprbench phase:", "vprbench rate:"))],
         "recall": {n: recall.get(n) for n in ("1", "5", "10")}, "search": runs[0].get("search"),
@@ -120,7 +123,7 @@ def run_eval(binary, dataset, technique, out, extra=()):
 
 def show(label, r, queries):
     recall = " ".join(f"R@{n} {v if v is None else round(v, 4)}" for n, v in r["recall"].items())
-    print(f"== {label}: wall {r['elapsed_s']:.2f} s, CPU {r['cpu_s']:.1f} s, peak RSS {r['peak_rss_mb']:.0f} MiB, "
+    print(f"== {label}: wall {r['elapsed_s']:.2f} s (the sgemm reference's time left out), CPU {r['cpu_s']:.1f} s, peak RSS {r['peak_rss_mb']:.0f} MiB, "
           f"{1e3 * r['elapsed_s'] / queries:.2f} ms per query; {recall}")
     for line in r["phases"]:
         print("   " + line)

@@ -12,6 +12,7 @@ std::vector<std::pair<CLI::App*, Action>>& actions() {
 void register_commands(CLI::App& app) {
   add_eval_command(app, actions());
   add_compare_command(app, actions());
+  add_compare_search_command(app, actions());
   add_invariance_command(app, actions());
   add_sweep_command(app, actions());
   add_timing_command(app, actions());

@@ -17,6 +17,7 @@ void add_techniques_command(CLI::App& app, std::vector<std::pair<CLI::App*, Acti
 void add_formats_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_report_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_compare_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
+void add_compare_search_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_invariance_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);
 void add_sweep_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& actions);

@@ -8,8 +8,8 @@
 #include "vprbench/core/error.h"
 #include "vprbench/core/number_text.h"
 #include "vprbench/core/phase_log.h"
-#include "vprbench/core/stderr_lock.h"
 #include "vprbench/core/progress.h"
+#include "vprbench/core/stderr_lock.h"
 #include "vprbench/io/npy_block_file.h"
 #include "vprbench/search/block_scorer.h"
 #include "vprbench/search/dense_scorer.h"
@@ -121,7 +121,10 @@ void log_search_phases(const StreamSearchResult& searched, const TechniqueOutput
   if (!dense || !is_inner_product(dense->similarity()) || searched.kernel_s <= 0) return;
   const double flops = 2.0 * static_cast<double>(dense->num_queries()) * static_cast<double>(dense->num_refs()) *
                        static_cast<double>(dense->queries().dims);
+  const auto start = std::chrono::steady_clock::now();
   const double rate = flops / searched.kernel_s / 1e9, reference = sgemm_reference_gflops();
+  log_phase("sgemm reference (measuring only, not part of a run)",
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   const std::lock_guard lock(stderr_mutex());
   std::fprintf(stderr,
                "vprbench rate: search GEMM %.1f GFLOP/s (%.0f GFLOP, float64 copy-out included) = %.0f%% of this "

@@ -57,8 +57,8 @@ TEST(FaissSearch, TrainsOnASampleWhenAskedAndRefusesABadSize) {
   const auto sampled = faiss_search(exact, gt, k, parse_search_backend("faiss:IVF4,Flat;nprobe=4;train=60"), 1);
   for (std::size_t i = 0; i < q; ++i) EXPECT_EQ(sampled.rankings[i].top_refs, flat.rankings[i].top_refs) << i;
   for (const std::string bad : {"0", "2.5", "301"}) {
-    const std::string e = testing::error_of(
-        [&] { faiss_search(exact, gt, k, parse_search_backend("faiss:IVF4,Flat;train=" + bad), 1); });
+    const std::string e =
+        testing::error_of([&] { faiss_search(exact, gt, k, parse_search_backend("faiss:IVF4,Flat;train=" + bad), 1); });
     EXPECT_NE(e.find("train=" + bad + " must be a whole number of refs from 1 to the map's 300"), std::string::npos)
         << e;
   }

@@ -174,8 +174,7 @@ TechniqueOutput load_npz(const fs::path& file, bool distance) {
   if (!query.empty() && !ref.empty())
     return match_descriptors(dense_descriptors(float_matrix_of(npz.arrays.at(query)), array_name(query)),
                              array_name(query), dense_descriptors(float_matrix_of(npz.arrays.at(ref)), array_name(ref)),
-                             array_name(ref),
-                             file.filename().string() + " (" + query + ", " + ref + ")");
+                             array_name(ref), file.filename().string() + " (" + query + ", " + ref + ")");
   if (npz.arrays.count("similarity"))
     return load_matrix_array(npz.arrays.at("similarity"), array_name("similarity"), distance);
   std::string names;
