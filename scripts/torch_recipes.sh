@@ -34,8 +34,10 @@ import numpy as np
 run, want, model, backend = sys.argv[1:]
 got = np.load(glob.glob(run + "/scores/*/*.npy")[0]).astype(np.float64)
 timing = json.load(open(run + "/results.json"))["runs"][0]["timing"]
-print("%-8s %-12s max|scores - torch| %.2e   t_e %.1f ms   model_load %.2f s" %
-      (model, backend, np.abs(got - np.load(want)).max(), 1e3 * timing["encode_s_per_image"], timing["model_load_s"]))
+load = timing.get("model_load_s")
+print("%-8s %-12s max|scores - torch| %.2e   t_e %.1f ms   model_load %s" %
+      (model, backend, np.abs(got - np.load(want)).max(), 1e3 * timing["encode_s_per_image"],
+       "%.2f s" % load if load is not None else "not recorded"))
 PY
     else
       echo "$m $backend: $(grep 'error:' "$run.log" | tail -1)"

@@ -128,6 +128,24 @@ TEST(TorchScript, SameExportThroughNormalisedOnnxInCnnMatchesTorch) {
   expect_matches_torch(*t, *m, "cnn_gem_torch.npy");
 }
 
+// eval calls evaluate_streamed: the model's load time must reach the run's timing there too, outside t_e.
+TEST(TorchScript, EvaluationRecordsTheModelLoadTime) {
+  VPRBENCH_REQUIRE_TORCH(m);
+  const auto t = testing::create_as<TorchScriptTechnique>("torchscript:model=" + (m->dir / "cnn_gem.pt").string() +
+                                                          ",size=64x48" + kImageNet);
+  Dataset dataset;
+  dataset.root = m->dir;
+  dataset.query_images = {m->images[0], m->images[1]};
+  dataset.ref_images = {m->images[2]};
+  dataset.num_queries = 2;
+  dataset.num_refs = 1;
+  for (const auto& output : {t->evaluate_streamed(dataset, RunContext{}), t->evaluate(dataset, RunContext{})}) {
+    ASSERT_TRUE(output.timing.model_load_s.has_value());
+    EXPECT_GT(*output.timing.model_load_s, 0.0);
+    ASSERT_TRUE(output.timing.encode_s_per_image.has_value());
+  }
+}
+
 TEST(TorchScript, VisionTransformerClsMatchesTorch) {
   VPRBENCH_REQUIRE_TORCH(m);
   const auto t = testing::create_as<TorchScriptTechnique>("torchscript:model=" + (m->dir / "vit_cls.pt").string() +
