@@ -21,6 +21,22 @@ fs::path partial_folder_name(const fs::path& out) {
 
 }  // namespace
 
+fs::path folder_without_trailing_slash(fs::path p) {
+  p = p.lexically_normal();
+  if (!p.has_filename() && p.has_parent_path()) p = p.parent_path();
+  return p;
+}
+
+void check_replaceable_out(const fs::path& out, bool force, const std::string& marker, const std::string& not_empty,
+                           const std::string& no_marker) {
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(out, ec))) return;
+  if (!fs::is_directory(out, ec)) throw Error(out.string() + ": --out exists and is not a folder");
+  if (fs::is_empty(out, ec)) return;
+  if (!force) throw Error(out.string() + ": " + not_empty);
+  if (!fs::is_regular_file(out / marker, ec)) throw Error(out.string() + ": " + no_marker);
+}
+
 PartialFolder::PartialFolder(const fs::path& out, std::string what)
     : path_(partial_folder_name(out)), what_(std::move(what)) {
   std::error_code ec;

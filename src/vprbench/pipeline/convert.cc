@@ -15,29 +15,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path convert_without_trailing_slash(fs::path p) {
-  p = p.lexically_normal();
-  if (!p.has_filename() && p.has_parent_path()) p = p.parent_path();
-  return p;
-}
-
-// Refuses an OUT that would mix or lose something: a file, or a folder with anything in it, unless --force
-// and an earlier convert wrote it.
-void check_convert_out(const fs::path& out, bool force) {
-  std::error_code ec;
-  if (!fs::exists(fs::symlink_status(out, ec))) return;
-  if (!fs::is_directory(out, ec)) throw Error(out.string() + ": --out exists and is not a folder");
-  if (fs::is_empty(out, ec)) return;
-  if (!force)
-    throw Error(out.string() +
-                ": --out is not empty; give a new or empty folder, or --force to replace what an "
-                "earlier convert wrote there");
-  if (!fs::is_regular_file(out / "convert.json", ec))
-    throw Error(out.string() +
-                ": --force replaces only a folder that convert wrote (it holds convert.json), and this one has none; "
-                "remove it yourself or give another --out");
-}
-
 // True when `inner` is `outer` or lies below it (both absolute and normal).
 bool convert_path_within(const fs::path& inner, const fs::path& outer) {
   auto i = inner.begin();
@@ -73,9 +50,13 @@ nlohmann::json convert_provenance(const ConvertOptions& options, const Dataset& 
 
 ConvertSummary convert_dataset(const ConvertOptions& options) {
   if (options.out.empty()) throw Error("--out: give the folder to write the converted dataset into");
-  const fs::path out = convert_without_trailing_slash(options.out);
+  const fs::path out = folder_without_trailing_slash(options.out);
   const DatasetWriter& writer = dataset_writer_named(options.to);  // an unknown --to fails before any reading
-  check_convert_out(out, options.force);
+  check_replaceable_out(out, options.force, "convert.json",
+                        "--out is not empty; give a new or empty folder, or --force to replace what an earlier convert "
+                        "wrote there",
+                        "--force replaces only a folder that convert wrote (it holds convert.json), and this one has "
+                        "none; remove it yourself or give another --out");
   const Dataset source = load_dataset(options.from, options.load);
   // The written layouts hold one set of positives per query: dropping the soft band would change the metrics.
   for (const auto& soft : source.ground_truth.soft_refs)

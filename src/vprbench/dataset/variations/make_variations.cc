@@ -34,29 +34,6 @@ std::string exact(double v) {
   return std::string(buffer, result.ptr);
 }
 
-fs::path without_trailing_slash(fs::path p) {
-  p = p.lexically_normal();
-  if (!p.has_filename() && p.has_parent_path()) p = p.parent_path();
-  return p;
-}
-
-// Refuses an `out` that would mix or lose something: a file, or a non-empty folder, unless --force and it
-// holds an earlier set.
-void check_out(const fs::path& out, bool force) {
-  std::error_code ec;
-  if (!fs::exists(fs::symlink_status(out, ec))) return;
-  if (!fs::is_directory(out, ec)) throw Error(out.string() + ": --out exists and is not a folder");
-  if (fs::is_empty(out, ec)) return;
-  if (!force)
-    throw Error(out.string() +
-                ": --out already exists and is not empty; give a new folder, or --force to replace a set "
-                "make-dataset wrote there");
-  if (!fs::is_regular_file(out / "variations.csv", ec))
-    throw Error(out.string() +
-                ": --force replaces only a set that make-dataset wrote (it holds variations.csv), and this folder "
-                "has none; remove it yourself or give another --out");
-}
-
 std::size_t place_index(long long given, std::size_t fallback, std::size_t refs, const char* option) {
   if (given < 0) return fallback;
   if (static_cast<std::size_t>(given) >= refs)
@@ -168,9 +145,13 @@ std::string encode_variation_image(const cv::Mat& bgr, const std::string& file) 
 }
 
 MakeVariationsSummary make_variations(const MakeVariationsOptions& options) {
-  const fs::path out = without_trailing_slash(options.out);
+  const fs::path out = folder_without_trailing_slash(options.out);
   if (out.empty()) throw Error("--out: give the folder to write the set into");
-  check_out(out, options.force);
+  check_replaceable_out(out, options.force, "variations.csv",
+                        "--out already exists and is not empty; give a new folder, or --force to replace a set "
+                        "make-dataset wrote there",
+                        "--force replaces only a set that make-dataset wrote (it holds variations.csv), and this "
+                        "folder has none; remove it yourself or give another --out");
   options.camera.check();
   VariationPlanOptions plan_options = options.plan;
   plan_options.scene_depth_m = options.camera.scene_depth_m;
