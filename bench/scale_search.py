@@ -145,10 +145,13 @@ def main():
     parser.add_argument("--count", type=int, default=3576)
     parser.add_argument("--search", action="append")
     parser.add_argument("--runs", type=int, default=1, help="repeat each run, report each")
+    parser.add_argument("--prepare-only", action="store_true", help="make the data and stop")
     a = parser.parse_args()
     print(f"load average before: {os.getloadavg()}")
     if a.case == "images":
         dataset = nordland_sized(a.work, a.count)
+        if a.prepare_only:
+            return
         binaries = [("after", a.binary)] + ([("before", a.before)] if a.before else [])
         for _ in range(a.runs):
             for label, binary in binaries:
@@ -158,6 +161,8 @@ def main():
     defaults = {"dense": (2760, 27592, 4096), "million": (10000, 1000000, 512)}[a.case]
     q, r, d = a.queries or defaults[0], a.refs or defaults[1], a.dims or defaults[2]
     desc, dataset = planted(a.work, q, r, d)
+    if a.prepare_only:
+        return
     searches = a.search or ["exact"]
     binaries = [("after", a.binary)] + ([("before", a.before)] if a.before else [])
     for _ in range(a.runs):

@@ -36,7 +36,7 @@ void require_same(const std::string& what, const std::string& a, const std::stri
 
 }  // namespace
 
-SearchComparison compare_search_runs(const std::vector<SearchRun>& runs) {
+SearchComparison compare_search_runs(const std::vector<SearchRun>& runs, const std::vector<int>& recall_at) {
   if (runs.size() < 2) throw Error("compare-search: needs at least two evaluations (an exact one and another)");
   const auto exact = std::find_if(runs.begin(), runs.end(), [](const SearchRun& r) { return r.run->search.exact(); });
   if (exact == runs.end())
@@ -59,7 +59,13 @@ SearchComparison compare_search_runs(const std::vector<SearchRun>& runs) {
   for (const auto& [n, value] : first.run->metrics.recall_at_n) {
     const bool everywhere = std::all_of(runs.begin(), runs.end(),
                                         [&, n = n](const SearchRun& r) { return recall_at_of(*r.run, n).has_value(); });
-    if (everywhere) out.recall_at.push_back(n);
+    const bool asked = recall_at.empty() || std::find(recall_at.begin(), recall_at.end(), n) != recall_at.end();
+    if (everywhere && asked) out.recall_at.push_back(n);
+  }
+  if (out.recall_at.empty() && !recall_at.empty()) {
+    std::string asked;
+    for (const int n : recall_at) asked.append(asked.empty() ? "" : ",").append(std::to_string(n));
+    throw Error("compare-search: none of the asked Recall@N (" + asked + ") is reported by every evaluation");
   }
   const std::optional<double> exact_s = search_seconds(*first.run);
   for (const auto& r : runs) {

@@ -33,8 +33,10 @@ struct SearchComparison {
   std::vector<SearchComparisonRow> rows;
 };
 
-// Throws vprbench::Error in one line when fewer than two runs are given, none was searched exactly, or the runs
-// differ in dataset, query count, technique spec or protocol (their differences would not be the search's).
-SearchComparison compare_search_runs(const std::vector<SearchRun>& runs);
+// `recall_at`: the N to compare (empty = every N that all runs report); N that some run lacks are left out.
+// Throws vprbench::Error in one line when fewer than two runs are given, none was searched exactly, the runs
+// differ in dataset, query count, technique spec or protocol (their differences would not be the search's), or
+// no asked N is in every run.
+SearchComparison compare_search_runs(const std::vector<SearchRun>& runs, const std::vector<int>& recall_at = {});
 
 }  // namespace vprbench::analysis

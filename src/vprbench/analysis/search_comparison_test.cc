@@ -44,6 +44,12 @@ TEST(SearchComparison, LostRecallAndSpeedUpsAgainstTheExactRun) {
   EXPECT_DOUBLE_EQ(*f.search_s, 3.0);              // train + add + search, not the recorded match wall
   EXPECT_DOUBLE_EQ(*f.speedup, 4.0);               // 12 / 3
   EXPECT_DOUBLE_EQ(*f.speedup_queries_only, 8.0);  // 12 / 1.5
+  EXPECT_EQ(compare_search_runs({{"faiss_out", &ivf}, {"exact_out", &exact}}, {10, 5, 20}).recall_at,
+            (std::vector<int>{5, 10}));  // 20 is not in every run
+  const std::string none = testing::error_of([&] {
+    compare_search_runs({{"faiss_out", &ivf}, {"exact_out", &exact}}, {20, 50});
+  });
+  EXPECT_EQ(none, "compare-search: none of the asked Recall@N (20,50) is reported by every evaluation");
   const SearchComparisonRow& e = c.rows[1];
   EXPECT_EQ(e.search, "exact");
   EXPECT_DOUBLE_EQ(*e.speedup, 1.0);

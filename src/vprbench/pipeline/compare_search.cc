@@ -48,7 +48,7 @@ analysis::SearchComparison compare_search(const CompareSearchRequest& request) {
     const std::string technique = pick_search_name(techniques, request.technique, "technique", folder);
     runs.push_back({folder, doc.find(dataset, technique)});
   }
-  return analysis::compare_search_runs(runs);
+  return analysis::compare_search_runs(runs, request.recall_at);
 }
 
 std::string compare_search_text(const analysis::SearchComparison& c) {

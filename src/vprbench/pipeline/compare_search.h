@@ -14,6 +14,7 @@ struct CompareSearchRequest {
   std::vector<std::filesystem::path> outdirs;
   std::string dataset, technique;  // empty = the folder's only one (an error when it holds several)
   std::filesystem::path csv;       // empty = no CSV
+  std::vector<int> recall_at;      // the N compared (empty = all that every run reports)
 };
 
 // Throws vprbench::Error naming the folder when its results.json is missing or malformed, or the dataset or
