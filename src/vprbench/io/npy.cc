@@ -407,6 +407,15 @@ std::int64_t NpyArray::as_int64(std::size_t i) const {
 
 std::vector<double> NpyArray::to_doubles() const {
   std::vector<double> out(size());
+  if (kind == Kind::kFloat && (item_size == 4 || item_size == 8)) {  // host order already: no per-element dispatch
+    if (item_size == 8) {
+      std::memcpy(out.data(), data.data(), out.size() * sizeof(double));
+    } else {
+      const float* in = reinterpret_cast<const float*>(data.data());
+      for (std::size_t i = 0; i < out.size(); ++i) out[i] = in[i];
+    }
+    return out;
+  }
   for (std::size_t i = 0; i < out.size(); ++i) out[i] = as_double(i);
   return out;
 }
