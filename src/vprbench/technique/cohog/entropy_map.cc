@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+
+#include <immintrin.h>
 
 #include "vprbench/core/error.h"
 
@@ -26,8 +29,24 @@ RankEntropy::RankEntropy(int radius) : radius_(radius) {
 
 cv::Mat RankEntropy::apply(const cv::Mat& gray_u8) const {
   if (gray_u8.type() != CV_8UC1) throw Error("cohog: the entropy filter needs an 8-bit single-channel image");
+  cv::Mat out(gray_u8.rows, gray_u8.cols, CV_64F);
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  if (avx512)
+    apply_rows_avx512(gray_u8, out);
+  else
+    apply_rows_scalar(gray_u8, out);
+  return out;
+}
+
+cv::Mat RankEntropy::apply_one_row_at_a_time(const cv::Mat& gray_u8) const {
+  if (gray_u8.type() != CV_8UC1) throw Error("cohog: the entropy filter needs an 8-bit single-channel image");
+  cv::Mat out(gray_u8.rows, gray_u8.cols, CV_64F);
+  apply_rows_scalar(gray_u8, out);
+  return out;
+}
+
+void RankEntropy::apply_rows_scalar(const cv::Mat& gray_u8, cv::Mat& out) const {
   const int rows = gray_u8.rows, cols = gray_u8.cols;
-  cv::Mat out(rows, cols, CV_64F);
   const int stride = population_max_ + 1;
   // Half-widths of the disk per row offset: moving one column right removes the left end of each
   // footprint row and adds the right end (a sliding histogram, as skimage's own core does).
@@ -72,7 +91,73 @@ cv::Mat RankEntropy::apply(const cv::Mat& gray_u8) const {
       out.at<double>(r, c) = pop ? e : 0.0;
     }
   }
-  return out;
+}
+
+// Eight rows at once, one per lane: each lane's histogram slides along its row as above, and each column's
+// entropies are summed over the grey levels present in any of the eight, in ascending order. A level absent
+// from a lane gives that lane term_[0 * stride + pop] = +0, and e - 0 is e exactly, so every lane subtracts the
+// same terms in the same order as the scalar loop: the same bits. The eight dependent chains of subtractions
+// then run side by side instead of one after the other.
+__attribute__((target("avx512f"))) void RankEntropy::apply_rows_avx512(const cv::Mat& gray_u8, cv::Mat& out) const {
+  constexpr int kLanes = 8;
+  const int rows = gray_u8.rows, cols = gray_u8.cols;
+  const int stride = population_max_ + 1;
+  std::vector<int> half_width(static_cast<std::size_t>(2 * radius_ + 1), -1);
+  for (const auto& o : offsets_) {
+    int& w = half_width[static_cast<std::size_t>(o.y + radius_)];
+    w = std::max(w, o.x);
+  }
+  alignas(64) std::int32_t counts[256][kLanes];  // counts[level][lane]
+  alignas(64) std::int32_t pop[kLanes];
+  int total[256];            // over the lanes, to know which levels any lane holds
+  std::uint64_t present[4];  // levels with total > 0
+  const auto add = [&](int lane, int rr, int cc) {
+    if (rr < 0 || rr >= rows || cc < 0 || cc >= cols) return;
+    const int v = gray_u8.ptr<std::uint8_t>(rr)[cc];
+    ++counts[v][lane];
+    if (total[v]++ == 0) present[v >> 6] |= std::uint64_t{1} << (v & 63);
+    ++pop[lane];
+  };
+  const auto remove = [&](int lane, int rr, int cc) {
+    if (rr < 0 || rr >= rows || cc < 0 || cc >= cols) return;
+    const int v = gray_u8.ptr<std::uint8_t>(rr)[cc];
+    --counts[v][lane];
+    if (--total[v] == 0) present[v >> 6] &= ~(std::uint64_t{1} << (v & 63));
+    --pop[lane];
+  };
+  const __m256i stride_v = _mm256_set1_epi32(stride);
+  const __m512d zero = _mm512_setzero_pd();
+  for (int r0 = 0; r0 < rows; r0 += kLanes) {
+    const int lanes = std::min(kLanes, rows - r0);  // lanes past the last row stay empty: pop 0, terms 0
+    std::memset(counts, 0, sizeof counts);
+    std::memset(pop, 0, sizeof pop);
+    std::fill(std::begin(total), std::end(total), 0);
+    std::fill(std::begin(present), std::end(present), 0);
+    for (int lane = 0; lane < lanes; ++lane)
+      for (const auto& o : offsets_) add(lane, r0 + lane + o.y, o.x);
+    for (int c = 0; c < cols; ++c) {
+      if (c > 0)
+        for (int lane = 0; lane < lanes; ++lane)
+          for (int dy = -radius_; dy <= radius_; ++dy) {
+            const int w = half_width[static_cast<std::size_t>(dy + radius_)];
+            remove(lane, r0 + lane + dy, c - 1 - w);
+            add(lane, r0 + lane + dy, c + w);
+          }
+      const __m256i pop_v = _mm256_load_si256(reinterpret_cast<const __m256i*>(pop));
+      __m512d e = _mm512_setzero_pd();
+      for (int word = 0; word < 4; ++word)
+        for (std::uint64_t bits = present[word]; bits; bits &= bits - 1) {
+          const int v = word * 64 + __builtin_ctzll(bits);
+          const __m256i count = _mm256_load_si256(reinterpret_cast<const __m256i*>(counts[v]));
+          const __m256i index = _mm256_add_epi32(_mm256_mullo_epi32(count, stride_v), pop_v);
+          // Masked form: GCC 12 warns on the plain gather (its undefined pass-through).
+          e = _mm512_sub_pd(e, _mm512_mask_i32gather_pd(zero, 0xFF, index, term_.data(), 8));
+        }
+      alignas(64) double lane_e[kLanes];
+      _mm512_store_pd(lane_e, e);
+      for (int lane = 0; lane < lanes; ++lane) out.at<double>(r0 + lane, c) = pop[lane] ? lane_e[lane] : 0.0;
+    }
+  }
 }
 
 namespace {

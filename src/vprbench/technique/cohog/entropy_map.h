@@ -14,9 +14,14 @@ class RankEntropy {
  public:
   explicit RankEntropy(int radius);
   cv::Mat apply(const cv::Mat& gray_u8) const;  // CV_8UC1 in, CV_64FC1 out
+  // The same, one row at a time without SIMD (what apply runs without AVX-512F): the tests' oracle for the
+  // eight-rows-at-once path.
+  cv::Mat apply_one_row_at_a_time(const cv::Mat& gray_u8) const;
   int radius() const { return radius_; }
 
  private:
+  void apply_rows_scalar(const cv::Mat& gray_u8, cv::Mat& out) const;
+  void apply_rows_avx512(const cv::Mat& gray_u8, cv::Mat& out) const;  // the same bits, eight rows at a time
   int radius_;
   std::vector<cv::Point> offsets_;  // footprint offsets from the centre
   int population_max_;

@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -31,6 +33,24 @@ TEST(RankEntropy, HandWorkedTwoLevelNeighbourhood) {
   EXPECT_EQ(e.at<double>(0, 0), 0.0);
   // Edge (0,1): {(0,1), (0,0), (0,2), (1,1)} = {255, 255, 255, 0}: H of (1/4, 3/4).
   EXPECT_NEAR(e.at<double>(0, 1), -(0.25 * std::log2(0.25) + 0.75 * std::log2(0.75)), 1e-15);
+}
+
+TEST(RankEntropy, EightRowsAtOnceGiveTheSameBitsAsOneRowAtATime) {
+  // Sizes around the eight-row groups (a last group of 1..7 rows), noise and a few-level image, radii 0..7.
+  for (const auto& [rows, cols, levels, radius] : {std::tuple{100, 100, 256, 5},
+                                                   {37, 23, 256, 5},
+                                                   {9, 64, 4, 3},
+                                                   {8, 8, 256, 7},
+                                                   {5, 40, 256, 0},
+                                                   {66, 3, 16, 2}}) {
+    cv::Mat img(rows, cols, CV_8U);
+    cv::randu(img, 0, levels);
+    const RankEntropy entropy(radius);
+    const cv::Mat fast = entropy.apply(img), reference = entropy.apply_one_row_at_a_time(img);
+    ASSERT_EQ(fast.size(), reference.size());
+    EXPECT_EQ(std::memcmp(fast.data, reference.data, fast.total() * fast.elemSize()), 0)
+        << rows << " x " << cols << ", radius " << radius;
+  }
 }
 
 TEST(RankEntropy, RejectsBadInput) {

@@ -1,5 +1,7 @@
 #include "vprbench/technique/cohog/regional_hog.h"
 
+#include <immintrin.h>
+
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -20,6 +22,72 @@ inline float float_mod(float a, int unit) {
   if (r < 0) r += unit;
   if (r >= unit) r -= unit;
   return static_cast<float>(r);
+}
+
+// One pixel's two votes, as the original's typed C computes them: the integer `angle_unit = 360 / bin_size`,
+// `cdef float` magnitude, angle and remainder; `(1.0 - mod / unit)` is double, `(mod / unit)` float.
+inline void rh_vote(double weighted, double angle, int bins, double& vote_lo, double& vote_hi, int& bin_lo,
+                    int& bin_hi) {
+  const int unit = 360 / bins;
+  const auto unit_f = static_cast<float>(unit);
+  const auto strength = static_cast<float>(std::fabs(weighted));
+  const auto a = static_cast<float>(angle);
+  const int idx = static_cast<int>(a / unit_f);
+  const float mod = float_mod(a, unit);
+  int lo = idx, hi = (idx + 1) % bins;
+  if (idx == bins) {
+    lo = idx - 1;
+    hi = idx % bins;
+  }
+  bin_lo = lo;
+  bin_hi = hi;
+  vote_lo = static_cast<double>(strength) * (1.0 - static_cast<double>(mod / unit_f));
+  vote_hi = static_cast<double>(strength * (mod / unit_f));
+}
+
+void rh_votes_scalar(const double* weighted, const double* angle, int begin, int end, int bins, double* vote_lo,
+                     double* vote_hi, int* bin_lo, int* bin_hi) {
+  for (int x = begin; x < end; ++x) rh_vote(weighted[x], angle[x], bins, vote_lo[x], vote_hi[x], bin_lo[x], bin_hi[x]);
+}
+
+// rh_vote for 8 pixels at a time, the same IEEE operations lane by lane (divisions, conversions and
+// truncations are exactly rounded in both), so the same bits. Returns how many pixels it did: it stops
+// before the first group with an angle outside [0, 360] (never from cv::phase; the scalar code then
+// takes over with its general modulo).
+__attribute__((target("avx512f"))) int rh_votes_avx512(const double* weighted, const double* angle, int n, int bins,
+                                                       double* vote_lo, double* vote_hi, int* bin_lo, int* bin_hi) {
+  // Masked forms throughout: GCC 12 warns on the plain conversions (their undefined pass-through).
+  constexpr __mmask8 kAll = 0xFF;
+  const int unit = 360 / bins;
+  const __m256 unit_f = _mm256_set1_ps(static_cast<float>(unit));
+  const __m512d unit_d = _mm512_set1_pd(unit), zero_d = _mm512_setzero_pd(), one_d = _mm512_set1_pd(1.0);
+  const __m256i bins_v = _mm256_set1_epi32(bins), zero_i = _mm256_setzero_si256(), one_i = _mm256_set1_epi32(1);
+  int x = 0;
+  for (; x + 8 <= n; x += 8) {
+    const __m256 strength = _mm512_maskz_cvtpd_ps(kAll, _mm512_abs_pd(_mm512_loadu_pd(weighted + x)));
+    const __m256 a = _mm512_maskz_cvtpd_ps(kAll, _mm512_loadu_pd(angle + x));
+    const __m256i idx = _mm256_cvttps_epi32(_mm256_div_ps(a, unit_f));
+    // float_mod: q = trunc(a / unit) in float64, r = a - q unit, brought into [0, unit).
+    const __m512d ad = _mm512_maskz_cvtps_pd(kAll, a);
+    const __m512d q = _mm512_maskz_cvtepi32_pd(kAll, _mm512_maskz_cvttpd_epi32(kAll, _mm512_div_pd(ad, unit_d)));
+    __m512d r = _mm512_sub_pd(ad, _mm512_mul_pd(q, unit_d));
+    r = _mm512_mask_add_pd(r, _mm512_cmp_pd_mask(r, zero_d, _CMP_LT_OQ), r, unit_d);
+    r = _mm512_mask_sub_pd(r, _mm512_cmp_pd_mask(r, unit_d, _CMP_GE_OQ), r, unit_d);
+    const __m256 frac = _mm256_div_ps(_mm512_maskz_cvtpd_ps(kAll, r), unit_f);  // mod / unit, in float
+    // idx in [0, bins] (an angle in [0, 360]): lo = idx, hi = idx + 1 wrapped; idx == bins: lo = bins - 1, hi = 0.
+    const __m256i out_of_range = _mm256_or_si256(_mm256_cmpgt_epi32(zero_i, idx), _mm256_cmpgt_epi32(idx, bins_v));
+    if (!_mm256_testz_si256(out_of_range, out_of_range)) break;
+    const __m256i at_top = _mm256_cmpeq_epi32(idx, bins_v);
+    const __m256i lo = _mm256_sub_epi32(idx, _mm256_and_si256(at_top, one_i));
+    __m256i hi = _mm256_add_epi32(idx, one_i);
+    hi = _mm256_andnot_si256(_mm256_cmpgt_epi32(hi, _mm256_sub_epi32(bins_v, one_i)), hi);  // bins, bins + 1 -> 0
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(bin_lo + x), lo);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(bin_hi + x), hi);
+    _mm512_storeu_pd(vote_lo + x, _mm512_mul_pd(_mm512_maskz_cvtps_pd(kAll, strength),
+                                                _mm512_sub_pd(one_d, _mm512_maskz_cvtps_pd(kAll, frac))));
+    _mm512_storeu_pd(vote_hi + x, _mm512_maskz_cvtps_pd(kAll, _mm256_mul_ps(strength, frac)));
+  }
+  return x;
 }
 
 }  // namespace
@@ -57,32 +125,35 @@ cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins, cv::Mat* factor
   cv::addWeighted(gx, 0.5, gy, 0.5, 0, weighted);  // the original's "magnitude" (before abs)
   cv::phase(gx, gy, angle, true);
 
-  // The original's integer `angle_unit = 360 / bin_size` and its typed C: `cdef float` magnitude,
-  // angle and remainder; `(1.0 - mod / unit)` is double, `(mod / unit)` float.
-  const int unit = 360 / bins;
-  const auto unit_f = static_cast<float>(unit);
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
   cells.assign(static_cast<std::size_t>(cells_y * cells_x * bins), 0.0);
-  for (int i = 0; i < cells_y; ++i)
-    for (int j = 0; j < cells_x; ++j) {
-      double* hist = &cells[static_cast<std::size_t>((i * cells_x + j) * bins)];
-      for (int y = i * cell; y < (i + 1) * cell; ++y) {
-        const double* wr = weighted.ptr<double>(y);
-        const double* ar = angle.ptr<double>(y);
-        for (int x = j * cell; x < (j + 1) * cell; ++x) {
-          const auto strength = static_cast<float>(std::fabs(wr[x]));
-          const auto a = static_cast<float>(ar[x]);
-          const int idx = static_cast<int>(a / unit_f);
-          const float mod = float_mod(a, unit);
-          int lo = idx, hi = (idx + 1) % bins;
-          if (idx == bins) {
-            lo = idx - 1;
-            hi = idx % bins;
-          }
-          hist[lo] += static_cast<double>(strength) * (1.0 - static_cast<double>(mod / unit_f));
-          hist[hi] += static_cast<double>(strength * (mod / unit_f));
-        }
+  // Each pixel's two votes first (element-wise, the same operations), then added to the histograms. A bin's
+  // sum must keep the original's order (rows of the cell, then pixels left to right), but consecutive pixels
+  // of a cell mostly vote the same bins, and one running sum per bin in pixel order made a chain of dependent
+  // read-modify-writes. Adding column k of every cell of the row before column k + 1 keeps each bin's order
+  // (a cell's columns still come left to right, its rows top to bottom) with the cells' sums independent.
+  const int width = cells_x * cell;
+  thread_local std::vector<double> vote_lo, vote_hi;
+  thread_local std::vector<int> bin_lo, bin_hi;
+  vote_lo.resize(static_cast<std::size_t>(width));
+  vote_hi.resize(static_cast<std::size_t>(width));
+  bin_lo.resize(static_cast<std::size_t>(width));
+  bin_hi.resize(static_cast<std::size_t>(width));
+  for (int y = 0; y < cells_y * cell; ++y) {
+    const double* wr = weighted.ptr<double>(y);
+    const double* ar = angle.ptr<double>(y);
+    const int simd_end =
+        avx512 ? rh_votes_avx512(wr, ar, width, bins, vote_lo.data(), vote_hi.data(), bin_lo.data(), bin_hi.data()) : 0;
+    rh_votes_scalar(wr, ar, simd_end, width, bins, vote_lo.data(), vote_hi.data(), bin_lo.data(), bin_hi.data());
+    double* row_cells = &cells[static_cast<std::size_t>((y / cell) * cells_x * bins)];
+    for (int k = 0; k < cell; ++k)
+      for (int j = 0; j < cells_x; ++j) {
+        const auto x = static_cast<std::size_t>(j * cell + k);
+        double* hist = row_cells + j * bins;
+        hist[bin_lo[x]] += vote_lo[x];
+        hist[bin_hi[x]] += vote_hi[x];
       }
-    }
+  }
 
   CellFactorsView view;
   if (factors) {
