@@ -177,7 +177,10 @@ EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::str
       progress.advance(done - reported);
       reported = done;
     };
-    const StreamSearchResult searched = stream_search(scorer, dataset.ground_truth, keep, stream);
+    const StreamSearchResult searched = [&] {
+      const PhaseTimer phase("matching and ranking " + technique.name());
+      return stream_search(scorer, dataset.ground_truth, keep, stream);
+    }();
     progress.finish();
     run.rankings = searched.rankings;
     if (npy) npy->commit();

@@ -230,6 +230,14 @@ EvaluationParts evaluation_parts(const results::ResultsDocument& data, const std
 
   body += "<h2 id=\"figures\">Figures</h2>\n";
   double render_s = 0;  // drawing and writing the figures' PNG and SVG files, for VPRBENCH_PHASES
+  // PNG files still being deflated while the next figures are drawn, and where each goes in the page once done
+  // (the page inlines them): its offset in `body`, filled in after the last one is written.
+  struct PlacedFigure {
+    report::plots::PendingFigure png;
+    std::size_t at;
+    std::string path, alt, caption;
+  };
+  std::vector<PlacedFigure> pending;
   for (std::size_t di = 0; di < datasets.size(); ++di) {
     const std::string& dataset = datasets[di];
     const std::string& slug = slugs[di];
@@ -237,12 +245,12 @@ EvaluationParts evaluation_parts(const results::ResultsDocument& data, const std
     const auto emit = [&](const report::plots::Figure& fig, const std::string& name, const std::string& caption) {
       const auto stem = figures / (slug + "_" + name);
       const auto render0 = std::chrono::steady_clock::now();
-      report::plots::render_figure(fig, stem);
+      PlacedFigure placed{report::plots::render_figure_async(fig, stem), body.size(), stem.string() + ".png", fig.title,
+                          caption + " (SVG: figures/" + html_escape(stem.filename().string()) + ".svg)"};
       render_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - render0).count();
       out.figures.push_back(stem.string() + ".png");
       out.figures.push_back(stem.string() + ".svg");
-      body += figure_html(stem.string() + ".png", fig.title,
-                          caption + " (SVG: figures/" + html_escape(stem.filename().string()) + ".svg)");
+      pending.push_back(std::move(placed));
     };
     const auto skipped = [&](const std::string& what, const std::string& why) {
       out.notes.push_back(dataset + ": " + what + " not drawn: " + why);
@@ -301,6 +309,15 @@ EvaluationParts evaluation_parts(const results::ResultsDocument& data, const std
         skipped("Exemplar matches", ex.note);
       }
     }
+  }
+  const auto wait0 = std::chrono::steady_clock::now();
+  for (auto& figure : pending) figure.png.wait();
+  render_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - wait0).count();
+  std::size_t inserted = 0;  // the earlier figures' HTML moves the later offsets on
+  for (const auto& figure : pending) {
+    const std::string html = figure_html(figure.path, figure.alt, figure.caption);
+    body.insert(figure.at + inserted, html);
+    inserted += html.size();
   }
   log_phase("report figures (PNG + SVG, all datasets)", render_s);
   parts.provenance = provenance_html(data);

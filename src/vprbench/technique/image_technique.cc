@@ -160,9 +160,9 @@ TechniqueOutput ImageTechnique::evaluate_streamed(const Dataset& dataset, const 
     output.timing.match_s_per_pair = time_match_one(*this, queries, refs, context.protocol, kMatchTimingBudgetS,
                                                     kMatchTimingMinQueries, [&](std::size_t q) { return queries[q]; });
     if (!to_float64(queries.front()).values.empty()) {
-      std::vector<Descriptor> refs64;
-      refs64.reserve(refs.size());
-      for (const auto& ref : refs) refs64.push_back(to_float64(ref));
+      // The map's float64 copy (tens of MB, mostly fresh pages) on every core, before the clock starts.
+      std::vector<Descriptor> refs64(refs.size());
+      parallel_for_index(refs.size(), threads, [&](std::size_t r) { refs64[r] = to_float64(refs[r]); });
       output.timing.match_s_per_pair_float64 =
           time_match_one(*this, queries, refs64, context.protocol, kMatchTimingBudgetFloat64S,
                          kMatchTimingMinQueriesFloat64, [&](std::size_t q) { return to_float64(queries[q]); });

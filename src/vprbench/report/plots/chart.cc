@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <future>
 #include <limits>
 #include <mutex>
 #include <random>
@@ -13,6 +14,9 @@
 #include <unistd.h>
 
 #include <plplot.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "vprbench/core/error.h"
 #include "vprbench/report/plots/palette.h"
@@ -340,14 +344,78 @@ void render_to(const Figure& figure, const char* device, const std::filesystem::
   }
 }
 
+// The figure's PNG pixels: PLplot's cairo memory device draws into an RGB buffer (white first: that device
+// keeps what the buffer holds instead of painting the background), the same cairo drawing as the pngcairo
+// device, which would also deflate the file inside plend, under the lock.
+cv::Mat draw_to_memory(const Figure& figure, const std::filesystem::path& file) {
+  static const bool mem_ok = has_device("memcairo");
+  if (!mem_ok)
+    throw Error(file.string() + ": PLplot has no \"memcairo\" device (install the Debian package plplot-driver-cairo)");
+  cv::Mat rgb(figure.height_px, figure.width_px, CV_8UC3, cv::Scalar(255, 255, 255));
+  plsdev("memcairo");
+  plsmem(figure.width_px, figure.height_px, rgb.data);
+  plspage(90, 90, figure.width_px, figure.height_px, 0, 0);
+  set_palette();
+  plinit();
+  draw(figure);
+  plend();
+  return rgb;
+}
+
+// Deflates the drawn pixels into `file` (through a temporary name, then renamed into place); any thread.
+void write_png_file(const cv::Mat& rgb, const std::filesystem::path& file) {
+  std::error_code ec;
+  std::filesystem::create_directories(file.parent_path(), ec);
+  if (ec) throw Error(file.parent_path().string() + ": cannot create folder (" + ec.message() + ")");
+  const auto temp = std::filesystem::path(file.string() + ".tmp." + std::to_string(::getpid()) + "." +
+                                          std::to_string(std::random_device{}()) + ".png");
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  bool written = false;
+  try {
+    // zlib level 3: files within ~20% of the cairo device's (its default level 6) in about two thirds of the time.
+    written = cv::imwrite(temp.string(), bgr, {cv::IMWRITE_PNG_COMPRESSION, 3});
+  } catch (const cv::Exception&) {
+    written = false;
+  }
+  if (!written) {
+    std::filesystem::remove(temp, ec);
+    throw Error(file.string() + ": cannot write (cannot create " + temp.string() + ")");
+  }
+  std::filesystem::rename(temp, file, ec);
+  if (ec) {
+    std::filesystem::remove(temp, ec);
+    throw Error(file.string() + ": cannot move the finished figure into place");
+  }
+}
+
 }  // namespace
 
-void render_figure(const Figure& figure, const std::filesystem::path& stem) {
-  // PLplot keeps its state in globals: one figure at a time.
+PendingFigure render_figure_async(const Figure& figure, const std::filesystem::path& stem) {
+  // PLplot keeps its state in globals: one figure at a time; the PNG's deflate, the costly half, runs on its own
+  // thread while the SVG (and the caller's next figures) are drawn.
   static std::mutex mutex;
-  const std::lock_guard lock(mutex);
-  render_to(figure, "pngcairo", stem.string() + ".png");
-  render_to(figure, "svgcairo", stem.string() + ".svg");
+  const auto png = std::filesystem::path(stem.string() + ".png");
+  PendingFigure pending;
+  {
+    const std::lock_guard lock(mutex);
+    cv::Mat rgb = draw_to_memory(figure, png);
+    pending.png_ = std::async(std::launch::async, [rgb = std::move(rgb), png] { write_png_file(rgb, png); });
+    render_to(figure, "svgcairo", stem.string() + ".svg");
+  }
+  return pending;
+}
+
+void PendingFigure::wait() {
+  if (png_.valid()) png_.get();
+}
+
+PendingFigure::~PendingFigure() {
+  if (png_.valid()) png_.wait();  // an error not asked for by wait() has nowhere to go
+}
+
+void render_figure(const Figure& figure, const std::filesystem::path& stem) {
+  render_figure_async(figure, stem).wait();
 }
 
 }  // namespace vprbench::report::plots

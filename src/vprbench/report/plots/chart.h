@@ -3,6 +3,7 @@
 // cairo devices to PNG and SVG. The figures of the report are built as data here and drawn by one renderer,
 // so every figure gets the same fonts, palette and layout.
 #include <filesystem>
+#include <future>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,5 +54,24 @@ struct Figure {
 // Writes `<stem>.png` and `<stem>.svg` (each through a temporary name, then renamed into place).
 // Throws vprbench::Error when the cairo devices are missing or a file cannot be written.
 void render_figure(const Figure& figure, const std::filesystem::path& stem);
+
+// A figure whose PNG file is still being written (deflated on a thread of its own).
+class PendingFigure {
+ public:
+  PendingFigure() = default;
+  PendingFigure(PendingFigure&&) = default;
+  PendingFigure& operator=(PendingFigure&&) = default;
+  ~PendingFigure();  // waits for the file
+  void wait();       // waits for the file; throws vprbench::Error when it could not be written
+
+ private:
+  friend PendingFigure render_figure_async(const Figure& figure, const std::filesystem::path& stem);
+  std::future<void> png_;
+};
+
+// render_figure that returns once the figure is drawn and its SVG written: the PNG is finished by the time
+// wait() returns. Drawing stays one figure at a time (PLplot keeps its state in globals), so a report draws its
+// next figures while the earlier ones' PNG files are deflated.
+PendingFigure render_figure_async(const Figure& figure, const std::filesystem::path& stem);
 
 }  // namespace vprbench::report::plots
