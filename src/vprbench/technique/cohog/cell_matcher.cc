@@ -116,6 +116,103 @@ VPRBENCH_CELL_AVX512 void cell_kernel(const float* qt, int cells_y, int cells_x,
   }
 }
 
+// The same kernel in float64, for the float64 t_m row (the original matches in float64): 32 query cells in four
+// vectors of 8 lanes, tiles of 4 ref cells (4 x 4 accumulators fit the registers). Same products and sums as
+// the float32 kernel, in float64.
+constexpr int kCellRefsPerTile64 = 4;
+constexpr int kCellVectors64 = kCellLanes / 8;
+
+VPRBENCH_CELL_AVX512 inline __m512d cell_shift_down64(__m512d lo, __m512d hi) {  // lanes 1.. of lo, then hi[0]
+  return _mm512_castsi512_pd(
+      _mm512_mask_alignr_epi64(_mm512_setzero_si512(), 0xFF, _mm512_castpd_si512(hi), _mm512_castpd_si512(lo), 1));
+}
+
+struct CellRowState64 {
+  __m512d best[kCellVectors64], carry[kCellVectors64];
+};
+
+template <int NR>
+VPRBENCH_CELL_AVX512 inline void cell_tile64(const double* qrow, const double* rrow, int bins, int x0, bool combine,
+                                             double* e_prev, const double* ref_inv, CellRowState64& st) {
+  __m512d acc[NR][kCellVectors64];
+#pragma GCC unroll 4
+  for (int j = 0; j < NR; ++j)
+#pragma GCC unroll 4
+    for (int v = 0; v < kCellVectors64; ++v) acc[j][v] = _mm512_setzero_pd();
+  const double* r = rrow + x0 * bins;
+  for (int k = 0; k < bins; ++k) {
+    __m512d q[kCellVectors64];
+#pragma GCC unroll 4
+    for (int v = 0; v < kCellVectors64; ++v) q[v] = _mm512_loadu_pd(qrow + k * kCellLanes + 8 * v);
+#pragma GCC unroll 4
+    for (int j = 0; j < NR; ++j) {
+      const __m512d rv = _mm512_set1_pd(r[j * bins + k]);
+#pragma GCC unroll 4
+      for (int v = 0; v < kCellVectors64; ++v) acc[j][v] = _mm512_fmadd_pd(q[v], rv, acc[j][v]);
+    }
+  }
+  const __m512d zero = _mm512_setzero_pd();
+#pragma GCC unroll 4
+  for (int j = 0; j < NR; ++j) {
+    double* slot = e_prev + (x0 + j) * kCellLanes;
+    if (combine) {
+      __m512d f[kCellVectors64];
+#pragma GCC unroll 4
+      for (int v = 0; v < kCellVectors64; ++v) f[v] = _mm512_add_pd(_mm512_loadu_pd(slot + 8 * v), acc[j][v]);
+      if (x0 + j > 0) {
+        const __m512d scale = _mm512_set1_pd(ref_inv[x0 + j - 1]);
+#pragma GCC unroll 4
+        for (int v = 0; v < kCellVectors64; ++v) {
+          const __m512d next = v + 1 < kCellVectors64 ? f[std::min(v + 1, kCellVectors64 - 1)] : zero;
+          const __m512d sum = _mm512_mul_pd(_mm512_add_pd(st.carry[v], cell_shift_down64(f[v], next)), scale);
+          st.best[v] = _mm512_mask_max_pd(st.best[v], 0xFF, st.best[v], sum);
+        }
+      }
+#pragma GCC unroll 4
+      for (int v = 0; v < kCellVectors64; ++v) st.carry[v] = f[v];
+    }
+#pragma GCC unroll 4
+    for (int v = 0; v < kCellVectors64; ++v) _mm512_storeu_pd(slot + 8 * v, acc[j][v]);
+  }
+}
+
+template <int NR>
+VPRBENCH_CELL_AVX512 void cell_tail64(const double* qrow, const double* rrow, int bins, int x0, int left, bool combine,
+                                      double* e_prev, const double* ref_inv, CellRowState64& st) {
+  if constexpr (NR > 0) {
+    if (left == NR) return cell_tile64<NR>(qrow, rrow, bins, x0, combine, e_prev, ref_inv, st);
+    return cell_tail64<NR - 1>(qrow, rrow, bins, x0, left, combine, e_prev, ref_inv, st);
+  }
+}
+
+VPRBENCH_CELL_AVX512 void cell_kernel64(const double* qt, int cells_y, int cells_x, int bins, const double* ref_cells,
+                                        const double* ref_inv, double* best, double* e_prev) {
+  const int blocks_y = cells_y - 1, blocks_x = cells_x - 1;
+  const __m512d minus_inf = _mm512_set1_pd(-__builtin_inf());
+  for (int i = 0; i < blocks_y * kCellLanes; i += 8) _mm512_storeu_pd(best + i, minus_inf);
+  for (int d = -(blocks_y - 1); d <= blocks_y - 1; ++d) {
+    const int a_first = std::max(0, -d), a_last = std::min(blocks_y - 1, blocks_y - 1 - d) + 1;
+    for (int a = a_first; a <= a_last; ++a) {
+      const double* qrow = qt + static_cast<std::ptrdiff_t>(a) * bins * kCellLanes;
+      const double* rrow = ref_cells + static_cast<std::ptrdiff_t>(a + d) * cells_x * bins;
+      const bool combine = a > a_first;
+      double* row_best = best + static_cast<std::ptrdiff_t>(a - 1) * kCellLanes;
+      const double* inv = ref_inv + static_cast<std::ptrdiff_t>(a - 1 + d) * blocks_x;
+      CellRowState64 st;
+      for (int v = 0; v < kCellVectors64; ++v) {
+        st.best[v] = combine ? _mm512_loadu_pd(row_best + 8 * v) : minus_inf;
+        st.carry[v] = minus_inf;
+      }
+      int x = 0;
+      for (; x + kCellRefsPerTile64 <= cells_x; x += kCellRefsPerTile64)
+        cell_tile64<kCellRefsPerTile64>(qrow, rrow, bins, x, combine, e_prev, inv, st);
+      if (x < cells_x) cell_tail64<kCellRefsPerTile64 - 1>(qrow, rrow, bins, x, cells_x - x, combine, e_prev, inv, st);
+      if (combine)
+        for (int v = 0; v < kCellVectors64; ++v) _mm512_storeu_pd(row_best + 8 * v, st.best[v]);
+    }
+  }
+}
+
 #undef VPRBENCH_CELL_AVX512
 
 }  // namespace
@@ -178,6 +275,47 @@ void CellQuery::max_dots(const ConstCellFactorsView& ref, float* best) const {
   float* row_best = work_.data();
   float* e_prev = row_best + static_cast<std::ptrdiff_t>(by) * kCellLanes;
   cell_kernel(transposed_.data(), cy, cx, query_.bins, ref.cells, ref.inv_norms, row_best, e_prev);
+  for (int y = 0; y < by; ++y)
+    for (int x = 0; x < bx; ++x) best[y * bx + x] = row_best[y * kCellLanes + x] * query_.inv_norms[y * bx + x];
+}
+
+ConstCellFactorsView64 cell_factors_view64(const cv::Mat& factors) {
+  ConstCellFactorsView64 v;
+  if (factors.empty() || factors.type() != CV_64F || factors.rows != 1 || factors.cols < kCellHeader ||
+      !factors.isContinuous())
+    return v;
+  const double* p = factors.ptr<double>();
+  const int cy = static_cast<int>(p[0]), cx = static_cast<int>(p[1]), bins = static_cast<int>(p[2]);
+  if (cy < 2 || cx < 2 || bins < 1 || factors.cols != kCellHeader + cy * cx * bins + (cy - 1) * (cx - 1)) return v;
+  v.cells_y = cy;
+  v.cells_x = cx;
+  v.bins = bins;
+  v.cells = p + kCellHeader;
+  v.inv_norms = v.cells + static_cast<std::ptrdiff_t>(cy) * cx * bins;
+  return v;
+}
+
+bool cell_kernel_available(const ConstCellFactorsView64& f) {
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  return avx512 && f.cells_y >= 2 && f.cells_x >= 2 && f.cells_x <= kCellLanes;
+}
+
+CellQuery64::CellQuery64(const ConstCellFactorsView64& query) : query_(query) {
+  const int cy = query.cells_y, cx = query.cells_x, bins = query.bins;
+  transposed_.assign(static_cast<std::size_t>(cy) * bins * kCellLanes, 0.0);
+  for (int a = 0; a < cy; ++a)
+    for (int x = 0; x < cx; ++x)
+      for (int k = 0; k < bins; ++k)
+        transposed_[(static_cast<std::size_t>(a) * bins + k) * kCellLanes + x] =
+            query.cells[(static_cast<std::size_t>(a) * cx + x) * bins + k];
+  work_.assign(static_cast<std::size_t>(cy - 1) * kCellLanes + kCellLanes * kCellLanes, 0.0);
+}
+
+void CellQuery64::max_dots(const ConstCellFactorsView64& ref, double* best) const {
+  const int cy = query_.cells_y, cx = query_.cells_x, by = cy - 1, bx = cx - 1;
+  double* row_best = work_.data();
+  double* e_prev = row_best + static_cast<std::ptrdiff_t>(by) * kCellLanes;
+  cell_kernel64(transposed_.data(), cy, cx, query_.bins, ref.cells, ref.inv_norms, row_best, e_prev);
   for (int y = 0; y < by; ++y)
     for (int x = 0; x < bx; ++x) best[y * bx + x] = row_best[y * kCellLanes + x] * query_.inv_norms[y * bx + x];
 }

@@ -55,6 +55,26 @@ class CellQuery {
   mutable std::vector<float> work_;
 };
 
+// The same in float64 (the factors of a float64 descriptor: CohogTechnique::to_float64 converts them), for the
+// float64 t_m row: the original matches in float64.
+struct ConstCellFactorsView64 {
+  int cells_y = 0, cells_x = 0, bins = 0;
+  const double* cells = nullptr;
+  const double* inv_norms = nullptr;
+};
+ConstCellFactorsView64 cell_factors_view64(const cv::Mat& factors);  // empty view unless CV_64F and well formed
+bool cell_kernel_available(const ConstCellFactorsView64& f);
+class CellQuery64 {
+ public:
+  explicit CellQuery64(const ConstCellFactorsView64& query);
+  void max_dots(const ConstCellFactorsView64& ref, double* best) const;
+
+ private:
+  ConstCellFactorsView64 query_;
+  std::vector<double> transposed_;
+  mutable std::vector<double> work_;
+};
+
 // FLOPs the shared-cell kernel performs for one (query, ref) pair, padded lanes included.
 double cell_match_flops_per_pair(int cells_y, int cells_x, int bins);
 

@@ -113,6 +113,38 @@ TEST(CohogCellMatcher, SameScoresAsTheBlockMatcherOnOddGrids) {
   }
 }
 
+// The float64 t_m row's matcher: float64 descriptors with float64 factors go through the shared-cell kernel in
+// float64, whose scores are the float64 block kernel's.
+TEST(CohogCellMatcher, Float64FactorsUseTheFloat64SharedCellKernel) {
+  if (!cell_kernel_available(cell_factors_view(cell_descriptor(3, 3, 2, 1, 0).aux)))
+    GTEST_SKIP() << "no AVX-512: the shared-cell kernel is not used here";
+  const auto to64 = [](const Descriptor& d) {
+    Descriptor out;
+    d.values.convertTo(out.values, CV_64F);
+    d.aux.convertTo(out.aux, CV_64F);
+    out.weights = d.weights;
+    return out;
+  };
+  const int grids[][3] = {{2, 2, 1}, {3, 7, 8}, {9, 17, 8}, {6, 32, 5}, {12, 20, 9}};
+  for (const auto& g : grids) {
+    std::vector<Descriptor> queries, refs, queries64, refs64;
+    for (unsigned s = 0; s < 3; ++s) queries.push_back(cell_descriptor(g[0], g[1], g[2], 30 + s, s == 1 ? 3 : 0));
+    for (unsigned s = 0; s < 4; ++s) refs.push_back(cell_descriptor(g[0], g[1], g[2], 40 + s, s == 2 ? 5 : 0));
+    for (const auto& d : queries) queries64.push_back(to64(d));
+    for (const auto& d : refs) refs64.push_back(to64(d));
+    const auto cell64 = scores_with(MatchKernel::kAuto, queries64, refs64);
+    const auto block64 = scores_with(MatchKernel::kBlocks, queries64, refs64);
+    // The block values spoilt, the factors kept: kAuto must read only the factors.
+    std::vector<Descriptor> spoilt = refs64;
+    for (auto& d : spoilt) d.values = cv::Mat(d.values.size(), CV_64F, cv::Scalar(0.5));
+    const auto from_factors = scores_with(MatchKernel::kAuto, queries64, spoilt);
+    for (std::size_t i = 0; i < cell64.size(); ++i) {
+      EXPECT_NEAR(cell64[i], block64[i], 1e-6) << g[0] << "x" << g[1];  // both rounded to float32 at the end
+      EXPECT_EQ(from_factors[i], cell64[i]) << g[0] << "x" << g[1];
+    }
+  }
+}
+
 TEST(CohogCellMatcher, FallsBackWhereFactorsAreMissingOrTooWide) {
   std::vector<Descriptor> queries{cell_descriptor(4, 33, 2, 1, 0)}, refs{cell_descriptor(4, 33, 2, 2, 0)};
   EXPECT_EQ(match_flops_done(queries, refs), match_flops(queries, refs));  // 33 cells wide: block kernel

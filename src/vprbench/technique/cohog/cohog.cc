@@ -77,6 +77,7 @@ DescriptorInfo CohogTechnique::describe(const Descriptor& descriptor) const {
 Descriptor CohogTechnique::to_float64(const Descriptor& descriptor) const {
   Descriptor d;
   descriptor.values.convertTo(d.values, CV_64F);
+  descriptor.aux.convertTo(d.aux, CV_64F);  // the cell factors, for the shared-cell kernel in float64
   d.weights = descriptor.weights;
   return d;
 }

@@ -96,6 +96,30 @@ bool cells_match(const std::vector<Descriptor>& queries, std::size_t q_begin, st
   return cy > 0;
 }
 
+// cells_match for float64 descriptors (CohogTechnique::to_float64 converts the factors too).
+bool cells_match64(const std::vector<Descriptor>& queries, std::size_t q_begin, std::size_t q_end,
+                   const std::vector<bool>& query_blank, const std::vector<Descriptor>& refs,
+                   const std::vector<bool>& ref_blank) {
+  int cy = -1, cx = -1, bins = -1;
+  auto fits = [&](const Descriptor& d) {
+    const ConstCellFactorsView64 v = cell_factors_view64(d.aux);
+    if (v.cells_y == 0 || (v.cells_y - 1) * (v.cells_x - 1) != d.values.rows || 4 * v.bins != d.values.cols)
+      return false;
+    if (cy < 0) {
+      cy = v.cells_y;
+      cx = v.cells_x;
+      bins = v.bins;
+      if (!cell_kernel_available(v)) return false;
+    }
+    return v.cells_y == cy && v.cells_x == cx && v.bins == bins;
+  };
+  for (std::size_t q = q_begin; q < q_end; ++q)
+    if (!query_blank[q - q_begin] && !fits(queries[q])) return false;
+  for (std::size_t r = 0; r < refs.size(); ++r)
+    if (!ref_blank[r] && !fits(refs[r])) return false;
+  return cy > 0;
+}
+
 template <typename T>
 void match_range_typed(const std::vector<Descriptor>& queries, std::size_t q_begin, std::size_t q_end,
                        const std::vector<Descriptor>& refs, double* out, std::size_t out_stride) {
@@ -169,6 +193,30 @@ void match_range_typed(const std::vector<Descriptor>& queries, std::size_t q_beg
           for (std::size_t r = 0; r < num_r; ++r) {
             if (ref_blank[r]) continue;
             query.max_dots(cell_factors_view(refs[r].aux), best.data());
+            double sum = 0;
+            for (const auto& [i, w] : kept) sum += w * best[i];
+            sums[q * num_r + r] = sum;
+          }
+        }
+        return finish(sums);
+      }
+    } else {
+      if (g_kernel.load() == MatchKernel::kAuto && total_rows > 0 &&
+          cells_match64(queries, q_begin, q_end, query_blank, refs, ref_blank)) {
+        // The shared-cell kernel in float64: the float64 t_m row (as above, in float64).
+        std::vector<double> best(static_cast<std::size_t>(queries[q_begin].values.rows));
+        for (std::size_t q = 0; q < num_q; ++q) {
+          const Descriptor& d = queries[q_begin + q];
+          if (query_blank[q] || weight_sum[q] == 0) continue;
+          const CellQuery64 query(cell_factors_view64(d.aux));
+          std::vector<std::pair<std::size_t, double>> kept;
+          for (int i = 0; i < d.values.rows; ++i) {
+            const float w = d.weights.empty() ? 1.0f : d.weights.at<float>(0, i);
+            if (w != 0) kept.emplace_back(static_cast<std::size_t>(i), static_cast<double>(w));
+          }
+          for (std::size_t r = 0; r < num_r; ++r) {
+            if (ref_blank[r]) continue;
+            query.max_dots(cell_factors_view64(refs[r].aux), best.data());
             double sum = 0;
             for (const auto& [i, w] : kept) sum += w * best[i];
             sums[q * num_r + r] = sum;

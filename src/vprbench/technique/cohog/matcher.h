@@ -37,7 +37,8 @@ double match_flops_done(const std::vector<Descriptor>& queries, const std::vecto
 // Which float32 kernel matches: kAuto = the shared-cell kernel (cell_matcher.h) where every descriptor
 // carries its cells (Descriptor::aux) and the CPU has AVX-512, else the fused AVX-512 GEMM + row max on
 // blocks (max_dot_kernel.h), else sgemm + row max; kBlocks skips the shared-cell kernel, kSgemm forces sgemm
-// (tests and benchmarks compare them). Float64 descriptors: fused kernel in float64 (kAuto, kBlocks) or dgemm.
+// (tests and benchmarks compare them). Float64 descriptors (the float64 t_m row): the shared-cell kernel in
+// float64 where their factors are float64 too (kAuto), else the fused kernel in float64 (kBlocks) or dgemm.
 enum class MatchKernel { kAuto, kBlocks, kSgemm };
 void set_match_kernel(MatchKernel kernel);
 bool fused_kernel_in_use();
