@@ -3,8 +3,8 @@
 # Cython hog.pyx compiled; shared/peer/vprbench_original) and `vprbench eval --technique hog --technique cohog
 # --protocol vprbench` WITH the report, on corridor, alternating run by run in one script so that both see
 # the same machine load. Prints each run's wall (and CPU) time, the medians, their ratio, the load average,
-# and our phases (VPRBENCH_PHASES: technique = decode + encode + match + t_m sampling, then ranking, metrics,
-# statistics, results.json, summaries, report; encode / match / decode walls from results.json).
+# and our phases (VPRBENCH_PHASES: technique = decode + encode + t_m sampling, then matching and ranking,
+# metrics, statistics, results.json, summaries, report; encode / match / decode walls from results.json).
 # Usage: bench/e2e_corridor.sh [BUILD_DIR] [RUNS] [--no-original]
 # Needs shared/datasets/corridor beside the checkout (or $VPRBENCH_SHARED); for the original, the Debian
 # packages cython3, python3-dev, python3-opencv and python3-skimage. Writes only under a temp dir.
