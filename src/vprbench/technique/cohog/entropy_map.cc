@@ -185,12 +185,48 @@ double numpy_pairwise_sum(const double* a, int n) {
   return numpy_pairwise_sum(a, n2) + numpy_pairwise_sum(a + n2, n - n2);
 }
 
+// numpy_pairwise_sum over a window read in place, element i of the flattened window being
+// (row + i / width, col + i % width). With width a multiple of 8, every run of 8 values the 8 partial sums take
+// starts at a multiple of 8 (the halves are cut at multiples of 8) and so lies within one image row: the
+// same additions in the same order as on a copy, without the copy.
+struct EntropyWindow {
+  const cv::Mat* image;
+  int row, col, width;
+  const double* at(int i) const { return image->ptr<double>(row + i / width) + col + i % width; }
+};
+
+double numpy_pairwise_sum_window(const EntropyWindow& w, int begin, int n) {
+  if (n < 8) {
+    double res = 0.;
+    for (int i = 0; i < n; ++i) res += *w.at(begin + i);
+    return res;
+  }
+  if (n <= 128) {
+    double r[8];
+    const double* first = w.at(begin);
+    for (int k = 0; k < 8; ++k) r[k] = first[k];
+    int i = 8;
+    for (; i < n - (n % 8); i += 8) {
+      const double* p = w.at(begin + i);
+      for (int k = 0; k < 8; ++k) r[k] += p[k];
+    }
+    double res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
+    for (; i < n; ++i) res += *w.at(begin + i);
+    return res;
+  }
+  int n2 = n / 2;
+  n2 -= n2 % 8;
+  return numpy_pairwise_sum_window(w, begin, n2) + numpy_pairwise_sum_window(w, begin + n2, n - n2);
+}
+
 }  // namespace
 
 double numpy_window_sum(const cv::Mat& image_f64, int row, int col, int height, int width) {
   // numpy's reduction iterator copies a non-contiguous window into its buffer (8192 items) and runs the
   // pairwise sum over each buffer-full of the flattened window, adding the pieces in order.
   constexpr std::size_t kNumpyBufferSize = 8192;
+  if (width % 8 == 0 && static_cast<std::size_t>(height) * static_cast<std::size_t>(width) <= kNumpyBufferSize)
+    return numpy_pairwise_sum_window(EntropyWindow{&image_f64, row, col, width}, 0, height * width);
   std::vector<double> flat;
   flat.reserve(static_cast<std::size_t>(height) * static_cast<std::size_t>(width));
   for (int r = row; r < row + height; ++r) {

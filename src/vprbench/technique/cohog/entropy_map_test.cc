@@ -4,7 +4,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <random>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -106,6 +109,24 @@ TEST(RegionGoodness, ThresholdIsInclusiveAndWindowIsTwoCells) {
   mixed(cv::Rect(32, 16, 32, 32)).setTo(8.0);
   g = region_goodness(mixed, 16, 3, 0.6);
   for (int b = 0; b < 9; ++b) EXPECT_EQ(g.at<float>(0, b), b == 1 * 3 + 2 ? 1.0f : 0.0f) << "block " << b;
+}
+
+TEST(NumpyWindowSum, WindowReadInPlaceSumsAsItsFlattenedCopy) {
+  // Values over 30 orders of magnitude, so that any change of order shows. The same flattened sequence laid
+  // out as windows of several widths (read in place where the width is a multiple of 8) and as a 1 x n row
+  // whose width is not (summed from a copy) must give the same bits.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> mantissa(1.0, 2.0);
+  std::uniform_int_distribution<int> exponent(-50, 50);
+  for (const auto& [h, w] : {std::pair{32, 32}, {3, 40}, {5, 24}, {16, 8}, {1, 128}, {7, 64}}) {
+    std::vector<double> flat(static_cast<std::size_t>(h * w));
+    for (auto& v : flat) v = std::ldexp(mantissa(rng), exponent(rng));
+    cv::Mat image(h + 3, w + 5, CV_64F, cv::Scalar(7.0));  // the window at (2, 3), other values around it
+    for (int i = 0; i < h * w; ++i) image.at<double>(2 + i / w, 3 + i % w) = flat[static_cast<std::size_t>(i)];
+    cv::Mat row(1, h * w + 1, CV_64F, cv::Scalar(0.0));  // width h w + 1: not a multiple of 8
+    for (int i = 0; i < h * w; ++i) row.at<double>(0, i) = flat[static_cast<std::size_t>(i)];
+    EXPECT_EQ(numpy_window_sum(image, 2, 3, h, w), numpy_window_sum(row, 0, 0, 1, h * w)) << h << " x " << w;
+  }
 }
 
 TEST(NumpyWindowSum, PairwiseOrderOfEightPartialSums) {
