@@ -143,6 +143,9 @@ find_package(ONNX CONFIG REQUIRED)
 set(VPRBENCH_ONNX_SOURCE ${CMAKE_SOURCE_DIR}/src/vprbench/technique/cnn/onnx_normalise.cc)
 set_source_files_properties(${VPRBENCH_ONNX_SOURCE} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
                             COMPILE_DEFINITIONS "ONNX_NAMESPACE=onnx;ONNX_ML=1")
+# DenseVLAD's dense SIFT kernels: their square roots vectorise only without errno (nothing there reads it).
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/vprbench/technique/densevlad/flat_dense_sift.cc PROPERTIES
+                            SKIP_UNITY_BUILD_INCLUSION ON COMPILE_OPTIONS -fno-math-errno)
 target_link_libraries(vprbench_technique PRIVATE $<LINK_ONLY:onnx> $<LINK_ONLY:onnx_proto> $<LINK_ONLY:protobuf::libprotobuf>)
 # libtorch is optional: found, the torchscript technique runs TorchScript models; absent, it says in one line
 # that this build has none. libtorch is never linked into vprbench: it takes about a second to load, which every

@@ -13,6 +13,7 @@ extern "C" {
 }
 
 #include "vprbench/core/error.h"
+#include "vprbench/technique/densevlad/flat_dense_sift.h"
 
 namespace vprbench::densevlad {
 
@@ -90,9 +91,14 @@ void root_sift_in_place(float* descriptor, int size) {
   for (int i = 0; i < size; ++i) descriptor[i] = static_cast<float>(std::sqrt(descriptor[i] / l1));
 }
 
+int dense_sift_scale_offset(int bin_size, int max_bin_size) {
+  // vl_phow's offset (0-based): centres of every scale coincide with those of the largest one.
+  return static_cast<int>(std::floor(1.5 * (max_bin_size - bin_size)));
+}
+
 }  // namespace
 
-cv::Mat dense_sift_one_scale(const cv::Mat& grey, int bin_size, int max_bin_size, const DenseSiftOptions& options) {
+cv::Mat smooth_for_scale(const cv::Mat& grey, int bin_size, const DenseSiftOptions& options) {
   CV_Assert(grey.type() == CV_32F && grey.isContinuous());
   // vl_phow smooths each scale so that the sampling matches the bin size.
   const double sigma = std::sqrt(std::max(0.0, std::pow(bin_size / options.magnif, 2) - 0.25));
@@ -103,6 +109,76 @@ cv::Mat dense_sift_one_scale(const cv::Mat& grey, int bin_size, int max_bin_size
     smoothed = grey;
   }
   if (!smoothed.isContinuous()) smoothed = smoothed.clone();
+  return smoothed;
+}
+
+namespace {
+
+// The descriptors of one scale, a few frame rows at a time: enough rows for an efficient sgemm in the
+// sink, few enough to stay in cache.
+void dense_sift_scale_blocks(const cv::Mat& grey, int bin_size, int offset, const DenseSiftOptions& options,
+                             const std::function<void(const float* rows, int count)>& sink) {
+  CV_Assert(grey.type() == CV_32F && grey.isContinuous());
+  constexpr int kDims = FlatDenseSift::kDims;
+  // One extractor and one block per thread, reused from scale to scale and image to image (see
+  // FlatDenseSift::compute).
+  thread_local FlatDenseSift sift;
+  thread_local std::vector<float> block, norms;
+  const cv::Mat smoothed = smooth_for_scale(grey, bin_size, options);
+  sift.compute(smoothed.ptr<float>(), grey.cols, grey.rows, bin_size, options.step, offset, options.window_size);
+  const int per_row = sift.frames_x();
+  if (per_row == 0) return;
+  const int capacity = std::max(per_row, 1024);
+  block.resize(static_cast<std::size_t>(capacity) * kDims);
+  norms.resize(per_row);
+  int kept = 0;
+  for (int r = 0; r < sift.frames_y(); ++r) {
+    float* row = block.data() + static_cast<std::size_t>(kept) * kDims;
+    sift.row(r, row, norms.data());
+    // Flat patches have no meaningful orientation histogram; vl_phow zeroes them, we drop them so that
+    // they do not add -c_k residuals to the VLAD vector (compacting the row in place).
+    int row_kept = 0;
+    for (int i = 0; i < per_row; ++i) {
+      if (norms[i] < options.contrast_threshold) continue;
+      float* dst = row + static_cast<std::size_t>(row_kept++) * kDims;
+      if (dst != row + static_cast<std::size_t>(i) * kDims)
+        std::copy(row + static_cast<std::size_t>(i) * kDims, row + static_cast<std::size_t>(i + 1) * kDims, dst);
+      if (options.root_sift) root_sift_128(dst);
+    }
+    kept += row_kept;
+    if (kept > 0 && (kept + per_row > capacity || r + 1 == sift.frames_y())) {
+      sink(block.data(), kept);
+      kept = 0;
+    }
+  }
+}
+
+}  // namespace
+
+void for_each_dense_sift_block(const cv::Mat& grey, const DenseSiftOptions& options,
+                               const std::function<void(int scale, const float* rows, int count)>& sink) {
+  const int largest = *std::max_element(options.bin_sizes.begin(), options.bin_sizes.end());
+  for (std::size_t scale = 0; scale < options.bin_sizes.size(); ++scale) {
+    const int size = options.bin_sizes[scale];
+    dense_sift_scale_blocks(grey, size, dense_sift_scale_offset(size, largest), options,
+                            [&](const float* rows, int count) { sink(static_cast<int>(scale), rows, count); });
+  }
+}
+
+cv::Mat dense_sift_one_scale(const cv::Mat& grey, int bin_size, int max_bin_size, const DenseSiftOptions& options) {
+  std::vector<cv::Mat> parts;
+  dense_sift_scale_blocks(
+      grey, bin_size, dense_sift_scale_offset(bin_size, max_bin_size), options, [&](const float* rows, int count) {
+        parts.push_back(cv::Mat(count, FlatDenseSift::kDims, CV_32F, const_cast<float*>(rows)).clone());
+      });
+  cv::Mat out(0, FlatDenseSift::kDims, CV_32F);
+  if (!parts.empty()) cv::vconcat(parts, out);
+  return out;
+}
+
+cv::Mat dense_sift_one_scale_vlfeat(const cv::Mat& grey, int bin_size, int max_bin_size,
+                                    const DenseSiftOptions& options) {
+  const cv::Mat smoothed = smooth_for_scale(grey, bin_size, options);
 
   std::unique_ptr<VlDsiftFilter, DsiftDeleter> filter(vl_dsift_new(grey.cols, grey.rows));
   if (!filter) throw Error("densevlad: out of memory creating the dense SIFT filter");
@@ -114,8 +190,7 @@ cv::Mat dense_sift_one_scale(const cv::Mat& grey, int bin_size, int max_bin_size
   geometry.binSizeY = bin_size;
   vl_dsift_set_geometry(filter.get(), &geometry);
   vl_dsift_set_steps(filter.get(), options.step, options.step);
-  // vl_phow's offset (0-based): centres of every scale coincide with those of the largest one.
-  const int offset = static_cast<int>(std::floor(1.5 * (max_bin_size - bin_size)));
+  const int offset = dense_sift_scale_offset(bin_size, max_bin_size);
   vl_dsift_set_bounds(filter.get(), offset, offset, grey.cols - 1, grey.rows - 1);
   vl_dsift_set_flat_window(filter.get(), true);
   vl_dsift_set_window_size(filter.get(), options.window_size);

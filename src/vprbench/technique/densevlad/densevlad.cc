@@ -1,5 +1,6 @@
 #include "vprbench/technique/densevlad/densevlad.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -14,7 +15,15 @@ namespace vprbench::densevlad {
 cv::Mat image_vlad(const cv::Mat& bgr, const DenseVladModel& model, const DenseSiftOptions& sift) {
   const cv::Mat grey = prepare_grey_image(bgr, sift);
   VladAccumulator accumulator(model.centroids);
-  for_each_dense_sift_scale(grey, sift, [&](const cv::Mat& descriptors) { accumulator.add(descriptors); });
+  for_each_dense_sift_block(grey, sift, [&](int, const float* rows, int count) { accumulator.add(rows, count); });
+  return normalized_vlad(accumulator, model.words());
+}
+
+cv::Mat image_vlad_vlfeat(const cv::Mat& bgr, const DenseVladModel& model, const DenseSiftOptions& sift) {
+  const cv::Mat grey = prepare_grey_image(bgr, sift);
+  VladAccumulator accumulator(model.centroids, /*fused=*/false);
+  const int largest = *std::max_element(sift.bin_sizes.begin(), sift.bin_sizes.end());
+  for (const int size : sift.bin_sizes) accumulator.add(dense_sift_one_scale_vlfeat(grey, size, largest, sift));
   return normalized_vlad(accumulator, model.words());
 }
 

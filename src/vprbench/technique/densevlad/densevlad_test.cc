@@ -128,6 +128,30 @@ TEST_F(TinyModel, SpecOverridesAndBadValues) {
   EXPECT_NE(error_of("densevlad:vocabulary=" + vocabulary() + ",sizes=3-4").find("4/6/8/10"), std::string::npos);
 }
 
+// The fast path (our flat-window dense SIFT streamed in blocks, the fused assignment kernel) gives the VLAD
+// of the vl_dsift path (sgemm assignment) on real images: cosine 1 - 1e-6. Elementwise they agree to about
+// 5e-6, except where a discrete choice flips on rounding: a frame whose norm is within 1e-7 of the contrast
+// threshold, or a descriptor almost equidistant from two words, moves one residual (measured: 1.4e-4 on
+// query/50). The words are descriptors of another image (any 128 RootSIFT vectors will do).
+TEST(DenseVladTechnique, ImageVladMatchesTheVlfeatPath) {
+  VPRBENCH_REQUIRE_SHARED(corridor, "datasets/corridor");
+  DenseVladModel model;
+  const cv::Mat words_from = prepare_grey_image(cv::imread((corridor / "ref/3.jpg").string()), model.sift);
+  const cv::Mat d = dense_sift_one_scale(words_from, 8, 10, model.sift);
+  ASSERT_GE(d.rows, 128);
+  model.centroids = cv::Mat(128, 128, CV_32F);
+  for (int k = 0; k < 128; ++k) d.row(k * (d.rows / 128)).copyTo(model.centroids.row(k));
+  for (const char* name : {"query/0.jpg", "query/50.jpg", "ref/100.jpg"}) {
+    const cv::Mat image = cv::imread((corridor / name).string());
+    const cv::Mat fast = image_vlad(image, model, model.sift);
+    const cv::Mat reference = image_vlad_vlfeat(image, model, model.sift);
+    double worst = 0;
+    cv::minMaxLoc(cv::abs(fast - reference), nullptr, &worst);
+    EXPECT_LT(worst, 5e-4) << name;
+    EXPECT_GT(fast.dot(reference), 1.0 - 1e-6) << name;
+  }
+}
+
 // Acceptance on real data: a vocabulary trained on corridor (query + ref), evaluated on corridor. The
 // authors' DenseVLAD (their own vocabulary) has accuracy 0.70 there; ours must be far above chance (1/111).
 // A lighter grid than the default (320 x 240, step 4: 16 times fewer descriptors) keeps the test near a

@@ -1,7 +1,7 @@
 #include "vprbench/technique/densevlad/train_vocabulary.h"
 
 #include <algorithm>
-#include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <numeric>
 #include <random>
@@ -16,6 +16,7 @@ extern "C" {
 
 #include "vprbench/core/error.h"
 #include "vprbench/core/parallel.h"
+#include "vprbench/core/progress.h"
 #include "vprbench/core/version.h"
 #include "vprbench/dataset/dataset.h"
 #include "vprbench/io/image_io.h"
@@ -52,11 +53,25 @@ std::vector<std::filesystem::path> training_images(const std::vector<std::filesy
   return images;
 }
 
+std::vector<std::filesystem::path> subsample_images(const std::vector<std::filesystem::path>& images,
+                                                    std::size_t max_images, std::uint32_t seed) {
+  if (max_images == 0 || images.size() <= max_images) return images;
+  std::vector<std::size_t> order(images.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::mt19937 rng(seed ^ 0x9e3779b9u);
+  // Partial Fisher-Yates with our own index arithmetic (as sample_rows below), then the listing's order.
+  for (std::size_t i = 0; i < max_images; ++i) std::swap(order[i], order[i + rng() % (order.size() - i)]);
+  order.resize(max_images);
+  std::sort(order.begin(), order.end());
+  std::vector<std::filesystem::path> out;
+  for (const std::size_t i : order) out.push_back(images[i]);
+  return out;
+}
+
 namespace {
 
-void progress(bool show, const char* stage, std::size_t done, std::size_t total) {
-  if (show && (done == total || done % 20 == 0)) std::fprintf(stderr, "\r%s: %zu/%zu images", stage, done, total);
-  if (show && done == total) std::fprintf(stderr, "\n");
+double train_seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 // Up to `count` rows of `descriptors`, chosen without replacement by `rng`.
@@ -79,7 +94,7 @@ struct KMeansDeleter {
   void operator()(VlKMeans* k) const { vl_kmeans_delete(k); }
 };
 
-cv::Mat run_kmeans(const cv::Mat& data, int words, int iterations, std::uint32_t seed, double* energy) {
+cv::Mat run_kmeans(const cv::Mat& data, int words, int iterations, std::uint32_t seed, int threads, double* energy) {
   std::unique_ptr<VlKMeans, KMeansDeleter> kmeans(vl_kmeans_new(VL_TYPE_FLOAT, VlDistanceL2));
   vl_kmeans_set_algorithm(kmeans.get(), VlKMeansElkan);
   vl_kmeans_set_initialization(kmeans.get(), VlKMeansPlusPlus);
@@ -88,8 +103,12 @@ cv::Mat run_kmeans(const cv::Mat& data, int words, int iterations, std::uint32_t
   vl_kmeans_set_verbosity(kmeans.get(), 0);
   // k-means++ draws from vlfeat's per-thread generator: seed it here, in the thread that clusters.
   vl_rand_seed(vl_get_rand(), seed);
+  // vlfeat's k-means spreads its assignment steps over OpenMP threads: as many as we were given.
+  const vl_size saved_threads = vl_get_max_threads();
+  vl_set_num_threads(static_cast<vl_size>(threads));
   *energy = vl_kmeans_cluster(kmeans.get(), data.ptr<float>(), static_cast<vl_size>(data.cols),
                               static_cast<vl_size>(data.rows), static_cast<vl_size>(words));
+  vl_set_num_threads(saved_threads);
   const float* centers = static_cast<const float*>(vl_kmeans_get_centers(kmeans.get()));
   return cv::Mat(words, data.cols, CV_32F, const_cast<float*>(centers)).clone();
 }
@@ -98,28 +117,37 @@ cv::Mat run_kmeans(const cv::Mat& data, int words, int iterations, std::uint32_t
 
 TrainVocabularyResult train_vocabulary(const TrainVocabularyOptions& options) {
   options.check();
-  const auto images = training_images(options.datasets);
+  const auto listed = training_images(options.datasets);
+  const auto images = subsample_images(listed, options.max_images, options.seed);
   const std::size_t n = images.size();
+  const int threads = resolve_threads(options.threads);
   TrainVocabularyResult result;
   result.images = n;
+  result.images_listed = listed.size();
+  if (n < listed.size())
+    result.notes.push_back("trained on " + std::to_string(n) + " of the " + std::to_string(listed.size()) +
+                           " images (--max-images " + std::to_string(options.max_images) + ")");
+  const ProgressStyle style = ProgressStyle::for_stderr(options.show_progress);
 
   // 1. Sample dense SIFT evenly: the same share from every image and from every scale of it.
+  auto start = std::chrono::steady_clock::now();
   const std::size_t per_scale =
       std::max<std::size_t>(1, static_cast<std::size_t>(options.max_descriptors) / (n * options.sift.bin_sizes.size()));
   std::vector<cv::Mat> samples(n);
-  std::atomic<std::size_t> done{0};
   {
+    Progress progress("train-vocabulary: sampling dense SIFT", "images", n, style);
     // The images are spread over our threads already: one BLAS / OpenCV thread inside each.
     ScopedLibraryThreads single(1, 1);
-    parallel_for_index(n, resolve_threads(options.threads), [&](std::size_t i) {
+    parallel_for_index(n, threads, [&](std::size_t i) {
       const cv::Mat grey = prepare_grey_image(read_image_bgr(images[i]), options.sift);
       std::mt19937 rng(options.seed * 1000003u + static_cast<std::uint32_t>(i));
       std::vector<cv::Mat> parts;
       for_each_dense_sift_scale(grey, options.sift,
                                 [&](const cv::Mat& d) { parts.push_back(sample_rows(d, per_scale, rng)); });
       cv::vconcat(parts, samples[i]);
-      progress(options.show_progress, "train-vocabulary: sampling dense SIFT", ++done, n);
+      progress.advance();
     });
+    progress.finish();
   }
   cv::Mat all;
   cv::vconcat(samples, all);
@@ -128,26 +156,33 @@ TrainVocabularyResult train_vocabulary(const TrainVocabularyOptions& options) {
     throw Error("train-vocabulary: only " + std::to_string(all.rows) +
                 " dense SIFT descriptors in the images, fewer than --words " + std::to_string(options.words));
   result.descriptors_sampled = static_cast<std::size_t>(all.rows);
+  result.sample_wall_s = train_seconds_since(start);
 
   // 2. The visual words.
+  start = std::chrono::steady_clock::now();
   if (options.show_progress)
-    std::fprintf(stderr, "train-vocabulary: k-means, %d words on %d descriptors\n", options.words, all.rows);
+    std::fprintf(stderr, "train-vocabulary: k-means, %d words on %d descriptors, %d threads\n", options.words, all.rows,
+                 threads);
   DenseVladModel& model = result.model;
   model.sift = options.sift;
-  model.centroids = run_kmeans(all, options.words, options.kmeans_iterations, options.seed, &result.kmeans_energy);
+  model.centroids =
+      run_kmeans(all, options.words, options.kmeans_iterations, options.seed, threads, &result.kmeans_energy);
   all.release();
+  result.kmeans_wall_s = train_seconds_since(start);
 
   // 3. PCA-whitening of the training images' VLAD vectors.
+  start = std::chrono::steady_clock::now();
   int kept_dims = 0;
   if (options.dims > 0) {
     cv::Mat vlads(static_cast<int>(n), model.vlad_dims(), CV_32F);
-    done = 0;
     {
+      Progress progress("train-vocabulary: VLAD for the whitening", "images", n, style);
       ScopedLibraryThreads single(1, 1);
-      parallel_for_index(n, resolve_threads(options.threads), [&](std::size_t i) {
+      parallel_for_index(n, threads, [&](std::size_t i) {
         image_vlad(read_image_bgr(images[i]), model, model.sift).copyTo(vlads.row(static_cast<int>(i)));
-        progress(options.show_progress, "train-vocabulary: VLAD for the whitening", ++done, n);
+        progress.advance();
       });
+      progress.finish();
     }
     if (n < 2)
       throw Error("train-vocabulary: PCA-whitening needs at least 2 images, got " + std::to_string(n) +
@@ -157,11 +192,13 @@ TrainVocabularyResult train_vocabulary(const TrainVocabularyOptions& options) {
     kept_dims = model.whitening.output_dims();
     if (!fit.note.empty()) result.notes.push_back("PCA-whitening " + fit.note);
   }
+  result.whitening_wall_s = train_seconds_since(start);
 
   nlohmann::json provenance = {
       {"tool", std::string("vprbench ") + kVersion},
       {"datasets", nlohmann::json::array()},
       {"images", n},
+      {"images_listed", result.images_listed},
       {"descriptors_sampled", result.descriptors_sampled},
       {"words", options.words},
       {"dims_asked", options.dims},

@@ -1,5 +1,6 @@
 #include "vprbench/technique/densevlad/train_vocabulary.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -79,6 +80,32 @@ TEST(TrainVocabulary, SmallDatasetDeterministicAndReadable) {
   const DenseVladModel read = read_vocabulary(dir.path() / "a.dvlad");
   EXPECT_EQ(read.sift.bin_sizes, (std::vector<int>{3, 4}));
   EXPECT_NE(read.provenance.find("\"seed\":3"), std::string::npos) << read.provenance;
+}
+
+TEST(TrainVocabulary, MaxImagesTakesASeededSubsetInOrder) {
+  std::vector<std::filesystem::path> images;
+  for (int i = 0; i < 50; ++i) images.emplace_back(std::to_string(i) + ".png");
+  EXPECT_EQ(subsample_images(images, 0, 1), images);   // 0 = all
+  EXPECT_EQ(subsample_images(images, 50, 1), images);  // not below their number
+  const auto a = subsample_images(images, 10, 1);
+  ASSERT_EQ(a.size(), 10u);
+  EXPECT_EQ(subsample_images(images, 10, 1), a) << "same seed, different subset";
+  EXPECT_NE(subsample_images(images, 10, 2), a);
+  std::vector<int> indices;
+  for (const auto& p : a) indices.push_back(std::stoi(p.stem().string()));
+  EXPECT_TRUE(std::is_sorted(indices.begin(), indices.end()));                   // the listing's order
+  EXPECT_EQ(std::adjacent_find(indices.begin(), indices.end()), indices.end());  // no repeats
+
+  testing::TempDir dir;
+  write_textured_dataset(dir.path() / "d", 6);
+  TrainVocabularyOptions o = small_options(dir.path() / "d");
+  o.max_images = 5;
+  const TrainVocabularyResult r = train_vocabulary(o);
+  EXPECT_EQ(r.images, 5u);
+  EXPECT_EQ(r.images_listed, 12u);
+  EXPECT_EQ(r.model.output_dims(), 4);  // 5 images span 4 whitened dims
+  ASSERT_FALSE(r.notes.empty());
+  EXPECT_NE(r.notes[0].find("5 of the 12 images"), std::string::npos) << r.notes[0];
 }
 
 TEST(TrainVocabulary, BadInputIsOneLine) {

@@ -13,15 +13,23 @@ std::vector<int> assign_to_nearest(const cv::Mat& descriptors, const cv::Mat& ce
 // descriptors assigned to it. Descriptors may arrive in several batches (one per SIFT scale).
 class VladAccumulator {
  public:
-  explicit VladAccumulator(const cv::Mat& centroids);  // K x D CV_32F
-  void add(const cv::Mat& descriptors);                // N x D CV_32F
+  // K x D CV_32F. `fused`: with 128 x 128 words on an AVX-512 CPU, assign with nearest_word_kernel.h's
+  // kernel; false keeps sgemm + scan (the path before issue 15, for the bench and the tests).
+  explicit VladAccumulator(const cv::Mat& centroids, bool fused = true);
+  void add(const cv::Mat& descriptors);  // N x D CV_32F
+  // `count` rows of D floats, row-major (a block straight from for_each_dense_sift_block, no copy).
+  void add(const float* rows, int count);
   // The raw K x D residual sums, as one 1 x (K*D) CV_32F row (word-major).
   cv::Mat raw() const;
   const std::vector<long>& counts() const { return counts_; }
 
  private:
-  cv::Mat centroids_;  // shares the caller's data (cv::Mat is reference-counted)
-  cv::Mat sums_;       // K x D CV_64F, sum of the descriptors assigned to each word
+  cv::Mat centroids_;                  // shares the caller's data (cv::Mat is reference-counted); continuous
+  std::vector<float> centroid_norms_;  // |c_k|^2
+  // 128 words of 128 dims on an AVX-512 CPU: the fused kernel of nearest_word_kernel.h, with its inputs.
+  bool fused_ = false;
+  std::vector<float> words_t_, half_norms_;
+  cv::Mat sums_;  // K x D CV_64F, sum of the descriptors assigned to each word
   std::vector<long> counts_;
 };
 

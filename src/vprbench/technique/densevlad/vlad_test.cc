@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "vprbench/technique/densevlad/nearest_word_kernel.h"
+
 namespace vprbench::densevlad {
 namespace {
 
@@ -113,6 +115,50 @@ TEST(Vlad, AssignmentMatchesBruteForce) {
     mismatches += nearest[i] != best;
   }
   EXPECT_EQ(mismatches, 0);
+}
+
+// The fused kernel against brute force in double (an independent oracle): every nearest word equal, for
+// row counts that exercise the 3-row tiles and both tails, and a planted tie that must go to the lower word.
+TEST(Vlad, FusedNearestWordKernelMatchesBruteForce) {
+  if (!nearest_word_kernel_available()) GTEST_SKIP() << "no AVX-512 on this CPU; the sgemm path is used instead";
+  cv::RNG rng(7);
+  cv::Mat words(128, 128, CV_32F), rows(301, 128, CV_32F);
+  rng.fill(words, cv::RNG::UNIFORM, 0.0, 1.0);
+  rng.fill(rows, cv::RNG::UNIFORM, 0.0, 1.0);
+  words.row(5).copyTo(words.row(90));  // words 5 and 90 are equal: a row nearest to them must get 5
+  words.row(5).copyTo(rows.row(299));
+  std::vector<float> words_t(128 * 128), half(128);
+  for (int j = 0; j < 128; ++j) {
+    half[j] = static_cast<float>(0.5 * words.row(j).dot(words.row(j)));
+    for (int d = 0; d < 128; ++d) words_t[d * 128 + j] = words.at<float>(j, d);
+  }
+  for (const int n : {1, 2, 3, 4, 5, 300, 301}) {
+    std::vector<int> nearest(n, -1);
+    nearest_words_128(rows.ptr<float>(), n, words_t.data(), half.data(), nearest.data());
+    for (int i = 0; i < n; ++i) {
+      std::vector<double> distance(128, 0.0);
+      int best = 0;
+      for (int j = 0; j < 128; ++j) {
+        for (int d = 0; d < 128; ++d) {
+          const double e = static_cast<double>(rows.at<float>(i, d)) - words.at<float>(j, d);
+          distance[j] += e * e;
+        }
+        if (distance[j] < distance[best]) best = j;
+      }
+      ASSERT_GE(nearest[i], 0);
+      ASSERT_LT(nearest[i], 128);
+      // Equal, or a float near-tie (distances about 21, float rounding about 1e-5 of that).
+      if (nearest[i] != best) EXPECT_LT(distance[nearest[i]] - distance[best], 1e-3) << "row " << i << " of " << n;
+      if (i == 299) EXPECT_EQ(nearest[i], 5);
+    }
+  }
+  // The accumulator uses it for 128 x 128 words (and counts every row once).
+  VladAccumulator fused(words);
+  fused.add(rows);
+  long total = 0;
+  for (const long count : fused.counts()) total += count;
+  EXPECT_EQ(total, 301);
+  EXPECT_EQ(fused.counts()[90], 0);  // the duplicate of word 5 never wins a tie
 }
 
 }  // namespace
