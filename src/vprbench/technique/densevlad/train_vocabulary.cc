@@ -59,7 +59,7 @@ std::vector<std::filesystem::path> subsample_images(const std::vector<std::files
   std::vector<std::size_t> order(images.size());
   std::iota(order.begin(), order.end(), 0);
   std::mt19937 rng(seed ^ 0x9e3779b9u);
-  // Partial Fisher-Yates with our own index arithmetic (as sample_rows below), then the listing's order.
+  // Partial Fisher-Yates with our own index arithmetic (no dependence on std::shuffle), then the listing's order.
   for (std::size_t i = 0; i < max_images; ++i) std::swap(order[i], order[i + rng() % (order.size() - i)]);
   order.resize(max_images);
   std::sort(order.begin(), order.end());
@@ -74,21 +74,32 @@ double train_seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Up to `count` rows of `descriptors`, chosen without replacement by `rng`.
-cv::Mat sample_rows(const cv::Mat& descriptors, std::size_t count, std::mt19937& rng) {
-  if (static_cast<std::size_t>(descriptors.rows) <= count) return descriptors.clone();
-  std::vector<int> order(descriptors.rows);
-  std::iota(order.begin(), order.end(), 0);
-  // Partial Fisher-Yates with our own index arithmetic, so the pick does not depend on the standard
-  // library's shuffle.
-  for (std::size_t i = 0; i < count; ++i) {
-    const std::size_t j = i + rng() % (order.size() - i);
-    std::swap(order[i], order[j]);
+// Up to `count` rows of a stream of blocks, chosen uniformly without replacement by `rng` (reservoir
+// sampling, Algorithm R): no scale's descriptors are ever held whole. Our own index arithmetic, so the
+// pick does not depend on the standard library's distributions.
+class ReservoirSample {
+ public:
+  ReservoirSample(std::size_t count, int dims) : count_(count), dims_(dims) {}
+  void add(const float* rows, int n, std::mt19937& rng) {
+    for (int i = 0; i < n; ++i, ++seen_) {
+      const float* row = rows + static_cast<std::size_t>(i) * dims_;
+      if (seen_ < count_) {
+        kept_.insert(kept_.end(), row, row + dims_);
+        continue;
+      }
+      const std::size_t j = rng() % (seen_ + 1);
+      if (j < count_) std::copy(row, row + dims_, kept_.begin() + static_cast<std::ptrdiff_t>(j * dims_));
+    }
   }
-  cv::Mat out(static_cast<int>(count), descriptors.cols, CV_32F);
-  for (std::size_t i = 0; i < count; ++i) descriptors.row(order[i]).copyTo(out.row(static_cast<int>(i)));
-  return out;
-}
+  cv::Mat rows() const {
+    return cv::Mat(static_cast<int>(kept_.size() / dims_), dims_, CV_32F, const_cast<float*>(kept_.data())).clone();
+  }
+
+ private:
+  std::size_t count_, seen_ = 0;
+  int dims_;
+  std::vector<float> kept_;
+};
 
 struct KMeansDeleter {
   void operator()(VlKMeans* k) const { vl_kmeans_delete(k); }
@@ -141,9 +152,11 @@ TrainVocabularyResult train_vocabulary(const TrainVocabularyOptions& options) {
     parallel_for_index(n, threads, [&](std::size_t i) {
       const cv::Mat grey = prepare_grey_image(read_image_bgr(images[i]), options.sift);
       std::mt19937 rng(options.seed * 1000003u + static_cast<std::uint32_t>(i));
+      std::vector<ReservoirSample> scales(options.sift.bin_sizes.size(), ReservoirSample(per_scale, 128));
+      for_each_dense_sift_block(grey, options.sift,
+                                [&](int scale, const float* rows, int count) { scales[scale].add(rows, count, rng); });
       std::vector<cv::Mat> parts;
-      for_each_dense_sift_scale(grey, options.sift,
-                                [&](const cv::Mat& d) { parts.push_back(sample_rows(d, per_scale, rng)); });
+      for (const auto& s : scales) parts.push_back(s.rows());
       cv::vconcat(parts, samples[i]);
       progress.advance();
     });
