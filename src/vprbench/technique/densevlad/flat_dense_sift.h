@@ -9,7 +9,9 @@ namespace vprbench::densevlad {
 // starting at `offset` on both axes), same 128 values in vl_dsift's C layout (orientation fastest, then
 // spatial x, then y), same normalisation (L2, clamp at 0.2, L2, each L2 with vlfeat's +FLT_EPSILON) and the
 // same `norm` (the descriptor's mass before normalisation over the frame area) that the contrast threshold
-// reads; equal to vl_dsift to about 1e-6 (float rounding, and vlfeat's two-Newton-step fast square root).
+// reads. Equal to vl_dsift to 2e-6 on textured images and 2e-5 on every frame above the contrast threshold
+// of real ones; below it vl_dsift's own float rounding (running sums over whole columns) dominates
+// (docs/densevlad.md, "Exact to what"; flat_dense_sift_test.cc compares with vl_dsift directly).
 //
 // The algorithm (vlfeat's documentation of dsift and vl_imconvcoltri):
 //  1. gradients by central differences (one-sided at the border), angle by vlfeat's fast atan2
