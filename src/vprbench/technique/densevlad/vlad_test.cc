@@ -148,8 +148,12 @@ TEST(Vlad, FusedNearestWordKernelMatchesBruteForce) {
       ASSERT_GE(nearest[i], 0);
       ASSERT_LT(nearest[i], 128);
       // Equal, or a float near-tie (distances about 21, float rounding about 1e-5 of that).
-      if (nearest[i] != best) EXPECT_LT(distance[nearest[i]] - distance[best], 1e-3) << "row " << i << " of " << n;
-      if (i == 299) EXPECT_EQ(nearest[i], 5);
+      if (nearest[i] != best) {
+        EXPECT_LT(distance[nearest[i]] - distance[best], 1e-3) << "row " << i << " of " << n;
+      }
+      if (i == 299) {
+        EXPECT_EQ(nearest[i], 5);
+      }
     }
   }
   // The accumulator uses it for 128 x 128 words (and counts every row once).
