@@ -60,6 +60,22 @@ double python_dot(const cv::Mat& a, const cv::Mat& b) {
   return python_dot_as<float, float>(a, b);
 }
 
+// The first value of `mat` (float32 or float64) that is NaN or infinite, as "NaN at [r, c]"; "" when all are finite.
+std::string python_first_non_finite(const cv::Mat& mat) {
+  for (int r = 0; r < mat.rows; ++r)
+    for (int c = 0; c < mat.cols; ++c) {
+      const double v = mat.depth() == CV_64F ? mat.at<double>(r, c) : static_cast<double>(mat.at<float>(r, c));
+      if (!std::isfinite(v))
+        return std::string(std::isnan(v) ? "NaN" : "an infinite value")
+            .append(" at [")
+            .append(std::to_string(r))
+            .append(", ")
+            .append(std::to_string(c))
+            .append("]");
+    }
+  return "";
+}
+
 py::array descriptor_array(const Descriptor& d) {
   py::array a = mat_to_array(d.values);
   if (d.values.rows == 1) a = a.attr("reshape")(-1).cast<py::array>();
@@ -84,6 +100,13 @@ PythonTechnique::PythonTechnique(py::object object) : object_(std::move(object))
     std::sort(params_.begin(), params_.end());
   }
   has_match_ = py::hasattr(object_, "match") && PyCallable_Check(object_.attr("match").ptr());
+  has_encode_batch_ = py::hasattr(object_, "encode_batch") && PyCallable_Check(object_.attr("encode_batch").ptr());
+  if (has_encode_batch_ && py::hasattr(object_, "batch_size") && !object_.attr("batch_size").is_none()) {
+    const py::object size = object_.attr("batch_size");
+    if (!py::isinstance<py::int_>(size) || py::isinstance<py::bool_>(size) || size.cast<long long>() < 1)
+      throw Error("technique '" + name_ + "': batch_size must be a positive int, got " + std::string(py::repr(size)));
+    batch_size_ = size.cast<std::size_t>();
+  }
 }
 
 PythonTechnique::~PythonTechnique() {
@@ -108,7 +131,31 @@ Descriptor PythonTechnique::encode(const cv::Mat& bgr) const {
   return call_python(name_ + ".encode", [&] {
     Descriptor d;
     d.values = array_to_mat(numpy_of(object_.attr("encode")(rgb_array_of(bgr))), name_ + ".encode's result");
+    if (const std::string bad = python_first_non_finite(d.values); !bad.empty())
+      throw Error(name_ + ".encode's result has " + bad);
     return d;
+  });
+}
+
+std::size_t PythonTechnique::encode_batch_size() const { return has_encode_batch_ ? batch_size_ : 1; }
+
+std::vector<Descriptor> PythonTechnique::encode_batch(const std::vector<cv::Mat>& bgr) const {
+  return call_python(name_ + ".encode_batch", [&] {
+    py::list images;
+    for (const cv::Mat& image : bgr) images.append(rgb_array_of(image));
+    const py::object result = numpy_of(object_.attr("encode_batch")(images));
+    const std::string what = name_ + ".encode_batch's result";
+    const py::array array = py::module_::import("numpy").attr("asarray")(result).cast<py::array>();
+    const std::string shape = py::str(array.attr("shape")).cast<std::string>();
+    const std::string expected = " for " + std::to_string(bgr.size()) + " images: expected (" +
+                                 std::to_string(bgr.size()) + ", D), one row per image";
+    if (array.ndim() != 2) throw Error(what + " has shape " + shape + expected);
+    if (static_cast<std::size_t>(array.shape(0)) != bgr.size()) throw Error(what + " has shape " + shape + expected);
+    const cv::Mat values = array_to_mat(array, what);
+    if (const std::string bad = python_first_non_finite(values); !bad.empty()) throw Error(what + " has " + bad);
+    std::vector<Descriptor> out(bgr.size());
+    for (std::size_t i = 0; i < out.size(); ++i) out[i].values = values.row(static_cast<int>(i)).clone();
+    return out;
   });
 }
 

@@ -1,6 +1,8 @@
 // run: `vprbench eval` from Python, with built-in spec strings, Technique objects and Python techniques mixed.
+#include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
@@ -31,7 +33,7 @@ std::string run_stringify(py::handle item) {
 std::string run_evaluate(py::object datasets, py::object techniques, const std::filesystem::path& out,
                          const std::string& protocol, py::object recall_at, bool resume, bool append, bool report,
                          int threads, bool progress, bool save_scores, std::size_t top_k, std::size_t bootstrap,
-                         std::optional<std::string> format) {
+                         std::optional<std::string> format, std::optional<std::filesystem::path> cache) {
   EvaluateOptions options;
   if (py::isinstance<py::str>(datasets) || py::hasattr(datasets, "__fspath__")) datasets = py::make_tuple(datasets);
   for (const auto item : datasets) options.datasets.emplace_back(run_stringify(item));
@@ -72,6 +74,7 @@ std::string run_evaluate(py::object datasets, py::object techniques, const std::
   options.top_k = top_k;
   options.statistics.replicates = bootstrap;
   options.dataset_options.format = format.value_or("");
+  options.cache_dir = cache.value_or(std::filesystem::path());
   options.command_line = run_command_line(datasets, techniques, out);
   options.exit_on_interrupt = false;
   EvaluateSummary summary;
@@ -94,16 +97,18 @@ void bind_run(py::module_& m) {
         py::arg("protocol") = "standard", py::arg("recall_at") = py::none(), py::arg("resume") = false,
         py::arg("append") = false, py::arg("report") = true, py::arg("threads") = 0, py::arg("progress") = true,
         py::arg("save_scores") = false, py::arg("top_k") = 0, py::arg("bootstrap") = 1000,
-        py::arg("format") = py::none(),
+        py::arg("format") = py::none(), py::arg("cache") = py::none(),
         R"doc(`vprbench eval` from Python: every technique on every dataset, written to `out` (results.json,
 summary.csv, per_query/, report.html) exactly as the CLI writes it. Returns the path of results.json.
 
 techniques: built-in spec strings ("hog", "cohog:et=0.4"), vprbench.Technique objects, and Python techniques: any
 object with encode(image) -> array (image: (H, W, 3) uint8 RGB), and optionally match(query, refs) -> (R,) scores,
-name and params (a dict). A Python technique is timed like a built-in (t_e per query image, t_m per pair) and
-encodes on one thread (the GIL). resume=True finishes an interrupted run; append=True adds pairs. Ctrl-C records
+name, params (a dict), and encode_batch(images) -> (N, D) array with batch_size (default 16): then it is given lists
+of up to batch_size images instead of encode. A Python technique is timed like a built-in (t_e per query image, a
+batch's time divided by its size; t_m per pair) and encodes on one thread (the GIL). resume=True finishes an interrupted run; append=True adds pairs. Ctrl-C records
 the finished runs (complete: false) and raises KeyboardInterrupt once the technique in progress returns (a Python
-technique stops at its next call). bootstrap: replicates of the statistics (0: none).)doc");
+technique stops at its next call). bootstrap: replicates of the statistics (0: none). cache: a descriptor cache
+folder, `vprbench eval --cache` (descriptors reused from it and added to it).)doc");
 }
 
 }  // namespace vprbench::python

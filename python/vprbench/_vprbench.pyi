@@ -68,8 +68,16 @@ class Technique:
               protocol: str = "standard") -> npt.NDArray[np.float64]: ...
 
 class PythonTechnique(Protocol):
-    """What run() accepts as a Python technique (match, name, params are optional)."""
+    """What run() accepts as a Python technique (match, name, params are optional; so is encode_batch, see
+    BatchedPythonTechnique)."""
     def encode(self, image: npt.NDArray[np.uint8]) -> npt.ArrayLike: ...
+
+class BatchedPythonTechnique(PythonTechnique, Protocol):
+    """A Python technique with encode_batch: run() then calls encode_batch (not encode) with lists of up to
+    batch_size (H, W, 3) uint8 RGB images (16 when batch_size is absent or None); it returns an (N, D) array, one
+    row per image (a torch tensor is taken as numpy). t_e per image is a batch's time divided by its size."""
+    batch_size: Optional[int]
+    def encode_batch(self, images: List[npt.NDArray[np.uint8]]) -> npt.ArrayLike: ...
 
 def evaluate(scores: npt.ArrayLike, ground_truth: GroundTruthLike, protocol: str = "standard",
              recall_at: Optional[Sequence[int]] = (1, 5, 10, 20), allow_non_finite: bool = False,
@@ -86,4 +94,5 @@ def techniques() -> List[Dict[str, Any]]: ...
 def run(datasets: Union[StrPath, Sequence[StrPath]], techniques: Sequence[Union[str, Technique, Any]],
         out: StrPath, protocol: str = "standard", recall_at: Optional[Sequence[int]] = ..., resume: bool = False,
         append: bool = False, report: bool = True, threads: int = 0, progress: bool = True,
-        save_scores: bool = False, top_k: int = 0, bootstrap: int = 1000, format: Optional[str] = ...) -> str: ...
+        save_scores: bool = False, top_k: int = 0, bootstrap: int = 1000, format: Optional[str] = ...,
+        cache: Optional[StrPath] = ...) -> str: ...

@@ -1,5 +1,6 @@
 #include "vprbench/technique/encode_stage.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -150,7 +151,11 @@ EncodedImages encode_images(const ImageTechnique& technique, const std::vector<s
     std::iota(todo.begin(), todo.end(), std::size_t{0});
   }
 
-  // An image a worker is decoding or encoding is the only pixel data in memory: at most `threads` images.
+  // An image a worker is decoding or encoding is the only pixel data in memory: at most `threads` images (threads
+  // x batch for a technique that encodes in batches).
+  const std::size_t batch = std::max<std::size_t>(1, technique.encode_batch_size());
+  out.batch_size = batch;
+  out.batches = batch == 1 ? todo.size() : (todo.size() + batch - 1) / batch;
   ScopedLibraryThreads single(1, 1);
   Progress progress(options.label.empty() ? technique.name() + ": encoding" : options.label, "images", todo.size(),
                     ProgressStyle::for_stderr(options.show_progress));
@@ -184,21 +189,59 @@ EncodedImages encode_images(const ImageTechnique& technique, const std::vector<s
   });
   std::exception_ptr worker_error;
   try {
-    parallel_for_index(todo.size(), threads, [&](std::size_t k) {
-      const std::size_t i = todo[k];
-      EncodedItem item;
-      item.index = i;
-      {
-        const auto t0 = EncodeClock::now();
-        DecodedImage image = read_image(paths[i], options.images);
-        item.decode_s = encode_seconds_since(t0);
-        item.damage = std::move(image.damage);
-        const auto t1 = EncodeClock::now();
-        item.descriptor = technique.encode(image.bgr);
-        item.encode_s = encode_seconds_since(t1);
-      }  // the decoded pixels are released here, before the queue
-      if (!queue.push(std::move(item))) throw Error("the descriptor writer stopped");
-    });
+    if (batch == 1) {
+      parallel_for_index(todo.size(), threads, [&](std::size_t k) {
+        const std::size_t i = todo[k];
+        EncodedItem item;
+        item.index = i;
+        {
+          const auto t0 = EncodeClock::now();
+          DecodedImage image = read_image(paths[i], options.images);
+          item.decode_s = encode_seconds_since(t0);
+          item.damage = std::move(image.damage);
+          const auto t1 = EncodeClock::now();
+          item.descriptor = technique.encode(image.bgr);
+          item.encode_s = encode_seconds_since(t1);
+        }  // the decoded pixels are released here, before the queue
+        if (!queue.push(std::move(item))) throw Error("the descriptor writer stopped");
+      });
+    } else {
+      // A worker decodes one batch of consecutive images still to encode (each decode timed alone), encodes them
+      // in one encode_batch call, and gives each image the call's time divided by the batch's size: t_e stays per
+      // image. At most threads x batch decoded images are in memory.
+      parallel_for_index(out.batches, threads, [&](std::size_t b) {
+        const std::size_t first = b * batch, count = std::min(todo.size(), first + batch) - first;
+        std::vector<EncodedItem> items(count);
+        {
+          std::vector<cv::Mat> images;
+          images.reserve(count);
+          for (std::size_t j = 0; j < count; ++j) {
+            items[j].index = todo[first + j];
+            const auto t0 = EncodeClock::now();
+            DecodedImage image = read_image(paths[items[j].index], options.images);
+            items[j].decode_s = encode_seconds_since(t0);
+            items[j].damage = std::move(image.damage);
+            images.push_back(std::move(image.bgr));
+          }
+          const auto t1 = EncodeClock::now();
+          std::vector<Descriptor> descriptors = technique.encode_batch(images);
+          const double per_image_s = encode_seconds_since(t1) / static_cast<double>(count);
+          if (descriptors.size() != count)
+            throw Error(std::string(technique.name())
+                            .append(": encode_batch gave ")
+                            .append(std::to_string(descriptors.size()))
+                            .append(" descriptors for a batch of ")
+                            .append(std::to_string(count))
+                            .append(" images"));
+          for (std::size_t j = 0; j < count; ++j) {
+            items[j].descriptor = std::move(descriptors[j]);
+            items[j].encode_s = per_image_s;
+          }
+        }  // the decoded pixels are released here, before the queue
+        for (EncodedItem& item : items)
+          if (!queue.push(std::move(item))) throw Error("the descriptor writer stopped");
+      });
+    }
   } catch (...) {
     worker_error = std::current_exception();
   }
@@ -269,6 +312,18 @@ EncodedDataset encode_dataset(const ImageTechnique& technique, const Dataset& da
   out.timing.source = images.from_cache == 0 ? "measured"
                       : images.encoded == 0  ? "measured (descriptor cache)"
                                              : "measured (partly from the descriptor cache)";
+  if (images.batch_size > 1 && images.encoded > 0) {
+    // The source says it in a word (the report's table shows it), the note in full.
+    out.timing.source.append(", t_e from batches of " + std::to_string(images.batch_size));
+    out.notes.push_back(std::string("t_e from batches: ")
+                            .append(std::to_string(images.encoded))
+                            .append(" images encoded in ")
+                            .append(std::to_string(images.batches))
+                            .append(" encode_batch calls of up to ")
+                            .append(std::to_string(images.batch_size))
+                            .append(" images; each image's t_e is its batch's encode time divided by the batch's "
+                                    "size (decoding is timed per image, apart)"));
+  }
   out.queries.assign(std::make_move_iterator(images.descriptors.begin()),
                      std::make_move_iterator(images.descriptors.begin() + static_cast<long>(num_queries)));
   out.refs.assign(std::make_move_iterator(images.descriptors.begin() + static_cast<long>(num_queries)),

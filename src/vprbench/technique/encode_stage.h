@@ -1,6 +1,7 @@
 #pragma once
 // The encoding half of an image technique's evaluation: decode -> encode -> write, on all cores, with memory
-// bounded by the number of workers (each holds one decoded image; a bounded queue carries descriptors to the
+// bounded by the number of workers (each holds one decoded image, or one batch of them for a technique that encodes
+// in batches: ImageTechnique::encode_batch_size; a bounded queue carries descriptors to the
 // writer, which fills the output and, with a cache, writes chunks), and the descriptor cache (descriptor_cache.h)
 // consulted first. ImageTechnique::evaluate and `vprbench encode` both run it.
 #include <cstddef>
@@ -35,11 +36,16 @@ struct EncodedImages {
   std::size_t from_cache = 0;              // images read from the cache
   std::size_t duplicates = 0;              // with a cache: copies of an image encoded now (same content), not encoded
   std::filesystem::path cache_folder;      // DIR/<key>, with a cache
+  std::size_t batch_size = 1;              // the technique's encode_batch_size(): 1 = encode() per image
+  std::size_t batches = 0;                 // encode (batch_size 1) or encode_batch calls made now
 };
 
 // Decodes and encodes every image of `paths` (each on one thread, the libraries single-threaded, so that each
-// encode timer is the paper's single-thread t_e), reusing and filling the cache of options.cache_dir. Throws
-// vprbench::Error (one line naming the file) for an unreadable image or a cache problem.
+// encode timer is the paper's single-thread t_e), reusing and filling the cache of options.cache_dir. A technique
+// whose encode_batch_size() is N > 1 gets batches of up to N consecutive images still to encode, one encode_batch
+// call each, and each image's encode_s is its batch's time divided by the batch's size. Throws vprbench::Error (one
+// line naming the file) for an unreadable image, a batch answered with another number of descriptors, or a cache
+// problem.
 EncodedImages encode_images(const ImageTechnique& technique, const std::vector<std::filesystem::path>& paths,
                             const EncodeStageOptions& options);
 

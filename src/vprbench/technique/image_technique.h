@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -31,6 +32,19 @@ class ImageTechnique : public Technique {
  public:
   // Encodes one 8-bit BGR image. Called from several threads at once: must not mutate shared state.
   virtual Descriptor encode(const cv::Mat& bgr) const = 0;
+  // Techniques that encode several images faster at once (a batched network, a Python encode_batch) return the
+  // most images they take per call: the encode stage (encode_stage.h) then decodes that many per worker and calls
+  // encode_batch, and each image's t_e is the batch's encode time divided by its size. 1 (the default): encode()
+  // per image, each timed alone.
+  virtual std::size_t encode_batch_size() const { return 1; }
+  // One descriptor per image of `bgr` (8-bit BGR, at most encode_batch_size() of them), in order. Called from
+  // several threads at once, like encode. Default: encode() each.
+  virtual std::vector<Descriptor> encode_batch(const std::vector<cv::Mat>& bgr) const {
+    std::vector<Descriptor> out;
+    out.reserve(bgr.size());
+    for (const cv::Mat& image : bgr) out.push_back(encode(image));
+    return out;
+  }
   // Scores one query against every ref into out_row[0..R-1] (higher = more similar). The protocol comes
   // with every call (RunContext::protocol in evaluate) because a few scores depend on it (cnn's L1); a
   // technique never stores it.
