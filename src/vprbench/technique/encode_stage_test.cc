@@ -55,7 +55,8 @@ class BatchedBlue : public ImageTechnique {
 std::vector<std::filesystem::path> write_blue_images(const testing::TempDir& dir, int n) {
   std::vector<std::filesystem::path> paths;
   for (int i = 0; i < n; ++i) {
-    paths.push_back(dir.path() / ("b" + std::to_string(i) + ".png"));
+    std::string name = "b";  // appended, not "b" + ...: GCC 12's false -Wstringop-overflow
+    paths.push_back(dir.path() / name.append(std::to_string(i)).append(".png"));
     cv::imwrite(paths.back().string(), cv::Mat(4, 4, CV_8UC3, cv::Scalar(10 * (i + 1), 0, 0)));
   }
   return paths;
