@@ -1,5 +1,7 @@
 #include "vprbench/io/npy.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -519,6 +521,18 @@ NpyArray read_npy(const std::filesystem::path& file, bool allow_objects) {
   return parse_npy(bytes, file.string(), allow_objects);
 }
 
+namespace {
+
+// madvise(MADV_HUGEPAGE) on the whole 2 MiB pages inside [data, data + bytes); a hint, so failure is ignored.
+void advise_huge_pages(void* data, std::size_t bytes) {
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
+}  // namespace
+
 NpyFloatMatrix read_npy_float_matrix(const std::filesystem::path& file) {
   const std::string name = file.string();
   std::error_code ec;
@@ -561,7 +575,11 @@ NpyFloatMatrix read_npy_float_matrix(const std::filesystem::path& file) {
   out.item_size = 4;
   out.is_float = true;
   out.shape = header.shape;
-  // One read straight into the result: no byte buffer, no per-element conversion.
+  // One read straight into the result: no byte buffer, no per-element conversion. The buffer is reserved first
+  // and offered to the kernel for huge pages before anything touches it: a map of 27,592 x 4096 floats is
+  // otherwise 110,000 page faults, about a second in a VM, more than the read itself.
+  out.values.reserve(count);
+  advise_huge_pages(out.values.data(), count * sizeof(float));
   out.values.resize(count);
   in.seekg(static_cast<std::streamoff>(parsed.payload_offset));
   if (count > 0 && !in.read(reinterpret_cast<char*>(out.values.data()), static_cast<std::streamsize>(count * 4)))
