@@ -98,8 +98,11 @@ def nordland_sized(work, count, seed=0):
 
 def run_eval(binary, dataset, technique, out, extra=()):
     subprocess.run(["rm", "-rf", str(out)], check=True)
+    # An older binary (--before) may predate --bootstrap; statistics are off there anyway.
+    help_text = subprocess.run([binary, "eval", "--help"], capture_output=True, text=True).stdout
+    statistics = ["--bootstrap", "0"] if "--bootstrap" in help_text else []
     cmd = ["/usr/bin/time", "-f", "TIME %e %M %U %S", binary, "eval", "--dataset", str(dataset), "--technique",
-           technique, "--out", str(out), "--no-report", "--bootstrap", "0", *extra]
+           technique, "--out", str(out), "--no-report", *statistics, *extra]
     env = dict(os.environ, VPRBENCH_PHASES="1")
     start = time.perf_counter()
     done = subprocess.run(cmd, capture_output=True, text=True, env=env)
