@@ -20,6 +20,25 @@ namespace {
 
 [[noreturn]] void fail(const std::string& name, const std::string& problem) { throw Error(name + ": " + problem); }
 
+// madvise(MADV_HUGEPAGE) on the whole 2 MiB pages inside [data, data + bytes); a hint, so failure is ignored.
+void advise_huge_pages(void* data, std::size_t bytes) {
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
+// A vector of n zeroed elements whose memory was offered for huge pages before anything touched it: arrays of
+// hundreds of MB are otherwise ~250 page faults per MB, each a VM exit, more than the work done on them.
+template <typename T>
+std::vector<T> huge_page_vector(std::size_t n) {
+  std::vector<T> v;
+  v.reserve(n);
+  advise_huge_pages(v.data(), n * sizeof(T));
+  v.resize(n);
+  return v;
+}
+
 // The header is a Python dict literal, e.g. {'descr': '<f8', 'fortran_order': False, 'shape': (3, 4), }.
 // numpy reads it with ast.literal_eval; this is a strict parser of the subset numpy writes (Python 2 numpy
 // wrote shape entries as longs, "3L").
@@ -408,7 +427,7 @@ std::int64_t NpyArray::as_int64(std::size_t i) const {
 }
 
 std::vector<double> NpyArray::to_doubles() const {
-  std::vector<double> out(size());
+  std::vector<double> out = huge_page_vector<double>(size());
   if (kind == Kind::kFloat && (item_size == 4 || item_size == 8)) {  // host order already: no per-element dispatch
     if (item_size == 8) {
       std::memcpy(out.data(), data.data(), out.size() * sizeof(double));
@@ -424,11 +443,11 @@ std::vector<double> NpyArray::to_doubles() const {
 
 std::vector<float> NpyArray::to_floats() const {
   if (kind == Kind::kFloat && item_size == 4) {  // already float32 in host order: one copy
-    std::vector<float> out(size());
+    std::vector<float> out = huge_page_vector<float>(size());
     std::memcpy(out.data(), data.data(), out.size() * sizeof(float));
     return out;
   }
-  std::vector<float> out(size());
+  std::vector<float> out = huge_page_vector<float>(size());
   if (kind == Kind::kFloat && item_size == 8) {
     const double* in = reinterpret_cast<const double*>(data.data());
     for (std::size_t i = 0; i < out.size(); ++i) out[i] = static_cast<float>(in[i]);
@@ -501,9 +520,9 @@ NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& name,
   if (payload.size() < needed)
     fail(name,
          "truncated npy data: " + std::to_string(payload.size()) + " bytes, shape needs " + std::to_string(needed));
-  set_npy_payload(array, header.shape, header.fortran_order,
-                  std::vector<std::uint8_t>(payload.begin(), payload.begin() + static_cast<std::ptrdiff_t>(needed)),
-                  name);
+  std::vector<std::uint8_t> raw = huge_page_vector<std::uint8_t>(needed);
+  std::copy(payload.begin(), payload.begin() + static_cast<std::ptrdiff_t>(needed), raw.begin());
+  set_npy_payload(array, header.shape, header.fortran_order, std::move(raw), name);
   return array;
 }
 
@@ -515,23 +534,11 @@ NpyArray read_npy(const std::filesystem::path& file, bool allow_objects) {
   if (!in) fail(file.string(), "cannot open file");
   const std::streamoff size = in.tellg();
   if (size < 0) fail(file.string(), "cannot determine the file size");
-  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+  std::vector<std::uint8_t> bytes = huge_page_vector<std::uint8_t>(static_cast<std::size_t>(size));
   in.seekg(0);
   if (!in.read(reinterpret_cast<char*>(bytes.data()), size)) fail(file.string(), "read error");
   return parse_npy(bytes, file.string(), allow_objects);
 }
-
-namespace {
-
-// madvise(MADV_HUGEPAGE) on the whole 2 MiB pages inside [data, data + bytes); a hint, so failure is ignored.
-void advise_huge_pages(void* data, std::size_t bytes) {
-  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
-  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
-  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
-  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-}
-
-}  // namespace
 
 NpyFloatMatrix read_npy_float_matrix(const std::filesystem::path& file) {
   const std::string name = file.string();
@@ -578,9 +585,7 @@ NpyFloatMatrix read_npy_float_matrix(const std::filesystem::path& file) {
   // One read straight into the result: no byte buffer, no per-element conversion. The buffer is reserved first
   // and offered to the kernel for huge pages before anything touches it: a map of 27,592 x 4096 floats is
   // otherwise 110,000 page faults, about a second in a VM, more than the read itself.
-  out.values.reserve(count);
-  advise_huge_pages(out.values.data(), count * sizeof(float));
-  out.values.resize(count);
+  out.values = huge_page_vector<float>(count);
   in.seekg(static_cast<std::streamoff>(parsed.payload_offset));
   if (count > 0 && !in.read(reinterpret_cast<char*>(out.values.data()), static_cast<std::streamsize>(count * 4)))
     fail(name, "read error");
