@@ -215,6 +215,55 @@ VPRBENCH_CELL_AVX512 void cell_kernel64(const double* qt, int cells_y, int cells
 
 #undef VPRBENCH_CELL_AVX512
 
+// The view of a factors row whose elements are T (`cv_type` CV_32F or CV_64F); empty when malformed.
+template <typename T, typename View>
+View const_cell_view(const cv::Mat& factors, int cv_type) {
+  View v;
+  if (factors.empty() || factors.type() != cv_type || factors.rows != 1 || factors.cols < kCellHeader ||
+      !factors.isContinuous())
+    return v;
+  const T* p = factors.ptr<T>();
+  const int cy = static_cast<int>(p[0]), cx = static_cast<int>(p[1]), bins = static_cast<int>(p[2]);
+  if (cy < 2 || cx < 2 || bins < 1 || factors.cols != kCellHeader + cy * cx * bins + (cy - 1) * (cx - 1)) return v;
+  v.cells_y = cy;
+  v.cells_x = cx;
+  v.bins = bins;
+  v.cells = p + kCellHeader;
+  v.inv_norms = v.cells + static_cast<std::ptrdiff_t>(cy) * cx * bins;
+  return v;
+}
+
+template <typename View>
+bool cell_grid_fits_kernel(const View& f) {
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  return avx512 && f.cells_y >= 2 && f.cells_x >= 2 && f.cells_x <= kCellLanes;
+}
+
+// A query's cells transposed per cell row and bin into 32 lanes, and the kernel's work rows, zeroed.
+template <typename T, typename View>
+void prepare_cell_query(const View& query, std::vector<T>& transposed, std::vector<T>& work) {
+  const int cy = query.cells_y, cx = query.cells_x, bins = query.bins;
+  transposed.assign(static_cast<std::size_t>(cy) * bins * kCellLanes, T(0));
+  for (int a = 0; a < cy; ++a)
+    for (int x = 0; x < cx; ++x)
+      for (int k = 0; k < bins; ++k)
+        transposed[(static_cast<std::size_t>(a) * bins + k) * kCellLanes + x] =
+            query.cells[(static_cast<std::size_t>(a) * cx + x) * bins + k];
+  work.assign(static_cast<std::size_t>(cy - 1) * kCellLanes + kCellLanes * kCellLanes, T(0));
+}
+
+// The kernel's per-block maxima against `ref`, scaled by the query blocks' 1/norm, into best (row-major).
+template <typename T, typename View, typename Kernel>
+void cell_max_dots(const View& query, const std::vector<T>& transposed, std::vector<T>& work, const View& ref, T* best,
+                   Kernel kernel) {
+  const int cy = query.cells_y, cx = query.cells_x, by = cy - 1, bx = cx - 1;
+  T* row_best = work.data();
+  T* e_prev = row_best + static_cast<std::ptrdiff_t>(by) * kCellLanes;
+  kernel(transposed.data(), cy, cx, query.bins, ref.cells, ref.inv_norms, row_best, e_prev);
+  for (int y = 0; y < by; ++y)
+    for (int x = 0; x < bx; ++x) best[y * bx + x] = row_best[y * kCellLanes + x] * query.inv_norms[y * bx + x];
+}
+
 }  // namespace
 
 cv::Mat make_cell_factors(int cells_y, int cells_x, int bins) {
@@ -239,85 +288,31 @@ CellFactorsView cell_factors_view(cv::Mat& factors) {
 }
 
 ConstCellFactorsView cell_factors_view(const cv::Mat& factors) {
-  ConstCellFactorsView v;
-  if (factors.empty() || factors.type() != CV_32F || factors.rows != 1 || factors.cols < kCellHeader ||
-      !factors.isContinuous())
-    return v;
-  const float* p = factors.ptr<float>();
-  const int cy = static_cast<int>(p[0]), cx = static_cast<int>(p[1]), bins = static_cast<int>(p[2]);
-  if (cy < 2 || cx < 2 || bins < 1 || factors.cols != kCellHeader + cy * cx * bins + (cy - 1) * (cx - 1)) return v;
-  v.cells_y = cy;
-  v.cells_x = cx;
-  v.bins = bins;
-  v.cells = p + kCellHeader;
-  v.inv_norms = v.cells + static_cast<std::ptrdiff_t>(cy) * cx * bins;
-  return v;
+  return const_cell_view<float, ConstCellFactorsView>(factors, CV_32F);
 }
 
-bool cell_kernel_available(const ConstCellFactorsView& f) {
-  static const bool avx512 = __builtin_cpu_supports("avx512f");
-  return avx512 && f.cells_y >= 2 && f.cells_x >= 2 && f.cells_x <= kCellLanes;
-}
+bool cell_kernel_available(const ConstCellFactorsView& f) { return cell_grid_fits_kernel(f); }
 
 CellQuery::CellQuery(const ConstCellFactorsView& query) : query_(query) {
-  const int cy = query.cells_y, cx = query.cells_x, bins = query.bins;
-  transposed_.assign(static_cast<std::size_t>(cy) * bins * kCellLanes, 0.0f);
-  for (int a = 0; a < cy; ++a)
-    for (int x = 0; x < cx; ++x)
-      for (int k = 0; k < bins; ++k)
-        transposed_[(static_cast<std::size_t>(a) * bins + k) * kCellLanes + x] =
-            query.cells[(static_cast<std::size_t>(a) * cx + x) * bins + k];
-  work_.assign(static_cast<std::size_t>(cy - 1) * kCellLanes + kCellLanes * kCellLanes, 0.0f);
+  prepare_cell_query(query, transposed_, work_);
 }
 
 void CellQuery::max_dots(const ConstCellFactorsView& ref, float* best) const {
-  const int cy = query_.cells_y, cx = query_.cells_x, by = cy - 1, bx = cx - 1;
-  float* row_best = work_.data();
-  float* e_prev = row_best + static_cast<std::ptrdiff_t>(by) * kCellLanes;
-  cell_kernel(transposed_.data(), cy, cx, query_.bins, ref.cells, ref.inv_norms, row_best, e_prev);
-  for (int y = 0; y < by; ++y)
-    for (int x = 0; x < bx; ++x) best[y * bx + x] = row_best[y * kCellLanes + x] * query_.inv_norms[y * bx + x];
+  cell_max_dots(query_, transposed_, work_, ref, best, cell_kernel);
 }
 
 ConstCellFactorsView64 cell_factors_view64(const cv::Mat& factors) {
-  ConstCellFactorsView64 v;
-  if (factors.empty() || factors.type() != CV_64F || factors.rows != 1 || factors.cols < kCellHeader ||
-      !factors.isContinuous())
-    return v;
-  const double* p = factors.ptr<double>();
-  const int cy = static_cast<int>(p[0]), cx = static_cast<int>(p[1]), bins = static_cast<int>(p[2]);
-  if (cy < 2 || cx < 2 || bins < 1 || factors.cols != kCellHeader + cy * cx * bins + (cy - 1) * (cx - 1)) return v;
-  v.cells_y = cy;
-  v.cells_x = cx;
-  v.bins = bins;
-  v.cells = p + kCellHeader;
-  v.inv_norms = v.cells + static_cast<std::ptrdiff_t>(cy) * cx * bins;
-  return v;
+  return const_cell_view<double, ConstCellFactorsView64>(factors, CV_64F);
 }
 
-bool cell_kernel_available(const ConstCellFactorsView64& f) {
-  static const bool avx512 = __builtin_cpu_supports("avx512f");
-  return avx512 && f.cells_y >= 2 && f.cells_x >= 2 && f.cells_x <= kCellLanes;
-}
+bool cell_kernel_available(const ConstCellFactorsView64& f) { return cell_grid_fits_kernel(f); }
 
 CellQuery64::CellQuery64(const ConstCellFactorsView64& query) : query_(query) {
-  const int cy = query.cells_y, cx = query.cells_x, bins = query.bins;
-  transposed_.assign(static_cast<std::size_t>(cy) * bins * kCellLanes, 0.0);
-  for (int a = 0; a < cy; ++a)
-    for (int x = 0; x < cx; ++x)
-      for (int k = 0; k < bins; ++k)
-        transposed_[(static_cast<std::size_t>(a) * bins + k) * kCellLanes + x] =
-            query.cells[(static_cast<std::size_t>(a) * cx + x) * bins + k];
-  work_.assign(static_cast<std::size_t>(cy - 1) * kCellLanes + kCellLanes * kCellLanes, 0.0);
+  prepare_cell_query(query, transposed_, work_);
 }
 
 void CellQuery64::max_dots(const ConstCellFactorsView64& ref, double* best) const {
-  const int cy = query_.cells_y, cx = query_.cells_x, by = cy - 1, bx = cx - 1;
-  double* row_best = work_.data();
-  double* e_prev = row_best + static_cast<std::ptrdiff_t>(by) * kCellLanes;
-  cell_kernel64(transposed_.data(), cy, cx, query_.bins, ref.cells, ref.inv_norms, row_best, e_prev);
-  for (int y = 0; y < by; ++y)
-    for (int x = 0; x < bx; ++x) best[y * bx + x] = row_best[y * kCellLanes + x] * query_.inv_norms[y * bx + x];
+  cell_max_dots(query_, transposed_, work_, ref, best, cell_kernel64);
 }
 
 double cell_match_flops_per_pair(int cells_y, int cells_x, int bins) {

@@ -11,6 +11,7 @@
 #include "vprbench/technique/cohog/cohog.h"
 #include "vprbench/technique/cohog/matcher.h"
 #include "vprbench/technique/registry.h"
+#include "vprbench/testing/cohog_formula.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench::cohog {
@@ -47,23 +48,6 @@ Descriptor cell_descriptor(int cells_y, int cells_x, int bins, unsigned seed, in
       d.weights.at<float>(0, y * bx + x) = (y + x == 0 || keep(rng)) ? 1.0f : 0.0f;  // never all 0
     }
   return d;
-}
-
-// The formula pair by pair in float64 on the normalised blocks.
-double naive_cell_score(const Descriptor& q, const Descriptor& r) {
-  double num = 0, den = 0;
-  for (int i = 0; i < q.values.rows; ++i) {
-    double best = -1e300;
-    for (int j = 0; j < r.values.rows; ++j) {
-      double dot = 0;
-      for (int k = 0; k < q.values.cols; ++k)
-        dot += static_cast<double>(q.values.at<float>(i, k)) * r.values.at<float>(j, k);
-      best = std::max(best, dot);
-    }
-    num += q.weights.at<float>(0, i) * best;
-    den += q.weights.at<float>(0, i);
-  }
-  return static_cast<float>(num / den);
 }
 
 struct KernelScope {
@@ -108,7 +92,8 @@ TEST(CohogCellMatcher, SameScoresAsTheBlockMatcherOnOddGrids) {
     for (std::size_t q = 0; q < queries.size(); ++q)
       for (std::size_t r = 0; r < refs.size(); ++r) {
         EXPECT_NEAR(cell[q * refs.size() + r], block[q * refs.size() + r], 1e-6) << g[0] << "x" << g[1];
-        EXPECT_NEAR(cell[q * refs.size() + r], naive_cell_score(queries[q], refs[r]), 1e-6) << g[0] << "x" << g[1];
+        EXPECT_NEAR(cell[q * refs.size() + r], testing::cohog_formula_score(queries[q], refs[r]), 1e-6)
+            << g[0] << "x" << g[1];
       }
   }
 }
@@ -153,7 +138,7 @@ TEST(CohogCellMatcher, FallsBackWhereFactorsAreMissingOrTooWide) {
   EXPECT_EQ(match_flops_done(q2, r2), match_flops(q2, r2));
   std::vector<double> out(1);
   match_range(q2, 0, 1, r2, out.data(), 1);
-  EXPECT_NEAR(out[0], naive_cell_score(q2[0], r2[0]), 1e-6);
+  EXPECT_NEAR(out[0], testing::cohog_formula_score(q2[0], r2[0]), 1e-6);
 }
 
 // Every score of the shared-cell kernel against the block kernel on real images: both are float32

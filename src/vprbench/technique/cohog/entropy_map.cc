@@ -18,6 +18,13 @@ RankEntropy::RankEntropy(int radius) : radius_(radius) {
     for (int dx = -radius; dx <= radius; ++dx)
       if (dx * dx + dy * dy <= radius * radius) offsets_.emplace_back(dx, dy);
   population_max_ = static_cast<int>(offsets_.size());
+  // Half-widths of the disk per row offset: moving one column right removes the left end of each footprint row
+  // and adds the right end (a sliding histogram, as skimage's own core does).
+  half_width_.assign(static_cast<std::size_t>(2 * radius + 1), -1);
+  for (const auto& o : offsets_) {
+    int& w = half_width_[static_cast<std::size_t>(o.y + radius)];
+    w = std::max(w, o.x);
+  }
   const int stride = population_max_ + 1;
   term_.assign(static_cast<std::size_t>(stride * stride), 0.0);
   for (int pop = 1; pop <= population_max_; ++pop)
@@ -48,13 +55,6 @@ cv::Mat RankEntropy::apply_one_row_at_a_time(const cv::Mat& gray_u8) const {
 void RankEntropy::apply_rows_scalar(const cv::Mat& gray_u8, cv::Mat& out) const {
   const int rows = gray_u8.rows, cols = gray_u8.cols;
   const int stride = population_max_ + 1;
-  // Half-widths of the disk per row offset: moving one column right removes the left end of each
-  // footprint row and adds the right end (a sliding histogram, as skimage's own core does).
-  std::vector<int> half_width(static_cast<std::size_t>(2 * radius_ + 1), -1);
-  for (const auto& o : offsets_) {
-    int& w = half_width[static_cast<std::size_t>(o.y + radius_)];
-    w = std::max(w, o.x);
-  }
   int counts[256];
   std::uint64_t present[4];  // which grey levels occur, to visit them in ascending order
   int pop = 0;
@@ -78,7 +78,7 @@ void RankEntropy::apply_rows_scalar(const cv::Mat& gray_u8, cv::Mat& out) const 
     for (int c = 0; c < cols; ++c) {
       if (c > 0)
         for (int dy = -radius_; dy <= radius_; ++dy) {
-          const int w = half_width[static_cast<std::size_t>(dy + radius_)];
+          const int w = half_width_[static_cast<std::size_t>(dy + radius_)];
           remove(r + dy, c - 1 - w);
           add(r + dy, c + w);
         }
@@ -102,11 +102,6 @@ __attribute__((target("avx512f"))) void RankEntropy::apply_rows_avx512(const cv:
   constexpr int kLanes = 8;
   const int rows = gray_u8.rows, cols = gray_u8.cols;
   const int stride = population_max_ + 1;
-  std::vector<int> half_width(static_cast<std::size_t>(2 * radius_ + 1), -1);
-  for (const auto& o : offsets_) {
-    int& w = half_width[static_cast<std::size_t>(o.y + radius_)];
-    w = std::max(w, o.x);
-  }
   alignas(64) std::int32_t counts[256][kLanes];  // counts[level][lane]
   alignas(64) std::int32_t pop[kLanes];
   int total[256];            // over the lanes, to know which levels any lane holds
@@ -139,7 +134,7 @@ __attribute__((target("avx512f"))) void RankEntropy::apply_rows_avx512(const cv:
       if (c > 0)
         for (int lane = 0; lane < lanes; ++lane)
           for (int dy = -radius_; dy <= radius_; ++dy) {
-            const int w = half_width[static_cast<std::size_t>(dy + radius_)];
+            const int w = half_width_[static_cast<std::size_t>(dy + radius_)];
             remove(lane, r0 + lane + dy, c - 1 - w);
             add(lane, r0 + lane + dy, c + w);
           }

@@ -24,6 +24,7 @@ class RankEntropy {
   void apply_rows_avx512(const cv::Mat& gray_u8, cv::Mat& out) const;  // the same bits, eight rows at a time
   int radius_;
   std::vector<cv::Point> offsets_;  // footprint offsets from the centre
+  std::vector<int> half_width_;     // per row offset dy + radius: the disk's largest |dx| on that row
   int population_max_;
   std::vector<double> term_;  // term_[count * (population_max_ + 1) + pop] = p log p / ln 2
 };

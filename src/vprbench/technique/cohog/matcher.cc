@@ -7,7 +7,6 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 #include <utility>
 
 #include "vprbench/core/error.h"
@@ -71,38 +70,30 @@ void gemm_abt(int m, int n, int k, const double* a, const double* b, double* c) 
   cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, m, n, k, 1.0, a, k, b, k, 0.0, c, n);
 }
 
+// The shared-cell kernel's view and prepared query for descriptors of element type T (float32, or float64 for the
+// float64 t_m row: CohogTechnique::to_float64 converts the factors too).
+template <typename T>
+struct SharedCell;
+template <>
+struct SharedCell<float> {
+  using Query = CellQuery;
+  static ConstCellFactorsView view(const cv::Mat& aux) { return cell_factors_view(aux); }
+};
+template <>
+struct SharedCell<double> {
+  using Query = CellQuery64;
+  static ConstCellFactorsView64 view(const cv::Mat& aux) { return cell_factors_view64(aux); }
+};
+
 // Whether every non-blank descriptor of the batch carries cell factors of one grid that the shared-cell
 // kernel handles, each matching its own block count.
+template <typename T>
 bool cells_match(const std::vector<Descriptor>& queries, std::size_t q_begin, std::size_t q_end,
                  const std::vector<bool>& query_blank, const std::vector<Descriptor>& refs,
                  const std::vector<bool>& ref_blank) {
   int cy = -1, cx = -1, bins = -1;
   auto fits = [&](const Descriptor& d) {
-    const ConstCellFactorsView v = cell_factors_view(d.aux);
-    if (v.cells_y == 0 || (v.cells_y - 1) * (v.cells_x - 1) != d.values.rows || 4 * v.bins != d.values.cols)
-      return false;
-    if (cy < 0) {
-      cy = v.cells_y;
-      cx = v.cells_x;
-      bins = v.bins;
-      if (!cell_kernel_available(v)) return false;
-    }
-    return v.cells_y == cy && v.cells_x == cx && v.bins == bins;
-  };
-  for (std::size_t q = q_begin; q < q_end; ++q)
-    if (!query_blank[q - q_begin] && !fits(queries[q])) return false;
-  for (std::size_t r = 0; r < refs.size(); ++r)
-    if (!ref_blank[r] && !fits(refs[r])) return false;
-  return cy > 0;
-}
-
-// cells_match for float64 descriptors (CohogTechnique::to_float64 converts the factors too).
-bool cells_match64(const std::vector<Descriptor>& queries, std::size_t q_begin, std::size_t q_end,
-                   const std::vector<bool>& query_blank, const std::vector<Descriptor>& refs,
-                   const std::vector<bool>& ref_blank) {
-  int cy = -1, cx = -1, bins = -1;
-  auto fits = [&](const Descriptor& d) {
-    const ConstCellFactorsView64 v = cell_factors_view64(d.aux);
+    const auto v = SharedCell<T>::view(d.aux);
     if (v.cells_y == 0 || (v.cells_y - 1) * (v.cells_x - 1) != d.values.rows || 4 * v.bins != d.values.cols)
       return false;
     if (cy < 0) {
@@ -175,55 +166,29 @@ void match_range_typed(const std::vector<Descriptor>& queries, std::size_t q_beg
   std::vector<double> sums(num_q * num_r, 0.0);
   const std::size_t total_rows = row_weight.size();
   {
-    if constexpr (std::is_same_v<T, float>) {
-      if (g_kernel.load() == MatchKernel::kAuto && total_rows > 0 &&
-          cells_match(queries, q_begin, q_end, query_blank, refs, ref_blank)) {
-        // Shared-cell kernel: one query at a time against each ref, the kept blocks summed in the block
-        // matcher's order.
-        std::vector<float> best(static_cast<std::size_t>(queries[q_begin].values.rows));
-        for (std::size_t q = 0; q < num_q; ++q) {
-          const Descriptor& d = queries[q_begin + q];
-          if (query_blank[q] || weight_sum[q] == 0) continue;
-          const CellQuery query(cell_factors_view(d.aux));
-          std::vector<std::pair<std::size_t, double>> kept;  // (block, goodness) of the kept blocks, in order
-          for (int i = 0; i < d.values.rows; ++i) {
-            const float w = d.weights.empty() ? 1.0f : d.weights.at<float>(0, i);
-            if (w != 0) kept.emplace_back(static_cast<std::size_t>(i), static_cast<double>(w));
-          }
-          for (std::size_t r = 0; r < num_r; ++r) {
-            if (ref_blank[r]) continue;
-            query.max_dots(cell_factors_view(refs[r].aux), best.data());
-            double sum = 0;
-            for (const auto& [i, w] : kept) sum += w * best[i];
-            sums[q * num_r + r] = sum;
-          }
+    if (g_kernel.load() == MatchKernel::kAuto && total_rows > 0 &&
+        cells_match<T>(queries, q_begin, q_end, query_blank, refs, ref_blank)) {
+      // Shared-cell kernel (in T: float64 for the float64 t_m row): one query at a time against each ref, the
+      // kept blocks summed in the block matcher's order.
+      std::vector<T> best(static_cast<std::size_t>(queries[q_begin].values.rows));
+      for (std::size_t q = 0; q < num_q; ++q) {
+        const Descriptor& d = queries[q_begin + q];
+        if (query_blank[q] || weight_sum[q] == 0) continue;
+        const typename SharedCell<T>::Query query(SharedCell<T>::view(d.aux));
+        std::vector<std::pair<std::size_t, double>> kept;  // (block, goodness) of the kept blocks, in order
+        for (int i = 0; i < d.values.rows; ++i) {
+          const float w = d.weights.empty() ? 1.0f : d.weights.at<float>(0, i);
+          if (w != 0) kept.emplace_back(static_cast<std::size_t>(i), static_cast<double>(w));
         }
-        return finish(sums);
-      }
-    } else {
-      if (g_kernel.load() == MatchKernel::kAuto && total_rows > 0 &&
-          cells_match64(queries, q_begin, q_end, query_blank, refs, ref_blank)) {
-        // The shared-cell kernel in float64: the float64 t_m row (as above, in float64).
-        std::vector<double> best(static_cast<std::size_t>(queries[q_begin].values.rows));
-        for (std::size_t q = 0; q < num_q; ++q) {
-          const Descriptor& d = queries[q_begin + q];
-          if (query_blank[q] || weight_sum[q] == 0) continue;
-          const CellQuery64 query(cell_factors_view64(d.aux));
-          std::vector<std::pair<std::size_t, double>> kept;
-          for (int i = 0; i < d.values.rows; ++i) {
-            const float w = d.weights.empty() ? 1.0f : d.weights.at<float>(0, i);
-            if (w != 0) kept.emplace_back(static_cast<std::size_t>(i), static_cast<double>(w));
-          }
-          for (std::size_t r = 0; r < num_r; ++r) {
-            if (ref_blank[r]) continue;
-            query.max_dots(cell_factors_view64(refs[r].aux), best.data());
-            double sum = 0;
-            for (const auto& [i, w] : kept) sum += w * best[i];
-            sums[q * num_r + r] = sum;
-          }
+        for (std::size_t r = 0; r < num_r; ++r) {
+          if (ref_blank[r]) continue;
+          query.max_dots(SharedCell<T>::view(refs[r].aux), best.data());
+          double sum = 0;
+          for (const auto& [i, w] : kept) sum += w * best[i];
+          sums[q * num_r + r] = sum;
         }
-        return finish(sums);
       }
+      return finish(sums);
     }
     if (g_kernel.load() != MatchKernel::kSgemm && max_dot_kernel_available() && total_rows > 0) {
       // Fused kernel: the batch's rows transposed once, then one pass per ref.
@@ -317,7 +282,7 @@ double match_flops_done(const std::vector<Descriptor>& queries, const std::vecto
   for (std::size_t q = 0; q < queries.size(); ++q) query_blank[q] = is_blank(queries[q]);
   for (std::size_t r = 0; r < refs.size(); ++r) ref_blank[r] = is_blank(refs[r]);
   if (g_kernel.load() != MatchKernel::kAuto || queries.front().values.depth() != CV_32F ||
-      !cells_match(queries, 0, queries.size(), query_blank, refs, ref_blank))
+      !cells_match<float>(queries, 0, queries.size(), query_blank, refs, ref_blank))
     return match_flops(queries, refs);
   double pairs_q = 0, pairs_r = 0;
   for (std::size_t q = 0; q < queries.size(); ++q) pairs_q += (!query_blank[q] && kept_blocks(queries[q]) > 0) ? 1 : 0;

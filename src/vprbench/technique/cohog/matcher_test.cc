@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "vprbench/testing/cohog_formula.h"
+
 namespace vprbench::cohog {
 namespace {
 
@@ -70,23 +72,6 @@ std::vector<Descriptor> random_set(std::size_t n, int blocks, int depth, unsigne
   return out;
 }
 
-// The formula, pair by pair in float64, as the original's np.dot / np.max / np.sum.
-double naive_score(const Descriptor& q, const Descriptor& r) {
-  double num = 0, den = 0;
-  for (int i = 0; i < q.values.rows; ++i) {
-    double best = -1e300;
-    for (int j = 0; j < r.values.rows; ++j) {
-      double dot = 0;
-      for (int k = 0; k < q.values.cols; ++k)
-        dot += static_cast<double>(q.values.at<float>(i, k)) * r.values.at<float>(j, k);
-      best = std::max(best, dot);
-    }
-    num += q.weights.at<float>(0, i) * best;
-    den += q.weights.at<float>(0, i);
-  }
-  return static_cast<float>(num / den);
-}
-
 class CohogMatcherKernels : public ::testing::TestWithParam<MatchKernel> {
  protected:
   void SetUp() override { set_match_kernel(GetParam()); }
@@ -103,7 +88,7 @@ TEST_P(CohogMatcherKernels, BatchedThreadsMatchTheNaiveFormula) {
   for (std::size_t q = 0; q < queries.size(); ++q) {
     match_range(queries, q, q + 1, refs, one.data(), 5);
     for (std::size_t r = 0; r < refs.size(); ++r) {
-      const double expected = naive_score(queries[q], refs[r]);
+      const double expected = testing::cohog_formula_score(queries[q], refs[r]);
       EXPECT_NEAR(all[q * 5 + r], expected, 1e-6) << q << "," << r;
       EXPECT_NEAR(all[q * 5 + r], one[r], 2e-7);  // GEMM tiles differ: float32 rounding may differ
     }
@@ -117,7 +102,8 @@ TEST_P(CohogMatcherKernels, BatchedThreadsMatchTheNaiveFormula) {
     r.values.convertTo(r64.back().values, CV_64F);
   }
   match_range(q64, 0, 1, r64, one.data(), 5);
-  for (std::size_t r = 0; r < refs.size(); ++r) EXPECT_NEAR(one[r], naive_score(queries[0], refs[r]), 1e-7);
+  for (std::size_t r = 0; r < refs.size(); ++r)
+    EXPECT_NEAR(one[r], testing::cohog_formula_score(queries[0], refs[r]), 1e-7);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothKernels, CohogMatcherKernels, ::testing::Values(MatchKernel::kAuto, MatchKernel::kSgemm));
@@ -129,7 +115,8 @@ TEST(CohogMatcher, OddDepthsAndTinyRefsWork) {
   std::vector<double> out(3 * 2);
   match_all_threads(queries, refs, out.data(), 2);
   for (std::size_t q = 0; q < 3; ++q)
-    for (std::size_t r = 0; r < 2; ++r) EXPECT_NEAR(out[q * 2 + r], naive_score(queries[q], refs[r]), 1e-6);
+    for (std::size_t r = 0; r < 2; ++r)
+      EXPECT_NEAR(out[q * 2 + r], testing::cohog_formula_score(queries[q], refs[r]), 1e-6);
 }
 
 }  // namespace
