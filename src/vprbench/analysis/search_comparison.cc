@@ -3,16 +3,19 @@
 #include <algorithm>
 
 #include "vprbench/core/error.h"
+#include "vprbench/search/search_backend.h"
 
 namespace vprbench::analysis {
 
 namespace {
 
+// The --search text the run was made with (search/search_backend.h writes it the same way for eval).
 std::string search_text_of(const results::SearchRecord& search) {
   if (search.exact()) return "exact";
-  std::string text = "faiss:" + search.factory;
-  for (const auto& [key, value] : search.parameters) text.append(";").append(key).append("=").append(value);
-  return text;
+  SearchBackend backend;
+  backend.faiss_factory = search.factory;
+  backend.parameters = search.parameters;
+  return backend.text();
 }
 
 std::optional<double> recall_at_of(const results::RunRecord& run, int n) {

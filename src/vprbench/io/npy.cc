@@ -526,32 +526,47 @@ NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& name,
   return array;
 }
 
-NpyArray read_npy(const std::filesystem::path& file, bool allow_objects) {
+namespace {
+
+// `file` opened for reading at its start, and its size; one line naming the file when it cannot be.
+std::ifstream open_npy_file(const std::filesystem::path& file, std::streamoff& size) {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) fail(file.string(), "file does not exist");
   if (std::filesystem::is_directory(file, ec)) fail(file.string(), "is a folder, not an npy file");
   std::ifstream in(file, std::ios::binary | std::ios::ate);
   if (!in) fail(file.string(), "cannot open file");
-  const std::streamoff size = in.tellg();
+  size = in.tellg();
   if (size < 0) fail(file.string(), "cannot determine the file size");
-  std::vector<std::uint8_t> bytes = huge_page_vector<std::uint8_t>(static_cast<std::size_t>(size));
   in.seekg(0);
+  return in;
+}
+
+}  // namespace
+
+NpyArray read_npy(const std::filesystem::path& file, bool allow_objects) {
+  std::streamoff size = 0;
+  std::ifstream in = open_npy_file(file, size);
+  std::vector<std::uint8_t> bytes = huge_page_vector<std::uint8_t>(static_cast<std::size_t>(size));
   if (!in.read(reinterpret_cast<char*>(bytes.data()), size)) fail(file.string(), "read error");
   return parse_npy(bytes, file.string(), allow_objects);
 }
 
+NpyFloatMatrix float_matrix_of(const NpyArray& array) {
+  NpyFloatMatrix out;
+  out.descr = array.descr;
+  out.item_size = array.item_size;
+  out.is_float = array.kind == NpyArray::Kind::kFloat;
+  out.shape = array.shape;
+  if (out.is_float && array.shape.size() == 2) out.values = array.to_floats();
+  return out;
+}
+
 NpyFloatMatrix read_npy_float_matrix(const std::filesystem::path& file) {
   const std::string name = file.string();
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) fail(name, "file does not exist");
-  if (std::filesystem::is_directory(file, ec)) fail(name, "is a folder, not an npy file");
-  std::ifstream in(file, std::ios::binary | std::ios::ate);
-  if (!in) fail(name, "cannot open file");
-  const std::streamoff file_size = in.tellg();
-  if (file_size < 0) fail(name, "cannot determine the file size");
+  std::streamoff file_size = 0;
+  std::ifstream in = open_npy_file(file, file_size);
   // The header is at most 12 + 2^32 bytes in theory, a few hundred in practice: read up to 1 MiB of it.
   std::vector<std::uint8_t> head(static_cast<std::size_t>(std::min<std::streamoff>(file_size, 1 << 20)));
-  in.seekg(0);
   if (!in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size())))
     fail(name, "read error");
   const ParsedHeader parsed = parse_npy_header(head, name);
@@ -564,14 +579,7 @@ NpyFloatMatrix read_npy_float_matrix(const std::filesystem::path& file) {
     // Other float widths, byte orders and layouts are rare for descriptors: take the general path.
     head.clear();
     in.close();
-    NpyArray array = read_npy(file, /*allow_objects=*/false);
-    NpyFloatMatrix out;
-    out.descr = array.descr;
-    out.item_size = array.item_size;
-    out.is_float = array.kind == NpyArray::Kind::kFloat;
-    out.shape = array.shape;
-    if (out.is_float && array.shape.size() == 2) out.values = array.to_floats();
-    return out;
+    return float_matrix_of(read_npy(file, /*allow_objects=*/false));
   }
   const std::size_t count = checked_count(header.shape, 4, name);
   const std::size_t available = static_cast<std::size_t>(file_size) - parsed.payload_offset;

@@ -53,6 +53,8 @@ struct NpyFloatMatrix {
   bool is_float = false;
 };
 NpyFloatMatrix read_npy_float_matrix(const std::filesystem::path& file);
+// An array already read (e.g. from an .npz) in the same form: `values` filled only for a 2-d float array.
+NpyFloatMatrix float_matrix_of(const NpyArray& array);
 
 // Shared by read_npy and the unpickler (io/pickle.cc), which rebuilds arrays from numpy's pickled state.
 // An empty array of the numpy dtype `descr` ("<f8", ">u2", "|b1", "|O", "|S5", "<U3", "<c16"); throws

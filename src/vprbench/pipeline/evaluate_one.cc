@@ -111,7 +111,7 @@ std::vector<QueryRanking> faiss_rankings(TechniqueOutput& output, const Techniqu
 }
 
 // With VPRBENCH_PHASES: the search's kernel and ranking times, and for a dense inner-product search its GEMM rate
-// against an sgemm measured here and now (bench/scale_search.sh reads these lines).
+// against an sgemm measured in this process (bench/scale_search.py reads these lines).
 void log_search_phases(const StreamSearchResult& searched, const TechniqueOutput& output) {
   if (!phase_log_enabled()) return;
   log_phase("search kernel", searched.kernel_s);
@@ -121,10 +121,15 @@ void log_search_phases(const StreamSearchResult& searched, const TechniqueOutput
   if (!dense || !is_inner_product(dense->similarity()) || searched.kernel_s <= 0) return;
   const double flops = 2.0 * static_cast<double>(dense->num_queries()) * static_cast<double>(dense->num_refs()) *
                        static_cast<double>(dense->queries().dims);
-  const auto start = std::chrono::steady_clock::now();
-  const double rate = flops / searched.kernel_s / 1e9, reference = sgemm_reference_gflops();
-  log_phase("sgemm reference (measuring only, not part of a run)",
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  // Measured once per process (about half a second), so every dense search of a run is set against the same one.
+  static const double reference = [] {
+    const auto start = std::chrono::steady_clock::now();
+    const double gflops = sgemm_reference_gflops();
+    log_phase("sgemm reference (measuring only, not part of a run)",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    return gflops;
+  }();
+  const double rate = flops / searched.kernel_s / 1e9;
   const std::lock_guard lock(stderr_mutex());
   std::fprintf(stderr,
                "vprbench rate: search GEMM %.1f GFLOP/s (%.0f GFLOP, float64 copy-out included) = %.0f%% of this "

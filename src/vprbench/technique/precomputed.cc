@@ -100,17 +100,6 @@ Descriptors dense_descriptors(NpyFloatMatrix array, const std::string& name) {
   return d;
 }
 
-// An array of an .npz bundle in the form a descriptor file is read in.
-NpyFloatMatrix float_matrix_of(const NpyArray& array) {
-  NpyFloatMatrix out;
-  out.shape = array.shape;
-  out.descr = array.descr;
-  out.item_size = array.item_size;
-  out.is_float = array.kind == NpyArray::Kind::kFloat;
-  if (out.is_float && array.shape.size() == 2) out.values = array.to_floats();
-  return out;
-}
-
 const char* float_dtype_name(std::size_t item_size) {
   return item_size == 8 ? "float64" : item_size == 2 ? "float16" : "float32";
 }
