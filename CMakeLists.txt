@@ -185,6 +185,15 @@ list(FILTER VPRBENCH_CLI_SOURCES EXCLUDE REGEX "_test\\.cc$")
 add_executable(vprbench ${VPRBENCH_CLI_SOURCES})
 target_link_libraries(vprbench PRIVATE vprbench_pipeline vprbench_catalogue CLI11::CLI11)
 set_target_properties(vprbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# mimalloc, when installed, replaces malloc in the CLI only (not in the libraries or the Python module): it can
+# hand out 2 MiB pages, which saves hundreds of thousands of page faults in an evaluation (cli/allocator.h).
+find_package(mimalloc 2 CONFIG QUIET)
+if(mimalloc_FOUND AND NOT VPRBENCH_SANITIZE AND NOT VPRBENCH_FUZZ)
+  target_link_libraries(vprbench PRIVATE mimalloc)
+  target_compile_definitions(vprbench PRIVATE VPRBENCH_WITH_MIMALLOC=1)
+else()
+  message(STATUS "vprbench: mimalloc not found (libmimalloc-dev); the CLI uses glibc malloc")
+endif()
 if(TARGET vprbench_torch)
   add_dependencies(vprbench vprbench_torch)  # dlopened at run time, so built with the binary
 endif()

@@ -4,8 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include "vprbench/cli/allocator.h"
 #include "vprbench/cli/commands.h"
 #include "vprbench/core/error.h"
+#include "vprbench/core/phase_log.h"
 #include "vprbench/core/version.h"
 
 namespace {
@@ -22,6 +24,9 @@ bool is_command(CLI::App& app, const std::string& name) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  vprbench::cli::tune_allocator();
+  if (vprbench::phase_log_enabled())
+    std::fprintf(stderr, "vprbench allocator: %s\n", vprbench::cli::allocator_description());
   CLI::App app{"vprbench: evaluate Visual Place Recognition techniques (VPR-Bench, in C++)"};
   app.set_version_flag("--version", vprbench::kVersion);
   app.require_subcommand(1);

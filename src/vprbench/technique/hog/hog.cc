@@ -115,23 +115,41 @@ DotNorm dot_norm_mat(const cv::Mat& a, const cv::Mat& b) {
   throw Error("hog: descriptor must be float32 or float64");
 }
 
-// Rows of L2-normalised float64 descriptors, for the GEMM. A zero descriptor gives NaN rows (0/0), as
-// the original's cosine gives NaN for it.
-cv::Mat normalised_rows(const std::vector<Descriptor>& descriptors, std::size_t begin, std::size_t end, int dims) {
-  cv::Mat rows(static_cast<int>(end - begin), dims, CV_64F);
-  for (std::size_t i = begin; i < end; ++i) {
-    cv::Mat row = rows.row(static_cast<int>(i - begin));
-    descriptors[i].values.reshape(1, 1).convertTo(row, CV_64F);
-    double* v = row.ptr<double>();
-    const double norm = std::sqrt(dot_norm(v, v, static_cast<std::size_t>(dims)).bb);
-    for (int k = 0; k < dims; ++k) v[k] /= norm;
-  }
-  return rows;
+// 1 / |d| in float64 for each descriptor of [begin, end). A zero descriptor gives +inf, so its row of scores is
+// 0 * inf = NaN, as the original's cosine gives NaN for it.
+std::vector<double> inverse_norms(const std::vector<Descriptor>& descriptors, std::size_t begin, std::size_t end,
+                                  int threads) {
+  std::vector<double> inv(end - begin);
+  parallel_for_index(inv.size(), threads, [&](std::size_t i) {
+    const DotNorm d = dot_norm_mat(descriptors[begin + i].values, descriptors[begin + i].values);
+    inv[i] = 1.0 / std::sqrt(d.bb);
+  });
+  return inv;
 }
 
-// Map and query tiles of at most this many descriptors keep the float64 copies bounded (2048 x 35,721
-// doubles = 585 MB) while leaving each GEMM large enough to run at full speed.
+// Columns [k0, k1) of the descriptors [begin, end), in float64 and scaled by their inverse norms: one slice of the
+// L2-normalised rows the GEMM multiplies, small enough to stay in cache instead of a float64 copy of the map.
+void normalised_slice(const std::vector<Descriptor>& descriptors, std::size_t begin, std::size_t end,
+                      const std::vector<double>& inv_norm, int k0, int k1, double* out) {
+  const int width = k1 - k0;
+  for (std::size_t i = begin; i < end; ++i) {
+    const cv::Mat& values = descriptors[i].values;
+    double* row = out + (i - begin) * static_cast<std::size_t>(width);
+    const double scale = inv_norm[i - begin];
+    if (values.depth() == CV_32F) {
+      const float* v = values.ptr<float>() + k0;
+      for (int k = 0; k < width; ++k) row[k] = static_cast<double>(v[k]) * scale;
+    } else {
+      const double* v = values.ptr<double>() + k0;
+      for (int k = 0; k < width; ++k) row[k] = v[k] * scale;
+    }
+  }
+}
+
+// Map and query tiles of at most this many descriptors, multiplied this many dimensions at a time: each slice
+// is at most 2048 x 512 doubles (8 MB), while each GEMM stays large enough to run at full speed.
 constexpr std::size_t kGemmTile = 2048;
+constexpr int kGemmSliceDims = 512;
 
 }  // namespace
 
@@ -204,16 +222,31 @@ void HogTechnique::match_all(const std::vector<Descriptor>& queries, const std::
                              ScoreMatrix& out, int threads, Protocol /*cosine under both*/, Progress* progress) const {
   if (queries.empty() || refs.empty()) return;
   const int dims = static_cast<int>(queries.front().values.total());
-  ScopedLibraryThreads blas(1, threads);  // one big GEMM: let OpenBLAS use every thread
+  for (const auto* set : {&queries, &refs})
+    for (const Descriptor& d : *set)
+      if (static_cast<int>(d.values.total()) != dims || !d.values.isContinuous() ||
+          (d.values.depth() != CV_32F && d.values.depth() != CV_64F))
+        throw Error("hog: descriptors of different types or sizes cannot be matched");
+  std::vector<double> q_slice, r_slice;
   for (std::size_t q0 = 0; q0 < queries.size(); q0 += kGemmTile) {
     const std::size_t q1 = std::min(queries.size(), q0 + kGemmTile);
-    const cv::Mat qn = normalised_rows(queries, q0, q1, dims);
+    const std::vector<double> q_inv = inverse_norms(queries, q0, q1, threads);
     for (std::size_t r0 = 0; r0 < refs.size(); r0 += kGemmTile) {
       const std::size_t r1 = std::min(refs.size(), r0 + kGemmTile);
-      const cv::Mat rn = normalised_rows(refs, r0, r1, dims);
-      // out[q0:q1, r0:r1] = qn * rn^T, written straight into the row-major score matrix.
-      cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, qn.rows, rn.rows, dims, 1.0, qn.ptr<double>(), dims,
-                  rn.ptr<double>(), dims, 0.0, out.row(q0) + r0, static_cast<int>(out.cols));
+      const std::vector<double> r_inv = inverse_norms(refs, r0, r1, threads);
+      // out[q0:q1, r0:r1] = sum over slices of qn[:, k0:k1] * rn[:, k0:k1]^T, written straight into the
+      // row-major score matrix; the first slice overwrites (beta 0), the others add (beta 1).
+      ScopedLibraryThreads blas(1, threads);  // each GEMM is big enough for every thread
+      for (int k0 = 0; k0 < dims; k0 += kGemmSliceDims) {
+        const int k1 = std::min(dims, k0 + kGemmSliceDims), width = k1 - k0;
+        q_slice.resize((q1 - q0) * static_cast<std::size_t>(width));
+        r_slice.resize((r1 - r0) * static_cast<std::size_t>(width));
+        normalised_slice(queries, q0, q1, q_inv, k0, k1, q_slice.data());
+        normalised_slice(refs, r0, r1, r_inv, k0, k1, r_slice.data());
+        cblas_dgemm(CblasRowMajor, CblasNoTrans, CblasTrans, static_cast<int>(q1 - q0), static_cast<int>(r1 - r0),
+                    width, 1.0, q_slice.data(), width, r_slice.data(), width, k0 == 0 ? 0.0 : 1.0, out.row(q0) + r0,
+                    static_cast<int>(out.cols));
+      }
     }
     if (progress) progress->advance(q1 - q0);
   }
