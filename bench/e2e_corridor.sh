@@ -62,6 +62,9 @@ printf 'load average at the end: %s\n' "$(cut -d' ' -f1-3 /proc/loadavg)"
 # Our phases, run 1 (wall seconds, as VPRBENCH_PHASES printed them) and the timings results.json records.
 echo "phases of run 1 (wall s):"
 grep '^vprbench phase: ' "$tmp/log1" | sed 's/^vprbench phase: /  /'
+# What no phase covers: from main's return to the end of the process (destructors, unmapping, thread joins).
+awk -v wall="${ours[0]}" '/^vprbench phase: start-up/ {s = $NF} /^vprbench phase: command/ {c = $NF}
+  END {if (s != "" && c != "") printf "  exit (return from main to the end of the process) %.4f\n", wall - s - c}' "$tmp/log1"
 results="$tmp/run1/results.json"
 if [[ -f "$results" ]]; then
   /usr/bin/python3 - "$results" <<'PY' || true

@@ -25,8 +25,11 @@ bool is_command(CLI::App& app, const std::string& name) {
 
 int main(int argc, char** argv) {
   vprbench::cli::tune_allocator();
-  if (vprbench::phase_log_enabled())
+  if (vprbench::phase_log_enabled()) {
     std::fprintf(stderr, "vprbench allocator: %s\n", vprbench::cli::allocator_description());
+    vprbench::log_phase("start-up (exec to main: dynamic loading, static initialisers; 10 ms ticks)",
+                        vprbench::seconds_since_process_start());
+  }
   CLI::App app{"vprbench: evaluate Visual Place Recognition techniques (VPR-Bench, in C++)"};
   app.set_version_flag("--version", vprbench::kVersion);
   app.require_subcommand(1);
@@ -49,6 +52,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : kUsageError;
   }
   try {
+    const vprbench::PhaseTimer phase("command (main to return)");
     return vprbench::cli::run_selected();
   } catch (const vprbench::Error& e) {
     std::fprintf(stderr, "vprbench: error: %s\n", e.what());

@@ -11,6 +11,10 @@ namespace vprbench {
 bool phase_log_enabled();
 void log_phase(const std::string& name, double seconds);
 
+// Seconds from the exec of this process to now, from the kernel's start time of the process (10 ms ticks): the
+// CLI logs it on entering main as the start-up phase (dynamic loading and static initialisers).
+double seconds_since_process_start();
+
 class PhaseTimer {
  public:
   explicit PhaseTimer(std::string name) : name_(std::move(name)), start_(std::chrono::steady_clock::now()) {}

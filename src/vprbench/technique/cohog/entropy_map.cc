@@ -197,12 +197,20 @@ double numpy_pairwise_sum_window(const EntropyWindow& w, int begin, int n) {
     return res;
   }
   if (n <= 128) {
+    // Walk the window 8 values at a time without a division per step: (row, col) of element begin + i.
+    int row = begin / w.width, col = begin % w.width;
+    const auto next8 = [&]() {
+      const double* p = w.image->ptr<double>(w.row + row) + w.col + col;
+      col += 8;
+      if (col == w.width) col = 0, ++row;
+      return p;
+    };
     double r[8];
-    const double* first = w.at(begin);
+    const double* first = next8();
     for (int k = 0; k < 8; ++k) r[k] = first[k];
     int i = 8;
     for (; i < n - (n % 8); i += 8) {
-      const double* p = w.at(begin + i);
+      const double* p = next8();
       for (int k = 0; k < 8; ++k) r[k] += p[k];
     }
     double res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
