@@ -122,8 +122,22 @@ function(vprbench_module name)
   endif()
 endfunction()
 
-vprbench_module(core LIBS ${OpenCV_LIBS} Threads::Threads ${BLAS_LIBRARIES})
-vprbench_module(io LIBS ${OpenCV_LIBS} PkgConfig::LIBARCHIVE)
+# OpenCV's imgcodecs is linked only by the plugin libvprbench_imgcodecs.so (io/image_codecs_plugin.cc) and by the
+# tests and benchmarks: its ~140 dependent libraries (GDAL, gdcm, OpenEXR, ...) cost every command about 0.15 s of
+# start-up, while io/image_codecs.cc decodes the common JPEGs and PNGs itself with libjpeg-turbo and libpng.
+set(VPRBENCH_OPENCV_LIBS ${OpenCV_LIBS})
+list(REMOVE_ITEM VPRBENCH_OPENCV_LIBS opencv_imgcodecs)
+find_package(JPEG REQUIRED)
+find_package(PNG REQUIRED)
+vprbench_module(core LIBS ${VPRBENCH_OPENCV_LIBS} Threads::Threads ${BLAS_LIBRARIES})
+vprbench_module(io LIBS ${VPRBENCH_OPENCV_LIBS} PkgConfig::LIBARCHIVE JPEG::JPEG PNG::PNG ${CMAKE_DL_LIBS})
+add_library(vprbench_imgcodecs MODULE ${CMAKE_SOURCE_DIR}/src/vprbench/io/image_codecs_plugin.cc)
+set_target_properties(vprbench_imgcodecs PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} UNITY_BUILD OFF)
+target_include_directories(vprbench_imgcodecs PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(vprbench_imgcodecs PRIVATE opencv_core opencv_imgcodecs)
+# dlopened at run time (beside the executable, else this build folder), so built with whatever links io.
+target_compile_definitions(vprbench_io PRIVATE VPRBENCH_IMGCODECS_PLUGIN_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(vprbench_io vprbench_imgcodecs)
 # The dataset catalogue is data/datasets.json, embedded at configure time as a raw string literal so that the
 # binary needs no data files at run time (re-run when the JSON changes, through CMAKE_CONFIGURE_DEPENDS).
 file(READ ${CMAKE_SOURCE_DIR}/data/datasets.json VPRBENCH_DATASETS_JSON)
@@ -135,7 +149,7 @@ vprbench_module(catalogue LIBS nlohmann_json::nlohmann_json PkgConfig::LIBCURL P
 vprbench_module(dataset LIBS nlohmann_json::nlohmann_json PkgConfig::MATIO PkgConfig::GEOGRAPHICLIB faiss)
 vprbench_module(search LIBS ${BLAS_LIBRARIES} Threads::Threads faiss)
 vprbench_module(metrics)
-vprbench_module(technique LIBS ${OpenCV_LIBS} vl ${BLAS_LIBRARIES})
+vprbench_module(technique LIBS ${VPRBENCH_OPENCV_LIBS} vl ${BLAS_LIBRARIES})
 # ONNX graphs as PyTorch writes them are normalised before OpenCV reads them (technique/cnn/onnx_normalise.cc,
 # with libonnx's protobuf classes and shape inference). Its headers and definitions go to that file alone.
 find_package(Protobuf REQUIRED)
@@ -172,7 +186,7 @@ else()
   message(STATUS "libtorch not found: the torchscript technique will say so (install libtorch-dev)")
 endif()
 vprbench_module(results LIBS nlohmann_json::nlohmann_json)
-vprbench_module(report LIBS PkgConfig::PLPLOT ${OpenCV_LIBS})
+vprbench_module(report LIBS PkgConfig::PLPLOT ${VPRBENCH_OPENCV_LIBS})
 vprbench_module(analysis)
 vprbench_module(pipeline)
 
@@ -196,7 +210,7 @@ endif()
 file(GLOB VPRBENCH_TESTING_SOURCES CONFIGURE_DEPENDS src/vprbench/testing/*.cc)
 list(FILTER VPRBENCH_TESTING_SOURCES EXCLUDE REGEX "_test\\.cc$")
 add_library(vprbench_testing STATIC ${VPRBENCH_TESTING_SOURCES})
-target_link_libraries(vprbench_testing PUBLIC vprbench_lib)
+target_link_libraries(vprbench_testing PUBLIC vprbench_lib opencv_imgcodecs)  # tests may use cv::imread/imwrite
 # The shared/ folder beside the checkout, and the CLI binary that the end-to-end helpers run.
 target_compile_definitions(vprbench_testing PRIVATE VPRBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                                    VPRBENCH_BINARY="$<TARGET_FILE:vprbench>")

@@ -5,11 +5,11 @@
 #include <random>
 #include <sstream>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "vprbench/core/error.h"
 #include "vprbench/io/atomic_file.h"
+#include "vprbench/io/image_codecs.h"
 
 namespace vprbench {
 
@@ -157,15 +157,13 @@ void write_synthetic_dataset(const fs::path& dir, const SyntheticDatasetOptions&
   const SyntheticTraversals t = render_synthetic_traversals(options);
   for (const char* part : {"query", "ref"})
     if (fs::exists(dir / part)) throw Error((dir / part).string() + ": already exists; give an empty or new folder");
-  const std::vector<int> png = {cv::IMWRITE_PNG_COMPRESSION, 6};
   for (const char* part : {"query", "ref"}) {
     std::error_code ec;
     fs::create_directories(dir / part, ec);
     if (ec) throw Error((dir / part).string() + ": cannot create folder: " + ec.message());
     const auto& frames = part[0] == 'q' ? t.query : t.ref;
     for (std::size_t i = 0; i < frames.size(); ++i) {
-      std::vector<unsigned char> bytes;
-      if (!cv::imencode(".png", frames[i], bytes, png)) throw Error("synthetic dataset: PNG encoding failed");
+      const std::vector<unsigned char> bytes = encode_png(frames[i], 6);
       write_file_atomically(dir / part / (std::to_string(i) + ".png"),
                             std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
     }

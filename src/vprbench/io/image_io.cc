@@ -9,11 +9,10 @@
 #include <cstdio>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "vprbench/core/error.h"
 #include "vprbench/core/file_error.h"
 #include "vprbench/core/stderr_lock.h"
+#include "vprbench/io/image_codecs.h"
 #include "vprbench/io/image_container.h"
 
 namespace vprbench {
@@ -108,14 +107,17 @@ DecodedImage read_image(const std::filesystem::path& file, const ImageReadOption
   if (!container.damage.empty() && !options.allow_damaged)
     fail(file, container.damage + size_text + " (vprbench eval --allow-damaged-images decodes it anyway)");
 
-  const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8U, const_cast<unsigned char*>(bytes.data()));
   DecodedImage image;
   image.damage = container.damage;
-  if (image.damage.empty()) {
-    image.bgr = cv::imdecode(buffer, cv::IMREAD_COLOR);
-  } else {
-    const SilencedStderr quiet;
-    image.bgr = cv::imdecode(buffer, cv::IMREAD_COLOR);
+  try {
+    if (image.damage.empty()) {
+      image.bgr = decode_image_bgr(bytes.data(), bytes.size());
+    } else {
+      const SilencedStderr quiet;
+      image.bgr = decode_image_bgr(bytes.data(), bytes.size());
+    }
+  } catch (const Error& e) {
+    fail(file, e.what());  // the plugin this file needs cannot be loaded
   }
   if (image.bgr.empty()) fail(file, "cannot decode " + container.format + " image (corrupt data)" + size_text);
   return image;

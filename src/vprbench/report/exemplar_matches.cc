@@ -4,11 +4,12 @@
 #include <fstream>
 #include <map>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "vprbench/core/error.h"
 #include "vprbench/io/atomic_file.h"
+#include "vprbench/io/image_codecs.h"
+#include "vprbench/io/image_io.h"
 #include "vprbench/io/text_fields.h"
 #include "vprbench/results/per_query_csv.h"
 
@@ -42,12 +43,23 @@ const cv::Scalar kWhite(255, 255, 255), kInk(40, 40, 40), kGreen(40, 170, 40), k
 constexpr int kPad = 8, kFrame = 5, kHeader = 34, kCaption = 26;
 constexpr double kFontScale = 0.62;
 
-// An image fitted to the tile, or a grey tile saying why there is none. cv::imread rather than
-// read_image_bgr: a missing or broken image should cost one tile of the figure, not the report.
+// The image, or an empty one when it cannot be read: a missing or broken image should cost one tile of the
+// figure, not the report (a truncated one is drawn as decoded, as cv::imread drew it).
+cv::Mat exemplar_image_or_empty(const std::filesystem::path& file) {
+  try {
+    ImageReadOptions options;
+    options.allow_damaged = true;
+    return read_image(file, options).bgr;
+  } catch (const Error&) {
+    return {};
+  }
+}
+
+// An image fitted to the tile, or a grey tile saying why there is none.
 cv::Mat tile_for(const std::map<int, std::filesystem::path>& images, int index, cv::Size size) {
   cv::Mat tile;
   if (const auto it = images.find(index); it != images.end()) {
-    const cv::Mat img = cv::imread(it->second.string(), cv::IMREAD_COLOR);
+    const cv::Mat img = exemplar_image_or_empty(it->second);
     if (!img.empty()) cv::resize(img, tile, size, 0, 0, cv::INTER_AREA);
   }
   if (tile.empty()) {
@@ -121,7 +133,7 @@ ExemplarResult write_exemplar_grid(const results::ResultsDocument& data, const s
   // Tile size from the first query image's aspect ratio, bounded so odd images do not wreck the layout.
   const int th = std::max(16, options.tile_height);
   int tw = th * 4 / 3;
-  if (const cv::Mat first = cv::imread(query_images.begin()->second.string(), cv::IMREAD_COLOR); !first.empty())
+  if (const cv::Mat first = exemplar_image_or_empty(query_images.begin()->second); !first.empty())
     tw = std::clamp(th * first.cols / std::max(1, first.rows), th / 2, th * 3);
   const cv::Size tile(tw, th);
   const int cell_w = tw + 2 * kFrame + kPad, cell_h = th + 2 * kFrame + kCaption + kPad;
@@ -168,7 +180,11 @@ ExemplarResult write_exemplar_grid(const results::ResultsDocument& data, const s
     }
   }
   std::vector<unsigned char> bytes;
-  if (!cv::imencode(".png", canvas, bytes)) throw Error(png.string() + ": cannot encode the exemplar grid as PNG");
+  try {
+    bytes = encode_png(canvas, -1);
+  } catch (const Error& e) {
+    throw Error(png.string() + ": cannot encode the exemplar grid as PNG (" + e.what() + ")");
+  }
   write_file_atomically(png, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
   result.png = png;
   return result;

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgcodecs.hpp>  // the IMWRITE_* parameter ids only
 #include <opencv2/imgproc.hpp>
 
 #include "vprbench/core/error.h"
@@ -17,6 +17,7 @@
 #include "vprbench/dataset/dataset.h"
 #include "vprbench/dataset/variations/render_variation.h"
 #include "vprbench/io/atomic_file.h"
+#include "vprbench/io/image_codecs.h"
 #include "vprbench/io/image_io.h"
 #include "vprbench/io/partial_folder.h"
 
@@ -135,12 +136,18 @@ void write_bytes(const fs::path& file, const std::string& bytes) {
 
 std::string encode_variation_image(const cv::Mat& bgr, const std::string& file) {
   const std::string ext = fs::path(file).extension().string();
+  // Every format through encode_image (OpenCV's imencode in the plugin), so the files stay OpenCV's bytes; the
+  // header gives only the parameter ids, nothing of imgcodecs is linked.
   std::vector<int> params;
   if (ext == ".png") params = {cv::IMWRITE_PNG_COMPRESSION, 3};
   if (ext == ".jpg") params = {cv::IMWRITE_JPEG_QUALITY, 95};
+  if (!(ext == ".png" || ext == ".jpg" || ext == ".bmp")) throw Error(file + ": cannot encode the image as " + ext);
   std::vector<unsigned char> bytes;
-  if (!(ext == ".png" || ext == ".jpg" || ext == ".bmp") || !cv::imencode(ext, bgr, bytes, params))
-    throw Error(file + ": cannot encode the image as " + ext);
+  try {
+    bytes = encode_image(ext, bgr, params);
+  } catch (const Error& e) {
+    throw Error(file + ": " + e.what());
+  }
   return std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size());
 }
 

@@ -15,10 +15,11 @@
 
 #include <plplot.h>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "vprbench/core/error.h"
+#include "vprbench/io/atomic_file.h"
+#include "vprbench/io/image_codecs.h"
 #include "vprbench/report/plots/palette.h"
 
 namespace vprbench::report::plots {
@@ -364,29 +365,16 @@ cv::Mat draw_to_memory(const Figure& figure, const std::filesystem::path& file) 
 
 // Deflates the drawn pixels into `file` (through a temporary name, then renamed into place); any thread.
 void write_png_file(const cv::Mat& rgb, const std::filesystem::path& file) {
-  std::error_code ec;
-  std::filesystem::create_directories(file.parent_path(), ec);
-  if (ec) throw Error(file.parent_path().string() + ": cannot create folder (" + ec.message() + ")");
-  const auto temp = std::filesystem::path(file.string() + ".tmp." + std::to_string(::getpid()) + "." +
-                                          std::to_string(std::random_device{}()) + ".png");
   cv::Mat bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  bool written = false;
+  // zlib level 3: files within ~20% of the cairo device's (its default level 6) in about two thirds of the time.
+  std::vector<unsigned char> bytes;
   try {
-    // zlib level 3: files within ~20% of the cairo device's (its default level 6) in about two thirds of the time.
-    written = cv::imwrite(temp.string(), bgr, {cv::IMWRITE_PNG_COMPRESSION, 3});
-  } catch (const cv::Exception&) {
-    written = false;
+    bytes = encode_png(bgr, 3);
+  } catch (const Error& e) {
+    throw Error(file.string() + ": " + e.what());
   }
-  if (!written) {
-    std::filesystem::remove(temp, ec);
-    throw Error(file.string() + ": cannot write (cannot create " + temp.string() + ")");
-  }
-  std::filesystem::rename(temp, file, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    throw Error(file.string() + ": cannot move the finished figure into place");
-  }
+  write_file_atomically(file, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace
