@@ -175,17 +175,23 @@ HogParams HogParams::from_spec(SpecParams& params) {
 HogTechnique::HogTechnique(HogParams params, std::string spec)
     : params_(params),
       spec_(std::move(spec)),
+      fast_(params.size, params.block, params.stride, params.cell, params.bins),
       // The original's 5-argument constructor: aperture 1, winSigma -1, L2Hys 0.2, no gamma correction,
       // unsigned gradients (the 0-argument constructor would turn gamma correction on).
       hog_(cv::Size(params.size, params.size), cv::Size(params.block, params.block),
            cv::Size(params.stride, params.stride), cv::Size(params.cell, params.cell), params.bins) {}
 
 Descriptor HogTechnique::encode(const cv::Mat& bgr) const {
-  cv::Mat resized;
+  thread_local cv::Mat resized;  // reused: a fresh 768 KB image per call costs page faults
   cv::resize(bgr, resized, cv::Size(params_.size, params_.size), 0, 0, cv::INTER_LINEAR);
+  Descriptor d;
+  if (fast_.supported() && resized.type() == CV_8UC3) {
+    d.values.create(1, static_cast<int>(fast_.dims()), CV_32F);
+    fast_.compute(resized, d.values.ptr<float>());
+    return d;
+  }
   std::vector<float> values;
   hog_.compute(resized, values);
-  Descriptor d;
   d.values = cv::Mat(values, true).reshape(1, 1);
   return d;
 }

@@ -4,6 +4,7 @@
 
 #include <opencv2/objdetect.hpp>
 
+#include "vprbench/technique/hog/fast_hog.h"
 #include "vprbench/technique/image_technique.h"
 #include "vprbench/technique/registry.h"
 
@@ -42,7 +43,8 @@ class HogTechnique : public ImageTechnique {
  private:
   HogParams params_;
   std::string spec_;
-  cv::HOGDescriptor hog_;
+  FastHog fast_;           // computes encode's descriptor where it supports the shape
+  cv::HOGDescriptor hog_;  // OpenCV's own: the fallback elsewhere, and the oracle of fast_hog_test
 };
 
 // Cosine similarity of a float32 or float64 descriptor pair, accumulated in float64 (what the original's
