@@ -161,6 +161,9 @@ VPRBENCH_FH_AVX512 void fh_row_avx512(std::uint8_t* const up[3], std::uint8_t* c
   const __m512 deg180 = _mm512_set1_ps(180.f), deg360 = _mm512_set1_ps(360.f);
   const __m512 to_rad = _mm512_set1_ps(kFhDegToRad), scale = _mm512_set1_ps(angle_scale);
   constexpr int kRound = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+  float* __restrict g0s = s.g0.data();
+  float* __restrict g1s = s.g1.data();
+  std::int32_t* __restrict h0s = s.h0.data();
   for (int x0 = 0; x0 < end; x0 += 16) {
     __m512 dx[3], dy[3], m[3];
     for (int c = 0; c < 3; ++c) {
@@ -193,25 +196,39 @@ VPRBENCH_FH_AVX512 void fh_row_avx512(std::uint8_t* const up[3], std::uint8_t* c
     const __m512 fl = _mm512_maskz_roundscale_ps(kFhAll, t, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
     __m512i h = _mm512_maskz_cvttps_epi32(kFhAll, fl);
     t = _mm512_sub_ps(t, fl);
-    _mm512_storeu_ps(s.g0.data() + x0, _mm512_mul_ps(mag, _mm512_sub_ps(one, t)));
-    _mm512_storeu_ps(s.g1.data() + x0, _mm512_mul_ps(mag, t));
+    _mm512_storeu_ps(g0s + x0, _mm512_mul_ps(mag, _mm512_sub_ps(one, t)));
+    _mm512_storeu_ps(g1s + x0, _mm512_mul_ps(mag, t));
     h = _mm512_mask_add_epi32(h, _mm512_cmplt_epi32_mask(h, zero_i), h, bins_v);
     h = _mm512_mask_sub_epi32(h, _mm512_cmpge_epi32_mask(h, bins_v), h, bins_v);
-    _mm512_storeu_si512(s.h0.data() + x0, h);  // the second bin is h + 1 (mod bins): fh_onehot_avx512's table
+    _mm512_storeu_si512(h0s + x0, h);  // the second bin is h + 1 (mod bins): fh_onehot_avx512's table
   }
 }
 
 // The one-hot vote vectors of pixels [0, end) from their votes, one two-source permute each: lane h0 takes
 // g0 and lane h0 + 1 (mod bins) takes g1 of the pixel, from 16 pixels' g0 and g1 (bins >= 2).
-VPRBENCH_FH_AVX512 void fh_onehot_avx512(int end, FhScratch& s) {
+VPRBENCH_FH_AVX512 void fh_onehot_avx512(int end, int bins, FhScratch& s) {
+  // Plain pointers: through the thread-local scratch the compiler reloads every one after each store.
+  const float* __restrict g0s = s.g0.data();
+  const float* __restrict g1s = s.g1.data();
+  const std::int32_t* __restrict h0s = s.h0.data();
+  const std::int32_t* __restrict perm = s.perm.data();
+  __mmask16* __restrict masks = s.perm_mask.data();  // not const: _load_mask16 takes a plain pointer
+  float* __restrict onehot = s.onehot.data();
   for (int x0 = 0; x0 < end; x0 += 16) {
-    const __m512 g0 = _mm512_loadu_ps(s.g0.data() + x0), g1 = _mm512_loadu_ps(s.g1.data() + x0);
-    float* out = s.onehot.data() + static_cast<std::size_t>(x0) * 16;
-    const int n = std::min(16, end - x0);
-    for (int p = 0; p < n; ++p) {
-      const int h = s.h0[x0 + p];
-      const __m512i pick = _mm512_add_epi32(_mm512_loadu_si512(s.perm.data() + h * 16), _mm512_set1_epi32(p));
-      _mm512_storeu_ps(out + p * 16, _mm512_maskz_permutex2var_ps(s.perm_mask[h], g0, pick, g1));
+    const __m512 g0 = _mm512_loadu_ps(g0s + x0), g1 = _mm512_loadu_ps(g1s + x0);
+    float* out = onehot + static_cast<std::size_t>(x0) * 16;
+    const std::int32_t* h = h0s + x0;
+    if (x0 + 16 <= end) {
+#pragma GCC unroll 16
+      for (int p = 0; p < 16; ++p) {
+        const __m512i pick = _mm512_loadu_si512(perm + (p * bins + h[p]) * 16);
+        _mm512_storeu_ps(out + p * 16, _mm512_maskz_permutex2var_ps(_load_mask16(masks + h[p]), g0, pick, g1));
+      }
+      continue;
+    }
+    for (int p = 0; p < end - x0; ++p) {
+      const __m512i pick = _mm512_loadu_si512(perm + (p * bins + h[p]) * 16);
+      _mm512_storeu_ps(out + p * 16, _mm512_maskz_permutex2var_ps(_load_mask16(masks + h[p]), g0, pick, g1));
     }
   }
 }
@@ -407,12 +424,15 @@ void FastHog::compute(const cv::Mat& bgr, float* out, Path path) const {
   s.h1.resize(padded);
   if (vector) {
     s.onehot.resize(static_cast<std::size_t>(width) * 16);
-    s.perm.assign(static_cast<std::size_t>(bins_) * 16, 0);
+    s.perm.assign(static_cast<std::size_t>(bins_) * 16 * 16, 0);
     s.perm_mask.resize(bins_);
     for (int h = 0; h < bins_; ++h) {
       const int h1 = (h + 1) % bins_;
-      s.perm[h * 16 + h1] = 16;  // lane h1 takes g1 (the second source), lane h takes g0
       s.perm_mask[h] = static_cast<__mmask16>((1u << h) | (1u << h1));
+      for (int p = 0; p < 16; ++p) {  // pixel p of 16: lane h takes g0[p], lane h1 takes g1[p] (source 2)
+        s.perm[(p * bins_ + h) * 16 + h] = p;
+        s.perm[(p * bins_ + h) * 16 + h1] = 16 + p;
+      }
     }
   }
   s.row_cells.resize(cells_per_block_row * lanes_);
@@ -450,7 +470,7 @@ void FastHog::compute(const cv::Mat& bgr, float* out, Path path) const {
         fh_row_avx512(split_rows(y_up).data(), split_rows(y).data(), split_rows(y_down).data(), vector_end,
                       angle_scale_, bins_, s);
       fh_row_scalar(prev, cur, next, width, vector_end, width, angle_scale_, bins_, s);
-      fh_onehot_avx512(vector_end, s);
+      fh_onehot_avx512(vector_end, bins_, s);
       fh_onehot_scalar(vector_end, width, s);
       fh_row_cells_avx512(s.onehot.data(), blocks_, cells_, stride_, x_taps_.data(), x_tap_start_.data(),
                           s.row_cells.data());
