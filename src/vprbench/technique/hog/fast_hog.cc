@@ -233,6 +233,47 @@ VPRBENCH_FH_AVX512 void fh_onehot_avx512(int end, int bins, FhScratch& s) {
   }
 }
 
+// The default shape's row in one pass (one cell per block, the block S * K pixels, the stride S): each
+// pixel's one-hot vote vector is made in a register (as fh_onehot_avx512) and added, weighted, to the K
+// blocks over it; block bx's sum over its pixel j is taps[j] (j = 0 .. S * K - 1, all there). All pixels of
+// the row are the vector code's.
+template <int S, int K>
+VPRBENCH_FH_AVX512 void fh_row_cells_fused_avx512(int width, int blocks, int bins, const FastHog::Tap* taps,
+                                                  FhScratch& s) {
+  const float* __restrict g0s = s.g0.data();
+  const float* __restrict g1s = s.g1.data();
+  const std::int32_t* __restrict h0s = s.h0.data();
+  const std::int32_t* __restrict perm = s.perm.data();
+  __mmask16* __restrict masks = s.perm_mask.data();  // not const: _load_mask16 takes a plain pointer
+  float* __restrict row_cells = s.row_cells.data();
+  __m512 w[S * K];
+#pragma GCC unroll 32
+  for (int t = 0; t < S * K; ++t) w[t] = _mm512_set1_ps(taps[t].weight);
+  for (int bx = 0; bx < blocks; ++bx) _mm512_storeu_ps(row_cells + bx * 16, _mm512_setzero_ps());
+  for (int g = 0; g < width / S; ++g) {
+    const int x0 = g * S, base = x0 & ~15;
+    const __m512 g0 = _mm512_loadu_ps(g0s + base), g1 = _mm512_loadu_ps(g1s + base);
+    __m512 acc[K];
+#pragma GCC unroll 8
+    for (int m = 0; m < K; ++m) acc[m] = _mm512_setzero_ps();
+#pragma GCC unroll 16
+    for (int q = 0; q < S; ++q) {
+      const int x = x0 + q, h = h0s[x];
+      const __m512i pick = _mm512_loadu_si512(perm + ((x - base) * bins + h) * 16);
+      const __m512 v = _mm512_maskz_permutex2var_ps(_load_mask16(masks + h), g0, pick, g1);
+#pragma GCC unroll 8
+      for (int m = 0; m < K; ++m) acc[m] = _mm512_fmadd_ps(w[m * S + q], v, acc[m]);
+    }
+#pragma GCC unroll 8
+    for (int m = 0; m < K; ++m) {
+      const int bx = g - m;
+      if (bx < 0 || bx >= blocks) continue;
+      float* dst = row_cells + bx * 16;
+      _mm512_storeu_ps(dst, _mm512_add_ps(_mm512_loadu_ps(dst), acc[m]));
+    }
+  }
+}
+
 // rows[(slot, cy)] += w * row_cells[slot] for every slot of a block row.
 VPRBENCH_FH_AVX512 void fh_add_row_avx512(const float* row_cells, std::size_t slots, int cells, int cy, float w,
                                           float* rows) {
@@ -406,6 +447,8 @@ FastHog::FastHog(int size, int block, int stride, int cell, int bins)
   }
 }
 
+bool FastHog::vectorised() const { return bins_ >= 2 && bins_ <= 16 && fh_has_avx512(); }
+
 std::size_t FastHog::dims() const { return static_cast<std::size_t>(blocks_) * blocks_ * cells_ * cells_ * bins_; }
 
 void FastHog::compute(const cv::Mat& bgr, float* out, Path path) const {
@@ -415,7 +458,7 @@ void FastHog::compute(const cv::Mat& bgr, float* out, Path path) const {
                 " pixels");
   thread_local FhScratch s;
   const int width = size_;
-  const bool vector = path == Path::kBest && bins_ >= 2 && bins_ <= 16 && fh_has_avx512();
+  const bool vector = path == Path::kBest && vectorised();
   const std::size_t cells_per_block_row = static_cast<std::size_t>(blocks_) * cells_;
   const std::size_t padded = static_cast<std::size_t>(width) + 16;  // the vector code's slack
   s.g0.resize(padded);
@@ -457,6 +500,10 @@ void FastHog::compute(const cv::Mat& bgr, float* out, Path path) const {
   };
   int split_next = 0;
 
+  // The default shape (one 16-pixel cell per block, stride 8) has its own row kernel.
+  const bool fused = vector && vector_end == width && cells_ == 1 && block_ == 16 && stride_ == 8 &&
+                     x_tap_start_[1] == 16 && x_taps_[0].index == 0 && x_taps_[15].index == 15;
+
   const std::size_t step = bgr.step[0];
   for (int y = 0; y < width; ++y) {
     const int y_up = y > 0 ? y - 1 : 1, y_down = y < width - 1 ? y + 1 : width - 2;  // reflect-101
@@ -470,10 +517,14 @@ void FastHog::compute(const cv::Mat& bgr, float* out, Path path) const {
         fh_row_avx512(split_rows(y_up).data(), split_rows(y).data(), split_rows(y_down).data(), vector_end,
                       angle_scale_, bins_, s);
       fh_row_scalar(prev, cur, next, width, vector_end, width, angle_scale_, bins_, s);
-      fh_onehot_avx512(vector_end, bins_, s);
-      fh_onehot_scalar(vector_end, width, s);
-      fh_row_cells_avx512(s.onehot.data(), blocks_, cells_, stride_, x_taps_.data(), x_tap_start_.data(),
-                          s.row_cells.data());
+      if (fused) {
+        fh_row_cells_fused_avx512<8, 2>(width, blocks_, bins_, x_taps_.data(), s);
+      } else {
+        fh_onehot_avx512(vector_end, bins_, s);
+        fh_onehot_scalar(vector_end, width, s);
+        fh_row_cells_avx512(s.onehot.data(), blocks_, cells_, stride_, x_taps_.data(), x_tap_start_.data(),
+                            s.row_cells.data());
+      }
     } else {
       fh_row_scalar(prev, cur, next, width, 0, width, angle_scale_, bins_, s);
       fh_row_cells_scalar(s, blocks_, cells_, stride_, lanes_, x_taps_.data(), x_tap_start_.data(), s.row_cells.data());

@@ -26,6 +26,9 @@ class FastHog {
   // False where OpenCV's own code is left to do it: a block histogram of fewer than 4 values (OpenCV's SSE
   // normalisation reads 4) or more than 255 bins (OpenCV keeps a bin index in a byte).
   bool supported() const { return supported_; }
+  // Whether compute (Path::kBest) runs the AVX-512 code on this machine (AVX-512 F/BW/VBMI, 2 to 16 bins).
+  // The portable code is about twice as slow as OpenCV's own: callers fall back to cv::HOGDescriptor without it.
+  bool vectorised() const;
   std::size_t dims() const;
   // `bgr`: CV_8UC3, size x size; a view into a larger image counts as a whole image (reflected at its own
   // border, where OpenCV would read the pixels around it). `out`: dims() floats, in OpenCV's order (blocks column by

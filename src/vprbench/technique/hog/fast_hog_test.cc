@@ -155,6 +155,9 @@ TEST(FastHog, ShortBlockHistogramsAreLeftToOpenCV) {
   EXPECT_TRUE(FastHog(64, 16, 8, 16, 4).supported());
   EXPECT_TRUE(FastHog(64, 16, 8, 8, 1).supported());  // 4 cells x 1 bin
   EXPECT_FALSE(FastHog(64, 16, 8, 16, 256).supported());
+  // The AVX-512 code keeps a block's bins in one 16-lane register and needs two different bins per pixel.
+  EXPECT_FALSE(FastHog(64, 16, 8, 16, 17).vectorised());
+  EXPECT_FALSE(FastHog(64, 16, 8, 8, 1).vectorised());
   std::vector<float> out(64);
   const cv::Mat image = noise_image(64, 0, 256, 1);
   EXPECT_NE(testing::error_of([&] { FastHog(64, 16, 8, 16, 1).compute(image, out.data()); }).find("left to OpenCV"),

@@ -185,7 +185,7 @@ Descriptor HogTechnique::encode(const cv::Mat& bgr) const {
   thread_local cv::Mat resized;  // reused: a fresh 768 KB image per call costs page faults
   cv::resize(bgr, resized, cv::Size(params_.size, params_.size), 0, 0, cv::INTER_LINEAR);
   Descriptor d;
-  if (fast_.supported() && resized.type() == CV_8UC3) {
+  if (fast_.supported() && fast_.vectorised() && resized.type() == CV_8UC3) {
     d.values.create(1, static_cast<int>(fast_.dims()), CV_32F);
     fast_.compute(resized, d.values.ptr<float>());
     return d;

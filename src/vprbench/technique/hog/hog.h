@@ -43,7 +43,7 @@ class HogTechnique : public ImageTechnique {
  private:
   HogParams params_;
   std::string spec_;
-  FastHog fast_;           // computes encode's descriptor where it supports the shape
+  FastHog fast_;           // computes encode's descriptor where it supports the shape with its AVX-512 code
   cv::HOGDescriptor hog_;  // OpenCV's own: the fallback elsewhere, and the oracle of fast_hog_test
 };
 
