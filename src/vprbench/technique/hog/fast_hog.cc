@@ -22,10 +22,11 @@ const float kFhAtanP5 = 0.1555786518463281f * static_cast<float>(180 / kFhPi);
 const float kFhAtanP7 = -0.04432655554792128f * static_cast<float>(180 / kFhPi);
 const float kFhAtanEps = static_cast<float>(DBL_EPSILON);
 const float kFhDegToRad = static_cast<float>(kFhPi / 180);
-// cartToPolar works in chunks of this many values and runs its (fused multiply-add) AVX-512 loop on a chunk
-// of at least kFhVectorAtanMin values, its scalar code (separate multiply and add) on shorter ones.
+// cartToPolar works in chunks of this many values and runs its vector loop (AVX2 dispatch: two 8-lane
+// vectors a step) on a chunk of at least kFhVectorAtanMin values, its scalar code on shorter ones. Both are
+// compiled with FMA, and fused differently: checked against cv::cartToPolar on random integer gradients.
 constexpr int kFhAtanChunk = 1024;
-constexpr int kFhVectorAtanMin = 32;
+constexpr int kFhVectorAtanMin = 16;
 constexpr float kFhL2HysClip = 0.2f;
 
 // The per-thread work buffers: reused, since fresh large buffers per image cost page faults on this VM.
@@ -34,7 +35,7 @@ struct FhScratch {
   std::vector<int> h0, h1;           // and their bins
   std::vector<float> onehot;         // AVX-512 path: per pixel, 16 lanes with both votes in their bins
   std::vector<std::uint8_t> split;   // AVX-512 path: 3 rows split into channels (fh_split_row_avx512)
-  std::vector<std::int32_t> perm;    // AVX-512 path, per first bin h: the permute of fh_onehot_avx512
+  std::vector<std::int32_t> perm;    // AVX-512 path, per pixel of 16 and first bin: the one-hot permute
   std::vector<__mmask16> perm_mask;  // and its lanes (h and h + 1 mod bins)
   std::vector<float> row_cells;      // per (block column, cell column): the row's weighted votes
   std::vector<float> norm;           // a finished block row, value by value (fh_l2hys_batch)
@@ -59,19 +60,16 @@ void fh_votes_scalar(float dx, float dy, bool fused, float angle_scale, int bins
   const float mag = std::sqrt(dx * dx + dy * dy);
   const float ax = std::fabs(dx), ay = std::fabs(dy);
   float a;
-  if (fused) {  // the vector code: one formula with fused steps, then the selects
+  if (fused) {  // the vector code: one polynomial, a product, then the selects
     const float c = std::min(ax, ay) / (std::max(ax, ay) + kFhAtanEps);
     const float cc = c * c;
     a = std::fma(std::fma(std::fma(cc, kFhAtanP7, kFhAtanP5), cc, kFhAtanP3), cc, kFhAtanP1) * c;
     if (!(ax >= ay)) a = 90.f - a;
-  } else if (ax >= ay) {  // the scalar code (no FMA in this function's target, so no contraction)
-    const float c = ay / (ax + kFhAtanEps);
+  } else {  // the scalar code, as the compiler contracted it: 90 - poly * c is one fused step too
+    const float c = ax >= ay ? ay / (ax + kFhAtanEps) : ax / (ay + kFhAtanEps);
     const float cc = c * c;
-    a = (((kFhAtanP7 * cc + kFhAtanP5) * cc + kFhAtanP3) * cc + kFhAtanP1) * c;
-  } else {
-    const float c = ax / (ay + kFhAtanEps);
-    const float cc = c * c;
-    a = 90.f - (((kFhAtanP7 * cc + kFhAtanP5) * cc + kFhAtanP3) * cc + kFhAtanP1) * c;
+    const float poly = std::fma(std::fma(std::fma(kFhAtanP7, cc, kFhAtanP5), cc, kFhAtanP3), cc, kFhAtanP1);
+    a = ax >= ay ? poly * c : std::fma(-poly, c, 90.f);
   }
   if (dx < 0) a = 180.f - a;
   if (dy < 0) a = 360.f - a;

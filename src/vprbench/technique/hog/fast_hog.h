@@ -12,12 +12,13 @@ namespace vprbench {
 //
 // What is OpenCV's, reproduced bit for bit: the central differences with reflect-101 borders, the channel of
 // largest squared magnitude (with OpenCV's two tie rules: its 4-pixel SIMD loop keeps the lowest channel, its
-// scalar tail the highest), cartToPolar's polynomial atan (fused as its AVX-512 dispatch, plain where it
-// falls back to scalar), the bin split and the L2Hys normalisation with its summation order and epsilons.
+// scalar tail the highest), cartToPolar's polynomial atan (with the fused multiply-adds of its AVX2 dispatch,
+// vector and scalar), the bin split and the L2Hys normalisation with its summation order and epsilons.
 // What is done another way: a block's histogram is a sum of per-pixel votes weighted by the Gaussian window
 // times the trilinear cell weights, and that weight is a product of an x factor and a y factor; it is summed
 // per image row first (each row's partial sums are shared by every block over the row) and then down the
-// block's rows. The sums differ from OpenCV's (one 256-term running sum per bin) only by float rounding.
+// block's rows. The sums differ from OpenCV's (one running sum per bin over the block's pixels) only by float
+// rounding.
 class FastHog {
  public:
   enum class Path { kBest, kScalar };  // kScalar: the portable code even where AVX-512 is there (for tests)
