@@ -116,6 +116,9 @@ void fh_row_scalar(const std::uint8_t* prev, const std::uint8_t* cur, const std:
 // The AVX-512 code below uses the zero-masked forms with every lane on: GCC 12 warns (maybe-uninitialized)
 // inside the plain ones.
 constexpr __mmask16 kFhAll = 0xFFFF;
+// Products that feed an addition are rounded on their own, as in OpenCV's code: the _round_ forms are never
+// contracted into a fused multiply-add.
+constexpr int kFhRound = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
 
 // One image row split into its three channels, each with a reflected pixel either side: planar[c][x + 1]
 // is the row's pixel x; planar[c][0] and [width + 1] are pixels 1 and width - 2. Every plane has 64 bytes
@@ -158,7 +161,6 @@ VPRBENCH_FH_AVX512 void fh_row_avx512(std::uint8_t* const up[3], std::uint8_t* c
   const __m512 p5 = _mm512_set1_ps(kFhAtanP5), p7 = _mm512_set1_ps(kFhAtanP7), deg90 = _mm512_set1_ps(90.f);
   const __m512 deg180 = _mm512_set1_ps(180.f), deg360 = _mm512_set1_ps(360.f);
   const __m512 to_rad = _mm512_set1_ps(kFhDegToRad), scale = _mm512_set1_ps(angle_scale);
-  constexpr int kRound = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
   float* __restrict g0s = s.g0.data();
   float* __restrict g1s = s.g1.data();
   std::int32_t* __restrict h0s = s.h0.data();
@@ -185,12 +187,12 @@ VPRBENCH_FH_AVX512 void fh_row_avx512(std::uint8_t* const up[3], std::uint8_t* c
         _mm512_div_ps(_mm512_maskz_min_ps(kFhAll, ax, ay), _mm512_add_ps(_mm512_maskz_max_ps(kFhAll, ax, ay), eps));
     const __m512 cc = _mm512_mul_ps(c, c);
     const __m512 poly = _mm512_fmadd_ps(_mm512_fmadd_ps(_mm512_fmadd_ps(cc, p7, p5), cc, p3), cc, p1);
-    __m512 a = _mm512_maskz_mul_round_ps(kFhAll, poly, c, kRound);
+    __m512 a = _mm512_maskz_mul_round_ps(kFhAll, poly, c, kFhRound);
     a = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(ax, ay, _CMP_GE_OQ), _mm512_sub_ps(deg90, a), a);
     a = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(gx, zero, _CMP_LT_OQ), a, _mm512_sub_ps(deg180, a));
     a = _mm512_mask_blend_ps(_mm512_cmp_ps_mask(gy, zero, _CMP_LT_OQ), a, _mm512_sub_ps(deg360, a));
-    const __m512 angle = _mm512_maskz_mul_round_ps(kFhAll, a, to_rad, kRound);
-    __m512 t = _mm512_sub_ps(_mm512_maskz_mul_round_ps(kFhAll, angle, scale, kRound), half);
+    const __m512 angle = _mm512_maskz_mul_round_ps(kFhAll, a, to_rad, kFhRound);
+    __m512 t = _mm512_sub_ps(_mm512_maskz_mul_round_ps(kFhAll, angle, scale, kFhRound), half);
     const __m512 fl = _mm512_maskz_roundscale_ps(kFhAll, t, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
     __m512i h = _mm512_maskz_cvttps_epi32(kFhAll, fl);
     t = _mm512_sub_ps(t, fl);
@@ -403,6 +405,44 @@ void fh_l2hys_batch(float* e, int n, std::size_t stride, int count) {
   }
 }
 
+// fh_l2hys_batch for 16 blocks in AVX-512 registers: the same operations in the same order per block
+// (square roots and divisions are exactly rounded; min_ps(x, clip) is "x < clip ? x : clip" and
+// min_ps(clip, x) is std::min(x, clip), NaN included).
+VPRBENCH_FH_AVX512 void fh_l2hys_batch16_avx512(float* e, int n, std::size_t stride) {
+  const __m512 clip = _mm512_set1_ps(kFhL2HysClip), one = _mm512_set1_ps(1.f);
+  const int groups = n / 4 * 4;
+  __m512 part[4] = {_mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps()};
+  for (int i = 0; i < groups; i += 4)
+    for (int k = 0; k < 4; ++k) {
+      const __m512 v = _mm512_loadu_ps(e + (i + k) * stride);
+      part[k] = _mm512_add_ps(part[k], _mm512_maskz_mul_round_ps(kFhAll, v, v, kFhRound));
+    }
+  __m512 sum = _mm512_add_ps(_mm512_add_ps(part[0], part[1]), _mm512_add_ps(part[2], part[3]));
+  for (int i = groups; i < n; ++i) {
+    const __m512 v = _mm512_loadu_ps(e + i * stride);
+    sum = _mm512_add_ps(sum, _mm512_maskz_mul_round_ps(kFhAll, v, v, kFhRound));
+  }
+  __m512 scale = _mm512_div_ps(
+      one, _mm512_add_ps(_mm512_maskz_sqrt_ps(kFhAll, sum), _mm512_set1_ps(static_cast<float>(n) * 0.1f)));
+  for (auto& p : part) p = _mm512_setzero_ps();
+  for (int i = 0; i < groups; i += 4)
+    for (int k = 0; k < 4; ++k) {
+      float* at = e + (i + k) * stride;
+      const __m512 v = _mm512_maskz_min_ps(kFhAll, _mm512_mul_ps(_mm512_loadu_ps(at), scale), clip);
+      _mm512_storeu_ps(at, v);
+      part[k] = _mm512_add_ps(part[k], _mm512_maskz_mul_round_ps(kFhAll, v, v, kFhRound));
+    }
+  sum = _mm512_add_ps(_mm512_add_ps(part[0], part[1]), _mm512_add_ps(part[2], part[3]));
+  for (int i = groups; i < n; ++i) {
+    float* at = e + i * stride;
+    const __m512 v = _mm512_maskz_min_ps(kFhAll, clip, _mm512_mul_ps(_mm512_loadu_ps(at), scale));
+    _mm512_storeu_ps(at, v);
+    sum = _mm512_add_ps(sum, _mm512_maskz_mul_round_ps(kFhAll, v, v, kFhRound));
+  }
+  scale = _mm512_div_ps(one, _mm512_add_ps(_mm512_maskz_sqrt_ps(kFhAll, sum), _mm512_set1_ps(1e-3f)));
+  for (int i = 0; i < n; ++i) _mm512_storeu_ps(e + i * stride, _mm512_mul_ps(_mm512_loadu_ps(e + i * stride), scale));
+}
+
 }  // namespace
 
 FastHog::FastHog(int size, int block, int stride, int cell, int bins)
@@ -558,7 +598,10 @@ void FastHog::compute(const cv::Mat& bgr, float* out, Path path) const {
             s.norm[static_cast<std::size_t>(cell * bins_ + b) * blocks_ + bx] = src[cell * lanes_ + b];
       }
       for (int bx = 0; bx < blocks_; bx += kFhL2HysBatch)
-        fh_l2hys_batch(s.norm.data() + bx, hist, blocks_, std::min(kFhL2HysBatch, blocks_ - bx));
+        if (vector && bx + kFhL2HysBatch <= blocks_)
+          fh_l2hys_batch16_avx512(s.norm.data() + bx, hist, blocks_);
+        else
+          fh_l2hys_batch(s.norm.data() + bx, hist, blocks_, std::min(kFhL2HysBatch, blocks_ - bx));
       for (int bx = 0; bx < blocks_; ++bx) {
         float* dst = out + static_cast<std::size_t>(bx * blocks_ + by) * hist;
         for (int k = 0; k < hist; ++k) dst[k] = s.norm[static_cast<std::size_t>(k) * blocks_ + bx];
