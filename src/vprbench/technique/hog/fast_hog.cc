@@ -233,11 +233,12 @@ VPRBENCH_FH_AVX512 void fh_onehot_avx512(int end, int bins, FhScratch& s) {
   }
 }
 
-// The default shape's row in one pass (one cell per block, the block S * K pixels, the stride S): each
-// pixel's one-hot vote vector is made in a register (as fh_onehot_avx512) and added, weighted, to the K
-// blocks over it; block bx's sum over its pixel j is taps[j] (j = 0 .. S * K - 1, all there). All pixels of
-// the row are the vector code's.
-template <int S, int K>
+// The default shape's row in one pass (one cell per block, the block 2 * S pixels, the stride S): each
+// pixel's one-hot vote vector is made in a register (as fh_onehot_avx512) and added, weighted, to the 2
+// blocks over it; block bx's weight of its pixel j is taps[j] (j = 0 .. 2 S - 1, all there). Pixel group g
+// (pixels g S .. g S + S - 1) is the left half of block g and the right half of block g - 1, whose sum is
+// written once both halves are in registers. All pixels of the row are the vector code's.
+template <int S>
 VPRBENCH_FH_AVX512 void fh_row_cells_fused_avx512(int width, int blocks, int bins, const FastHog::Tap* taps,
                                                   FhScratch& s) {
   const float* __restrict g0s = s.g0.data();
@@ -246,31 +247,24 @@ VPRBENCH_FH_AVX512 void fh_row_cells_fused_avx512(int width, int blocks, int bin
   const std::int32_t* __restrict perm = s.perm.data();
   __mmask16* __restrict masks = s.perm_mask.data();  // not const: _load_mask16 takes a plain pointer
   float* __restrict row_cells = s.row_cells.data();
-  __m512 w[S * K];
+  __m512 w[2 * S];
 #pragma GCC unroll 32
-  for (int t = 0; t < S * K; ++t) w[t] = _mm512_set1_ps(taps[t].weight);
-  for (int bx = 0; bx < blocks; ++bx) _mm512_storeu_ps(row_cells + bx * 16, _mm512_setzero_ps());
+  for (int t = 0; t < 2 * S; ++t) w[t] = _mm512_set1_ps(taps[t].weight);
+  __m512 left_of_previous = _mm512_setzero_ps();  // block g - 1's left half
   for (int g = 0; g < width / S; ++g) {
     const int x0 = g * S, base = x0 & ~15;
     const __m512 g0 = _mm512_loadu_ps(g0s + base), g1 = _mm512_loadu_ps(g1s + base);
-    __m512 acc[K];
-#pragma GCC unroll 8
-    for (int m = 0; m < K; ++m) acc[m] = _mm512_setzero_ps();
+    __m512 left = _mm512_setzero_ps(), right = _mm512_setzero_ps();
 #pragma GCC unroll 16
     for (int q = 0; q < S; ++q) {
       const int x = x0 + q, h = h0s[x];
       const __m512i pick = _mm512_loadu_si512(perm + ((x - base) * bins + h) * 16);
       const __m512 v = _mm512_maskz_permutex2var_ps(_load_mask16(masks + h), g0, pick, g1);
-#pragma GCC unroll 8
-      for (int m = 0; m < K; ++m) acc[m] = _mm512_fmadd_ps(w[m * S + q], v, acc[m]);
+      left = _mm512_fmadd_ps(w[q], v, left);
+      right = _mm512_fmadd_ps(w[S + q], v, right);
     }
-#pragma GCC unroll 8
-    for (int m = 0; m < K; ++m) {
-      const int bx = g - m;
-      if (bx < 0 || bx >= blocks) continue;
-      float* dst = row_cells + bx * 16;
-      _mm512_storeu_ps(dst, _mm512_add_ps(_mm512_loadu_ps(dst), acc[m]));
-    }
+    if (g >= 1 && g - 1 < blocks) _mm512_storeu_ps(row_cells + (g - 1) * 16, _mm512_add_ps(left_of_previous, right));
+    left_of_previous = left;
   }
 }
 
@@ -556,7 +550,7 @@ void FastHog::compute(const cv::Mat& bgr, float* out, Path path) const {
                       angle_scale_, bins_, s);
       fh_row_scalar(prev, cur, next, width, vector_end, width, angle_scale_, bins_, s);
       if (fused) {
-        fh_row_cells_fused_avx512<8, 2>(width, blocks_, bins_, x_taps_.data(), s);
+        fh_row_cells_fused_avx512<8>(width, blocks_, bins_, x_taps_.data(), s);
       } else {
         fh_onehot_avx512(vector_end, bins_, s);
         fh_onehot_scalar(vector_end, width, s);
