@@ -25,7 +25,8 @@ class FastHog {
 
   FastHog(int size, int block, int stride, int cell, int bins);
   // False where OpenCV's own code is left to do it: a block histogram of fewer than 4 values (OpenCV's SSE
-  // normalisation reads 4) or more than 255 bins (OpenCV keeps a bin index in a byte).
+  // normalisation loop then runs past it: cv::HOGDescriptor::compute crashes, so there is no result to
+  // match) or more than 255 bins (OpenCV keeps a bin index in a byte).
   bool supported() const { return supported_; }
   // Whether compute (Path::kBest) runs the AVX-512 code on this machine (AVX-512 F/BW/VBMI, 2 to 16 bins).
   // The portable code is about twice as slow as OpenCV's own: callers fall back to cv::HOGDescriptor without it.
