@@ -1,7 +1,10 @@
 #include "vprbench/cli/allocator.h"
 
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <string>
 
 #if VPRBENCH_WITH_MIMALLOC
 #include <sys/mman.h>
@@ -34,6 +37,22 @@ bool give_huge_page_arena() {
                              /*numa_node=*/-1);
 }
 
+// mimalloc gave the main thread its first segment at start-up, before the arena existed, and keeps serving the
+// main thread from it: offer that mapping for huge pages too (the thread that runs main also encodes and matches).
+void advise_main_thread_segment() {
+  void* probe = mi_malloc(64);
+  const auto address = reinterpret_cast<std::uintptr_t>(probe);
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line)) {
+    unsigned long begin = 0, end = 0;
+    if (std::sscanf(line.c_str(), "%lx-%lx", &begin, &end) != 2 || address < begin || address >= end) continue;
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+    break;
+  }
+  mi_free(probe);
+}
+
 }  // namespace
 #endif
 
@@ -43,6 +62,7 @@ void tune_allocator() {
   if (std::getenv("MIMALLOC_LARGE_OS_PAGES") == nullptr) {
     mi_option_enable(mi_option_large_os_pages);
     g_arena_given = give_huge_page_arena();
+    if (g_arena_given) advise_main_thread_segment();
   }
   // Freed memory goes back to the system after 25 ms by default, and then faults in again page by page when a
   // technique allocates its next batch of descriptors: keep it for 10 s instead.

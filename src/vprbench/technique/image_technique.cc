@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <future>
 #include <numeric>
 #include <optional>
 
@@ -156,16 +157,33 @@ TechniqueOutput ImageTechnique::evaluate_streamed(const Dataset& dataset, const 
   // t_m the paper's way, then the descriptors go to the scorer that the pipeline streams (matching is timed
   // there: match_wall_s).
   {
-    ScopedLibraryThreads single(1, 1);
-    output.timing.match_s_per_pair = time_match_one(*this, queries, refs, context.protocol, kMatchTimingBudgetS,
-                                                    kMatchTimingMinQueries, [&](std::size_t q) { return queries[q]; });
+    const auto time_float32 = [&] {
+      return time_match_one(*this, queries, refs, context.protocol, kMatchTimingBudgetS, kMatchTimingMinQueries,
+                            [&](std::size_t q) { return queries[q]; });
+    };
+    std::vector<Descriptor> refs64;
     if (!to_float64(queries.front()).values.empty()) {
-      // The map's float64 copy (tens of MB, mostly fresh pages) on every core, before the clock starts.
-      std::vector<Descriptor> refs64(refs.size());
+      // The map's float64 copy (tens of MB, mostly fresh pages) on every core, before any clock starts.
+      refs64.resize(refs.size());
       parallel_for_index(refs.size(), threads, [&](std::size_t r) { refs64[r] = to_float64(refs[r]); });
-      output.timing.match_s_per_pair_float64 =
-          time_match_one(*this, queries, refs64, context.protocol, kMatchTimingBudgetFloat64S,
-                         kMatchTimingMinQueriesFloat64, [&](std::size_t q) { return to_float64(queries[q]); });
+    }
+    const auto time_float64 = [&] {
+      return time_match_one(*this, queries, refs64, context.protocol, kMatchTimingBudgetFloat64S,
+                            kMatchTimingMinQueriesFloat64, [&](std::size_t q) { return to_float64(queries[q]); });
+    };
+    ScopedLibraryThreads single(1, 1);
+    if (refs64.empty()) {
+      output.timing.match_s_per_pair = time_float32();
+    } else if (threads >= 2) {
+      // Each row is still one query against the whole map on one thread; with two cores to spare, the two rows
+      // are timed side by side, one per core, instead of one after the other (each reads its own map copy, a
+      // few MB per query: neither waits on the other; docs/techniques.md gives the check).
+      auto float64 = std::async(std::launch::async, time_float64);
+      output.timing.match_s_per_pair = time_float32();
+      output.timing.match_s_per_pair_float64 = float64.get();
+    } else {
+      output.timing.match_s_per_pair = time_float32();
+      output.timing.match_s_per_pair_float64 = time_float64();
     }
   }
   output.descriptor = describe(queries.front());
