@@ -167,6 +167,12 @@ void HogParams::check() const {
   if (block > size) fail("block (" + std::to_string(block) + ") is larger than size (" + std::to_string(size) + ")");
   if (block % cell != 0)
     fail("block (" + std::to_string(block) + ") must be a multiple of cell (" + std::to_string(cell) + ")");
+  // OpenCV's block normalisation reads 4 values at a time and runs past a shorter histogram (a crash).
+  const int histogram = (block / cell) * (block / cell) * bins;
+  if (histogram < 4)
+    fail(std::string("a block histogram of ")
+             .append(std::to_string(histogram))
+             .append(" values ((block / cell)^2 x bins) is too small: OpenCV's HOG needs at least 4"));
   if ((size - block) % stride != 0)
     fail("size - block (" + std::to_string(size - block) + ") must be a multiple of stride (" + std::to_string(stride) +
          ")");

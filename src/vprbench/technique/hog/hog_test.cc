@@ -56,6 +56,13 @@ TEST(HogParams, BadParametersAreOneClearError) {
   EXPECT_THROW(create_technique("hog:stride=7"), Error);  // 496 is not a multiple of 7
   EXPECT_THROW(create_technique("hog:size=abc"), Error);
   EXPECT_THROW(create_technique("hog:block=1024"), Error);
+  try {
+    create_technique("hog:size=64,bins=2");  // one cell per block, 2 bins: cv::HOGDescriptor::compute would crash
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("block histogram of 2 values"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(create_technique("hog:size=64,bins=4"));
 }
 
 TEST(HogMatch, CosineOfAHandWorkedPair) {
