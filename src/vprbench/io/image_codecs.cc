@@ -22,6 +22,7 @@
 #include <jpeglib.h>
 
 #include "vprbench/core/error.h"
+#include "vprbench/core/plugin_paths.h"
 #include "vprbench/io/image_codecs_plugin_api.h"
 
 namespace vprbench {
@@ -40,19 +41,14 @@ struct LoadedImgcodecsPlugin {
 std::once_flag imgcodecs_plugin_once;
 LoadedImgcodecsPlugin imgcodecs_plugin_state;
 
-// Where the plugin may be: $VPRBENCH_IMGCODECS_PLUGIN (that file only) or, in order, beside the running
-// executable (the build folder's vprbench and vprbench_tests) and the build folder CMake configured (the Python
-// module).
+// $VPRBENCH_IMGCODECS_PLUGIN (that file only), or beside the executable, or in the build folder (core/plugin_paths.h).
 std::vector<std::filesystem::path> imgcodecs_plugin_candidates() {
-  std::vector<std::filesystem::path> paths;
-  if (const char* env = std::getenv("VPRBENCH_IMGCODECS_PLUGIN"); env && *env) return {env};  // that file only
-  std::error_code ec;
-  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) paths.push_back(exe.parent_path() / kImgcodecsPluginFile);
 #ifdef VPRBENCH_IMGCODECS_PLUGIN_DIR
-  paths.push_back(std::filesystem::path(VPRBENCH_IMGCODECS_PLUGIN_DIR) / kImgcodecsPluginFile);
+  const char* build_dir = VPRBENCH_IMGCODECS_PLUGIN_DIR;
+#else
+  const char* build_dir = nullptr;
 #endif
-  return paths;
+  return plugin_candidates({"VPRBENCH_IMGCODECS_PLUGIN", kImgcodecsPluginFile, build_dir, /*env_only=*/true});
 }
 
 void load_imgcodecs_plugin() {

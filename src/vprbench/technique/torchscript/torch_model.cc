@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "vprbench/core/error.h"
+#include "vprbench/core/plugin_paths.h"
 #include "vprbench/technique/torchscript/torch_plugin_api.h"
 
 namespace vprbench::torchscript {
@@ -22,18 +23,14 @@ struct LoadedTorchPlugin {
   std::string why_not;  // when api is null: the paths tried and what dlopen said
 };
 
-// Where the plugin may be, in order: $VPRBENCH_TORCH_PLUGIN (a file), beside the running executable (the build
-// folder's vprbench and vprbench_tests), and the build folder CMake configured (the Python module, a bench).
+// $VPRBENCH_TORCH_PLUGIN (tried first), beside the executable, the build folder (core/plugin_paths.h).
 std::vector<std::filesystem::path> torch_plugin_candidates() {
-  std::vector<std::filesystem::path> paths;
-  if (const char* env = std::getenv("VPRBENCH_TORCH_PLUGIN"); env && *env) paths.emplace_back(env);
-  std::error_code ec;
-  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) paths.push_back(exe.parent_path() / kTorchPluginFile);
 #ifdef VPRBENCH_TORCH_PLUGIN_DIR
-  paths.push_back(std::filesystem::path(VPRBENCH_TORCH_PLUGIN_DIR) / kTorchPluginFile);
+  const char* build_dir = VPRBENCH_TORCH_PLUGIN_DIR;
+#else
+  const char* build_dir = nullptr;
 #endif
-  return paths;
+  return plugin_candidates({"VPRBENCH_TORCH_PLUGIN", kTorchPluginFile, build_dir});
 }
 
 const LoadedTorchPlugin& torch_plugin() {
