@@ -9,10 +9,10 @@
 namespace vprbench {
 
 struct PluginSearch {
-  const char* env_var;           // e.g. "VPRBENCH_TORCH_PLUGIN"
-  const char* file_name;         // e.g. "libvprbench_torch.so"
-  const char* build_dir;         // the configured build folder, or nullptr
-  bool env_only = false;         // when the variable is set: that file only, not the other places too
+  const char* env_var;    // e.g. "VPRBENCH_TORCH_PLUGIN"
+  const char* file_name;  // e.g. "libvprbench_torch.so"
+  const char* build_dir;  // the configured build folder, or nullptr
+  bool env_only = false;  // when the variable is set: that file only, not the other places too
 };
 
 std::vector<std::filesystem::path> plugin_candidates(const PluginSearch& search);
