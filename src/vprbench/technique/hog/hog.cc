@@ -107,12 +107,19 @@ DotNorm dot_norm(const T* a, const T* b, std::size_t n) {
   return has_avx2_fma() ? dot_norm_avx2(a, b, n) : dot_norm_scalar(a, b, n);
 }
 
-DotNorm dot_norm_mat(const cv::Mat& a, const cv::Mat& b) {
-  if (a.type() != b.type() || a.total() != b.total() || !a.isContinuous() || !b.isContinuous())
+// What every matcher of this file needs of a descriptor: `dims` contiguous float32 or float64 values.
+void check_matchable(const cv::Mat& values, std::size_t dims) {
+  if (values.total() != dims || !values.isContinuous())
     throw Error("hog: descriptors of different types or sizes cannot be matched");
+  if (values.depth() != CV_32F && values.depth() != CV_64F) throw Error("hog: descriptor must be float32 or float64");
+}
+
+DotNorm dot_norm_mat(const cv::Mat& a, const cv::Mat& b) {
+  check_matchable(a, a.total());
+  check_matchable(b, a.total());
+  if (a.type() != b.type()) throw Error("hog: descriptors of different types or sizes cannot be matched");
   if (a.depth() == CV_32F) return dot_norm(a.ptr<float>(), b.ptr<float>(), a.total());
-  if (a.depth() == CV_64F) return dot_norm(a.ptr<double>(), b.ptr<double>(), a.total());
-  throw Error("hog: descriptor must be float32 or float64");
+  return dot_norm(a.ptr<double>(), b.ptr<double>(), a.total());
 }
 
 // 1 / |d| in float64 for each descriptor of [begin, end). A zero descriptor gives +inf, so its row of scores is
@@ -235,10 +242,7 @@ void HogTechnique::match_all(const std::vector<Descriptor>& queries, const std::
   if (queries.empty() || refs.empty()) return;
   const int dims = static_cast<int>(queries.front().values.total());
   for (const auto* set : {&queries, &refs})
-    for (const Descriptor& d : *set)
-      if (static_cast<int>(d.values.total()) != dims || !d.values.isContinuous() ||
-          (d.values.depth() != CV_32F && d.values.depth() != CV_64F))
-        throw Error("hog: descriptors of different types or sizes cannot be matched");
+    for (const Descriptor& d : *set) check_matchable(d.values, static_cast<std::size_t>(dims));
   std::vector<double> q_slice, r_slice;
   for (std::size_t q0 = 0; q0 < queries.size(); q0 += kGemmTile) {
     const std::size_t q1 = std::min(queries.size(), q0 + kGemmTile);
