@@ -92,28 +92,16 @@ __attribute__((target("avx512f"))) int rh_votes_avx512(const double* weighted, c
 
 }  // namespace
 
-cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins, cv::Mat* factors) {
-  if (gray_u8.type() != CV_8UC1) throw Error("cohog: regional HOG needs an 8-bit single-channel image");
-  const int cells_y = gray_u8.rows / cell, cells_x = gray_u8.cols / cell;
-  if (cells_y < 2 || cells_x < 2) throw Error("cohog: image too small for 2x2-cell blocks");
-  const int blocks_y = cells_y - 1, blocks_x = cells_x - 1;
-  const int depth = 4 * bins;
-  cv::Mat out(blocks_y * blocks_x, depth, CV_32F);
-
+bool regional_hog_gradients(const cv::Mat& gray_u8, cv::Mat& weighted, cv::Mat& angle) {
   double max_value = 0;
   cv::minMaxLoc(gray_u8, nullptr, &max_value);
-  if (max_value == 0) {
-    out.setTo(std::numeric_limits<float>::quiet_NaN());
-    if (factors) factors->release();  // a blank image never reaches a matcher's products
-    return out;
-  }
+  if (max_value == 0) return false;
   // Only 256 grey levels: a table gives exactly numpy's sqrt(img / float(max)) * 255.
   double gamma[256];
   for (int v = 0; v < 256; ++v) gamma[v] = std::sqrt(static_cast<double>(v) / max_value) * 255;
   // Per-thread work images: a fresh 2 MB float64 image per step and per image costs page faults (glibc
   // maps large blocks anew each time), more than some of the steps themselves.
-  thread_local cv::Mat img, gx, gy, weighted, angle;
-  thread_local std::vector<double> cells;
+  thread_local cv::Mat img, gx, gy;
   img.create(gray_u8.size(), CV_64F);
   for (int r = 0; r < gray_u8.rows; ++r) {
     const auto* src = gray_u8.ptr<std::uint8_t>(r);
@@ -124,8 +112,50 @@ cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins, cv::Mat* factor
   cv::Sobel(img, gy, CV_64F, 0, 1, 5);
   cv::addWeighted(gx, 0.5, gy, 0.5, 0, weighted);  // the original's "magnitude" (before abs)
   cv::phase(gx, gy, angle, true);
+  return true;
+}
+
+cv::Mat regional_hog_blocks(const std::vector<double>& cells, int cells_y, int cells_x, int bins, cv::Mat* factors) {
+  const int blocks_y = cells_y - 1, blocks_x = cells_x - 1;
+  const int depth = 4 * bins;
+  cv::Mat out(blocks_y * blocks_x, depth, CV_32F);
+  CellFactorsView view;
+  if (factors) {
+    *factors = make_cell_factors(cells_y, cells_x, bins);
+    view = cell_factors_view(*factors);
+    for (std::size_t k = 0; k < cells.size(); ++k) view.cells[k] = static_cast<float>(cells[k]);
+  }
+  for (int i = 0; i < blocks_y; ++i)
+    for (int j = 0; j < blocks_x; ++j) {
+      double block[256];
+      const int corners[4][2] = {{i, j}, {i, j + 1}, {i + 1, j}, {i + 1, j + 1}};
+      for (int k = 0; k < 4; ++k) {
+        const double* h = &cells[static_cast<std::size_t>((corners[k][0] * cells_x + corners[k][1]) * bins)];
+        for (int b = 0; b < bins; ++b) block[k * bins + b] = h[b];
+      }
+      double sum = 0;  // math.sqrt(sum(i ** 2 ...)), summed in order, stored in a float
+      for (int k = 0; k < depth; ++k) sum += block[k] * block[k];
+      const auto magnitude = static_cast<float>(std::sqrt(sum));
+      if (factors) view.inv_norms[i * blocks_x + j] = magnitude != 0 ? 1.0f / magnitude : 0.0f;
+      float* row = out.ptr<float>(i * blocks_x + j);
+      for (int k = 0; k < depth; ++k)
+        row[k] = static_cast<float>(magnitude != 0 ? block[k] / static_cast<double>(magnitude) : block[k]);
+    }
+  return out;
+}
+
+cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins, cv::Mat* factors) {
+  check_regional_hog_input(gray_u8, cell);
+  const int cells_y = gray_u8.rows / cell, cells_x = gray_u8.cols / cell;
+  thread_local cv::Mat weighted, angle;
+  if (!regional_hog_gradients(gray_u8, weighted, angle)) {
+    cv::Mat out((cells_y - 1) * (cells_x - 1), 4 * bins, CV_32F, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
+    if (factors) factors->release();  // a blank image never reaches a matcher's products
+    return out;
+  }
 
   static const bool avx512 = __builtin_cpu_supports("avx512f");
+  thread_local std::vector<double> cells;
   cells.assign(static_cast<std::size_t>(cells_y * cells_x * bins), 0.0);
   // Each pixel's two votes first (element-wise, the same operations), then added to the histograms. A bin's
   // sum must keep the original's order (rows of the cell, then pixels left to right), but consecutive pixels
@@ -155,29 +185,12 @@ cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins, cv::Mat* factor
       }
   }
 
-  CellFactorsView view;
-  if (factors) {
-    *factors = make_cell_factors(cells_y, cells_x, bins);
-    view = cell_factors_view(*factors);
-    for (std::size_t k = 0; k < cells.size(); ++k) view.cells[k] = static_cast<float>(cells[k]);
-  }
-  for (int i = 0; i < blocks_y; ++i)
-    for (int j = 0; j < blocks_x; ++j) {
-      double block[256];
-      const int corners[4][2] = {{i, j}, {i, j + 1}, {i + 1, j}, {i + 1, j + 1}};
-      for (int k = 0; k < 4; ++k) {
-        const double* h = &cells[static_cast<std::size_t>((corners[k][0] * cells_x + corners[k][1]) * bins)];
-        for (int b = 0; b < bins; ++b) block[k * bins + b] = h[b];
-      }
-      double sum = 0;  // math.sqrt(sum(i ** 2 ...)), summed in order, stored in a float
-      for (int k = 0; k < depth; ++k) sum += block[k] * block[k];
-      const auto magnitude = static_cast<float>(std::sqrt(sum));
-      if (factors) view.inv_norms[i * blocks_x + j] = magnitude != 0 ? 1.0f / magnitude : 0.0f;
-      float* row = out.ptr<float>(i * blocks_x + j);
-      for (int k = 0; k < depth; ++k)
-        row[k] = static_cast<float>(magnitude != 0 ? block[k] / static_cast<double>(magnitude) : block[k]);
-    }
-  return out;
+  return regional_hog_blocks(cells, cells_y, cells_x, bins, factors);
+}
+
+void check_regional_hog_input(const cv::Mat& gray_u8, int cell) {
+  if (gray_u8.type() != CV_8UC1) throw Error("cohog: regional HOG needs an 8-bit single-channel image");
+  if (gray_u8.rows / cell < 2 || gray_u8.cols / cell < 2) throw Error("cohog: image too small for 2x2-cell blocks");
 }
 
 }  // namespace vprbench::cohog

@@ -1,4 +1,6 @@
 #pragma once
+#include <vector>
+
 #include <opencv2/core.hpp>
 
 namespace vprbench::cohog {
@@ -16,5 +18,13 @@ namespace vprbench::cohog {
 // `factors`, where given, also receives the cell histograms and block norms the normalised blocks are made
 // of (cell_matcher.h: the shared-cell matcher multiplies cells, not blocks).
 cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins, cv::Mat* factors = nullptr);
+
+// regional_hog's steps around its histograms, for a test that sums the histograms in another order:
+// the input checks (one-line errors);
+void check_regional_hog_input(const cv::Mat& gray_u8, int cell);
+// the float64 gradient images (weighted = 0.5 gx + 0.5 gy before abs, angle in degrees); false for a blank image;
+bool regional_hog_gradients(const cv::Mat& gray_u8, cv::Mat& weighted, cv::Mat& angle);
+// the normalised 2 x 2-cell blocks (and the factors) from the cell histograms (cells_y x cells_x x bins).
+cv::Mat regional_hog_blocks(const std::vector<double>& cells, int cells_y, int cells_x, int bins, cv::Mat* factors);
 
 }  // namespace vprbench::cohog

@@ -16,8 +16,8 @@
 namespace vprbench::cohog {
 namespace {
 
-// The regional HOG as it was before its histograms were summed cell by cell in column order (one running sum
-// per bin, pixel after pixel): the new order must give the same bits.
+// The regional HOG's histograms as they were summed before the column order (one running sum per bin, pixel
+// after pixel), around the same gradients and blocks: the new order must give the same bits.
 float rh_test_float_mod(float a, int unit) {
   const int q = static_cast<int>(static_cast<double>(a) / unit);
   double r = static_cast<double>(a) - static_cast<double>(q) * unit;
@@ -27,43 +27,19 @@ float rh_test_float_mod(float a, int unit) {
 }
 
 cv::Mat rh_test_one_chain_regional_hog(const cv::Mat& gray_u8, int cell, int bins, cv::Mat* factors) {
-  if (gray_u8.type() != CV_8UC1) throw Error("cohog: regional HOG needs an 8-bit single-channel image");
+  check_regional_hog_input(gray_u8, cell);
   const int cells_y = gray_u8.rows / cell, cells_x = gray_u8.cols / cell;
-  if (cells_y < 2 || cells_x < 2) throw Error("cohog: image too small for 2x2-cell blocks");
-  const int blocks_y = cells_y - 1, blocks_x = cells_x - 1;
-  const int depth = 4 * bins;
-  cv::Mat out(blocks_y * blocks_x, depth, CV_32F);
-
-  double max_value = 0;
-  cv::minMaxLoc(gray_u8, nullptr, &max_value);
-  if (max_value == 0) {
-    out.setTo(std::numeric_limits<float>::quiet_NaN());
-    if (factors) factors->release();  // a blank image never reaches a matcher's products
-    return out;
+  cv::Mat weighted, angle;
+  if (!regional_hog_gradients(gray_u8, weighted, angle)) {
+    if (factors) factors->release();
+    return cv::Mat((cells_y - 1) * (cells_x - 1), 4 * bins, CV_32F,
+                   cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
   }
-  // Only 256 grey levels: a table gives exactly numpy's sqrt(img / float(max)) * 255.
-  double gamma[256];
-  for (int v = 0; v < 256; ++v) gamma[v] = std::sqrt(static_cast<double>(v) / max_value) * 255;
-  // Per-thread work images: a fresh 2 MB float64 image per step and per image costs page faults (glibc
-  // maps large blocks anew each time), more than some of the steps themselves.
-  cv::Mat img, gx, gy, weighted, angle;
-  std::vector<double> cells;
-  img.create(gray_u8.size(), CV_64F);
-  for (int r = 0; r < gray_u8.rows; ++r) {
-    const auto* src = gray_u8.ptr<std::uint8_t>(r);
-    auto* dst = img.ptr<double>(r);
-    for (int c = 0; c < gray_u8.cols; ++c) dst[c] = gamma[src[c]];
-  }
-  cv::Sobel(img, gx, CV_64F, 1, 0, 5);
-  cv::Sobel(img, gy, CV_64F, 0, 1, 5);
-  cv::addWeighted(gx, 0.5, gy, 0.5, 0, weighted);  // the original's "magnitude" (before abs)
-  cv::phase(gx, gy, angle, true);
-
   // The original's integer `angle_unit = 360 / bin_size` and its typed C: `cdef float` magnitude,
   // angle and remainder; `(1.0 - mod / unit)` is double, `(mod / unit)` float.
   const int unit = 360 / bins;
   const auto unit_f = static_cast<float>(unit);
-  cells.assign(static_cast<std::size_t>(cells_y * cells_x * bins), 0.0);
+  std::vector<double> cells(static_cast<std::size_t>(cells_y * cells_x * bins), 0.0);
   for (int i = 0; i < cells_y; ++i)
     for (int j = 0; j < cells_x; ++j) {
       double* hist = &cells[static_cast<std::size_t>((i * cells_x + j) * bins)];
@@ -85,30 +61,7 @@ cv::Mat rh_test_one_chain_regional_hog(const cv::Mat& gray_u8, int cell, int bin
         }
       }
     }
-
-  CellFactorsView view;
-  if (factors) {
-    *factors = make_cell_factors(cells_y, cells_x, bins);
-    view = cell_factors_view(*factors);
-    for (std::size_t k = 0; k < cells.size(); ++k) view.cells[k] = static_cast<float>(cells[k]);
-  }
-  for (int i = 0; i < blocks_y; ++i)
-    for (int j = 0; j < blocks_x; ++j) {
-      double block[256];
-      const int corners[4][2] = {{i, j}, {i, j + 1}, {i + 1, j}, {i + 1, j + 1}};
-      for (int k = 0; k < 4; ++k) {
-        const double* h = &cells[static_cast<std::size_t>((corners[k][0] * cells_x + corners[k][1]) * bins)];
-        for (int b = 0; b < bins; ++b) block[k * bins + b] = h[b];
-      }
-      double sum = 0;  // math.sqrt(sum(i ** 2 ...)), summed in order, stored in a float
-      for (int k = 0; k < depth; ++k) sum += block[k] * block[k];
-      const auto magnitude = static_cast<float>(std::sqrt(sum));
-      if (factors) view.inv_norms[i * blocks_x + j] = magnitude != 0 ? 1.0f / magnitude : 0.0f;
-      float* row = out.ptr<float>(i * blocks_x + j);
-      for (int k = 0; k < depth; ++k)
-        row[k] = static_cast<float>(magnitude != 0 ? block[k] / static_cast<double>(magnitude) : block[k]);
-    }
-  return out;
+  return regional_hog_blocks(cells, cells_y, cells_x, bins, factors);
 }
 
 // Checks every block has its mass only at bin `bin` of each of its 4 cells and unit L2 norm. (cv::phase is
