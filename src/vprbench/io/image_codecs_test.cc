@@ -161,9 +161,11 @@ TEST(ImageCodecs, SharedDatasetsDecodeAsImdecodeNatively) {
   EXPECT_EQ(checked, 222 + 400);  // every image of both sets (ls | wc -l)
 }
 
-// A JPEG written with libjpeg directly, for what OpenCV 4.6's imencode cannot ask for: luma sampling factors
-// (h, v) with chroma at 1x1 (2x2 = 4:2:0, 1x1 = 4:4:4, ...), and the RGB colour space (Adobe transform 0).
-Bytes write_sampled_jpeg(const cv::Mat& bgr, int h, int v, bool progressive, J_COLOR_SPACE space = JCS_YCbCr) {
+// A JPEG written with libjpeg directly: `configure` sets the compression up after jpeg_set_defaults, and
+// `row_at(y)` gives each scanline of `components` samples per pixel in `in_space`.
+Bytes write_libjpeg(int width, int height, int components, J_COLOR_SPACE in_space,
+                    const std::function<void(jpeg_compress_struct&)>& configure,
+                    const std::function<JSAMPROW(int)>& row_at) {
   jpeg_compress_struct cinfo{};
   jpeg_error_mgr errors{};
   cinfo.err = jpeg_std_error(&errors);
@@ -171,19 +173,15 @@ Bytes write_sampled_jpeg(const cv::Mat& bgr, int h, int v, bool progressive, J_C
   unsigned char* buffer = nullptr;
   unsigned long size = 0;
   jpeg_mem_dest(&cinfo, &buffer, &size);
-  cinfo.image_width = bgr.cols;
-  cinfo.image_height = bgr.rows;
-  cinfo.input_components = 3;
-  cinfo.in_color_space = JCS_EXT_BGR;
+  cinfo.image_width = width;
+  cinfo.image_height = height;
+  cinfo.input_components = components;
+  cinfo.in_color_space = in_space;
   jpeg_set_defaults(&cinfo);
-  jpeg_set_colorspace(&cinfo, space);
-  jpeg_set_quality(&cinfo, 90, TRUE);
-  cinfo.comp_info[0].h_samp_factor = h;
-  cinfo.comp_info[0].v_samp_factor = v;
-  if (progressive) jpeg_simple_progression(&cinfo);
+  configure(cinfo);
   jpeg_start_compress(&cinfo, TRUE);
   while (cinfo.next_scanline < cinfo.image_height) {
-    JSAMPROW row = const_cast<unsigned char*>(bgr.ptr(static_cast<int>(cinfo.next_scanline)));
+    JSAMPROW row = row_at(static_cast<int>(cinfo.next_scanline));
     jpeg_write_scanlines(&cinfo, &row, 1);
   }
   jpeg_finish_compress(&cinfo);
@@ -191,6 +189,21 @@ Bytes write_sampled_jpeg(const cv::Mat& bgr, int h, int v, bool progressive, J_C
   jpeg_destroy_compress(&cinfo);
   std::free(buffer);
   return out;
+}
+
+// For what OpenCV 4.6's imencode cannot ask for: luma sampling factors (h, v) with chroma at 1x1 (2x2 = 4:2:0,
+// 1x1 = 4:4:4, ...), and the RGB colour space (Adobe transform 0).
+Bytes write_sampled_jpeg(const cv::Mat& bgr, int h, int v, bool progressive, J_COLOR_SPACE space = JCS_YCbCr) {
+  return write_libjpeg(
+      bgr.cols, bgr.rows, 3, JCS_EXT_BGR,
+      [&](jpeg_compress_struct& cinfo) {
+        jpeg_set_colorspace(&cinfo, space);
+        jpeg_set_quality(&cinfo, 90, TRUE);
+        cinfo.comp_info[0].h_samp_factor = h;
+        cinfo.comp_info[0].v_samp_factor = v;
+        if (progressive) jpeg_simple_progression(&cinfo);
+      },
+      [&](int y) { return const_cast<unsigned char*>(bgr.ptr(y)); });
 }
 
 TEST(ImageCodecs, JpegQualitiesSamplingsProgressiveAndGreyDecodeAsImdecode) {
@@ -289,32 +302,15 @@ TEST(ImageCodecs, BmpCmykAndExifGoToThePluginAndDecodeAsImdecode) {
 
 // A 4-component JPEG (CMYK, or YCCK with `ycck`) written with libjpeg: imencode writes none.
 Bytes write_cmyk_jpeg(int width, int height, bool ycck) {
-  jpeg_compress_struct cinfo{};
-  jpeg_error_mgr errors{};
-  cinfo.err = jpeg_std_error(&errors);
-  jpeg_create_compress(&cinfo);
-  unsigned char* buffer = nullptr;
-  unsigned long size = 0;
-  jpeg_mem_dest(&cinfo, &buffer, &size);
-  cinfo.image_width = width;
-  cinfo.image_height = height;
-  cinfo.input_components = 4;
-  cinfo.in_color_space = JCS_CMYK;
-  jpeg_set_defaults(&cinfo);
-  jpeg_set_colorspace(&cinfo, ycck ? JCS_YCCK : JCS_CMYK);
-  jpeg_start_compress(&cinfo, TRUE);
   Bytes row(static_cast<std::size_t>(width) * 4);
-  while (cinfo.next_scanline < cinfo.image_height) {
-    for (int x = 0; x < width; ++x)
-      for (int c = 0; c < 4; ++c) row[x * 4 + c] = static_cast<unsigned char>(test_sample(x, cinfo.next_scanline, c));
-    JSAMPROW pointer = row.data();
-    jpeg_write_scanlines(&cinfo, &pointer, 1);
-  }
-  jpeg_finish_compress(&cinfo);
-  Bytes out(buffer, buffer + size);
-  jpeg_destroy_compress(&cinfo);
-  std::free(buffer);
-  return out;
+  return write_libjpeg(
+      width, height, 4, JCS_CMYK,
+      [&](jpeg_compress_struct& cinfo) { jpeg_set_colorspace(&cinfo, ycck ? JCS_YCCK : JCS_CMYK); },
+      [&](int y) {
+        for (int x = 0; x < width; ++x)
+          for (int c = 0; c < 4; ++c) row[x * 4 + c] = static_cast<unsigned char>(test_sample(x, y, c));
+        return row.data();
+      });
 }
 
 TEST(ImageCodecs, CmykAndYcckJpegsGoToThePluginAndDecodeAsImdecode) {
