@@ -26,7 +26,11 @@ void parallel_for_index(std::size_t n, int threads, const std::function<void(std
   }
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
+  // The error of the lowest failing index wins, not the first to be thrown: indices are taken in order and a
+  // worker finishes the one it holds, so every index below a failure runs, and the error is the one a serial run
+  // raises, whichever thread got there first (two bad images give the same message every run).
   std::exception_ptr first_error;
+  std::size_t first_error_index = n;
   std::mutex error_mutex;
   auto work = [&] {
     for (std::size_t i = next++; i < n && !failed; i = next++) {
@@ -34,7 +38,10 @@ void parallel_for_index(std::size_t n, int threads, const std::function<void(std
         fn(i);
       } catch (...) {
         std::lock_guard lock(error_mutex);
-        if (!first_error) first_error = std::current_exception();
+        if (i < first_error_index) {
+          first_error = std::current_exception();
+          first_error_index = i;
+        }
         failed = true;
       }
     }

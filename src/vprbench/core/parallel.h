@@ -10,8 +10,9 @@ namespace vprbench {
 // The number of worker threads for a `--threads` / RunContext::threads value (0 = all cores, at least 1).
 int resolve_threads(int threads);
 
-// Runs fn(i) for i in [0, n) on `threads` std::threads (work taken one index at a time). The first
-// exception thrown by fn is rethrown on the calling thread once every worker has stopped.
+// Runs fn(i) for i in [0, n) on `threads` std::threads (work taken one index at a time). Once fn throws, no new
+// index starts; the exception of the lowest index that threw is rethrown on the calling thread once every worker
+// has stopped, the same one a serial loop would throw.
 void parallel_for_index(std::size_t n, int threads, const std::function<void(std::size_t)>& fn);
 
 // Sets OpenCV's and OpenBLAS's internal thread counts for a scope and restores them after, so that a
