@@ -35,19 +35,22 @@ CohogParams CohogParams::from_spec(SpecParams& params) {
 }
 
 CohogTechnique::CohogTechnique(CohogParams params, std::string spec)
-    : params_(params), spec_(std::move(spec)), entropy_(params.entropy_radius) {}
+    : params_(params),
+      spec_(std::move(spec)),
+      goodness_(params.size, params.cell, params.blocks_per_side(), params.entropy_size, params.entropy_radius,
+                params.threshold) {}
 
 Descriptor CohogTechnique::encode(const cv::Mat& bgr) const {
-  thread_local cv::Mat gray, resized, small, entropy_full;  // reused: see regional_hog.cc
+  thread_local cv::Mat gray, resized, small;  // reused: see regional_hog.cc
   cv::cvtColor(bgr, gray, cv::COLOR_BGR2GRAY);
   cv::resize(gray, resized, cv::Size(params_.size, params_.size), 0, 0, cv::INTER_LINEAR);
   Descriptor d;
   d.values = cohog::regional_hog(resized, params_.cell, params_.bins, &d.aux);
   // Entropy map: on the 8-bit image shrunk to entropy_size (bilinear, 8-bit rounding), in bits, then
-  // stretched back to the HOG image's size (bilinear, float64).
+  // stretched back to the HOG image's size (bilinear, float64) and thresholded per window; the screen decides
+  // every window the exact path would, without the stretched image (region_goodness_screen.h).
   cv::resize(resized, small, cv::Size(params_.entropy_size, params_.entropy_size), 0, 0, cv::INTER_LINEAR);
-  cv::resize(entropy_.apply(small), entropy_full, cv::Size(params_.size, params_.size), 0, 0, cv::INTER_LINEAR);
-  d.weights = cohog::region_goodness(entropy_full, params_.cell, params_.blocks_per_side(), params_.threshold);
+  d.weights = goodness_.goodness(small);
   return d;
 }
 

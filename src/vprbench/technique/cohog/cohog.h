@@ -2,7 +2,7 @@
 #include <string>
 #include <vector>
 
-#include "vprbench/technique/cohog/entropy_map.h"
+#include "vprbench/technique/cohog/region_goodness_screen.h"
 #include "vprbench/technique/image_technique.h"
 #include "vprbench/technique/registry.h"
 
@@ -40,7 +40,7 @@ class CohogTechnique : public ImageTechnique {
  private:
   CohogParams params_;
   std::string spec_;
-  cohog::RankEntropy entropy_;
+  cohog::RegionGoodnessScreen goodness_;
 };
 
 TechniqueEntry cohog_entry();
