@@ -37,18 +37,37 @@ StreamSearchResult stream_search(BlockScorer& scorer, const GroundTruth& gt, std
   const int threads = resolve_threads(options.threads);
   StreamSearchResult result;
 
-  // The ground-truth scores first, pair by pair. Where they may round differently from the blocks, the blocks
-  // take them (patched below), so that no query is ever counted twice.
-  const bool patch = !scorer.pair_scores_exact();
+  const std::size_t query_block =
+      std::max<std::size_t>(1, options.query_block ? options.query_block : std::min(num_queries, kStreamQueryBlock));
+  std::size_t ref_block = options.ref_block ? options.ref_block : scorer.preferred_ref_block();
+  if (ref_block == 0) ref_block = std::max(kStreamMinRefBlock, kStreamBlockScores / query_block);
+  ref_block = std::max<std::size_t>(1, std::min(ref_block, num_refs));
+  result.query_block = query_block;
+  result.ref_block = ref_block;
+  // Every row whole in one block (a map of up to ref_block refs): each query's ground-truth scores are read off
+  // its row before the row is ranked, the block's own values, so nothing is scored twice or patched.
+  const bool whole_rows = ref_block >= num_refs;
+
+  // Otherwise the ground-truth scores first, pair by pair. Where they may round differently from the blocks, the
+  // blocks take them (patched below), so that no query is ever counted twice.
+  const bool patch = !whole_rows && !scorer.pair_scores_exact();
   std::vector<std::vector<double>> pair_scores(patch ? num_queries : 0);
-  parallel_for_index(num_queries, threads, [&](std::size_t q) {
+  if (!whole_rows)
+    parallel_for_index(num_queries, threads, [&](std::size_t q) {
+      const std::vector<int>& refs = ranker.gt_refs(q);
+      if (refs.empty()) return;
+      std::vector<double> guesses(refs.size());
+      scorer.score_pairs(q, refs, guesses.data());
+      ranker.set_guesses(q, guesses);
+      if (patch) pair_scores[q] = std::move(guesses);
+    });
+  const auto guess_from_row = [&](std::size_t q, const double* row) {
     const std::vector<int>& refs = ranker.gt_refs(q);
-    if (refs.empty()) return;
+    if (!whole_rows || refs.empty()) return;
     std::vector<double> guesses(refs.size());
-    scorer.score_pairs(q, refs, guesses.data());
+    for (std::size_t i = 0; i < refs.size(); ++i) guesses[i] = row[static_cast<std::size_t>(refs[i])];
     ranker.set_guesses(q, guesses);
-    if (patch) pair_scores[q] = std::move(guesses);
-  });
+  };
   // Query q's row segment [r0, r0 + width) with its ground-truth pairs set to score_pairs' values.
   const auto patch_row = [&](std::size_t q, std::size_t r0, std::size_t width, double* row) {
     if (!patch) return;
@@ -58,13 +77,6 @@ StreamSearchResult stream_search(BlockScorer& scorer, const GroundTruth& gt, std
       row[static_cast<std::size_t>(*it) - r0] = pair_scores[q][static_cast<std::size_t>(it - refs.begin())];
   };
 
-  const std::size_t query_block =
-      std::max<std::size_t>(1, options.query_block ? options.query_block : std::min(num_queries, kStreamQueryBlock));
-  std::size_t ref_block = options.ref_block ? options.ref_block : scorer.preferred_ref_block();
-  if (ref_block == 0) ref_block = std::max(kStreamMinRefBlock, kStreamBlockScores / query_block);
-  ref_block = std::max<std::size_t>(1, std::min(ref_block, num_refs));
-  result.query_block = query_block;
-  result.ref_block = ref_block;
   std::vector<double> block(num_refs == 0 ? 0 : query_block * ref_block);
 
   // One query block against every ref block. `only` (sorted) restricts the ranking to some of its queries (a
@@ -83,6 +95,7 @@ StreamSearchResult stream_search(BlockScorer& scorer, const GroundTruth& gt, std
         }
       } else {
         parallel_for_index(q1 - q0, threads, [&](std::size_t i) {
+          guess_from_row(q0 + i, block.data() + i * width);
           patch_row(q0 + i, r0, width, block.data() + i * width);
           ranker.add(q0 + i, r0, block.data() + i * width, width);
         });

@@ -2,6 +2,7 @@
 // metrics used before), on random rows full of ties, NaN, infinities and soft refs, fed in every block shape.
 #include "vprbench/search/streaming_ranker.h"
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -108,6 +109,40 @@ TEST(StreamingRanker, EqualsRankQueriesOnRandomRowsInEveryBlockShape) {
         }
       }
     }
+  }
+}
+
+// A scorer that counts its lone-pair calls and gives off values there, as a GEMM's lone pair may round.
+class CountingPairScorer : public MatrixScorer {
+ public:
+  explicit CountingPairScorer(const ScoreMatrix& m) : MatrixScorer(m) {}
+  void score_pairs(std::size_t q, const std::vector<int>& refs, double* out) const override {
+    ++calls;
+    MatrixScorer::score_pairs(q, refs, out);
+    for (std::size_t i = 0; i < refs.size(); ++i)
+      if (std::isfinite(out[i])) out[i] = std::nextafter(out[i], 1e9);
+  }
+  mutable std::atomic<int> calls{0};
+};
+
+// When one ref block holds every ref, the ground-truth scores come from the rows themselves: no pair is scored
+// twice, and the rankings are the block values' own. With smaller ref blocks the pairs are scored first.
+TEST(StreamingRanker, WholeRowsReadTheGroundTruthScoresOffTheRow) {
+  std::mt19937 rng(21);
+  for (int trial = 0; trial < 10; ++trial) {
+    const std::size_t q = 2 + rng() % 7, r = 3 + rng() % 30;
+    const RandomCase c = random_case(rng, q, r, trial % 2 == 1);
+    StreamSearchOptions options;
+    options.ref_block = r;
+    CountingPairScorer whole(c.scores);
+    const auto got = stream_search(whole, c.gt, 5, options);
+    EXPECT_EQ(whole.calls.load(), 0) << "trial " << trial;
+    EXPECT_EQ(got.recounted, 0u);
+    expect_same(got.rankings, oracle(c, 5), "trial " + std::to_string(trial));
+    options.ref_block = r - 1;
+    CountingPairScorer split(c.scores);
+    stream_search(split, c.gt, 5, options);
+    EXPECT_GT(split.calls.load(), 0) << "trial " << trial;
   }
 }
 
