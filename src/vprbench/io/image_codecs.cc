@@ -288,7 +288,7 @@ cv::Mat decode_image_bgr(const unsigned char* bytes, std::size_t size) {
   return imgcodecs_plugin_decode(bytes, size);
 }
 
-std::vector<unsigned char> encode_png(const cv::Mat& image, int compression_level) {
+std::vector<unsigned char> encode_png(const cv::Mat& image, int compression_level, PngRowFilter filter) {
   const int channels = image.channels();
   if (image.depth() != CV_8U || !(channels == 1 || channels == 3 || channels == 4) || image.empty())
     throw Error("PNG encoding: needs a non-empty 8-bit image of 1, 3 or 4 channels");
@@ -316,6 +316,7 @@ std::vector<unsigned char> encode_png(const cv::Mat& image, int compression_leve
     png_set_compression_strategy(png, Z_RLE);
   } else {
     png_set_compression_level(png, compression_level);
+    if (filter == PngRowFilter::kUp) png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
   }
   const int color_type = channels == 1   ? PNG_COLOR_TYPE_GRAY
                          : channels == 3 ? PNG_COLOR_TYPE_RGB

@@ -19,11 +19,16 @@ namespace vprbench {
 // and cannot be loaded. Any thread.
 cv::Mat decode_image_bgr(const unsigned char* bytes, std::size_t size);
 
+// The PNG row filter: libpng's adaptive choice (it tries every filter on every row, most of the encoding time), or
+// Up on every row (each byte minus the one above: as small on plots and photographs, four times faster).
+enum class PngRowFilter { kAdaptive, kUp };
+
 // A PNG of an 8-bit 1-channel (grey), 3-channel (BGR) or 4-channel (BGRA) image, with zlib level
-// `compression_level` (0-9) and libpng's adaptive filters; -1 for cv::imencode(".png")'s default (level 1,
-// the Sub filter, run-length strategy: fast). Decodes back to the same pixels; not byte-identical to OpenCV's
+// `compression_level` (0-9) and `filter`; -1 for cv::imencode(".png")'s default (level 1, the Sub filter,
+// run-length strategy: fast; `filter` ignored). Decodes back to the same pixels; not byte-identical to OpenCV's
 // file. Throws vprbench::Error for another type or when libpng fails.
-std::vector<unsigned char> encode_png(const cv::Mat& image, int compression_level);
+std::vector<unsigned char> encode_png(const cv::Mat& image, int compression_level,
+                                      PngRowFilter filter = PngRowFilter::kAdaptive);
 
 // cv::imencode(ext, image, params), through the plugin: byte-identical to OpenCV's file. Throws
 // vprbench::Error when OpenCV cannot encode it or the plugin cannot be loaded.

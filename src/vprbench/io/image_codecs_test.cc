@@ -367,13 +367,15 @@ TEST(ImageCodecs, EncodePngRoundTripsToTheSamePixels) {
   const cv::Mat view = image(cv::Rect(3, 2, 17, 5));  // not continuous
   for (int level : {-1, 0, 3, 9}) {
     SCOPED_TRACE("level " + std::to_string(level));
-    for (const cv::Mat* m : std::vector<const cv::Mat*>{&image, &grey, &view}) {
-      const Bytes png = encode_png(*m, level);
-      const cv::Mat back = cv::imdecode(png, cv::IMREAD_UNCHANGED);
-      EXPECT_TRUE(same_pixels(back, m->clone()));
+    for (const PngRowFilter filter : {PngRowFilter::kAdaptive, PngRowFilter::kUp}) {
+      for (const cv::Mat* m : std::vector<const cv::Mat*>{&image, &grey, &view}) {
+        const Bytes png = encode_png(*m, level, filter);
+        const cv::Mat back = cv::imdecode(png, cv::IMREAD_UNCHANGED);
+        EXPECT_TRUE(same_pixels(back, m->clone()));
+      }
+      const cv::Mat back = cv::imdecode(encode_png(bgra, level, filter), cv::IMREAD_UNCHANGED);
+      EXPECT_TRUE(same_pixels(back, bgra));
     }
-    const cv::Mat back = cv::imdecode(encode_png(bgra, level), cv::IMREAD_UNCHANGED);
-    EXPECT_TRUE(same_pixels(back, bgra));
   }
   EXPECT_EQ(testing::error_of([] { encode_png(cv::Mat(2, 2, CV_32F), 3); }),
             "PNG encoding: needs a non-empty 8-bit image of 1, 3 or 4 channels");

@@ -367,10 +367,11 @@ cv::Mat draw_to_memory(const Figure& figure, const std::filesystem::path& file) 
 void write_png_file(const cv::Mat& rgb, const std::filesystem::path& file) {
   cv::Mat bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  // zlib level 3: files within ~20% of the cairo device's (its default level 6) in about two thirds of the time.
+  // zlib level 3 and the Up filter: files within ~20% of the cairo device's (its default level 6, adaptive
+  // filters) in a sixth of its time; the adaptive filters alone took three quarters of it (15 -> 4 ms a figure).
   std::vector<unsigned char> bytes;
   try {
-    bytes = encode_png(bgr, 3);
+    bytes = encode_png(bgr, 3, PngRowFilter::kUp);
   } catch (const Error& e) {
     throw Error(file.string() + ": " + e.what());
   }
