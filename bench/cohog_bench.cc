@@ -42,7 +42,8 @@ void BM_CohogEncode(benchmark::State& state) {
   ScopedLibraryThreads single(1, 1);
   for (auto _ : state) benchmark::DoNotOptimize(technique().encode(image));
 }
-BENCHMARK(BM_CohogEncode)->Unit(benchmark::kMillisecond)->UseRealTime();
+// Threads(2): two images at once, one per core, as eval encodes (the cores share the cache and memory).
+BENCHMARK(BM_CohogEncode)->Unit(benchmark::kMillisecond)->UseRealTime()->ThreadRange(1, 2);
 
 // t_m the original's way: match_one of one query against all R refs on one thread; time / R per pair.
 // Arg kernel: 0 = the default (the shared-cell kernel where available), 1 = sgemm + row max on blocks, 2 = the

@@ -217,6 +217,7 @@ EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::str
       output.timing.match_wall_s = searched.wall_s;
       if (output.match_time_from_scorer && rows * cols != 0)
         output.timing.match_s_per_pair = searched.kernel_s / static_cast<double>(rows * cols);
+      finish_match_timing(output);
     }
     log_search_phases(searched, output);
     if (show_matching)

@@ -4,12 +4,20 @@
 // (precomputed scores) is one too (MatrixScorer).
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "vprbench/search/score_matrix.h"
 
 namespace vprbench {
+
+// How a scorer measured t_m (BlockScorer::match_s_per_pair_after_search).
+struct MatchTimeMeasurement {
+  double seconds_per_pair = 0;
+  bool from_search_rows = false;  // every query's row as the search computed it; else queries timed apart
+  std::size_t queries = 0;        // the queries averaged when from_search_rows
+};
 
 class BlockScorer {
  public:
@@ -28,6 +36,13 @@ class BlockScorer {
   // from a block) the search takes score_pairs' value for every ground-truth pair of a block, so that the ranks
   // are exact for the scores it reports; the two differ by float rounding only.
   virtual bool pair_scores_exact() const { return false; }
+  // Whether this scorer gives t_m itself after the search (match_s_per_pair_after_search); its technique then
+  // times no query apart before the search.
+  virtual bool measures_match_time() const { return false; }
+  // t_m in seconds per pair, the original's way: one query against the whole map on one thread, divided by R,
+  // averaged over queries. Taken from the search's own rows where its kernel timed every query's whole row, else
+  // timed now. Nothing for a scorer that does not measure it. Called after the search.
+  virtual std::optional<MatchTimeMeasurement> match_s_per_pair_after_search() { return std::nullopt; }
   // The query and ref block sizes this scorer works best with (0 = no preference).
   virtual std::size_t preferred_ref_block() const { return 0; }
   // Seconds spent in the scoring kernel itself so far (GEMM, match_all), for the phase times.

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <optional>
 
 #include "vprbench/core/error.h"
+#include "vprbench/core/parallel.h"
 #include "vprbench/search/dense_scorer.h"
 
 namespace vprbench {
@@ -32,7 +35,14 @@ class MatchAllScorer : public BlockScorer {
                                           queries_.begin() + static_cast<long>(q1));
     const std::vector<Descriptor> refs(refs_.begin() + static_cast<long>(r0), refs_.begin() + static_cast<long>(r1));
     ScoreMatrix block(q1 - q0, r1 - r0);
-    technique_.match_all(queries, refs, block, threads_, protocol_, nullptr);
+    // Rows against the whole map are t_m's own measurement where the technique times them; a row cut into blocks
+    // of refs is not (its pieces ran apart), so those queries are timed apart after the search.
+    std::vector<double> seconds(q1 - q0, kNotTimed);
+    if (r0 == 0 && r1 == refs_.size())
+      technique_.match_all_timing_rows(queries, refs, block, threads_, protocol_, nullptr, seconds);
+    else
+      technique_.match_all(queries, refs, block, threads_, protocol_, nullptr);
+    std::copy(seconds.begin(), seconds.end(), row_seconds_.begin() + static_cast<long>(q0));
     for (std::size_t i = 0; i < block.rows; ++i) std::copy(block.row(i), block.row(i) + block.cols, out + i * ld);
     kernel_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
@@ -44,11 +54,31 @@ class MatchAllScorer : public BlockScorer {
     technique_.match_one(queries_[q], some, out, protocol_);
   }
 
+  bool measures_match_time() const override { return technique_.times_rows_in_match_all(); }
+
+  std::optional<MatchTimeMeasurement> match_s_per_pair_after_search() override {
+    if (queries_.empty() || refs_.empty()) return std::nullopt;
+    MatchTimeMeasurement m;
+    if (std::all_of(row_seconds_.begin(), row_seconds_.end(), [](double s) { return std::isfinite(s); })) {
+      double sum = 0;
+      for (const double s : row_seconds_) sum += s;
+      m.seconds_per_pair = sum / static_cast<double>(queries_.size()) / static_cast<double>(refs_.size());
+      m.from_search_rows = true;
+      m.queries = queries_.size();
+      return m;
+    }
+    const ScopedLibraryThreads single(1, 1);
+    m.seconds_per_pair = measure_match_s_per_pair(technique_, queries_, refs_, protocol_);
+    return m;
+  }
+
  private:
+  static constexpr double kNotTimed = std::numeric_limits<double>::quiet_NaN();
   const ImageTechnique& technique_;
   std::vector<Descriptor> queries_, refs_;
   int threads_;
   Protocol protocol_;
+  std::vector<double> row_seconds_ = std::vector<double>(queries_.size(), kNotTimed);  // per query, NaN: not timed
 };
 
 // The descriptors as one float32 matrix (each flattened in memory order, as match_one reads it), when every one is

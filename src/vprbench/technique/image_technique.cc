@@ -34,7 +34,7 @@ constexpr double kMatchTimingBudgetS = 0.2;
 constexpr std::size_t kMatchTimingMinQueries = 3;
 constexpr double kMatchTimingBudgetFloat64S = 0.15;
 constexpr std::size_t kMatchTimingMinQueriesFloat64 = 2;
-constexpr double kMatchTimingRelativeError = 0.02;
+constexpr double kMatchTimingRelativeError = 0.05;
 
 // 0, Q/2, Q/4, 3Q/4, ...: a van der Corput order, so that any prefix samples the whole sequence.
 std::vector<std::size_t> spread_order(std::size_t n) {
@@ -58,23 +58,38 @@ std::vector<std::size_t> spread_order(std::size_t n) {
 
 std::string depth_name(int depth);
 
-// Mean over the timed queries of (time of match_one against the whole map) / R, on the calling thread.
+// Mean over the timed queries of (time of match_one against the whole map) / R, each query on one thread: on
+// the calling thread, or with threads > 1 that many queries at once, one per thread (the queries are timed in
+// rounds, and the stopping rule is looked at after each).
 double time_match_one(const ImageTechnique& technique, const std::vector<Descriptor>& queries,
                       const std::vector<Descriptor>& refs, Protocol protocol, double budget_s, std::size_t min_queries,
-                      const std::function<Descriptor(std::size_t)>& query_at) {
-  std::vector<double> row(refs.size());
+                      const std::function<Descriptor(std::size_t)>& query_at, int threads = 1) {
+  const auto workers = static_cast<std::size_t>(std::max(1, threads));
+  std::vector<std::vector<double>> rows(workers, std::vector<double>(refs.size()));
   double mean = 0, m2 = 0;  // Welford: running mean and sum of squared deviations of the per-pair times
   std::size_t timed = 0;
   const auto start = Clock::now();
-  for (const std::size_t q : spread_order(queries.size())) {
-    const Descriptor query = query_at(q);
-    const auto t0 = Clock::now();
-    technique.match_one(query, refs, row.data(), protocol);
-    const double per_pair = seconds_since(t0) / static_cast<double>(refs.size());
-    ++timed;
-    const double delta = per_pair - mean;
-    mean += delta / static_cast<double>(timed);
-    m2 += delta * (per_pair - mean);
+  const std::vector<std::size_t> order = spread_order(queries.size());
+  for (std::size_t next = 0; next < order.size();) {
+    const std::size_t round = std::min(workers, order.size() - next);
+    std::vector<double> per_pair(round);
+    const auto time_one = [&](std::size_t k) {
+      const Descriptor query = query_at(order[next + k]);
+      const auto t0 = Clock::now();
+      technique.match_one(query, refs, rows[k].data(), protocol);
+      per_pair[k] = seconds_since(t0) / static_cast<double>(refs.size());
+    };
+    if (round == 1)
+      time_one(0);
+    else
+      parallel_for_index(round, static_cast<int>(round), time_one);
+    next += round;
+    for (const double t : per_pair) {
+      ++timed;
+      const double delta = t - mean;
+      mean += delta / static_cast<double>(timed);
+      m2 += delta * (t - mean);
+    }
     if (timed < min_queries) continue;
     if (seconds_since(start) > budget_s) break;
     if (timed >= 2) {
@@ -83,7 +98,8 @@ double time_match_one(const ImageTechnique& technique, const std::vector<Descrip
     }
   }
   log_phase(technique.name() + " t_m sampling (" + depth_name(refs.front().values.depth()) + ", " +
-                std::to_string(timed) + " queries)",
+                std::to_string(timed) + " queries" + (workers > 1 ? ", " + std::to_string(workers) + " at once" : "") +
+                ")",
             seconds_since(start));
   return mean;
 }
@@ -110,6 +126,12 @@ void ImageTechnique::match_all(const std::vector<Descriptor>& queries, const std
     match_one(queries[q], refs, out.row(q), protocol);
     if (progress) progress->advance();
   });
+}
+
+void ImageTechnique::match_all_timing_rows(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
+                                           ScoreMatrix& out, int threads, Protocol protocol, Progress* progress,
+                                           std::vector<double>&) const {
+  match_all(queries, refs, out, threads, protocol, progress);
 }
 
 DescriptorInfo ImageTechnique::describe(const Descriptor& descriptor) const {
@@ -154,8 +176,12 @@ TechniqueOutput ImageTechnique::evaluate_streamed(const Dataset& dataset, const 
   std::vector<Descriptor> queries = std::move(encoded.queries);
   std::vector<Descriptor> refs = std::move(encoded.refs);
 
-  // t_m the paper's way, then the descriptors go to the scorer that the pipeline streams (matching is timed
-  // there: match_wall_s).
+  // The descriptors go to the scorer that the pipeline streams (matching is timed there: match_wall_s); the copies
+  // are cv::Mat headers, sharing the pixels. A scorer that times every query's row as it matches gives the float32
+  // t_m after the search (match_time_after_search); otherwise t_m is timed here, the paper's way.
+  output.descriptor = describe(queries.front());
+  output.scorer = make_image_scorer(*this, queries, refs, threads, context.protocol);
+  output.match_time_after_search = output.scorer->measures_match_time();
   {
     const auto time_float32 = [&] {
       return time_match_one(*this, queries, refs, context.protocol, kMatchTimingBudgetS, kMatchTimingMinQueries,
@@ -167,27 +193,29 @@ TechniqueOutput ImageTechnique::evaluate_streamed(const Dataset& dataset, const 
       refs64.resize(refs.size());
       parallel_for_index(refs.size(), threads, [&](std::size_t r) { refs64[r] = to_float64(refs[r]); });
     }
-    const auto time_float64 = [&] {
-      return time_match_one(*this, queries, refs64, context.protocol, kMatchTimingBudgetFloat64S,
-                            kMatchTimingMinQueriesFloat64, [&](std::size_t q) { return to_float64(queries[q]); });
+    const auto time_float64 = [&](int at_once) {
+      return time_match_one(
+          *this, queries, refs64, context.protocol, kMatchTimingBudgetFloat64S, kMatchTimingMinQueriesFloat64,
+          [&](std::size_t q) { return to_float64(queries[q]); }, at_once);
     };
     ScopedLibraryThreads single(1, 1);
-    if (refs64.empty()) {
+    if (output.match_time_after_search) {
+      // Only the float64 row is timed here: its queries side by side, one per core.
+      if (!refs64.empty()) output.timing.match_s_per_pair_float64 = time_float64(threads);
+    } else if (refs64.empty()) {
       output.timing.match_s_per_pair = time_float32();
     } else if (threads >= 2) {
       // Each row is still one query against the whole map on one thread; with two cores to spare, the two rows
       // are timed side by side, one per core, instead of one after the other (each reads its own map copy, a
       // few MB per query: neither waits on the other; docs/techniques.md gives the check).
-      auto float64 = std::async(std::launch::async, time_float64);
+      auto float64 = std::async(std::launch::async, time_float64, 1);
       output.timing.match_s_per_pair = time_float32();
       output.timing.match_s_per_pair_float64 = float64.get();
     } else {
       output.timing.match_s_per_pair = time_float32();
-      output.timing.match_s_per_pair_float64 = time_float64();
+      output.timing.match_s_per_pair_float64 = time_float64(1);
     }
   }
-  output.descriptor = describe(queries.front());
-  output.scorer = make_image_scorer(*this, std::move(queries), std::move(refs), threads, context.protocol);
 
   output.timing.encode_s_per_image = encoded.timing.encode_s_per_image;
   output.timing.decode_s_per_image = encoded.timing.decode_s_per_image;

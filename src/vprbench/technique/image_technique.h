@@ -55,6 +55,15 @@ class ImageTechnique : public Technique {
   // matching shows life.
   virtual void match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs, ScoreMatrix& out,
                          int threads, Protocol protocol, Progress* progress) const;
+  // match_all that also times the rows it computes the way t_m is defined: where query q's row is matched alone,
+  // against every ref of `refs`, on one thread, row_seconds[q] (size Q, NaN on entry) receives its seconds; rows
+  // matched otherwise stay NaN. The image scorer then takes t_m from the matching itself instead of timing
+  // queries apart (docs/techniques.md). Default: match_all, no row timed.
+  virtual void match_all_timing_rows(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
+                                     ScoreMatrix& out, int threads, Protocol protocol, Progress* progress,
+                                     std::vector<double>& row_seconds) const;
+  // Whether match_all_timing_rows times rows at all (then t_m waits for the search). Default: no.
+  virtual bool times_rows_in_match_all() const { return false; }
   // Techniques whose descriptor is one dense row compared by a kernel of search/ (dot, cosine, L1) say which,
   // under `protocol`: they are then matched in blocks by sgemm or the blocked L1 kernel (docs/search.md), and
   // may be searched by a Faiss index. Their match_one must compute the same score (up to float rounding).

@@ -1,5 +1,6 @@
 #include "vprbench/technique/image_technique.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "vprbench/core/error.h"
+#include "vprbench/technique/image_scorer.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench {
@@ -113,6 +115,64 @@ TEST(ImageTechnique, EvaluatePassesTheProtocolToEveryMatch) {
   MeanBlue64 standard;
   standard.evaluate(dataset, RunContext{});
   EXPECT_EQ(standard.vprbench_matches.load(), 0);
+}
+
+// A technique whose match_all times its own rows (as CoHOG's shared-cell kernel does): every row "takes" 0.25 s,
+// or is left untimed when `time_rows` is false, as a row matched some other way.
+class MeanBlueTimingRows : public MeanBlue {
+ public:
+  explicit MeanBlueTimingRows(bool time_rows) : time_rows_(time_rows) {}
+  Descriptor to_float64(const Descriptor&) const override { return {}; }
+  bool times_rows_in_match_all() const override { return true; }
+  void match_all_timing_rows(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
+                             ScoreMatrix& out, int threads, Protocol protocol, Progress* progress,
+                             std::vector<double>& row_seconds) const override {
+    match_all(queries, refs, out, threads, protocol, progress);
+    if (time_rows_) std::fill(row_seconds.begin(), row_seconds.end(), 0.25);
+  }
+
+ private:
+  bool time_rows_;
+};
+
+// t_m from the matching's own rows: nothing timed apart before the search, and t_m = the rows' mean / R.
+TEST(ImageTechnique, RowsTheMatchingTimesAreTheFloat32TmAndNothingElseIsTimed) {
+  testing::TempDir dir;
+  const Dataset dataset = write_dataset(dir, {10, 50, 90}, {0, 50, 100, 90});
+  MeanBlueTimingRows technique(true);
+  const TechniqueOutput out = technique.evaluate(dataset, RunContext{});
+  EXPECT_EQ(technique.match_ones.load(), 3);  // the matrix's rows only
+  ASSERT_TRUE(out.timing.match_s_per_pair);
+  EXPECT_DOUBLE_EQ(*out.timing.match_s_per_pair, 0.25 / 4);
+  EXPECT_EQ(out.timing.source, "measured, t_m from the matching's own 3 rows");
+}
+
+// Rows the matching did not time (another kernel, or a map cut into blocks of refs): the queries are timed apart
+// after the search, the paper's way, and the source says nothing of the matching's rows.
+TEST(ImageTechnique, UntimedRowsAreTimedApartAfterTheSearch) {
+  testing::TempDir dir;
+  const Dataset dataset = write_dataset(dir, {10, 50, 90}, {0, 50, 100, 90});
+  MeanBlueTimingRows technique(false);
+  const TechniqueOutput out = technique.evaluate(dataset, RunContext{});
+  EXPECT_GE(technique.match_ones.load(), 3 + 3);  // the matrix, then at least 3 queries timed
+  ASSERT_TRUE(out.timing.match_s_per_pair);
+  EXPECT_GT(*out.timing.match_s_per_pair, 0.0);
+  EXPECT_LT(*out.timing.match_s_per_pair, 0.25 / 4);
+  EXPECT_EQ(out.timing.source, "measured");
+
+  MeanBlueTimingRows timed(true);
+  const auto scorer = make_image_scorer(timed, {timed.encode(cv::Mat(4, 4, CV_8UC3, cv::Scalar(9, 0, 0)))},
+                                        {timed.encode(cv::Mat(4, 4, CV_8UC3, cv::Scalar(7, 0, 0))),
+                                         timed.encode(cv::Mat(4, 4, CV_8UC3, cv::Scalar(8, 0, 0)))},
+                                        1, Protocol::kStandard);
+  ASSERT_TRUE(scorer->measures_match_time());
+  std::vector<double> piece(1);
+  scorer->score_block(0, 1, 0, 1, piece.data(), 1);  // half a row: not t_m's measurement
+  scorer->score_block(0, 1, 1, 2, piece.data(), 1);
+  const auto m = scorer->match_s_per_pair_after_search();
+  ASSERT_TRUE(m);
+  EXPECT_FALSE(m->from_search_rows);
+  EXPECT_LT(m->seconds_per_pair, 0.25 / 2);
 }
 
 TEST(ImageTechnique, NoFloat64VariantLeavesThatTimingEmpty) {

@@ -26,10 +26,16 @@ struct TechniqueOutput {
   std::shared_ptr<BlockScorer> scorer;  // scores on demand, in blocks (when set, `scores` is empty)
   // The scorer's kernel time over Q x R is the matching time per pair (descriptor files: nothing else timed it).
   bool match_time_from_scorer = false;
+  // The scorer gives t_m after the search (BlockScorer::match_s_per_pair_after_search): finish_match_timing.
+  bool match_time_after_search = false;
   TechniqueTiming timing;
   std::optional<DescriptorInfo> descriptor;
   std::vector<std::string> notes;  // for the run's notes in results.json (e.g. damaged images decoded anyway)
 };
+
+// After the search of output.scorer: t_m from the scorer where it measures it (match_time_after_search), and
+// how, appended to timing.source. Nothing otherwise.
+void finish_match_timing(TechniqueOutput& output);
 
 // Fills output.scores from output.scorer (one block of every query x every ref) and drops the scorer; adds the
 // time it took to timing.match_wall_s. Nothing when there is no scorer.

@@ -63,6 +63,27 @@ std::vector<double> scores_with(MatchKernel kernel, const std::vector<Descriptor
   return out;
 }
 
+// The shared-cell kernel matches one query at a time against every ref: each such row is timed (t_m from the
+// matching, image_technique.h); rows of the block kernels (several queries stacked per GEMM) are not.
+TEST(CohogCellMatcher, RowsOfTheSharedCellKernelAreTimedAndOnlyThose) {
+  if (!cell_kernel_available(cell_factors_view(cell_descriptor(3, 3, 2, 1, 0).aux)))
+    GTEST_SKIP() << "no AVX-512: the shared-cell kernel is not used here";
+  std::vector<Descriptor> queries, refs;
+  for (unsigned s = 0; s < 5; ++s) queries.push_back(cell_descriptor(9, 11, 8, 60 + s, 0));
+  for (unsigned s = 0; s < 7; ++s) refs.push_back(cell_descriptor(9, 11, 8, 70 + s, 0));
+  for (const MatchKernel kernel : {MatchKernel::kAuto, MatchKernel::kBlocks}) {
+    const KernelScope scope(kernel);
+    std::vector<double> out(queries.size() * refs.size()), seconds(queries.size(), -1.0);
+    match_all_threads(queries, refs, out.data(), 2, nullptr, seconds.data());
+    for (const double s : seconds) {
+      if (kernel == MatchKernel::kAuto)
+        EXPECT_GT(s, 0.0);
+      else
+        EXPECT_EQ(s, -1.0);  // untouched
+    }
+  }
+}
+
 TEST(CohogCellMatcher, FactorsRoundTripAndRejectMalformed) {
   cv::Mat f = make_cell_factors(4, 5, 3);
   EXPECT_EQ(f.cols, 3 + 4 * 5 * 3 + 3 * 4);

@@ -66,6 +66,13 @@ void CohogTechnique::match_all(const std::vector<Descriptor>& queries, const std
   cohog::match_all_threads(queries, refs, out.values.data(), threads, progress);
 }
 
+void CohogTechnique::match_all_timing_rows(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
+                                           ScoreMatrix& out, int threads, Protocol /*one score under both*/,
+                                           Progress* progress, std::vector<double>& row_seconds) const {
+  if (row_seconds.size() != queries.size()) throw Error("cohog: row_seconds must have one slot per query");
+  cohog::match_all_threads(queries, refs, out.values.data(), threads, progress, row_seconds.data());
+}
+
 DescriptorInfo CohogTechnique::describe(const Descriptor& descriptor) const {
   DescriptorInfo info;
   info.dims = descriptor.values.total();

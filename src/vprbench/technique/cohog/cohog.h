@@ -34,6 +34,11 @@ class CohogTechnique : public ImageTechnique {
                  Protocol protocol) const override;
   void match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs, ScoreMatrix& out,
                  int threads, Protocol protocol, Progress* progress) const override;
+  // The shared-cell kernel matches one query at a time against every ref: those rows are timed.
+  void match_all_timing_rows(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
+                             ScoreMatrix& out, int threads, Protocol protocol, Progress* progress,
+                             std::vector<double>& row_seconds) const override;
+  bool times_rows_in_match_all() const override { return true; }
   DescriptorInfo describe(const Descriptor& descriptor) const override;
   Descriptor to_float64(const Descriptor& descriptor) const override;
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -18,6 +19,16 @@ namespace vprbench::cohog {
 namespace {
 
 std::atomic<MatchKernel> g_kernel{MatchKernel::kAuto};
+
+// Writes the seconds since `start` into *seconds (when not null) at the end of a query's row, however the row
+// ends (a blank query's early continue included).
+struct RowTimer {
+  double* seconds;
+  std::chrono::steady_clock::time_point start;
+  ~RowTimer() {
+    if (seconds) *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+};
 
 bool is_blank(const Descriptor& d) {
   if (d.values.empty()) return true;
@@ -113,7 +124,7 @@ bool cells_match(const std::vector<Descriptor>& queries, std::size_t q_begin, st
 
 template <typename T>
 void match_range_typed(const std::vector<Descriptor>& queries, std::size_t q_begin, std::size_t q_end,
-                       const std::vector<Descriptor>& refs, double* out, std::size_t out_stride) {
+                       const std::vector<Descriptor>& refs, double* out, std::size_t out_stride, double* row_seconds) {
   const std::size_t num_q = q_end - q_begin, num_r = refs.size();
   const int depth = queries[q_begin].values.cols;
   for (const auto& ref : refs)
@@ -172,6 +183,7 @@ void match_range_typed(const std::vector<Descriptor>& queries, std::size_t q_beg
       // kept blocks summed in the block matcher's order.
       std::vector<T> best(static_cast<std::size_t>(queries[q_begin].values.rows));
       for (std::size_t q = 0; q < num_q; ++q) {
+        const RowTimer timer{row_seconds ? row_seconds + q : nullptr, std::chrono::steady_clock::now()};
         const Descriptor& d = queries[q_begin + q];
         if (query_blank[q] || weight_sum[q] == 0) continue;
         const typename SharedCell<T>::Query query(SharedCell<T>::view(d.aux));
@@ -237,16 +249,16 @@ void set_match_kernel(MatchKernel kernel) { g_kernel = kernel; }
 bool fused_kernel_in_use() { return g_kernel.load() != MatchKernel::kSgemm && max_dot_kernel_available(); }
 
 void match_range(const std::vector<Descriptor>& queries, std::size_t q_begin, std::size_t q_end,
-                 const std::vector<Descriptor>& refs, double* out, std::size_t out_stride) {
+                 const std::vector<Descriptor>& refs, double* out, std::size_t out_stride, double* row_seconds) {
   if (q_begin >= q_end || refs.empty()) return;
   const int depth = queries[q_begin].values.depth();
-  if (depth == CV_32F) return match_range_typed<float>(queries, q_begin, q_end, refs, out, out_stride);
-  if (depth == CV_64F) return match_range_typed<double>(queries, q_begin, q_end, refs, out, out_stride);
+  if (depth == CV_32F) return match_range_typed<float>(queries, q_begin, q_end, refs, out, out_stride, row_seconds);
+  if (depth == CV_64F) return match_range_typed<double>(queries, q_begin, q_end, refs, out, out_stride, row_seconds);
   throw Error("cohog: descriptor must be float32 or float64");
 }
 
 void match_all_threads(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs, double* out,
-                       int threads, Progress* progress) {
+                       int threads, Progress* progress, double* row_seconds) {
   // Batches of consecutive queries holding about kBatchRows kept blocks: large GEMM tiles, enough tasks
   // to keep every thread busy to the end.
   std::vector<std::size_t> starts{0};
@@ -261,7 +273,8 @@ void match_all_threads(const std::vector<Descriptor>& queries, const std::vector
   starts.push_back(queries.size());
   ScopedLibraryThreads single(1, 1);
   parallel_for_index(starts.size() - 1, threads, [&](std::size_t b) {
-    match_range(queries, starts[b], starts[b + 1], refs, out + starts[b] * refs.size(), refs.size());
+    match_range(queries, starts[b], starts[b + 1], refs, out + starts[b] * refs.size(), refs.size(),
+                row_seconds ? row_seconds + starts[b] : nullptr);
     if (progress) progress->advance(starts[b + 1] - starts[b]);
   });
 }

@@ -18,14 +18,17 @@ namespace vprbench::cohog {
 // dgemm for float64 descriptors); the row max and the weighted sum are taken on the tile while it is still in cache.
 
 // Scores queries [q_begin, q_end) against every ref, on the calling thread, into
-// out[(q - q_begin) * out_stride + r].
+// out[(q - q_begin) * out_stride + r]. Where the shared-cell kernel matches (one query at a time against every
+// ref), row_seconds (when given) receives the seconds each query's row took, [q - q_begin]; left as it is
+// otherwise.
 void match_range(const std::vector<Descriptor>& queries, std::size_t q_begin, std::size_t q_end,
-                 const std::vector<Descriptor>& refs, double* out, std::size_t out_stride);
+                 const std::vector<Descriptor>& refs, double* out, std::size_t out_stride,
+                 double* row_seconds = nullptr);
 
 // Every query against every ref on `threads` threads (query batches of about kBatchRows kept blocks
-// each; BLAS single-threaded inside each).
+// each; BLAS single-threaded inside each). row_seconds (size Q) as match_range's.
 void match_all_threads(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs, double* out,
-                       int threads, Progress* progress = nullptr);
+                       int threads, Progress* progress = nullptr, double* row_seconds = nullptr);
 
 // Floating-point operations the GEMMs of a full match perform (2 x kept query blocks x ref blocks x
 // depth, blank images excluded): the matcher's work, for its GFLOP/s.
