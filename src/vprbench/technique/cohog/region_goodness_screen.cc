@@ -75,6 +75,7 @@ RegionGoodnessScreen::RegionGoodnessScreen(int size, int cell, int blocks_per_si
       }
   const int population = static_cast<int>(offsets_.size());
   for (int c = 0; c < population; ++c) raise_.push_back(fixed_c_log2_c(c + 1) - fixed_c_log2_c(c));
+  for (int c = 0; c <= population; ++c) fixed_c_log2_c_table_.push_back(fixed_c_log2_c(c));
   log2_population_.resize(static_cast<std::size_t>(population) + 1, 0.0);
   for (int n = 1; n <= population; ++n) log2_population_[static_cast<std::size_t>(n)] = std::log2(n);
   // resized = V E H^T: V = resize_rows(es, size) along y, H along x, the same map (both images are square).
@@ -86,33 +87,34 @@ cv::Mat RegionGoodnessScreen::fast_entropy(const cv::Mat& small_u8) const {
   const int rows = small_u8.rows, cols = small_u8.cols, r = exact_entropy_.radius();
   cv::Mat out(rows, cols, CV_64F);
   const double unit = std::ldexp(1.0, -kFractionBits);
-  int counts[256];
+  // The image inside a border of r pixels of level kOutside, counted like any level: the sliding loop then has
+  // no bounds to test, and the outside pixels are taken back out of the sum and the population at the end
+  // (their level's F(count) and its count), exactly, since every sum is an integer.
+  constexpr int kOutside = 256;
+  const int padded_cols = cols + 2 * r;
+  std::vector<std::uint16_t> padded(static_cast<std::size_t>((rows + 2 * r) * padded_cols), kOutside);
+  for (int y = 0; y < rows; ++y)
+    std::copy(small_u8.ptr<std::uint8_t>(y), small_u8.ptr<std::uint8_t>(y) + cols,
+              padded.begin() + static_cast<std::ptrdiff_t>((y + r) * padded_cols + r));
+  const int footprint = static_cast<int>(offsets_.size());
+  int counts[kOutside + 1];
   for (int y = 0; y < rows; ++y) {
     std::fill(std::begin(counts), std::end(counts), 0);
-    std::int64_t sum = 0;  // sum over levels of F(count)
-    int pop = 0;
-    const auto add = [&](int yy, int xx) {
-      if (yy < 0 || yy >= rows || xx < 0 || xx >= cols) return;
-      const int v = small_u8.ptr<std::uint8_t>(yy)[xx];
-      sum += raise_[static_cast<std::size_t>(counts[v]++)];
-      ++pop;
-    };
-    const auto remove = [&](int yy, int xx) {
-      if (yy < 0 || yy >= rows || xx < 0 || xx >= cols) return;
-      const int v = small_u8.ptr<std::uint8_t>(yy)[xx];
-      sum -= raise_[static_cast<std::size_t>(--counts[v])];
-      --pop;
-    };
-    for (const auto& o : offsets_) add(y + o.y, o.x);
+    std::int64_t sum = 0;  // sum over levels (kOutside included) of F(count)
+    const std::uint16_t* centre = padded.data() + static_cast<std::ptrdiff_t>((y + r) * padded_cols + r);
+    for (const auto& o : offsets_) sum += raise_[static_cast<std::size_t>(counts[centre[o.y * padded_cols + o.x]]++)];
     double* row = out.ptr<double>(y);
     for (int x = 0; x < cols; ++x) {
       if (x > 0)
         for (int dy = -r; dy <= r; ++dy) {
           const int w = half_width_[static_cast<std::size_t>(dy + r)];
-          remove(y + dy, x - 1 - w);
-          add(y + dy, x + w);
+          const std::uint16_t* line = centre + dy * padded_cols + x;
+          sum -= raise_[static_cast<std::size_t>(--counts[line[-1 - w]])];
+          sum += raise_[static_cast<std::size_t>(counts[line[w]]++)];
         }
-      row[x] = log2_population_[static_cast<std::size_t>(pop)] - static_cast<double>(sum) * unit / pop;
+      const int outside = counts[kOutside], pop = footprint - outside;
+      const std::int64_t inside_sum = sum - fixed_c_log2_c_table_[static_cast<std::size_t>(outside)];
+      row[x] = log2_population_[static_cast<std::size_t>(pop)] - static_cast<double>(inside_sum) * unit / pop;
     }
   }
   return out;
