@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <future>
 
 #include "vprbench/core/error.h"
 #include "vprbench/core/file_names.h"
@@ -242,6 +243,21 @@ EvaluationParts evaluation_parts(const results::ResultsDocument& data, const std
     const std::string& dataset = datasets[di];
     const std::string& slug = slugs[di];
     body += "<h3 id=\"ds-" + slug + "\">" + html_escape(dataset) + "</h3>\n";
+    // The exemplar grid (image decoding, drawing and its PNG) is made on its own thread while PLplot draws the
+    // figures on this one (PLplot is one figure at a time, process-wide); it goes in the page after them.
+    const bool want_exemplars = options.exemplars && (options.exemplar_count > 0 || !options.exemplar_queries.empty());
+    const auto exemplar_png = figures / (slug + "_exemplars.png");
+    std::future<report::ExemplarResult> exemplars;
+    if (want_exemplars)
+      exemplars = std::async(std::launch::async, [&data, &dataset, &outdir, &options, exemplar_png] {
+        const auto exemplars0 = std::chrono::steady_clock::now();
+        auto result =
+            report::write_exemplar_grid(data, dataset, outdir, exemplar_png,
+                                        report::ExemplarOptions{options.exemplar_queries, options.exemplar_count, 120});
+        log_phase("report exemplar grid " + dataset + " (beside the figures)",
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - exemplars0).count());
+        return result;
+      });
     const auto emit = [&](const report::plots::Figure& fig, const std::string& name, const std::string& caption) {
       const auto stem = figures / (slug + "_" + name);
       const auto render0 = std::chrono::steady_clock::now();
@@ -291,13 +307,8 @@ EvaluationParts evaluation_parts(const results::ResultsDocument& data, const std
     } else {
       skipped("Retrieval rate vs platform speed", "no run has both t_e and t_m");
     }
-    if (options.exemplars && (options.exemplar_count > 0 || !options.exemplar_queries.empty())) {
-      const auto png = figures / (slug + "_exemplars.png");
-      const auto exemplars0 = std::chrono::steady_clock::now();
-      const auto ex = report::write_exemplar_grid(
-          data, dataset, outdir, png, report::ExemplarOptions{options.exemplar_queries, options.exemplar_count, 120});
-      log_phase("report exemplar grid " + dataset,
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - exemplars0).count());
+    if (want_exemplars) {
+      const report::ExemplarResult ex = exemplars.get();
       if (ex.png) {
         out.figures.push_back(*ex.png);
         body += figure_html(*ex.png, dataset + ": exemplar matches",
