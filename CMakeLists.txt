@@ -157,6 +157,10 @@ find_package(ONNX CONFIG REQUIRED)
 set(VPRBENCH_ONNX_SOURCE ${CMAKE_SOURCE_DIR}/src/vprbench/technique/cnn/onnx_normalise.cc)
 set_source_files_properties(${VPRBENCH_ONNX_SOURCE} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
                             COMPILE_DEFINITIONS "ONNX_NAMESPACE=onnx;ONNX_ML=1")
+# CoHOG's gradient rows reproduce OpenCV's rounding step by step: the compiler must not fuse a multiply and an add
+# that OpenCV rounds apart (the fused ones are written as fused multiply-add intrinsics).
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/vprbench/technique/cohog/gradient_rows.cc PROPERTIES
+                            SKIP_UNITY_BUILD_INCLUSION ON COMPILE_OPTIONS -ffp-contract=off)
 # DenseVLAD's dense SIFT kernels: their square roots vectorise only without errno (nothing there reads it).
 set_source_files_properties(${CMAKE_SOURCE_DIR}/src/vprbench/technique/densevlad/flat_dense_sift.cc PROPERTIES
                             SKIP_UNITY_BUILD_INCLUSION ON COMPILE_OPTIONS -fno-math-errno)

@@ -10,6 +10,7 @@
 
 #include "vprbench/core/error.h"
 #include "vprbench/technique/cohog/cell_matcher.h"
+#include "vprbench/technique/cohog/gradient_rows.h"
 
 namespace vprbench::cohog {
 namespace {
@@ -92,22 +93,32 @@ __attribute__((target("avx512f"))) int rh_votes_avx512(const double* weighted, c
 
 }  // namespace
 
-bool regional_hog_gradients(const cv::Mat& gray_u8, cv::Mat& weighted, cv::Mat& angle) {
+namespace {
+
+// img = sqrt(gray / max(gray)) * 255 in float64; false for a blank image (max 0).
+bool gamma_image(const cv::Mat& gray_u8, cv::Mat& img) {
   double max_value = 0;
   cv::minMaxLoc(gray_u8, nullptr, &max_value);
   if (max_value == 0) return false;
   // Only 256 grey levels: a table gives exactly numpy's sqrt(img / float(max)) * 255.
   double gamma[256];
   for (int v = 0; v < 256; ++v) gamma[v] = std::sqrt(static_cast<double>(v) / max_value) * 255;
-  // Per-thread work images: a fresh 2 MB float64 image per step and per image costs page faults (glibc
-  // maps large blocks anew each time), more than some of the steps themselves.
-  thread_local cv::Mat img, gx, gy;
   img.create(gray_u8.size(), CV_64F);
   for (int r = 0; r < gray_u8.rows; ++r) {
     const auto* src = gray_u8.ptr<std::uint8_t>(r);
     auto* dst = img.ptr<double>(r);
     for (int c = 0; c < gray_u8.cols; ++c) dst[c] = gamma[src[c]];
   }
+  return true;
+}
+
+}  // namespace
+
+bool regional_hog_gradients(const cv::Mat& gray_u8, cv::Mat& weighted, cv::Mat& angle) {
+  // Per-thread work images: a fresh 2 MB float64 image per step and per image costs page faults (glibc
+  // maps large blocks anew each time), more than some of the steps themselves.
+  thread_local cv::Mat img, gx, gy;
+  if (!gamma_image(gray_u8, img)) return false;
   cv::Sobel(img, gx, CV_64F, 1, 0, 5);
   cv::Sobel(img, gy, CV_64F, 0, 1, 5);
   cv::addWeighted(gx, 0.5, gy, 0.5, 0, weighted);  // the original's "magnitude" (before abs)
@@ -147,12 +158,11 @@ cv::Mat regional_hog_blocks(const std::vector<double>& cells, int cells_y, int c
 cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins, cv::Mat* factors) {
   check_regional_hog_input(gray_u8, cell);
   const int cells_y = gray_u8.rows / cell, cells_x = gray_u8.cols / cell;
-  thread_local cv::Mat weighted, angle;
-  if (!regional_hog_gradients(gray_u8, weighted, angle)) {
-    cv::Mat out((cells_y - 1) * (cells_x - 1), 4 * bins, CV_32F, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
+  const auto blank = [&] {
     if (factors) factors->release();  // a blank image never reaches a matcher's products
-    return out;
-  }
+    return cv::Mat((cells_y - 1) * (cells_x - 1), 4 * bins, CV_32F,
+                   cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
+  };
 
   static const bool avx512 = __builtin_cpu_supports("avx512f");
   thread_local std::vector<double> cells;
@@ -169,9 +179,7 @@ cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins, cv::Mat* factor
   vote_hi.resize(static_cast<std::size_t>(width));
   bin_lo.resize(static_cast<std::size_t>(width));
   bin_hi.resize(static_cast<std::size_t>(width));
-  for (int y = 0; y < cells_y * cell; ++y) {
-    const double* wr = weighted.ptr<double>(y);
-    const double* ar = angle.ptr<double>(y);
+  const auto vote_row = [&](int y, const double* wr, const double* ar) {
     const int simd_end =
         avx512 ? rh_votes_avx512(wr, ar, width, bins, vote_lo.data(), vote_hi.data(), bin_lo.data(), bin_hi.data()) : 0;
     rh_votes_scalar(wr, ar, simd_end, width, bins, vote_lo.data(), vote_hi.data(), bin_lo.data(), bin_hi.data());
@@ -183,8 +191,18 @@ cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins, cv::Mat* factor
         hist[bin_lo[x]] += vote_lo[x];
         hist[bin_hi[x]] += vote_hi[x];
       }
+  };
+  if (gradient_rows_available() && gray_u8.rows >= 3 && gray_u8.cols >= 3) {
+    // The gradients row by row, each voted while it is in cache (gradient_rows.h: the same bits as the calls
+    // regional_hog_gradients makes, without its four whole-image float64 arrays).
+    thread_local cv::Mat img;
+    if (!gamma_image(gray_u8, img)) return blank();
+    gradient_rows(img, cells_y * cell, vote_row);
+  } else {
+    thread_local cv::Mat weighted, angle;
+    if (!regional_hog_gradients(gray_u8, weighted, angle)) return blank();
+    for (int y = 0; y < cells_y * cell; ++y) vote_row(y, weighted.ptr<double>(y), angle.ptr<double>(y));
   }
-
   return regional_hog_blocks(cells, cells_y, cells_x, bins, factors);
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <tuple>
 #include <vector>
@@ -11,7 +12,10 @@
 #include <gtest/gtest.h>
 
 #include "vprbench/core/error.h"
+#include "vprbench/io/image_io.h"
 #include "vprbench/technique/cohog/cell_matcher.h"
+#include "vprbench/technique/cohog/gradient_rows.h"
+#include "vprbench/testing/test_support.h"
 
 namespace vprbench::cohog {
 namespace {
@@ -77,6 +81,52 @@ void expect_single_bin(const cv::Mat& blocks, int bins, int bin) {
       }
     }
     ASSERT_NEAR(sq, 1.0, 1e-6) << "block " << b;
+  }
+}
+
+// gradient_rows against the OpenCV calls it replaces (regional_hog_gradients: cv::Sobel, cv::addWeighted,
+// cv::phase), value for value, on sizes that leave every tail of its 8-lane loops, and on a real image.
+TEST(RegionalHog, GradientRowsAreOpenCVsBitForBit) {
+  if (!gradient_rows_available()) GTEST_SKIP() << "no AVX-512F: regional_hog uses the OpenCV calls themselves";
+  std::vector<cv::Mat> images;
+  for (const cv::Size size : {cv::Size(512, 512), cv::Size(37, 53), cv::Size(100, 100), cv::Size(3, 3), cv::Size(17, 9),
+                              cv::Size(513, 260)}) {
+    cv::Mat noise(size, CV_8U);
+    cv::randu(noise, 0, 256);
+    images.push_back(noise);
+    cv::Mat ramp(size, CV_8U);
+    for (int r = 0; r < ramp.rows; ++r)
+      for (int c = 0; c < ramp.cols; ++c) ramp.at<std::uint8_t>(r, c) = static_cast<std::uint8_t>((3 * c + r) % 256);
+    images.push_back(ramp);
+  }
+  if (const auto shared = testing::shared_dir()) {
+    const auto file = *shared / "datasets" / "corridor" / "query" / "7.jpg";
+    if (std::filesystem::exists(file)) {
+      cv::Mat gray, resized;
+      cv::cvtColor(read_image_bgr(file), gray, cv::COLOR_BGR2GRAY);
+      cv::resize(gray, resized, cv::Size(512, 512), 0, 0, cv::INTER_LINEAR);
+      images.push_back(resized);
+    }
+  }
+  for (const cv::Mat& gray : images) {
+    cv::Mat weighted, angle;
+    ASSERT_TRUE(regional_hog_gradients(gray, weighted, angle));
+    // The same float64 image the OpenCV calls started from.
+    double max_value = 0;
+    cv::minMaxLoc(gray, nullptr, &max_value);
+    cv::Mat img(gray.size(), CV_64F);
+    for (int r = 0; r < gray.rows; ++r)
+      for (int c = 0; c < gray.cols; ++c)
+        img.at<double>(r, c) = std::sqrt(static_cast<double>(gray.at<std::uint8_t>(r, c)) / max_value) * 255;
+    int rows_seen = 0;
+    gradient_rows(img, img.rows, [&](int y, const double* w, const double* a) {
+      EXPECT_EQ(y, rows_seen++);
+      EXPECT_EQ(std::memcmp(w, weighted.ptr<double>(y), sizeof(double) * static_cast<std::size_t>(img.cols)), 0)
+          << gray.size() << " row " << y << " (weighted)";
+      EXPECT_EQ(std::memcmp(a, angle.ptr<double>(y), sizeof(double) * static_cast<std::size_t>(img.cols)), 0)
+          << gray.size() << " row " << y << " (angle)";
+    });
+    EXPECT_EQ(rows_seen, img.rows);
   }
 }
 
