@@ -1,6 +1,7 @@
 #include "vprbench/technique/cohog/regional_hog.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -99,15 +100,25 @@ TEST(RegionalHog, GradientRowsAreOpenCVsBitForBit) {
       for (int c = 0; c < ramp.cols; ++c) ramp.at<std::uint8_t>(r, c) = static_cast<std::uint8_t>((3 * c + r) % 256);
     images.push_back(ramp);
   }
-  if (const auto shared = testing::shared_dir()) {
-    const auto file = *shared / "datasets" / "corridor" / "query" / "7.jpg";
-    if (std::filesystem::exists(file)) {
-      cv::Mat gray, resized;
-      cv::cvtColor(read_image_bgr(file), gray, cv::COLOR_BGR2GRAY);
-      cv::resize(gray, resized, cv::Size(512, 512), 0, 0, cv::INTER_LINEAR);
-      images.push_back(resized);
-    }
-  }
+  // Every third image of the two real datasets at hand, as CoHOG sees them (grey, 512 x 512): all 622 take
+  // about ten seconds, most of it OpenCV's.
+  std::size_t real = 0, seen = 0;
+  if (const auto shared = testing::shared_dir())
+    for (const char* name : {"corridor", "gardenspoint_day_cohog_thumbs"})
+      for (const char* side : {"query", "ref"}) {
+        const auto folder = *shared / "datasets" / name / side;
+        if (!std::filesystem::is_directory(folder)) continue;
+        for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+          if (entry.path().extension() != ".jpg" && entry.path().extension() != ".png") continue;
+          if (seen++ % 3 != 0) continue;
+          cv::Mat gray, resized;
+          cv::cvtColor(read_image_bgr(entry.path()), gray, cv::COLOR_BGR2GRAY);
+          cv::resize(gray, resized, cv::Size(512, 512), 0, 0, cv::INTER_LINEAR);
+          images.push_back(resized);
+          ++real;
+        }
+      }
+  std::printf("[ gradient rows ] %zu synthetic and %zu real images\n", images.size() - real, real);
   for (const cv::Mat& gray : images) {
     cv::Mat weighted, angle;
     ASSERT_TRUE(regional_hog_gradients(gray, weighted, angle));
