@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <cstdint>
 #include <vector>
 
 #include "vprbench/core/error.h"
@@ -31,9 +32,11 @@ __mmask8 lanes_left(int left) { return left >= 8 ? 0xFF : static_cast<__mmask8>(
 
 // One image row through both row filters, as OpenCV's RowFilter<double, double> computes it: s = k0 x[-2], then
 // s = fma(k_j, x[j - 2], s) for j = 1..4 (its loop, contracted), on the row padded with reflect-101 pixels.
-VPRBENCH_GR_AVX512 void filter_row(const double* row, int width, std::vector<double>& padded, double* deriv,
-                                   double* smooth) {
-  for (int x = -2; x < width + 2; ++x) padded[static_cast<std::size_t>(x + 2)] = row[reflect101(x, width)];
+VPRBENCH_GR_AVX512 void filter_row(const std::uint8_t* row, const double (&table)[256], int width,
+                                   std::vector<double>& padded, double* deriv, double* smooth) {
+  for (int x = 0; x < width; ++x) padded[static_cast<std::size_t>(x + 2)] = table[row[x]];
+  for (const int x : {-2, -1, width, width + 1})
+    padded[static_cast<std::size_t>(x + 2)] = padded[static_cast<std::size_t>(reflect101(x, width) + 2)];
   const double* p = padded.data();
   for (int x = 0; x < width; x += 8) {
     const __mmask8 m = lanes_left(width - x);
@@ -99,12 +102,12 @@ bool gradient_rows_available() {
   return yes;
 }
 
-void gradient_rows(const cv::Mat& img, int rows,
+void gradient_rows(const cv::Mat& gray_u8, const double (&table)[256], int rows,
                    const std::function<void(int y, const double* weighted, const double* angle)>& per_row) {
-  if (img.type() != CV_64FC1 || img.rows < 3 || img.cols < 3)
-    throw Error("cohog: gradient rows need a float64 image of at least 3 x 3");
+  if (gray_u8.type() != CV_8UC1 || gray_u8.rows < 3 || gray_u8.cols < 3)
+    throw Error("cohog: gradient rows need an 8-bit grey image of at least 3 x 3");
   if (!gradient_rows_available()) throw Error("cohog: gradient rows need AVX-512F");
-  const int height = img.rows, width = img.cols;
+  const int height = gray_u8.rows, width = gray_u8.cols;
   // Five row-filtered rows at a time, slot = source row mod 5: output row y reads rows y - 2 .. y + 2, and the
   // reflected ones at the borders fall inside that window too.
   const auto stride = static_cast<std::size_t>(width);
@@ -113,7 +116,7 @@ void gradient_rows(const cv::Mat& img, int rows,
   for (int y = 0; y < std::min(rows, height); ++y) {
     for (; filtered < std::min(height, y + 3); ++filtered) {
       const auto slot = static_cast<std::size_t>(filtered % 5) * stride;
-      filter_row(img.ptr<double>(filtered), width, padded, deriv.data() + slot, smooth.data() + slot);
+      filter_row(gray_u8.ptr<std::uint8_t>(filtered), table, width, padded, deriv.data() + slot, smooth.data() + slot);
     }
     const double* d[5];
     const double* s[5];

@@ -15,10 +15,12 @@ namespace vprbench::cohog {
 // cv::phase's float64 path computes it (the values converted to float and its vectorised float atan). Tested
 // bit for bit against those calls (regional_hog_test.cc).
 //
-// Calls per_row(y, weighted, angle) for y = 0 .. rows - 1 in order; the arrays hold img.cols values and are
-// valid during the call. img: CV_64FC1, at least 3 x 3. Needs AVX-512F (gradient_rows_available()).
+// img is the 8-bit grey image through a table, img = table[gray] (CoHOG's sqrt(gray / max) * 255), looked up row
+// by row as the filters read it. Calls per_row(y, weighted, angle) for y = 0 .. rows - 1 in order; the arrays
+// hold gray.cols values and are valid during the call. gray: CV_8UC1, at least 3 x 3. Needs AVX-512F
+// (gradient_rows_available()).
 bool gradient_rows_available();
-void gradient_rows(const cv::Mat& img, int rows,
+void gradient_rows(const cv::Mat& gray_u8, const double (&table)[256], int rows,
                    const std::function<void(int y, const double* weighted, const double* angle)>& per_row);
 
 }  // namespace vprbench::cohog

@@ -95,14 +95,20 @@ __attribute__((target("avx512f"))) int rh_votes_avx512(const double* weighted, c
 
 namespace {
 
-// img = sqrt(gray / max(gray)) * 255 in float64; false for a blank image (max 0).
-bool gamma_image(const cv::Mat& gray_u8, cv::Mat& img) {
+// The table of img = sqrt(gray / max(gray)) * 255 in float64 (only 256 grey levels: a table gives exactly
+// numpy's values); false for a blank image (max 0).
+bool gamma_table(const cv::Mat& gray_u8, double (&gamma)[256]) {
   double max_value = 0;
   cv::minMaxLoc(gray_u8, nullptr, &max_value);
   if (max_value == 0) return false;
-  // Only 256 grey levels: a table gives exactly numpy's sqrt(img / float(max)) * 255.
-  double gamma[256];
   for (int v = 0; v < 256; ++v) gamma[v] = std::sqrt(static_cast<double>(v) / max_value) * 255;
+  return true;
+}
+
+// img itself; false for a blank image.
+bool gamma_image(const cv::Mat& gray_u8, cv::Mat& img) {
+  double gamma[256];
+  if (!gamma_table(gray_u8, gamma)) return false;
   img.create(gray_u8.size(), CV_64F);
   for (int r = 0; r < gray_u8.rows; ++r) {
     const auto* src = gray_u8.ptr<std::uint8_t>(r);
@@ -195,9 +201,9 @@ cv::Mat regional_hog(const cv::Mat& gray_u8, int cell, int bins, cv::Mat* factor
   if (gradient_rows_available() && gray_u8.rows >= 3 && gray_u8.cols >= 3) {
     // The gradients row by row, each voted while it is in cache (gradient_rows.h: the same bits as the calls
     // regional_hog_gradients makes, without its four whole-image float64 arrays).
-    thread_local cv::Mat img;
-    if (!gamma_image(gray_u8, img)) return blank();
-    gradient_rows(img, cells_y * cell, vote_row);
+    double gamma[256];
+    if (!gamma_table(gray_u8, gamma)) return blank();
+    gradient_rows(gray_u8, gamma, cells_y * cell, vote_row);
   } else {
     thread_local cv::Mat weighted, angle;
     if (!regional_hog_gradients(gray_u8, weighted, angle)) return blank();

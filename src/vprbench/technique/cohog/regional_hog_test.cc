@@ -122,22 +122,19 @@ TEST(RegionalHog, GradientRowsAreOpenCVsBitForBit) {
   for (const cv::Mat& gray : images) {
     cv::Mat weighted, angle;
     ASSERT_TRUE(regional_hog_gradients(gray, weighted, angle));
-    // The same float64 image the OpenCV calls started from.
+    // The table of the float64 image the OpenCV calls started from.
     double max_value = 0;
     cv::minMaxLoc(gray, nullptr, &max_value);
-    cv::Mat img(gray.size(), CV_64F);
-    for (int r = 0; r < gray.rows; ++r)
-      for (int c = 0; c < gray.cols; ++c)
-        img.at<double>(r, c) = std::sqrt(static_cast<double>(gray.at<std::uint8_t>(r, c)) / max_value) * 255;
+    double table[256];
+    for (int v = 0; v < 256; ++v) table[v] = std::sqrt(static_cast<double>(v) / max_value) * 255;
     int rows_seen = 0;
-    gradient_rows(img, img.rows, [&](int y, const double* w, const double* a) {
+    const auto bytes = sizeof(double) * static_cast<std::size_t>(gray.cols);
+    gradient_rows(gray, table, gray.rows, [&](int y, const double* w, const double* a) {
       EXPECT_EQ(y, rows_seen++);
-      EXPECT_EQ(std::memcmp(w, weighted.ptr<double>(y), sizeof(double) * static_cast<std::size_t>(img.cols)), 0)
-          << gray.size() << " row " << y << " (weighted)";
-      EXPECT_EQ(std::memcmp(a, angle.ptr<double>(y), sizeof(double) * static_cast<std::size_t>(img.cols)), 0)
-          << gray.size() << " row " << y << " (angle)";
+      EXPECT_EQ(std::memcmp(w, weighted.ptr<double>(y), bytes), 0) << gray.size() << " row " << y << " (weighted)";
+      EXPECT_EQ(std::memcmp(a, angle.ptr<double>(y), bytes), 0) << gray.size() << " row " << y << " (angle)";
     });
-    EXPECT_EQ(rows_seen, img.rows);
+    EXPECT_EQ(rows_seen, gray.rows);
   }
 }
 
