@@ -236,6 +236,17 @@ void match_range_typed(const std::vector<Descriptor>& queries, std::size_t q_beg
   finish(sums);
 }
 
+// Whether match_range takes the shared-cell kernel for these float32 descriptors (kAuto, every one with cells).
+bool shared_cell_kernel_matches(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs) {
+  if (g_kernel.load() != MatchKernel::kAuto || queries.empty() || refs.empty() ||
+      queries.front().values.depth() != CV_32F)
+    return false;
+  std::vector<bool> query_blank(queries.size()), ref_blank(refs.size());
+  for (std::size_t q = 0; q < queries.size(); ++q) query_blank[q] = is_blank(queries[q]);
+  for (std::size_t r = 0; r < refs.size(); ++r) ref_blank[r] = is_blank(refs[r]);
+  return cells_match<float>(queries, 0, queries.size(), query_blank, refs, ref_blank);
+}
+
 std::size_t kept_blocks(const Descriptor& d) {
   if (is_blank(d)) return 0;
   if (d.weights.empty()) return static_cast<std::size_t>(d.values.rows);
@@ -260,12 +271,14 @@ void match_range(const std::vector<Descriptor>& queries, std::size_t q_begin, st
 void match_all_threads(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs, double* out,
                        int threads, Progress* progress, double* row_seconds) {
   // Batches of consecutive queries holding about kBatchRows kept blocks: large GEMM tiles, enough tasks
-  // to keep every thread busy to the end.
+  // to keep every thread busy to the end. The shared-cell kernel matches one query at a time anyway: there a
+  // task is one query, so that the threads finish within one query's time of each other.
+  const bool one_query_tasks = shared_cell_kernel_matches(queries, refs);
   std::vector<std::size_t> starts{0};
   std::size_t rows = 0;
   for (std::size_t q = 0; q < queries.size(); ++q) {
     rows += kept_blocks(queries[q]);
-    if (rows >= kBatchRows && q + 1 < queries.size()) {
+    if ((one_query_tasks || rows >= kBatchRows) && q + 1 < queries.size()) {
       starts.push_back(q + 1);
       rows = 0;
     }
@@ -291,17 +304,12 @@ double match_flops(const std::vector<Descriptor>& queries, const std::vector<Des
 
 double match_flops_done(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs) {
   if (queries.empty() || refs.empty()) return 0;
-  std::vector<bool> query_blank(queries.size()), ref_blank(refs.size());
-  for (std::size_t q = 0; q < queries.size(); ++q) query_blank[q] = is_blank(queries[q]);
-  for (std::size_t r = 0; r < refs.size(); ++r) ref_blank[r] = is_blank(refs[r]);
-  if (g_kernel.load() != MatchKernel::kAuto || queries.front().values.depth() != CV_32F ||
-      !cells_match<float>(queries, 0, queries.size(), query_blank, refs, ref_blank))
-    return match_flops(queries, refs);
+  if (!shared_cell_kernel_matches(queries, refs)) return match_flops(queries, refs);
   double pairs_q = 0, pairs_r = 0;
-  for (std::size_t q = 0; q < queries.size(); ++q) pairs_q += (!query_blank[q] && kept_blocks(queries[q]) > 0) ? 1 : 0;
-  for (std::size_t r = 0; r < refs.size(); ++r) pairs_r += ref_blank[r] ? 0 : 1;
+  for (const auto& q : queries) pairs_q += kept_blocks(q) > 0 ? 1 : 0;  // 0 for a blank query
+  for (const auto& r : refs) pairs_r += is_blank(r) ? 0 : 1;
   for (std::size_t q = 0; q < queries.size(); ++q) {
-    if (query_blank[q]) continue;  // a blank image carries no cells
+    if (is_blank(queries[q])) continue;  // a blank image carries no cells
     const ConstCellFactorsView v = cell_factors_view(queries[q].aux);
     return pairs_q * pairs_r * cell_match_flops_per_pair(v.cells_y, v.cells_x, v.bins);
   }
