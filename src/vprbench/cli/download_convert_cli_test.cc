@@ -4,6 +4,7 @@
 // converted in the same run with --convert; a wrong checksum on the second file leaves nothing extracted.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 
@@ -108,6 +109,25 @@ TEST_F(DownloadConvert, EveryFileFetchedCheckedExtractedAndConverted) {
   const CliResult list = run_cli_with_stdout("datasets --catalogue " + catalogue.string(), dir_.path());
   ASSERT_EQ(list.status, 0) << list.err;
   EXPECT_NE(list.out.find("1 datasets, 1 with a known sha256"), std::string::npos) << list.out;
+}
+
+// libcurl lives in the plugin libvprbench_http.so: without it, a download is one line naming the URL and the
+// plugin, and nothing is written.
+TEST_F(DownloadConvert, AMissingHttpPluginIsOneLineNamingThePlugin) {
+  const fs::path catalogue = write_catalogue(sha("q.tar.gz"));
+  const fs::path to = dir_.path() / "data";
+  const fs::path missing = dir_.path() / "no-http-plugin.so";
+  ::setenv("VPRBENCH_HTTP_PLUGIN", missing.c_str(), 1);
+  const CliResult r = run_cli_with_stdout(
+      "download TwoPart --no-progress --catalogue " + catalogue.string() + " --to " + to.string(), dir_.path());
+  ::unsetenv("VPRBENCH_HTTP_PLUGIN");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find(": downloading needs the plugin libvprbench_http.so (libcurl), which could not be loaded: " +
+                       missing.string() + ": not found"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(to / "TwoPart"));
 }
 
 TEST_F(DownloadConvert, AWrongChecksumOnTheSecondFileExtractsNothing) {

@@ -1,5 +1,7 @@
 #include "vprbench/core/plugin_paths.h"
 
+#include <dlfcn.h>
+
 #include <cstdlib>
 #include <system_error>
 
@@ -16,6 +18,35 @@ std::vector<std::filesystem::path> plugin_candidates(const PluginSearch& search)
   if (!ec) paths.push_back(exe.parent_path() / search.file_name);
   if (search.build_dir) paths.push_back(std::filesystem::path(search.build_dir) / search.file_name);
   return paths;
+}
+
+PluginApiLookup load_plugin_api(const PluginSearch& search, const char* entry_symbol, int abi) {
+  PluginApiLookup out;
+  const auto note = [&](const std::filesystem::path& path, const std::string& why) {
+    out.tried.append(out.tried.empty() ? "" : "; ").append(path.string()).append(": ").append(why);
+  };
+  for (const auto& path : plugin_candidates(search)) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+      note(path, "not found");
+      continue;
+    }
+    out.found_any = true;
+    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+      const char* error = dlerror();
+      note(path, error ? error : "cannot be loaded");
+      continue;
+    }
+    auto* entry = reinterpret_cast<const void* (*)()>(dlsym(handle, entry_symbol));
+    const void* api = entry ? entry() : nullptr;
+    if (api && *static_cast<const int*>(api) == abi) {
+      out.api = api;
+      return out;
+    }
+    note(path, api ? "another plugin version (rebuild)" : std::string("no ").append(entry_symbol));
+  }
+  return out;
 }
 
 }  // namespace vprbench

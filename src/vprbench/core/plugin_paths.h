@@ -1,7 +1,8 @@
 #pragma once
-// Where a dlopened plugin of vprbench may be (libvprbench_torch.so, libvprbench_imgcodecs.so), in order:
-// the file named by an environment variable, beside the running executable (the build folder's vprbench and
-// vprbench_tests), and the build folder CMake configured (the Python module, a bench).
+// Where a dlopened plugin of vprbench may be (libvprbench_torch.so, libvprbench_imgcodecs.so,
+// libvprbench_mat.so, libvprbench_http.so), in order: the file named by an environment variable, beside the
+// running executable (the build folder's vprbench and vprbench_tests), and the build folder CMake configured (the
+// Python module, a bench); and loading one.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -16,5 +17,16 @@ struct PluginSearch {
 };
 
 std::vector<std::filesystem::path> plugin_candidates(const PluginSearch& search);
+
+// The API table of the first candidate of `search` that is a file, dlopens (RTLD_LOCAL), exports `entry_symbol`
+// (a function returning a pointer to a struct whose first member is `int abi`) and whose table has ABI version
+// `abi`. Otherwise api is null, and `tried` lists each candidate with what went wrong ("PATH: not found; PATH:
+// <dlerror>"), found_any whether any candidate was a file.
+struct PluginApiLookup {
+  const void* api = nullptr;
+  std::string tried;
+  bool found_any = false;
+};
+PluginApiLookup load_plugin_api(const PluginSearch& search, const char* entry_symbol, int abi);
 
 }  // namespace vprbench

@@ -5,7 +5,6 @@
 // bytes to cv::imdecode in the plugin instead, which then gives exactly what it gives today.
 #include "vprbench/io/image_codecs.h"
 
-#include <dlfcn.h>
 #include <png.h>
 #include <zlib.h>
 
@@ -42,40 +41,24 @@ std::once_flag imgcodecs_plugin_once;
 LoadedImgcodecsPlugin imgcodecs_plugin_state;
 
 // $VPRBENCH_IMGCODECS_PLUGIN (that file only), or beside the executable, or in the build folder (core/plugin_paths.h).
-std::vector<std::filesystem::path> imgcodecs_plugin_candidates() {
+PluginSearch imgcodecs_plugin_search() {
 #ifdef VPRBENCH_IMGCODECS_PLUGIN_DIR
   const char* build_dir = VPRBENCH_IMGCODECS_PLUGIN_DIR;
 #else
   const char* build_dir = nullptr;
 #endif
-  return plugin_candidates({"VPRBENCH_IMGCODECS_PLUGIN", kImgcodecsPluginFile, build_dir, /*env_only=*/true});
+  return {"VPRBENCH_IMGCODECS_PLUGIN", kImgcodecsPluginFile, build_dir, /*env_only=*/true};
 }
 
 void load_imgcodecs_plugin() {
-  std::string tried;
-  for (const auto& path : imgcodecs_plugin_candidates()) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) {
-      tried.append(tried.empty() ? "" : "; ").append(path.string()).append(": not found");
-      continue;
-    }
-    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-    const char* error = handle ? nullptr : dlerror();
-    auto* entry =
-        handle ? reinterpret_cast<const ImgcodecsPluginApi* (*)()>(dlsym(handle, "vprbench_imgcodecs_plugin_api"))
-               : nullptr;
-    const ImgcodecsPluginApi* api = entry ? entry() : nullptr;
-    if (api && api->abi == kImgcodecsPluginAbi) {
-      imgcodecs_plugin_state.api = api;
-      return;
-    }
-    tried.append(tried.empty() ? "" : "; ").append(path.string()).append(": ");
-    tried.append(error ? error : (api ? "another plugin version (rebuild)" : "no vprbench_imgcodecs_plugin_api"));
-  }
-  imgcodecs_plugin_state.why_not = std::string(kImgcodecsPluginFile)
-                                       .append(" (OpenCV's imgcodecs) could not be loaded: ")
-                                       .append(tried)
-                                       .append(" (set VPRBENCH_IMGCODECS_PLUGIN=FILE)");
+  const PluginApiLookup found =
+      load_plugin_api(imgcodecs_plugin_search(), "vprbench_imgcodecs_plugin_api", kImgcodecsPluginAbi);
+  imgcodecs_plugin_state.api = static_cast<const ImgcodecsPluginApi*>(found.api);
+  if (!found.api)
+    imgcodecs_plugin_state.why_not = std::string(kImgcodecsPluginFile)
+                                         .append(" (OpenCV's imgcodecs) could not be loaded: ")
+                                         .append(found.tried)
+                                         .append(" (set VPRBENCH_IMGCODECS_PLUGIN=FILE)");
 }
 
 const ImgcodecsPluginApi& imgcodecs_api(const char* needed_for) {

@@ -394,11 +394,13 @@ TEST(ImageCodecs, EncodeImageGivesImencodesBytes) {
   EXPECT_EQ(error.find('\n'), std::string::npos) << error;
 }
 
-TEST(ImageCodecs, TheCliBinaryLinksNoImgcodecs) {
+// Libraries that live in plugins (core/plugin_paths.h) and must not be loaded by every command: OpenCV's
+// imgcodecs, libmatio and HDF5 (libvprbench_mat.so), libcurl (libvprbench_http.so).
+TEST(ImageCodecs, TheCliBinaryLinksNoImgcodecsMatioOrCurl) {
   const Bytes binary = file_bytes(testing::vprbench_binary());
   ASSERT_FALSE(binary.empty());
-  const std::string needle = "libopencv_imgcodecs.so";
-  EXPECT_EQ(std::search(binary.begin(), binary.end(), needle.begin(), needle.end()), binary.end());
+  for (const std::string needle : {"libopencv_imgcodecs.so", "libmatio.so", "libhdf5", "libcurl.so"})
+    EXPECT_EQ(std::search(binary.begin(), binary.end(), needle.begin(), needle.end()), binary.end()) << needle;
 }
 
 TEST(ImageCodecs, AMissingPluginIsOneLineNamingTheImageAndThePlugin) {

@@ -3,6 +3,7 @@
 // the ground truth worked out by hand below; bad files give one line naming the file and the field.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 
@@ -234,6 +235,29 @@ TEST_P(DbStructMat, EvalReadsItInPlaceWithPrecomputedScores) {
 }
 
 INSTANTIATE_TEST_SUITE_P(MatVersions, DbStructMat, ::testing::Values("v5", "v73"));
+
+// libmatio and HDF5 live in the plugin libvprbench_mat.so: without it, reading a .mat file is one error naming
+// the file and the plugin.
+TEST(DbStructMatLayout, AMissingMatPluginIsOneErrorNamingTheFileAndThePlugin) {
+  testing::TempDir dir;
+  const auto file = dir.path() / "ds" / "pitts.mat";
+  fs::create_directories(file.parent_path());
+  testing::write_text(file, "not read: the plugin is missing");
+  const auto missing = dir.path() / "no-mat-plugin.so";
+  ::setenv("VPRBENCH_MAT_PLUGIN", missing.c_str(), 1);
+  const auto r = testing::run_cli("eval --no-report --dataset " + file.parent_path().string() +
+                                      " --technique hog --out " + (dir.path() / "out").string(),
+                                  dir.path());
+  ::unsetenv("VPRBENCH_MAT_PLUGIN");
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find(file.string() +
+                       ": reading a .mat file needs the plugin libvprbench_mat.so (libmatio and "
+                       "HDF5), which could not be loaded: " +
+                       missing.string() + ": not found"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
 
 TEST(DbStructMatLayout, FolderErrors) {
   TempDir dir;

@@ -3,8 +3,6 @@
 // every function but `available` throws vprbench::Error saying why, in one line.
 #include "vprbench/technique/torchscript/torch_model.h"
 
-#include <dlfcn.h>
-
 #include <cstdlib>
 #include <mutex>
 #include <vector>
@@ -24,13 +22,13 @@ struct LoadedTorchPlugin {
 };
 
 // $VPRBENCH_TORCH_PLUGIN (tried first), beside the executable, the build folder (core/plugin_paths.h).
-std::vector<std::filesystem::path> torch_plugin_candidates() {
+PluginSearch torch_plugin_search() {
 #ifdef VPRBENCH_TORCH_PLUGIN_DIR
   const char* build_dir = VPRBENCH_TORCH_PLUGIN_DIR;
 #else
   const char* build_dir = nullptr;
 #endif
-  return plugin_candidates({"VPRBENCH_TORCH_PLUGIN", kTorchPluginFile, build_dir});
+  return {"VPRBENCH_TORCH_PLUGIN", kTorchPluginFile, build_dir};
 }
 
 const LoadedTorchPlugin& torch_plugin() {
@@ -41,24 +39,12 @@ const LoadedTorchPlugin& torch_plugin() {
         "this build of vprbench has no libtorch (install libtorch-dev, scripts/install-deps.sh, and re-run cmake)";
     return result;
 #else
-    std::string tried;
-    for (const auto& path : torch_plugin_candidates()) {
-      std::error_code ec;
-      if (!std::filesystem::is_regular_file(path, ec)) continue;
-      void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-      const char* error = handle ? nullptr : dlerror();
-      auto* entry =
-          handle ? reinterpret_cast<const TorchPluginApi* (*)()>(dlsym(handle, "vprbench_torch_plugin_api")) : nullptr;
-      const TorchPluginApi* api = entry ? entry() : nullptr;
-      if (api && api->abi == kTorchPluginAbi) {
-        result.api = api;
-        return result;
-      }
-      tried.append(tried.empty() ? "" : "; ").append(path.string()).append(": ");
-      tried.append(error ? error : (api ? "another plugin version (rebuild)" : "no vprbench_torch_plugin_api"));
-    }
-    result.why_not = "this build's libtorch plugin (" + std::string(kTorchPluginFile) + ") could not be loaded" +
-                     (tried.empty() ? std::string(" (not found; set VPRBENCH_TORCH_PLUGIN=FILE)") : ": " + tried);
+    const PluginApiLookup found = load_plugin_api(torch_plugin_search(), "vprbench_torch_plugin_api", kTorchPluginAbi);
+    result.api = static_cast<const TorchPluginApi*>(found.api);
+    if (!found.api)
+      result.why_not =
+          "this build's libtorch plugin (" + std::string(kTorchPluginFile) + ") could not be loaded" +
+          (found.found_any ? ": " + found.tried : std::string(" (not found; set VPRBENCH_TORCH_PLUGIN=FILE)"));
     return result;
 #endif
   }();
