@@ -122,6 +122,20 @@ function(vprbench_module name)
   endif()
 endfunction()
 
+# vprbench_plugin(NAME SOURCE FOR MODULE LIBS external...): the dlopened plugin libvprbench_NAME.so in the build
+# folder, from one source file, linking only LIBS; MODULE (which loads it) gets VPRBENCH_<NAME>_PLUGIN_DIR, the build
+# folder, as its last place to look (core/plugin_paths.h), and builds it as a dependency.
+function(vprbench_plugin name source)
+  cmake_parse_arguments(PLUGIN "" "FOR" "LIBS" ${ARGN})
+  add_library(vprbench_${name} MODULE ${CMAKE_SOURCE_DIR}/${source})
+  set_target_properties(vprbench_${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} UNITY_BUILD OFF)
+  target_include_directories(vprbench_${name} PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(vprbench_${name} PRIVATE ${PLUGIN_LIBS})
+  string(TOUPPER ${name} upper)
+  target_compile_definitions(vprbench_${PLUGIN_FOR} PRIVATE VPRBENCH_${upper}_PLUGIN_DIR="${CMAKE_BINARY_DIR}")
+  add_dependencies(vprbench_${PLUGIN_FOR} vprbench_${name})
+endfunction()
+
 # OpenCV's imgcodecs is linked only by the plugin libvprbench_imgcodecs.so (io/image_codecs_plugin.cc) and by the
 # tests and benchmarks: its ~140 dependent libraries (GDAL, gdcm, OpenEXR, ...) cost every command about 0.15 s of
 # start-up, while io/image_codecs.cc decodes the common JPEGs and PNGs itself with libjpeg-turbo and libpng.
@@ -131,13 +145,8 @@ find_package(JPEG REQUIRED)
 find_package(PNG REQUIRED)
 vprbench_module(core LIBS ${VPRBENCH_OPENCV_LIBS} Threads::Threads ${BLAS_LIBRARIES} ${CMAKE_DL_LIBS})
 vprbench_module(io LIBS ${VPRBENCH_OPENCV_LIBS} PkgConfig::LIBARCHIVE JPEG::JPEG PNG::PNG ${CMAKE_DL_LIBS})
-add_library(vprbench_imgcodecs MODULE ${CMAKE_SOURCE_DIR}/src/vprbench/io/image_codecs_plugin.cc)
-set_target_properties(vprbench_imgcodecs PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} UNITY_BUILD OFF)
-target_include_directories(vprbench_imgcodecs PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(vprbench_imgcodecs PRIVATE opencv_core opencv_imgcodecs)
 # dlopened at run time (beside the executable, else this build folder), so built with whatever links io.
-target_compile_definitions(vprbench_io PRIVATE VPRBENCH_IMGCODECS_PLUGIN_DIR="${CMAKE_BINARY_DIR}")
-add_dependencies(vprbench_io vprbench_imgcodecs)
+vprbench_plugin(imgcodecs src/vprbench/io/image_codecs_plugin.cc FOR io LIBS opencv_core opencv_imgcodecs)
 # The dataset catalogue is data/datasets.json, embedded at configure time as a raw string literal so that the
 # binary needs no data files at run time (re-run when the JSON changes, through CMAKE_CONFIGURE_DEPENDS).
 file(READ ${CMAKE_SOURCE_DIR}/data/datasets.json VPRBENCH_DATASETS_JSON)
@@ -149,22 +158,12 @@ vprbench_module(catalogue LIBS nlohmann_json::nlohmann_json PkgConfig::LIBARCHIV
 # libcurl is linked only by the plugin libvprbench_http.so (catalogue/http_transfer_plugin.cc): its libraries
 # (GnuTLS, Kerberos, LDAP, SSH, ...) cost every command about 10 ms of start-up, and only `vprbench download`
 # needs them. catalogue/http_fetch.cc dlopens it on the first download.
-add_library(vprbench_http MODULE ${CMAKE_SOURCE_DIR}/src/vprbench/catalogue/http_transfer_plugin.cc)
-set_target_properties(vprbench_http PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} UNITY_BUILD OFF)
-target_include_directories(vprbench_http PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(vprbench_http PRIVATE PkgConfig::LIBCURL)
-target_compile_definitions(vprbench_catalogue PRIVATE VPRBENCH_HTTP_PLUGIN_DIR="${CMAKE_BINARY_DIR}")
-add_dependencies(vprbench_catalogue vprbench_http)
+vprbench_plugin(http src/vprbench/catalogue/http_transfer_plugin.cc FOR catalogue LIBS PkgConfig::LIBCURL)
 vprbench_module(dataset LIBS nlohmann_json::nlohmann_json PkgConfig::GEOGRAPHICLIB faiss)
 # libmatio and HDF5 (NetVLAD dbStruct .mat files) are linked only by the plugin libvprbench_mat.so
 # (dataset/dbstruct_mat_plugin.cc): through HDF5 they bring libcurl, GnuTLS, Kerberos and more, about 10 ms of
 # every command's start-up. dataset/dbstruct_mat.cc dlopens it on the first .mat file.
-add_library(vprbench_mat MODULE ${CMAKE_SOURCE_DIR}/src/vprbench/dataset/dbstruct_mat_plugin.cc)
-set_target_properties(vprbench_mat PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} UNITY_BUILD OFF)
-target_include_directories(vprbench_mat PRIVATE ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(vprbench_mat PRIVATE PkgConfig::MATIO)
-target_compile_definitions(vprbench_dataset PRIVATE VPRBENCH_MAT_PLUGIN_DIR="${CMAKE_BINARY_DIR}")
-add_dependencies(vprbench_dataset vprbench_mat)
+vprbench_plugin(mat src/vprbench/dataset/dbstruct_mat_plugin.cc FOR dataset LIBS PkgConfig::MATIO)
 vprbench_module(search LIBS ${BLAS_LIBRARIES} Threads::Threads faiss)
 vprbench_module(metrics)
 vprbench_module(technique LIBS ${VPRBENCH_OPENCV_LIBS} vl ${BLAS_LIBRARIES})

@@ -18,31 +18,16 @@ namespace {
 
 // $VPRBENCH_HTTP_PLUGIN (that file only), or beside the executable, or in the build folder (core/plugin_paths.h).
 const HttpPluginApi& http_plugin(const std::string& url) {
-  struct Loaded {
-    const HttpPluginApi* api = nullptr;
-    std::string why_not;
-  };
-  static const Loaded loaded = [] {
 #ifdef VPRBENCH_HTTP_PLUGIN_DIR
-    const char* build_dir = VPRBENCH_HTTP_PLUGIN_DIR;
+  const char* build_dir = VPRBENCH_HTTP_PLUGIN_DIR;
 #else
-    const char* build_dir = nullptr;
+  const char* build_dir = nullptr;
 #endif
-    const PluginApiLookup found =
-        load_plugin_api({"VPRBENCH_HTTP_PLUGIN", kHttpPluginFile, build_dir, /*env_only=*/true},
-                        "vprbench_http_plugin_api", kHttpPluginAbi);
-    Loaded out;
-    out.api = static_cast<const HttpPluginApi*>(found.api);
-    if (!out.api)
-      out.why_not = std::string("the plugin ")
-                        .append(kHttpPluginFile)
-                        .append(" (libcurl), which could not be loaded: ")
-                        .append(found.tried)
-                        .append(" (set VPRBENCH_HTTP_PLUGIN=FILE)");
-    return out;
-  }();
+  static const LoadedPlugin loaded =
+      load_plugin({"VPRBENCH_HTTP_PLUGIN", kHttpPluginFile, build_dir, /*env_only=*/true}, "vprbench_http_plugin_api",
+                  kHttpPluginAbi, "libcurl");
   if (!loaded.api) throw Error(url + ": downloading needs " + loaded.why_not);
-  return *loaded.api;
+  return *static_cast<const HttpPluginApi*>(loaded.api);
 }
 
 // The progress line of one transfer, in KiB, made when the size is first known.

@@ -49,4 +49,21 @@ PluginApiLookup load_plugin_api(const PluginSearch& search, const char* entry_sy
   return out;
 }
 
+LoadedPlugin load_plugin(const PluginSearch& search, const char* entry_symbol, int abi, const char* what) {
+  const PluginApiLookup found = load_plugin_api(search, entry_symbol, abi);
+  LoadedPlugin out;
+  out.api = found.api;
+  if (!found.api)
+    out.why_not = std::string("the plugin ")
+                      .append(search.file_name)
+                      .append(" (")
+                      .append(what)
+                      .append("), which could not be loaded: ")
+                      .append(found.tried)
+                      .append(" (set ")
+                      .append(search.env_var)
+                      .append("=FILE)");
+  return out;
+}
+
 }  // namespace vprbench

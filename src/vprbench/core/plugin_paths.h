@@ -29,4 +29,12 @@ struct PluginApiLookup {
 };
 PluginApiLookup load_plugin_api(const PluginSearch& search, const char* entry_symbol, int abi);
 
+// load_plugin_api with the one-line reason a caller puts after its own words ("X: downloading needs ..."):
+// why_not = "the plugin FILE (WHAT), which could not be loaded: TRIED (set ENV_VAR=FILE)"; empty when loaded.
+struct LoadedPlugin {
+  const void* api = nullptr;
+  std::string why_not;
+};
+LoadedPlugin load_plugin(const PluginSearch& search, const char* entry_symbol, int abi, const char* what);
+
 }  // namespace vprbench

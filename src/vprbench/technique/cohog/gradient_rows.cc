@@ -3,24 +3,16 @@
 #include <immintrin.h>
 
 #include <algorithm>
-#include <cfloat>
 #include <cstdint>
 #include <vector>
 
 #include "vprbench/core/error.h"
+#include "vprbench/technique/cv_fast_atan.h"
 
 namespace vprbench::cohog {
 namespace {
 
 #define VPRBENCH_GR_AVX512 __attribute__((target("avx512f,fma")))
-
-// cv::phase's atan polynomial (OpenCV core, mathfuncs_core: degrees, odd powers of min / max), in float.
-constexpr double kGrPi = 3.14159265358979323846;
-const float kGrAtanP1 = 0.9997878412794807f * static_cast<float>(180 / kGrPi);
-const float kGrAtanP3 = -0.3258083974640975f * static_cast<float>(180 / kGrPi);
-const float kGrAtanP5 = 0.1555786518463281f * static_cast<float>(180 / kGrPi);
-const float kGrAtanP7 = -0.04432655554792128f * static_cast<float>(180 / kGrPi);
-const float kGrAtanEps = static_cast<float>(DBL_EPSILON);
 
 // Sobel's 1-D kernels for ksize 5: the derivative and the smoothing one.
 constexpr double kDeriv[5] = {-1, -2, 0, 2, 1};
@@ -63,8 +55,8 @@ VPRBENCH_GR_AVX512 void finish_row(const double* const d[5], const double* const
                                    double* angle) {
   const __m512d zero = _mm512_setzero_pd(), six = _mm512_set1_pd(6), four = _mm512_set1_pd(4), two = _mm512_set1_pd(2),
                 one = _mm512_set1_pd(1), half = _mm512_set1_pd(0.5);
-  const __m256 eps = _mm256_set1_ps(kGrAtanEps), p1 = _mm256_set1_ps(kGrAtanP1), p3 = _mm256_set1_ps(kGrAtanP3);
-  const __m256 p5 = _mm256_set1_ps(kGrAtanP5), p7 = _mm256_set1_ps(kGrAtanP7), deg90 = _mm256_set1_ps(90.f);
+  const __m256 eps = _mm256_set1_ps(kCvAtanEps), p1 = _mm256_set1_ps(kCvAtanP1), p3 = _mm256_set1_ps(kCvAtanP3);
+  const __m256 p5 = _mm256_set1_ps(kCvAtanP5), p7 = _mm256_set1_ps(kCvAtanP7), deg90 = _mm256_set1_ps(90.f);
   const __m256 deg180 = _mm256_set1_ps(180.f), deg360 = _mm256_set1_ps(360.f), zero_f = _mm256_setzero_ps();
   for (int x = 0; x < width; x += 8) {
     const __mmask8 m = lanes_left(width - x);

@@ -4,24 +4,18 @@
 
 #include <algorithm>
 #include <array>
-#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <string>
 
 #include "vprbench/core/error.h"
+#include "vprbench/technique/cv_fast_atan.h"
 
 namespace vprbench {
 namespace {
 
-// cartToPolar's atan polynomial (OpenCV core, mathfuncs_core): degrees, odd powers of min/max.
-constexpr double kFhPi = 3.14159265358979323846;
-const float kFhAtanP1 = 0.9997878412794807f * static_cast<float>(180 / kFhPi);
-const float kFhAtanP3 = -0.3258083974640975f * static_cast<float>(180 / kFhPi);
-const float kFhAtanP5 = 0.1555786518463281f * static_cast<float>(180 / kFhPi);
-const float kFhAtanP7 = -0.04432655554792128f * static_cast<float>(180 / kFhPi);
-const float kFhAtanEps = static_cast<float>(DBL_EPSILON);
-const float kFhDegToRad = static_cast<float>(kFhPi / 180);
+// cartToPolar's atan polynomial: technique/cv_fast_atan.h.
+constexpr float kFhDegToRad = static_cast<float>(kCvPi / 180);
 // cartToPolar works in chunks of this many values and runs its vector loop (AVX2 dispatch: two 8-lane
 // vectors a step) on a chunk of at least kFhVectorAtanMin values, its scalar code on shorter ones. Both are
 // compiled with FMA, and fused differently: checked against cv::cartToPolar on random integer gradients.
@@ -61,14 +55,14 @@ void fh_votes_scalar(float dx, float dy, bool fused, float angle_scale, int bins
   const float ax = std::fabs(dx), ay = std::fabs(dy);
   float a;
   if (fused) {  // the vector code: one polynomial, a product, then the selects
-    const float c = std::min(ax, ay) / (std::max(ax, ay) + kFhAtanEps);
+    const float c = std::min(ax, ay) / (std::max(ax, ay) + kCvAtanEps);
     const float cc = c * c;
-    a = std::fma(std::fma(std::fma(cc, kFhAtanP7, kFhAtanP5), cc, kFhAtanP3), cc, kFhAtanP1) * c;
+    a = std::fma(std::fma(std::fma(cc, kCvAtanP7, kCvAtanP5), cc, kCvAtanP3), cc, kCvAtanP1) * c;
     if (!(ax >= ay)) a = 90.f - a;
   } else {  // the scalar code, as the compiler contracted it: 90 - poly * c is one fused step too
-    const float c = ax >= ay ? ay / (ax + kFhAtanEps) : ax / (ay + kFhAtanEps);
+    const float c = ax >= ay ? ay / (ax + kCvAtanEps) : ax / (ay + kCvAtanEps);
     const float cc = c * c;
-    const float poly = std::fma(std::fma(std::fma(kFhAtanP7, cc, kFhAtanP5), cc, kFhAtanP3), cc, kFhAtanP1);
+    const float poly = std::fma(std::fma(std::fma(kCvAtanP7, cc, kCvAtanP5), cc, kCvAtanP3), cc, kCvAtanP1);
     a = ax >= ay ? poly * c : std::fma(-poly, c, 90.f);
   }
   if (dx < 0) a = 180.f - a;
@@ -157,8 +151,8 @@ VPRBENCH_FH_AVX512 void fh_row_avx512(std::uint8_t* const up[3], std::uint8_t* c
                                       std::uint8_t* const down[3], int end, float angle_scale, int bins, FhScratch& s) {
   const __m512i bins_v = _mm512_set1_epi32(bins), zero_i = _mm512_setzero_si512();
   const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.f), half = _mm512_set1_ps(0.5f);
-  const __m512 eps = _mm512_set1_ps(kFhAtanEps), p1 = _mm512_set1_ps(kFhAtanP1), p3 = _mm512_set1_ps(kFhAtanP3);
-  const __m512 p5 = _mm512_set1_ps(kFhAtanP5), p7 = _mm512_set1_ps(kFhAtanP7), deg90 = _mm512_set1_ps(90.f);
+  const __m512 eps = _mm512_set1_ps(kCvAtanEps), p1 = _mm512_set1_ps(kCvAtanP1), p3 = _mm512_set1_ps(kCvAtanP3);
+  const __m512 p5 = _mm512_set1_ps(kCvAtanP5), p7 = _mm512_set1_ps(kCvAtanP7), deg90 = _mm512_set1_ps(90.f);
   const __m512 deg180 = _mm512_set1_ps(180.f), deg360 = _mm512_set1_ps(360.f);
   const __m512 to_rad = _mm512_set1_ps(kFhDegToRad), scale = _mm512_set1_ps(angle_scale);
   float* __restrict g0s = s.g0.data();
@@ -444,7 +438,7 @@ FastHog::FastHog(int size, int block, int stride, int cell, int bins)
   blocks_ = (size - block) / stride + 1;
   cells_ = block / cell;
   lanes_ = bins <= 16 ? 16 : bins;
-  angle_scale_ = static_cast<float>(bins / kFhPi);
+  angle_scale_ = static_cast<float>(bins / kCvPi);
   supported_ = cells_ * cells_ * bins >= 4 && bins <= 255;
   // OpenCV's window: exp(-((i - B/2)^2 + (j - B/2)^2) / (2 sigma^2)), sigma = (B + B) / 8, here as a product
   // of an x and a y factor; its cell weights are tents of the pixel's position in cell units.
