@@ -123,16 +123,14 @@ function(vprbench_module name)
 endfunction()
 
 # vprbench_plugin(NAME SOURCE FOR MODULE LIBS external...): the dlopened plugin libvprbench_NAME.so in the build
-# folder, from one source file, linking only LIBS; MODULE (which loads it) gets VPRBENCH_<NAME>_PLUGIN_DIR, the build
-# folder, as its last place to look (core/plugin_paths.h), and builds it as a dependency.
+# folder, from one source file, linking only LIBS, built as a dependency of MODULE (which loads it). core/plugin_paths
+# looks for every plugin in that build folder last (VPRBENCH_PLUGIN_BUILD_DIR).
 function(vprbench_plugin name source)
   cmake_parse_arguments(PLUGIN "" "FOR" "LIBS" ${ARGN})
   add_library(vprbench_${name} MODULE ${CMAKE_SOURCE_DIR}/${source})
   set_target_properties(vprbench_${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR} UNITY_BUILD OFF)
   target_include_directories(vprbench_${name} PRIVATE ${CMAKE_SOURCE_DIR}/src)
   target_link_libraries(vprbench_${name} PRIVATE ${PLUGIN_LIBS})
-  string(TOUPPER ${name} upper)
-  target_compile_definitions(vprbench_${PLUGIN_FOR} PRIVATE VPRBENCH_${upper}_PLUGIN_DIR="${CMAKE_BINARY_DIR}")
   add_dependencies(vprbench_${PLUGIN_FOR} vprbench_${name})
 endfunction()
 
@@ -144,6 +142,8 @@ list(REMOVE_ITEM VPRBENCH_OPENCV_LIBS opencv_imgcodecs)
 find_package(JPEG REQUIRED)
 find_package(PNG REQUIRED)
 vprbench_module(core LIBS ${VPRBENCH_OPENCV_LIBS} Threads::Threads ${BLAS_LIBRARIES} ${CMAKE_DL_LIBS})
+# Every dlopened plugin is built into this folder: the last place core/plugin_paths looks for one.
+target_compile_definitions(vprbench_core PRIVATE VPRBENCH_PLUGIN_BUILD_DIR="${CMAKE_BINARY_DIR}")
 vprbench_module(io LIBS ${VPRBENCH_OPENCV_LIBS} PkgConfig::LIBARCHIVE JPEG::JPEG PNG::PNG ${CMAKE_DL_LIBS})
 # dlopened at run time (beside the executable, else this build folder), so built with whatever links io.
 vprbench_plugin(imgcodecs src/vprbench/io/image_codecs_plugin.cc FOR io LIBS opencv_core opencv_imgcodecs)
@@ -201,7 +201,7 @@ if(Torch_FOUND)
   target_compile_options(vprbench_torch PRIVATE ${VPRBENCH_TORCH_OPTIONS})
   target_link_libraries(vprbench_torch PRIVATE torch ${OpenCV_LIBS})
   set_source_files_properties(${CMAKE_SOURCE_DIR}/src/vprbench/technique/torchscript/torch_model.cc PROPERTIES
-                              COMPILE_DEFINITIONS VPRBENCH_TORCH_PLUGIN_DIR="${CMAKE_BINARY_DIR}")
+                              COMPILE_DEFINITIONS VPRBENCH_WITH_TORCH=1)
   message(STATUS "libtorch ${Torch_VERSION}: the torchscript technique is built (plugin libvprbench_torch.so)")
 else()
   message(STATUS "libtorch not found: the torchscript technique will say so (install libtorch-dev)")

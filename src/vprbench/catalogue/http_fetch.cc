@@ -18,14 +18,8 @@ namespace {
 
 // $VPRBENCH_HTTP_PLUGIN (that file only), or beside the executable, or in the build folder (core/plugin_paths.h).
 const HttpPluginApi& http_plugin(const std::string& url) {
-#ifdef VPRBENCH_HTTP_PLUGIN_DIR
-  const char* build_dir = VPRBENCH_HTTP_PLUGIN_DIR;
-#else
-  const char* build_dir = nullptr;
-#endif
-  static const LoadedPlugin loaded =
-      load_plugin({"VPRBENCH_HTTP_PLUGIN", kHttpPluginFile, build_dir, /*env_only=*/true}, "vprbench_http_plugin_api",
-                  kHttpPluginAbi, "libcurl");
+  static const LoadedPlugin loaded = load_plugin({"VPRBENCH_HTTP_PLUGIN", kHttpPluginFile, /*env_only=*/true},
+                                                 "vprbench_http_plugin_api", kHttpPluginAbi, "libcurl");
   if (!loaded.api) throw Error(url + ": downloading needs " + loaded.why_not);
   return *static_cast<const HttpPluginApi*>(loaded.api);
 }

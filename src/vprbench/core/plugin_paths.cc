@@ -16,7 +16,9 @@ std::vector<std::filesystem::path> plugin_candidates(const PluginSearch& search)
   std::error_code ec;
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (!ec) paths.push_back(exe.parent_path() / search.file_name);
-  if (search.build_dir) paths.push_back(std::filesystem::path(search.build_dir) / search.file_name);
+#ifdef VPRBENCH_PLUGIN_BUILD_DIR
+  paths.push_back(std::filesystem::path(VPRBENCH_PLUGIN_BUILD_DIR) / search.file_name);
+#endif
   return paths;
 }
 

@@ -9,10 +9,11 @@
 
 namespace vprbench {
 
+// Every plugin is built into the one build folder CMake configured (VPRBENCH_PLUGIN_BUILD_DIR, set for core), so
+// that is the last place looked in for each.
 struct PluginSearch {
   const char* env_var;    // e.g. "VPRBENCH_TORCH_PLUGIN"
   const char* file_name;  // e.g. "libvprbench_torch.so"
-  const char* build_dir;  // the configured build folder, or nullptr
   bool env_only = false;  // when the variable is set: that file only, not the other places too
 };
 

@@ -11,13 +11,8 @@ namespace {
 
 // $VPRBENCH_MAT_PLUGIN (that file only), or beside the executable, or in the build folder (core/plugin_paths.h).
 const LoadedPlugin& mat_plugin() {
-#ifdef VPRBENCH_MAT_PLUGIN_DIR
-  const char* build_dir = VPRBENCH_MAT_PLUGIN_DIR;
-#else
-  const char* build_dir = nullptr;
-#endif
   static const LoadedPlugin loaded =
-      load_plugin({"VPRBENCH_MAT_PLUGIN", kDbStructMatPluginFile, build_dir, /*env_only=*/true},
+      load_plugin({"VPRBENCH_MAT_PLUGIN", kDbStructMatPluginFile, /*env_only=*/true},
                   "vprbench_dbstruct_mat_plugin_api", kDbStructMatPluginAbi, "libmatio and HDF5");
   return loaded;
 }

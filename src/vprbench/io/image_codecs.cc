@@ -42,12 +42,7 @@ LoadedImgcodecsPlugin imgcodecs_plugin_state;
 
 // $VPRBENCH_IMGCODECS_PLUGIN (that file only), or beside the executable, or in the build folder (core/plugin_paths.h).
 PluginSearch imgcodecs_plugin_search() {
-#ifdef VPRBENCH_IMGCODECS_PLUGIN_DIR
-  const char* build_dir = VPRBENCH_IMGCODECS_PLUGIN_DIR;
-#else
-  const char* build_dir = nullptr;
-#endif
-  return {"VPRBENCH_IMGCODECS_PLUGIN", kImgcodecsPluginFile, build_dir, /*env_only=*/true};
+  return {"VPRBENCH_IMGCODECS_PLUGIN", kImgcodecsPluginFile, /*env_only=*/true};
 }
 
 void load_imgcodecs_plugin() {

@@ -18,6 +18,10 @@ class RankEntropy {
   // eight-rows-at-once path.
   cv::Mat apply_one_row_at_a_time(const cv::Mat& gray_u8) const;
   int radius() const { return radius_; }
+  // The disk footprint: its offsets from the centre, and per row offset dy + radius its largest |dx| (what a
+  // histogram sliding one column right removes on the left and adds on the right).
+  const std::vector<cv::Point>& offsets() const { return offsets_; }
+  const std::vector<int>& half_width() const { return half_width_; }
 
  private:
   void apply_rows_scalar(const cv::Mat& gray_u8, cv::Mat& out) const;

@@ -64,16 +64,7 @@ RegionGoodnessScreen::RegionGoodnessScreen(int size, int cell, int blocks_per_si
       threshold_(threshold),
       denominator_(8.0 * (cell * 4 * cell)),  // as region_goodness: 8 bits x the full window's pixels
       exact_entropy_(entropy_radius) {
-  const int r = entropy_radius;
-  half_width_.assign(static_cast<std::size_t>(2 * r + 1), -1);
-  for (int dy = -r; dy <= r; ++dy)
-    for (int dx = -r; dx <= r; ++dx)
-      if (dx * dx + dy * dy <= r * r) {
-        offsets_.emplace_back(dx, dy);
-        int& w = half_width_[static_cast<std::size_t>(dy + r)];
-        w = std::max(w, dx);
-      }
-  const int population = static_cast<int>(offsets_.size());
+  const int population = static_cast<int>(exact_entropy_.offsets().size());
   for (int c = 0; c < population; ++c) raise_.push_back(fixed_c_log2_c(c + 1) - fixed_c_log2_c(c));
   for (int c = 0; c <= population; ++c) fixed_c_log2_c_table_.push_back(fixed_c_log2_c(c));
   log2_population_.resize(static_cast<std::size_t>(population) + 1, 0.0);
@@ -96,18 +87,20 @@ cv::Mat RegionGoodnessScreen::fast_entropy(const cv::Mat& small_u8) const {
   for (int y = 0; y < rows; ++y)
     std::copy(small_u8.ptr<std::uint8_t>(y), small_u8.ptr<std::uint8_t>(y) + cols,
               padded.begin() + static_cast<std::ptrdiff_t>((y + r) * padded_cols + r));
-  const int footprint = static_cast<int>(offsets_.size());
+  const std::vector<cv::Point>& offsets = exact_entropy_.offsets();
+  const std::vector<int>& half_width = exact_entropy_.half_width();
+  const int footprint = static_cast<int>(offsets.size());
   int counts[kOutside + 1];
   for (int y = 0; y < rows; ++y) {
     std::fill(std::begin(counts), std::end(counts), 0);
     std::int64_t sum = 0;  // sum over levels (kOutside included) of F(count)
     const std::uint16_t* centre = padded.data() + static_cast<std::ptrdiff_t>((y + r) * padded_cols + r);
-    for (const auto& o : offsets_) sum += raise_[static_cast<std::size_t>(counts[centre[o.y * padded_cols + o.x]]++)];
+    for (const auto& o : offsets) sum += raise_[static_cast<std::size_t>(counts[centre[o.y * padded_cols + o.x]]++)];
     double* row = out.ptr<double>(y);
     for (int x = 0; x < cols; ++x) {
       if (x > 0)
         for (int dy = -r; dy <= r; ++dy) {
-          const int w = half_width_[static_cast<std::size_t>(dy + r)];
+          const int w = half_width[static_cast<std::size_t>(dy + r)];
           const std::uint16_t* line = centre + dy * padded_cols + x;
           sum -= raise_[static_cast<std::size_t>(--counts[line[-1 - w]])];
           sum += raise_[static_cast<std::size_t>(counts[line[w]]++)];

@@ -44,10 +44,8 @@ class RegionGoodnessScreen {
   cv::Mat exact_goodness(const cv::Mat& small_u8) const;
   int size_, cell_, blocks_, entropy_size_;
   double threshold_, denominator_;
-  RankEntropy exact_entropy_;
-  std::vector<cv::Point> offsets_;                  // the disk footprint
-  std::vector<int> half_width_;                     // per row offset: the disk's largest |dx| on that row
-  std::vector<std::int64_t> raise_;                 // raise_[c] = F(c + 1) - F(c), F(c) = c log2 c in fixed point
+  RankEntropy exact_entropy_;        // the exact path, and the disk footprint the fast entropy slides too
+  std::vector<std::int64_t> raise_;  // raise_[c] = F(c + 1) - F(c), F(c) = c log2 c in fixed point
   std::vector<std::int64_t> fixed_c_log2_c_table_;  // F(c), c = 0 .. disk size
   std::vector<double> log2_population_;             // log2(N) for N = 0 .. disk size
   cv::Mat windows_;  // blocks x entropy_size: u_a (= v_a), the map's rows summed over window a

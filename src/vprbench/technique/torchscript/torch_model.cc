@@ -22,19 +22,12 @@ struct LoadedTorchPlugin {
 };
 
 // $VPRBENCH_TORCH_PLUGIN (tried first), beside the executable, the build folder (core/plugin_paths.h).
-PluginSearch torch_plugin_search() {
-#ifdef VPRBENCH_TORCH_PLUGIN_DIR
-  const char* build_dir = VPRBENCH_TORCH_PLUGIN_DIR;
-#else
-  const char* build_dir = nullptr;
-#endif
-  return {"VPRBENCH_TORCH_PLUGIN", kTorchPluginFile, build_dir};
-}
+PluginSearch torch_plugin_search() { return {"VPRBENCH_TORCH_PLUGIN", kTorchPluginFile}; }
 
 const LoadedTorchPlugin& torch_plugin() {
   static const LoadedTorchPlugin loaded = [] {
     LoadedTorchPlugin result;
-#ifndef VPRBENCH_TORCH_PLUGIN_DIR
+#ifndef VPRBENCH_WITH_TORCH
     result.why_not =
         "this build of vprbench has no libtorch (install libtorch-dev, scripts/install-deps.sh, and re-run cmake)";
     return result;
