@@ -211,7 +211,7 @@ void PythonTechnique::match_all(const std::vector<Descriptor>& queries, const st
   }
 }
 
-TechniqueOutput PythonTechnique::evaluate_streamed(const Dataset& dataset, const RunContext& context) {
+TechniqueOutput PythonTechnique::evaluate(const Dataset& dataset, const RunContext& context) {
   match_threads_ = context.threads;
   {
     // A map stacked for an earlier dataset is let go; the scorer returned below restacks on its first match.
@@ -222,7 +222,7 @@ TechniqueOutput PythonTechnique::evaluate_streamed(const Dataset& dataset, const
   }
   RunContext one_thread = context;
   one_thread.threads = 1;
-  TechniqueOutput output = ImageTechnique::evaluate_streamed(dataset, one_thread);
+  TechniqueOutput output = ImageTechnique::evaluate(dataset, one_thread);
   output.notes.push_back("Python technique " + spec() + ": encoded on one thread (the GIL); matched by " +
                          (has_match_ ? "its own match()" : "cosine similarity in C++"));
   return output;

@@ -44,7 +44,7 @@ class PythonTechnique : public ImageTechnique {
   void match_all(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs, ScoreMatrix& out,
                  int threads, Protocol protocol, Progress* progress) const override;
   // The pipeline's entry (evaluate() goes through it too): encodes on one thread, matches through the scorer.
-  TechniqueOutput evaluate_streamed(const Dataset& dataset, const RunContext& context) override;
+  TechniqueOutput evaluate(const Dataset& dataset, const RunContext& context) override;
 
  private:
   py::object object_;

@@ -64,8 +64,8 @@ std::string run_evaluate(py::object datasets, py::object techniques, const std::
     return std::move(found->second);
   };
   options.metrics = metrics_options_from(protocol, recall_at);
-  if (resume && append) throw Error("resume, append: give one of them");
-  options.mode = resume ? OutputMode::kResume : append ? OutputMode::kAppend : OutputMode::kNew;
+  options.protocol = options.metrics.protocol;
+  options.mode = output_mode_of(resume, append);
   options.write_report = report;
   options.out = out;
   options.threads = threads;

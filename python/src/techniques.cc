@@ -21,7 +21,7 @@ struct BuiltinTechnique {
   std::string spec_as_given;
 
   const ImageTechnique& image() const {
-    const auto* image = dynamic_cast<const ImageTechnique*>(technique.get());
+    const ImageTechnique* image = technique->image_technique();
     if (!image)
       throw Error("technique '" + spec_as_given + "' has no encoder (it reads precomputed data): use it in run()");
     return *image;

@@ -42,25 +42,36 @@ std::string gt_sweep_names(const std::vector<std::string>& names) {
   return out;
 }
 
-std::vector<std::string> gt_sweep_top(const results::GtSweepLevel& level, const std::vector<std::string>& names) {
+// The value of the ranking metric (values[rank]) of technique t at a level: undefined where it is not there.
+const MetricValue& gt_sweep_rank_value(const results::GtSweepLevel& level, std::size_t t, std::size_t rank) {
+  static const MetricValue none;
+  return t < level.scores.size() && rank < level.scores[t].values.size() ? level.scores[t].values[rank] : none;
+}
+
+std::vector<std::string> gt_sweep_top(const results::GtSweepLevel& level, const std::vector<std::string>& names,
+                                      std::size_t rank, bool higher_is_better) {
   std::optional<double> best;
-  for (const auto& s : level.scores)
-    if (s.auc_pr.value && (!best || *s.auc_pr.value > *best)) best = s.auc_pr.value;
+  for (std::size_t t = 0; t < level.scores.size(); ++t) {
+    const auto& v = gt_sweep_rank_value(level, t, rank).value;
+    if (v && (!best || (higher_is_better ? *v > *best : *v < *best))) best = v;
+  }
   std::vector<std::string> top;
   if (!best) return top;
-  for (std::size_t t = 0; t < level.scores.size(); ++t)
-    if (level.scores[t].auc_pr.value && *level.scores[t].auc_pr.value == *best) top.push_back(names[t]);
+  for (std::size_t t = 0; t < level.scores.size(); ++t) {
+    const auto& v = gt_sweep_rank_value(level, t, rank).value;
+    if (v && *v == *best) top.push_back(names[t]);
+  }
   return top;
 }
 
 MetricValue gt_sweep_tau(const results::GtSweepLevel& given, const results::GtSweepLevel& level,
-                         const std::vector<std::string>& names) {
+                         const std::vector<std::string>& names, std::size_t rank, const std::string& label) {
   if (names.size() < 2) return MetricValue::undefined("fewer than 2 techniques (a rank correlation needs at least 2)");
   std::vector<double> x, y;
   std::vector<std::string> missing;
   for (std::size_t t = 0; t < names.size(); ++t) {
-    const auto& a = given.scores[t].auc_pr;
-    const auto& b = level.scores[t].auc_pr;
+    const auto& a = gt_sweep_rank_value(given, t, rank);
+    const auto& b = gt_sweep_rank_value(level, t, rank);
     if (!a.value || !b.value || std::isnan(*a.value) || std::isnan(*b.value)) {
       missing.push_back(names[t]);
       continue;
@@ -69,14 +80,14 @@ MetricValue gt_sweep_tau(const results::GtSweepLevel& given, const results::GtSw
     y.push_back(*b.value);
   }
   if (!missing.empty())
-    return MetricValue::undefined("AUC-PR undefined for " + gt_sweep_names(missing) +
+    return MetricValue::undefined(label + " undefined for " + gt_sweep_names(missing) +
                                   (level.tolerance ? " at tolerance " + level.tolerance_text() + " or" : "") +
                                   " at the given ground truth");
   const double tau = stats::kendall_tau_b(x, y);
   if (std::isnan(tau)) {
     const bool given_tied = std::all_of(x.begin(), x.end(), [&](double v) { return v == x.front(); });
     return MetricValue::undefined(
-        std::string("every technique has the same AUC-PR ") +
+        "every technique has the same " + label + " " +
         (given_tied ? "at the given ground truth" : "at tolerance " + level.tolerance_text()) + " (tau-b is 0 / 0)");
   }
   return MetricValue::of(tau);
@@ -213,7 +224,8 @@ GroundTruth sweep_ground_truth(const GroundTruth& given, std::size_t num_refs, G
 }
 
 results::GtSweepScores sweep_scores(const ScoreMatrix& scores, const GroundTruth& gt, const TechniqueTiming& timing,
-                                    const MetricsOptions& metrics, std::size_t depth) {
+                                    const MetricsOptions& metrics, std::size_t depth,
+                                    const std::vector<results::MetricRef>& recorded) {
   // Soft refs count neither way, as in an eval (pipeline/evaluate_one.cc): ranked below every other ref, from a copy.
   std::optional<ScoreMatrix> moved;
   if (!gt.soft_refs.empty()) {
@@ -224,9 +236,9 @@ results::GtSweepScores sweep_scores(const ScoreMatrix& scores, const GroundTruth
   results::RunRecord record;
   record.metrics = compute_metrics(rankings, gt, scores.cols, timing, metrics);
   record.timing = timing;
-  return {results::metric_column(results::MetricId::kAucPr).get(record), results::recall_at_column(1).get(record),
-          results::recall_at_column(5).get(record),
-          results::metric_column(results::MetricId::kExtendedPrecision).get(record)};
+  results::GtSweepScores out;
+  for (const auto& metric : recorded) out.values.push_back(results::column_of(metric).get(record));
+  return out;
 }
 
 results::GtSweepOrientation gt_sweep_skeleton(const std::string& name, const GroundTruth& given, std::size_t num_refs,
@@ -258,7 +270,8 @@ void gt_sweep_add_technique(results::GtSweepOrientation& orientation, const GtSw
                 std::to_string(orientation.num_refs) + " refs (" + orientation.name + " orientation)");
   for (auto& level : orientation.levels) {
     const GroundTruth gt = sweep_ground_truth(given, orientation.num_refs, settings.centre, level.tolerance);
-    level.scores.push_back(sweep_scores(*input.scores, gt, input.timing, settings.metrics, settings.depth));
+    level.scores.push_back(
+        sweep_scores(*input.scores, gt, input.timing, settings.metrics, settings.depth, settings.recorded));
   }
 }
 
@@ -271,17 +284,20 @@ results::GtSweepOrientation sweep_orientation(const std::string& name, const std
     gt_sweep_add_technique(out, in, given, settings);
     names.push_back(in.name);
   }
-  fill_rank_stability(out, names);
+  fill_rank_stability(out, names, settings.rank_by, settings.recorded.at(settings.rank_by));
   return out;
 }
 
-void fill_rank_stability(results::GtSweepOrientation& orientation, const std::vector<std::string>& names) {
+void fill_rank_stability(results::GtSweepOrientation& orientation, const std::vector<std::string>& names,
+                         std::size_t rank, const results::MetricRef& metric) {
   auto& levels = orientation.levels;
   if (levels.empty()) return;
+  const results::MetricColumn column = results::column_of(metric);
+  const bool higher = column.direction == results::Direction::kHigherIsBetter;
   for (std::size_t i = 0; i < levels.size(); ++i) {
     auto& s = levels[i].stability;
-    s.tau_b = gt_sweep_tau(levels.front(), levels[i], names);
-    s.top = gt_sweep_top(levels[i], names);
+    s.tau_b = gt_sweep_tau(levels.front(), levels[i], names, rank, column.label);
+    s.top = gt_sweep_top(levels[i], names, rank, higher);
     s.top_changed_vs_given = i > 0 && s.top != levels.front().stability.top;
     s.top_changed_vs_previous = i > 1 && s.top != levels[i - 1].stability.top;
   }

@@ -44,10 +44,11 @@ ScoreMatrix transposed_scores(const ScoreMatrix& scores);
 GroundTruth sweep_ground_truth(const GroundTruth& given, std::size_t num_refs, GtCentre centre,
                                std::optional<int> tolerance);
 
-// AUC-PR, R@1, R@5 and EP of `scores` against `gt`, through search/ (rank_queries) and metrics/ (compute_metrics)
+// The `recorded` metrics of `scores` against `gt`, through search/ (rank_queries) and metrics/ (compute_metrics)
 // exactly as an eval computes them, read through the metric table.
 results::GtSweepScores sweep_scores(const ScoreMatrix& scores, const GroundTruth& gt, const TechniqueTiming& timing,
-                                    const MetricsOptions& metrics, std::size_t depth);
+                                    const MetricsOptions& metrics, std::size_t depth,
+                                    const std::vector<results::MetricRef>& recorded);
 
 struct GtSweepTechniqueInput {
   std::string name;                     // unique
@@ -60,6 +61,9 @@ struct GtSweepSettings {
   std::vector<int> tolerances;
   MetricsOptions metrics;
   std::size_t depth = 20;  // top refs kept per query: at least the largest RecallRate@N
+  // The metrics recorded per technique and level, and the position among them of the one ranked by.
+  std::vector<results::MetricRef> recorded = results::GtSweepDocument{}.metrics;
+  std::size_t rank_by = 0;
 };
 
 // The levels of one orientation (the given ground truth, then each tolerance) with their ground-truth facts and
@@ -77,7 +81,10 @@ results::GtSweepOrientation sweep_orientation(const std::string& name, const std
                                               const GroundTruth& given, std::size_t num_refs,
                                               const GtSweepSettings& settings);
 
-// Fills every level's stability from its AUC-PR values (levels[0] must be the given ground truth).
-void fill_rank_stability(results::GtSweepOrientation& orientation, const std::vector<std::string>& names);
+// Fills every level's stability from the values of `metric`, each technique's values[rank] (levels[0] must be the
+// given ground truth): tau-b between the given ground truth's ranking and each level's, and the best technique(s)
+// by the metric's direction.
+void fill_rank_stability(results::GtSweepOrientation& orientation, const std::vector<std::string>& names,
+                         std::size_t rank, const results::MetricRef& metric);
 
 }  // namespace vprbench::analysis

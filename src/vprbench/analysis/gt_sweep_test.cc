@@ -120,8 +120,8 @@ TEST(GtSweepHandCase, RecallAtOneOnTheDiagonal) {
   EXPECT_FALSE(o.levels[0].tolerance);
   const double expected[] = {2.0 / 6, 2.0 / 6, 3.0 / 6, 5.0 / 6, 1, 1, 1};  // given (= k 0), then k = 0..5
   for (std::size_t i = 0; i < 7; ++i) {
-    ASSERT_TRUE(o.levels[i].scores[0].recall_at_1.value) << i;
-    EXPECT_NEAR(*o.levels[i].scores[0].recall_at_1.value, expected[i], 1e-12) << "level " << i;
+    ASSERT_TRUE(o.levels[i].scores[0].values.at(1).value) << i;
+    EXPECT_NEAR(*o.levels[i].scores[0].values.at(1).value, expected[i], 1e-12) << "level " << i;
   }
   EXPECT_EQ(o.levels[1].gt_pairs, 6u);
   EXPECT_EQ(o.levels[2].gt_pairs, 16u);  // 2 + 3 + 3 + 3 + 3 + 2
@@ -137,7 +137,7 @@ TEST(GtSweepHandCase, SwappedRecallAtOne) {
                                    settings_of(GtCentre::kDiagonal, {0, 1, 2, 3, 4}));
   const double expected[] = {1.0 / 6, 1.0 / 6, 2.0 / 6, 3.0 / 6, 5.0 / 6, 1};
   for (std::size_t i = 0; i < 6; ++i)
-    EXPECT_NEAR(*o.levels[i].scores[0].recall_at_1.value, expected[i], 1e-12) << "level " << i;
+    EXPECT_NEAR(*o.levels[i].scores[0].values.at(1).value, expected[i], 1e-12) << "level " << i;
 }
 
 TEST(GtSweepHandCase, GivenCentreWidensTheDatasetsSets) {
@@ -149,7 +149,7 @@ TEST(GtSweepHandCase, GivenCentreWidensTheDatasetsSets) {
       sweep_orientation("original", {{"T", &scores, {}}}, given, 6, settings_of(GtCentre::kGiven, {0, 2, 3, 5}));
   const double expected[] = {1.0 / 6, 1.0 / 6, 2.0 / 6, 4.0 / 6, 1};
   for (std::size_t i = 0; i < 5; ++i)
-    EXPECT_NEAR(*o.levels[i].scores[0].recall_at_1.value, expected[i], 1e-12) << "level " << i;
+    EXPECT_NEAR(*o.levels[i].scores[0].values.at(1).value, expected[i], 1e-12) << "level " << i;
 }
 
 TEST(GtSweepHandCase, ScoresOfTheWrongSizeAreRefused) {
@@ -162,6 +162,8 @@ TEST(GtSweepHandCase, ScoresOfTheWrongSizeAreRefused) {
 }
 
 // An orientation with AUC-PR values only, for the stability's hand cases.
+const results::MetricRef kAucPr = results::MetricRef::of(results::MetricId::kAucPr);
+
 results::GtSweepOrientation orientation_of(const std::vector<std::vector<std::optional<double>>>& auc) {
   results::GtSweepOrientation o;
   for (std::size_t i = 0; i < auc.size(); ++i) {
@@ -169,7 +171,7 @@ results::GtSweepOrientation orientation_of(const std::vector<std::vector<std::op
     if (i) level.tolerance = static_cast<int>(i - 1);
     for (const auto& v : auc[i]) {
       results::GtSweepScores s;
-      s.auc_pr = v ? MetricValue::of(*v) : MetricValue::undefined("no positives");
+      s.values = {v ? MetricValue::of(*v) : MetricValue::undefined("no positives")};  // AUC-PR only, ranked by
       level.scores.push_back(s);
     }
     o.levels.push_back(std::move(level));
@@ -180,7 +182,7 @@ results::GtSweepOrientation orientation_of(const std::vector<std::vector<std::op
 TEST(GtSweepStability, KendallTauAndTopTechniqueByHand) {
   // given A > B > C; k 0 the same order; k 1 reversed; k 2 A = B > C; k 3 all tied.
   auto o = orientation_of({{0.9, 0.5, 0.1}, {0.8, 0.6, 0.2}, {0.3, 0.6, 0.7}, {0.6, 0.6, 0.1}, {0.5, 0.5, 0.5}});
-  fill_rank_stability(o, {"A", "B", "C"});
+  fill_rank_stability(o, {"A", "B", "C"}, 0, kAucPr);
   const auto& L = o.levels;
   EXPECT_DOUBLE_EQ(*L[0].stability.tau_b.value, 1.0);
   EXPECT_DOUBLE_EQ(*L[1].stability.tau_b.value, 1.0);
@@ -205,7 +207,7 @@ TEST(GtSweepStability, KendallTauAndTopTechniqueByHand) {
 
 TEST(GtSweepStability, ChangesBackAreSeenAgainstThePreviousTolerance) {
   auto o = orientation_of({{0.9, 0.5}, {0.9, 0.5}, {0.4, 0.5}, {0.6, 0.5}});
-  fill_rank_stability(o, {"A", "B"});
+  fill_rank_stability(o, {"A", "B"}, 0, kAucPr);
   EXPECT_FALSE(o.levels[1].stability.top_changed_vs_previous);  // the first tolerance has no previous
   EXPECT_TRUE(o.levels[2].stability.top_changed_vs_previous);
   EXPECT_TRUE(o.levels[3].stability.top_changed_vs_previous);
@@ -214,19 +216,19 @@ TEST(GtSweepStability, ChangesBackAreSeenAgainstThePreviousTolerance) {
 
 TEST(GtSweepStability, UndefinedTauSaysWhy) {
   auto one = orientation_of({{0.9}, {0.8}});
-  fill_rank_stability(one, {"A"});
+  fill_rank_stability(one, {"A"}, 0, kAucPr);
   EXPECT_FALSE(one.levels[1].stability.tau_b.value);
   EXPECT_NE(one.levels[1].stability.tau_b.undefined_reason.find("fewer than 2 techniques"), std::string::npos);
   EXPECT_EQ(one.levels[1].stability.top, (std::vector<std::string>{"A"}));
 
   auto missing = orientation_of({{0.9, 0.5}, {std::nullopt, 0.4}});
-  fill_rank_stability(missing, {"A", "B"});
+  fill_rank_stability(missing, {"A", "B"}, 0, kAucPr);
   EXPECT_NE(missing.levels[1].stability.tau_b.undefined_reason.find("AUC-PR undefined for A at tolerance 0"),
             std::string::npos);
   EXPECT_EQ(missing.levels[1].stability.top, (std::vector<std::string>{"B"}));
 
   auto tied_given = orientation_of({{0.5, 0.5}, {0.9, 0.4}});
-  fill_rank_stability(tied_given, {"A", "B"});
+  fill_rank_stability(tied_given, {"A", "B"}, 0, kAucPr);
   EXPECT_NE(tied_given.levels[1].stability.tau_b.undefined_reason.find("at the given ground truth"), std::string::npos);
 }
 
@@ -248,8 +250,8 @@ TEST(GtSweepSoft, SoftRefsCountNeitherWayAtEveryLevel) {
   ASSERT_EQ(o.levels.size(), 2u);
   for (const auto& level : o.levels) {
     ASSERT_EQ(level.scores.size(), 1u);
-    ASSERT_TRUE(level.scores[0].recall_at_1.value) << level.scores[0].recall_at_1.undefined_reason;
-    EXPECT_NEAR(*level.scores[0].recall_at_1.value, 4.0 / 6, 1e-12) << level.tolerance_text();
+    ASSERT_TRUE(level.scores[0].values.at(1).value) << level.scores[0].values.at(1).undefined_reason;
+    EXPECT_NEAR(*level.scores[0].values.at(1).value, 4.0 / 6, 1e-12) << level.tolerance_text();
   }
   // The swap keeps them: the soft pairs of this hand case are symmetric.
   EXPECT_EQ(inverted_ground_truth(given, 6).soft_refs, given.soft_refs);

@@ -83,8 +83,8 @@ StreamPlan plan_stream(const std::vector<Descriptor>& block, std::size_t z) {
   return plan;
 }
 
-TopOne match_streaming(const ImageTechnique& technique, const Descriptor& query, const StreamPlan& plan,
-                       Protocol protocol, std::vector<double>& scratch) {
+TopOne match_streaming(const MatchOne& match, const Descriptor& query, const StreamPlan& plan,
+                       std::vector<double>& scratch) {
   const std::size_t b = plan.block->size();
   if (scratch.size() < b) scratch.resize(b);
   TopOne best;
@@ -97,11 +97,11 @@ TopOne match_streaming(const ImageTechnique& technique, const Descriptor& query,
     best.matched += n;
   };
   for (std::size_t pass = 0; pass < plan.passes; ++pass) {
-    technique.match_one(query, *plan.block, scratch.data(), protocol);
+    match(query, *plan.block, scratch.data());
     take(pass * b, b);
   }
   if (!plan.tail.empty()) {
-    technique.match_one(query, plan.tail, scratch.data(), protocol);
+    match(query, plan.tail, scratch.data());
     take(plan.passes * b, plan.tail.size());
   }
   return best;
@@ -154,9 +154,9 @@ std::vector<Descriptor> build_block(const RetrievalTimingInput& input, std::size
 
 results::TimingRun time_retrieval(const RetrievalTimingInput& input, const RetrievalTimingOptions& options) {
   options.check();
-  if (!input.technique) throw Error("timing: no technique");
+  if (!input.match) throw Error("timing: no technique");
   if (input.queries.empty()) throw Error(input.name + ": no query descriptor to time with");
-  const ImageTechnique& technique = *input.technique;
+  if (!input.query_images.empty() && !input.encode) throw Error(input.name + ": query images but no encoder");
   ScopedLibraryThreads single(1, 1);  // the paper's single-thread t_e and t_m; the retrieval likewise
   const ProgressStyle style = ProgressStyle::for_stderr(options.show_progress);
 
@@ -174,7 +174,8 @@ results::TimingRun time_retrieval(const RetrievalTimingInput& input, const Retri
   run.technique = input.name;
   run.spec = input.spec;
   run.backend = input.backend;
-  const DescriptorInfo info = technique.describe(input.queries.front());
+  const DescriptorInfo info =
+      input.describe ? input.describe(input.queries.front()) : describe_descriptor(input.queries.front());
   run.dims = info.dims;
   run.dtype = info.dtype;
   run.descriptor_bytes = descriptor_bytes(input.queries.front());
@@ -194,13 +195,13 @@ results::TimingRun time_retrieval(const RetrievalTimingInput& input, const Retri
 
   // t_m the way an eval measures it: against the dataset's map, or an eval-sized synthetic one.
   if (!input.real_refs.empty()) {
-    run.match_s_per_pair = measure_match_s_per_pair(technique, input.queries, input.real_refs, options.protocol);
+    run.match_s_per_pair = measure_match_s_per_pair(input.match, input.name, input.queries, input.real_refs);
     run.match_method = "ImageTechnique's t_m: match_one of a query against the " +
                        std::to_string(input.real_refs.size()) + " real refs / R, mean over queries";
   } else {
     const std::vector<Descriptor> map(
         block.begin(), block.begin() + static_cast<long>(std::min(block.size(), kTimingSyntheticMatchMap)));
-    run.match_s_per_pair = measure_match_s_per_pair(technique, input.queries, map, options.protocol);
+    run.match_s_per_pair = measure_match_s_per_pair(input.match, input.name, input.queries, map);
     run.match_method = "ImageTechnique's t_m: match_one of a query against " + std::to_string(map.size()) +
                        " synthetic refs / R, mean over queries";
   }
@@ -213,10 +214,10 @@ results::TimingRun time_retrieval(const RetrievalTimingInput& input, const Retri
     Descriptor encoded;
     const Descriptor* query = &input.queries[k % input.queries.size()];
     if (!input.query_images.empty()) {
-      encoded = technique.encode(input.query_images[k % input.query_images.size()]);
+      encoded = input.encode(input.query_images[k % input.query_images.size()]);
       query = &encoded;
     }
-    const TopOne best = match_streaming(technique, *query, plan, options.protocol, scratch);
+    const TopOne best = match_streaming(input.match, *query, plan, scratch);
     const double seconds = timing_seconds_since(t0);
     const double cpu = timing_thread_cpu_seconds() - cpu0;
     if (best.matched != plan.z()) throw Error(input.name + ": the streamed match did not cover the map");

@@ -37,10 +37,10 @@ struct TopOne {
   std::size_t matched = 0;  // scores computed: Z
 };
 
-// Matches `query` against the plan's Z refs with technique.match_one, block by block, keeping the best score
-// (NaN never wins). `scratch` holds one block's scores.
-TopOne match_streaming(const ImageTechnique& technique, const Descriptor& query, const StreamPlan& plan,
-                       Protocol protocol, std::vector<double>& scratch);
+// Matches `query` against the plan's Z refs with `match`, block by block, keeping the best score (NaN never
+// wins). `scratch` holds one block's scores.
+TopOne match_streaming(const MatchOne& match, const Descriptor& query, const StreamPlan& plan,
+                       std::vector<double>& scratch);
 
 // The median of `samples` (mean of the middle two for an even count); NaN when empty.
 double median_of(std::vector<double> samples);
@@ -51,25 +51,27 @@ struct RetrievalTimingOptions {
   int min_repeats = 3;            // ... of which at least this many even past the budget
   double budget_s_per_size = 30;  // stop repeating a map size after this long (once min_repeats are done)
   std::size_t block_bytes = std::size_t{1} << 30;  // the streamed block's bound
-  Protocol protocol = Protocol::kStandard;
-  std::uint64_t seed = 1;  // synthetic descriptors
+  std::uint64_t seed = 1;                          // synthetic descriptors
   bool show_progress = false;
   void check() const;  // throws vprbench::Error naming the bad option
 };
 
 // What one technique's timing starts from.
 struct RetrievalTimingInput {
-  const ImageTechnique* technique = nullptr;
+  // How a query is matched against refs (an ImageTechnique's match_one, or a DotProductMatch's), and encoded:
+  // `encode` is empty for a technique without an encoder (--dims/--dtype), whose query is then `queries[k mod n]`.
+  MatchOne match;
+  std::function<Descriptor(const cv::Mat&)> encode;
+  std::function<DescriptorInfo(const Descriptor&)> describe;  // the technique's own; empty: describe_descriptor
   std::string name, spec, backend;
-  // Decoded query images, each encoded inside the timed retrieval (repeat k uses image k mod n); empty for a
-  // technique without an encoder (PlainDotTechnique), whose query is then `queries[k mod n]`.
+  // Decoded query images, each encoded inside the timed retrieval (repeat k uses image k mod n), with `encode`.
   std::vector<cv::Mat> query_images;
   std::optional<double> encode_s;  // t_e, measured by the caller as ImageTechnique::evaluate does
   std::string encode_method;
   std::vector<Descriptor> queries;    // encoded (or synthetic) query descriptors, for t_m
   std::vector<Descriptor> real_refs;  // the dataset's reference descriptors; may be empty
   std::string real_source;            // e.g. "corridor ref/ images"
-  // For a technique with no real descriptors: the shape of its synthetic ones (PlainDotTechnique's).
+  // For a technique with no real descriptors: the shape of its synthetic ones (DotProductMatch's).
   std::size_t synthetic_dims = 0;
   int synthetic_depth = CV_32F;
 };

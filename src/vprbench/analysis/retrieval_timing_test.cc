@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "vprbench/analysis/plain_dot_technique.h"
+#include "vprbench/analysis/dot_product_match.h"
 #include "vprbench/analysis/retrieval_timing.h"
 #include "vprbench/results/timing_record.h"
 #include "vprbench/testing/test_support.h"
@@ -37,6 +37,13 @@ class RetrievalCountingTechnique : public ImageTechnique {
   mutable std::atomic<std::size_t> scored{0}, calls{0}, encodes{0};
 };
 
+// The technique's match_one as the timed retrieval runs it.
+MatchOne match_of(const ImageTechnique& technique) {
+  return [&technique](const Descriptor& q, const std::vector<Descriptor>& refs, double* row) {
+    technique.match_one(q, refs, row, Protocol::kStandard);
+  };
+}
+
 Descriptor timing_row(std::initializer_list<float> values) {
   Descriptor d;
   d.values = cv::Mat(std::vector<float>(values), true).reshape(1, 1);
@@ -64,7 +71,7 @@ TEST(RetrievalTiming, StreamingMatchesExactlyZRefsAndFindsTheFirstBest) {
     EXPECT_EQ(plan.passes, passes) << z;
     EXPECT_EQ(plan.tail.size(), tail) << z;
     EXPECT_EQ(plan.z(), z);
-    const auto top = match_streaming(technique, timing_row({0, 0, 0, 0}), plan, Protocol::kStandard, scratch);
+    const auto top = match_streaming(match_of(technique), timing_row({0, 0, 0, 0}), plan, scratch);
     EXPECT_EQ(technique.scored.load(), z) << "every one of the Z refs is scored once";
     EXPECT_EQ(top.matched, z);
     EXPECT_EQ(technique.calls.load(), passes + (tail ? 1 : 0));
@@ -77,7 +84,7 @@ TEST(RetrievalTiming, NanNeverWinsTheTopOne) {
   const RetrievalCountingTechnique technique;
   std::vector<Descriptor> block{timing_row({std::nanf(""), 0, 0, 0}), timing_row({-2, 0, 0, 0})};
   std::vector<double> scratch;
-  const auto top = match_streaming(technique, timing_row({0}), plan_stream(block, 2), Protocol::kStandard, scratch);
+  const auto top = match_streaming(match_of(technique), timing_row({0}), plan_stream(block, 2), scratch);
   EXPECT_EQ(top.index, 1u);
   EXPECT_EQ(top.score, -2);
 }
@@ -144,23 +151,23 @@ TEST(RetrievalTiming, SyntheticBlockIsUnitVectorsOfTheGivenShape) {
             std::string::npos);
 }
 
-TEST(RetrievalTiming, PlainDotTechniqueIsTheDotProduct) {
-  const analysis::PlainDotTechnique dot(3, "float32");
+TEST(RetrievalTiming, DotProductMatchIsTheDotProduct) {
+  const analysis::DotProductMatch dot(3, "float32");
   EXPECT_EQ(dot.name(), "dot3-float32");
   EXPECT_EQ(dot.spec(), "dims=3,dtype=float32");
   const std::vector<Descriptor> refs{timing_row({1, 0, 0}), timing_row({0.5f, 2, -1})};
   double out[2];
-  dot.match_one(timing_row({2, 1, 3}), refs, out, Protocol::kStandard);
+  dot.match_one(timing_row({2, 1, 3}), refs, out);
   EXPECT_DOUBLE_EQ(out[0], 2);
   EXPECT_DOUBLE_EQ(out[1], 1 + 2 - 3);
-  EXPECT_NE(testing::error_of([] { analysis::PlainDotTechnique(3, "int8"); }).find("--dtype"), std::string::npos);
-  EXPECT_NE(testing::error_of([&] { dot.encode(cv::Mat()); }).find("no encoder"), std::string::npos);
+  EXPECT_NE(testing::error_of([] { analysis::DotProductMatch(3, "int8"); }).find("--dtype"), std::string::npos);
 }
 
 TEST(RetrievalTiming, TimeRetrievalRecordsEveryRepeatAndTheModelBesideIt) {
   const RetrievalCountingTechnique technique;
   analysis::RetrievalTimingInput input;
-  input.technique = &technique;
+  input.match = match_of(technique);
+  input.encode = [&](const cv::Mat& image) { return technique.encode(image); };
   input.name = "counting";
   input.spec = "counting";
   input.encode_s = 0.5;  // a made-up t_e, so the model's t_e term is known

@@ -5,15 +5,15 @@
 
 namespace vprbench::analysis {
 
-results::SweepPoint sweep_point_of(const results::RunRecord& run, std::vector<std::string> values) {
+results::SweepPoint sweep_point_of(const results::RunRecord& run, std::vector<std::string> values,
+                                   const std::vector<results::MetricRef>& metrics) {
   using results::metric_column;
   using results::MetricId;
   results::SweepPoint p;
   p.values = std::move(values);
   p.run = run.technique.name;
   p.spec = run.technique.spec;
-  p.auc_pr = metric_column(MetricId::kAucPr).get(run).value;
-  p.recall_at_1 = results::recall_at_column(1).get(run).value;
+  for (const auto& metric : metrics) p.metrics.push_back(results::column_of(metric).get(run).value);
   if (const auto bytes = metric_column(MetricId::kDescriptorBytes).get(run).value)
     p.bytes = static_cast<std::size_t>(*bytes);
   if (run.descriptor) {
@@ -26,12 +26,13 @@ results::SweepPoint sweep_point_of(const results::RunRecord& run, std::vector<st
 }
 
 std::vector<results::SweepPoint> sweep_points(const results::ResultsDocument& results, const std::string& dataset,
-                                              const std::vector<SweepRunRef>& refs, const std::string& results_file) {
+                                              const std::vector<SweepRunRef>& refs, const std::string& results_file,
+                                              const std::vector<results::MetricRef>& metrics) {
   std::vector<results::SweepPoint> points;
   for (const auto& ref : refs) {
     const results::RunRecord* run = results.find(dataset, ref.run);
     if (!run) throw Error(results_file + ": no run of '" + ref.run + "' on '" + dataset + "'");
-    points.push_back(sweep_point_of(*run, ref.values));
+    points.push_back(sweep_point_of(*run, ref.values, metrics));
   }
   return points;
 }

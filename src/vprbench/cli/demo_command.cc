@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "vprbench/cli/commands.h"
+#include "vprbench/cli/run_flags.h"
 #include "vprbench/core/error.h"
 #include "vprbench/dataset/synthetic_dataset.h"
 #include "vprbench/dataset/variations/make_variations.h"
@@ -65,10 +66,9 @@ void add_demo_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
   };
   auto args = std::make_shared<Args>();
   sub->add_option("--out", args->out, "output folder, new or empty (default: a new temporary folder)");
-  sub->add_option("--protocol", args->protocol, "metric definitions: standard (corrected) or vprbench (the original's)")
-      ->capture_default_str();
+  add_protocol_flag(sub, args->protocol);
   sub->add_option("--seed", args->seed, "seed of the synthetic route")->capture_default_str();
-  sub->add_option("--threads", args->threads, "worker threads (0 = all cores)")->capture_default_str();
+  add_threads_flag(sub, args->threads);
   actions.emplace_back(sub, [args] {
     const fs::path root = demo_folder(args->out);
     SyntheticDatasetOptions dataset;
@@ -81,7 +81,7 @@ void add_demo_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
     EvaluateOptions options;
     options.datasets = {dataset_dir};
     options.techniques = {"hog", "cohog"};
-    options.metrics.protocol = parse_protocol(args->protocol);
+    options.protocol = parse_protocol(args->protocol);
     options.threads = args->threads;
     options.out = root / "results";
     options.show_progress = isatty(fileno(stderr));
@@ -101,7 +101,7 @@ void add_demo_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
     InvarianceCommandOptions invariance;
     invariance.datasets = {variations_dir};
     invariance.techniques = options.techniques;
-    invariance.protocol = args->protocol;
+    invariance.protocol = options.protocol;
     invariance.threads = args->threads;
     invariance.out = options.out;
     invariance.show_progress = options.show_progress;

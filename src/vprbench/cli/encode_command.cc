@@ -3,6 +3,7 @@
 #include "vprbench/cli/commands.h"
 #include "vprbench/cli/dataset_flags.h"
 #include "vprbench/cli/image_flags.h"
+#include "vprbench/cli/run_flags.h"
 #include "vprbench/core/error.h"
 #include "vprbench/pipeline/encode.h"
 
@@ -27,9 +28,7 @@ void add_encode_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>
   auto* list =
       sub->add_option("--image-list", args->image_list, "a text file naming one image a line (instead of --images)");
   sub->add_option("--out", args->out, "OUT.npy: an (N, D) float32 array of the descriptors of --images");
-  sub->add_option("--threads", args->threads, "worker threads (0 = all cores)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  add_threads_flag(sub, args->threads);
   images->excludes(dataset);
   list->excludes(dataset);
   images->excludes(list);

@@ -4,7 +4,7 @@
 
 #include "vprbench/cli/commands.h"
 #include "vprbench/cli/dataset_flags.h"
-#include "vprbench/cli/image_flags.h"
+#include "vprbench/cli/run_flags.h"
 #include "vprbench/cli/statistics_flags.h"
 #include "vprbench/core/error.h"
 #include "vprbench/pipeline/evaluate.h"
@@ -35,68 +35,48 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
   auto* sub = app.add_subcommand("eval", "Evaluate techniques on datasets: every metric, results.json, CSVs, report");
   struct Args {
     std::vector<std::string> datasets, techniques;
-    std::string protocol = "standard", recall_at, out, cache, search = "exact";
-    bool save_scores = false, no_report = false, resume = false, append = false;
-    int threads = 0;
+    std::string recall_at, search = "exact";
+    bool save_scores = false;
     long long top_k = 0;
-    ImageReadOptions images;  // --allow-damaged-images, --max-image-pixels
   };
   auto args = std::make_shared<Args>();
+  auto run = std::make_shared<RunFlags>();
   auto* dataset_option = sub->add_option("--dataset", args->datasets,
                                          "dataset folder in any layout `vprbench formats` lists (repeatable)");
   sub->add_option("--technique", args->techniques,
                   "technique spec, e.g. hog, cohog:et=0.4, precomputed:PATH (repeatable)")
       ->required();
-  sub->add_option("--protocol", args->protocol, "metric definitions: standard (corrected) or vprbench (the original's)")
-      ->capture_default_str();
   sub->add_option("--recall-at", args->recall_at, "RecallRate@N values, e.g. 1,5,10,20 (default: protocol's range)");
   sub->add_flag("--save-scores", args->save_scores, "also write scores/<dataset>/<technique>.npy (Q x R float32)");
   sub->add_option("--search", args->search,
                   "exact (every score, by our blocked kernels) or faiss:FACTORY[;nprobe=N][;efSearch=N], e.g. "
                   "'faiss:IVF1024,Flat;nprobe=16' (dense-descriptor techniques; docs/search.md)")
       ->capture_default_str();
-  sub->add_flag("--no-report", args->no_report, "do not write report.html");
   sub->add_option("--top-k", args->top_k,
                   "best refs per query saved in the per-query CSV (default: the largest RecallRate@N)");
-  sub->add_option("--threads", args->threads, "worker threads (0 = all cores)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  auto* resume =
-      sub->add_flag("--resume", args->resume,
-                    "finish an interrupted run in --out: evaluate only the missing dataset x technique pairs");
-  auto* append = sub->add_flag("--append", args->append, "add techniques or datasets to the complete results in --out");
-  resume->excludes(append);
-  sub->add_option("--out", args->out, "output folder")->required();
-  sub->add_option("--cache", args->cache,
-                  "descriptor cache folder: reuse descriptors encoded before (any metric, protocol), write new ones, "
-                  "resume a killed encode; refuses incomplete shards of vprbench encode (docs/cache.md)");
-  add_image_read_flags(sub, args->images);
+  add_run_flags(sub, run,
+                kProtocolFlag | kThreadsFlag | kImageFlags | kCacheFlag | kResumeFlag | kAppendFlag | kNoReportFlag,
+                "evaluation (results.json, per_query/, summaries, report)");
   auto statistics = std::make_shared<StatisticsFlags>();
   add_statistics_flags(sub, statistics);
   auto dataset_flags = std::make_shared<DatasetFlags>();
   add_dataset_flags(sub, dataset_flags, dataset_option);
-  actions.emplace_back(sub, [args, statistics, dataset_flags] {
+  actions.emplace_back(sub, [args, run, statistics, dataset_flags] {
     EvaluateOptions options;
+    run->apply(options);
     options.dataset_options = dataset_flags->options();
     options.statistics = statistics->options();
     for (const auto& d : args->datasets) options.datasets.emplace_back(d);
     if (dataset_flags->loose()) options.datasets.push_back(dataset_flags->loose_dataset_path());
     options.techniques = args->techniques;
-    options.metrics.protocol = parse_protocol(args->protocol);
     if (!args->recall_at.empty()) options.metrics.recall_at = parse_recall_list(args->recall_at);
     options.save_scores = args->save_scores;
     options.search = parse_search_backend(args->search);
-    options.write_report = !args->no_report;
-    options.threads = args->threads;
     if (args->top_k < 0) throw Error("--top-k: expected a positive number of refs, got " + std::to_string(args->top_k));
     options.top_k = static_cast<std::size_t>(args->top_k);
-    options.mode = args->resume ? OutputMode::kResume : args->append ? OutputMode::kAppend : OutputMode::kNew;
-    options.out = args->out;
     options.command_line = invoked_command_line();
     // Always on: a terminal gets one line updated in place, a log gets a plain line every few seconds.
     options.show_progress = true;
-    options.images = args->images;
-    options.cache_dir = args->cache;
     const EvaluateSummary summary = evaluate(options);
     std::printf("%zu runs; results in %s\n", summary.runs, summary.results_json.c_str());
     if (options.write_report) std::printf("report: %s\n", (options.out / "report.html").c_str());

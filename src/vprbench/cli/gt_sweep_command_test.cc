@@ -5,6 +5,9 @@
 #include <fstream>
 #include <sstream>
 
+#include <signal.h>
+#include <sys/stat.h>
+
 #include <gtest/gtest.h>
 
 #include "vprbench/io/npy.h"
@@ -55,7 +58,7 @@ TEST(GtSweepCommand, SmallDatasetWritesJsonCsvAndReport) {
   EXPECT_NE(doc.command.find("gt-sweep"), std::string::npos);
   // The scores' diagonal is every query's best: R@1 is 1 at every tolerance, in both orientations.
   for (const auto& o : doc.orientations)
-    for (const auto& level : o.levels) EXPECT_EQ(level.scores[0].recall_at_1.value, 1.0) << o.name;
+    for (const auto& level : o.levels) EXPECT_EQ(level.scores[0].values.at(1).value, 1.0) << o.name;
   // Two identical techniques tie everywhere: tau-b is undefined and says why; both are top.
   EXPECT_FALSE(doc.orientations[0].levels[1].stability.tau_b.value);
   EXPECT_EQ(doc.orientations[0].levels[1].stability.top.size(), 2u);
@@ -124,10 +127,8 @@ std::string corridor_techniques(const fs::path& precomputed) {
 }
 
 void expect_same_scores(const results::GtSweepScores& a, const results::GtSweepScores& b, const std::string& what) {
-  EXPECT_EQ(a.auc_pr.value, b.auc_pr.value) << what;
-  EXPECT_EQ(a.recall_at_1.value, b.recall_at_1.value) << what;
-  EXPECT_EQ(a.recall_at_5.value, b.recall_at_5.value) << what;
-  EXPECT_EQ(a.extended_precision.value, b.extended_precision.value) << what;
+  ASSERT_EQ(a.values.size(), b.values.size()) << what;
+  for (std::size_t m = 0; m < a.values.size(); ++m) EXPECT_EQ(a.values[m].value, b.values[m].value) << what << " " << m;
 }
 
 TEST(GtSweepCorridor, GivenGroundTruthMatchesAPlainEvalAndTheDiagonalBand) {
@@ -153,10 +154,9 @@ TEST(GtSweepCorridor, GivenGroundTruthMatchesAPlainEvalAndTheDiagonalBand) {
   for (std::size_t t = 0; t < 3; ++t) {
     const auto* run = results.find("corridor", sweep.techniques[t].name);
     ASSERT_NE(run, nullptr) << sweep.techniques[t].name;
-    const results::GtSweepScores eval{results::metric_column(results::MetricId::kAucPr).get(*run),
-                                      results::recall_at_column(1).get(*run), results::recall_at_column(5).get(*run),
-                                      results::metric_column(results::MetricId::kExtendedPrecision).get(*run)};
-    ASSERT_TRUE(eval.auc_pr.value);
+    results::GtSweepScores eval;
+    for (const auto& metric : sweep.metrics) eval.values.push_back(results::column_of(metric).get(*run));
+    ASSERT_TRUE(eval.values.at(0).value);
     expect_same_scores(o.levels[0].scores[t], eval, "given vs eval: " + sweep.techniques[t].name);
     // Widening by 0 frames is the given ground truth.
     expect_same_scores(o.levels[1].scores[t], eval, "given k = 0 vs eval: " + sweep.techniques[t].name);
@@ -201,7 +201,8 @@ TEST(GtSweepCorridor, GivenGroundTruthMatchesAPlainEvalAndTheDiagonalBand) {
                          orientation.name + " k = 2 vs given: " + d.techniques[t].name);
     // A band of 2 frames is at least as lenient as the diagonal alone.
     for (std::size_t t = 0; t < 3; ++t)
-      EXPECT_GE(*orientation.levels[1].scores[t].recall_at_1.value, *orientation.levels[2].scores[t].recall_at_1.value);
+      EXPECT_GE(*orientation.levels[1].scores[t].values.at(1).value,
+                *orientation.levels[2].scores[t].values.at(1).value);
   }
   // The original orientation's given row equals the eval too.
   for (std::size_t t = 0; t < 3; ++t)
@@ -228,10 +229,64 @@ TEST(GtSweepCommand, SoftRefsOfTheDatasetFlagsCountNeitherWay) {
                                     out.string() + " " + extra,
                                 dir.path());
     EXPECT_EQ(r.status, 0) << r.err;
-    return results::read_gt_sweep_json(out / "gt_sweep.json").orientations.at(0).levels.at(0).scores.at(0).recall_at_1;
+    return results::read_gt_sweep_json(out / "gt_sweep.json").orientations.at(0).levels.at(0).scores.at(0).values.at(1);
   };
   EXPECT_DOUBLE_EQ(*r1_given("").value, 0.0);
   EXPECT_DOUBLE_EQ(*r1_given("--soft-radius 15").value, 0.5);
+}
+
+// SIGTERM while the second technique runs records the first (complete: false) and exits 143; --resume then
+// sweeps only the others and writes what an uninterrupted sweep writes, byte for byte but for the provenance.
+TEST(GtSweepCommand, InterruptedSweepRecordsWhatCompletedAndResumes) {
+  TempDir dir;
+  const fs::path dataset = gt_only_dataset(dir.path() / "d", 6);
+  const fs::path a = testing::write_scores(dir.path() / "a.npy", 6, 6);
+  const fs::path c = testing::write_scores(dir.path() / "c.npy", 6, 6, 7, 2.0);
+  // The second technique reads a FIFO, so the sweep waits there, mid-run, until it is signalled.
+  const fs::path b = dir.path() / "b.npy";
+  ASSERT_EQ(::mkfifo(b.c_str(), 0644), 0);
+  const auto command = [&](const fs::path& out) {
+    return "gt-sweep --dataset " + dataset.string() + " --technique precomputed:" + a.string() +
+           ",name=A --technique precomputed:" + b.string() + ",name=B --technique precomputed:" + c.string() +
+           ",name=C --tolerance 0..2 --swap --no-report --out " + out.string();
+  };
+  const fs::path out = dir.path() / "out";
+  const pid_t pid = testing::spawn_cli(command(out), dir.path() / "interrupted.err");
+  const int status = testing::interrupt_when(
+      pid,
+      [&] {
+        return fs::exists(out / "gt_sweep.json") &&
+               results::read_gt_sweep_json(out / "gt_sweep.json").techniques.size() == 1;
+      },
+      SIGTERM);
+  const std::string err = testing::read_text(dir.path() / "interrupted.err");
+  ASSERT_EQ(status, 128 + SIGTERM) << err;
+  EXPECT_NE(err.find("gt-sweep --resume"), std::string::npos) << err;
+  const auto partial = results::read_gt_sweep_json(out / "gt_sweep.json");
+  EXPECT_FALSE(partial.complete);
+  ASSERT_EQ(partial.techniques.size(), 1u);
+  EXPECT_EQ(partial.techniques[0].name, "A");
+
+  fs::remove(b);
+  testing::write_scores(b, 6, 6, 12, 3.0);
+  const CliResult resumed = run_cli(command(out) + " --resume", dir.path());
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(resumed.err.find("[1/3]"), std::string::npos) << "A must not run again:\n" << resumed.err;
+  EXPECT_NE(resumed.err.find("[2/3]"), std::string::npos) << resumed.err;
+  const CliResult again = run_cli(command(out) + " --resume", dir.path());
+  EXPECT_EQ(again.status, 1);
+  EXPECT_NE(again.err.find("complete; nothing to resume"), std::string::npos) << again.err;
+
+  const fs::path whole = dir.path() / "whole";
+  ASSERT_EQ(run_cli(command(whole), dir.path()).status, 0);
+  const auto comparable = [](const fs::path& file) {
+    nlohmann::json j = nlohmann::json::parse(testing::read_text(file));
+    for (const char* key : {"created_utc", "command", "machine"}) j.erase(key);
+    return j.dump(1);
+  };
+  EXPECT_EQ(comparable(out / "gt_sweep.json"), comparable(whole / "gt_sweep.json"));
+  EXPECT_EQ(testing::read_text(out / "gt_sweep.csv"), testing::read_text(whole / "gt_sweep.csv"));
+  EXPECT_TRUE(results::read_gt_sweep_json(out / "gt_sweep.json").complete);
 }
 
 }  // namespace

@@ -7,6 +7,9 @@
 #include <cstdio>
 #include <fstream>
 
+#include <signal.h>
+#include <sys/stat.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -324,6 +327,48 @@ TEST_F(InvarianceCommand, EarlierAnalysisNeedsForce) {
   ASSERT_EQ(forced.status, 0) << forced.err;
   EXPECT_TRUE(results::read_invariance_json(out / "invariance.json").complete);
   EXPECT_TRUE(fs::exists(out / "results.json"));  // untouched
+}
+
+// SIGTERM while the second set is analysed records the first run (complete: false) and exits 143; --resume then
+// analyses only the second and writes what an uninterrupted analysis writes (times and provenance left out).
+TEST_F(InvarianceCommand, InterruptedAnalysisRecordsWhatCompletedAndResumes) {
+  const fs::path one = make_layout_set(dir.path() / "one"), two = make_layout_set(dir.path() / "two");
+  // One image of the second set is a FIFO, so the analysis waits there, mid-run, until it is signalled.
+  const fs::path blocked = two / "B" / "ev_4.png", kept = dir.path() / "ev_4.png";
+  fs::rename(blocked, kept);
+  ASSERT_EQ(::mkfifo(blocked.c_str(), 0644), 0);
+  const auto command = [&](const fs::path& to) {
+    return "invariance --dataset " + one.string() + " --dataset " + two.string() +
+           " --technique hog --no-report --out " + to.string();
+  };
+  const pid_t pid = testing::spawn_cli(command(out), dir.path() / "interrupted.err");
+  const int status = testing::interrupt_when(
+      pid,
+      [&] {
+        return fs::exists(out / "invariance.json") &&
+               results::read_invariance_json(out / "invariance.json").runs.size() == 1;
+      },
+      SIGTERM);
+  const std::string err = testing::read_text(dir.path() / "interrupted.err");
+  ASSERT_EQ(status, 128 + SIGTERM) << err;
+  EXPECT_NE(err.find("invariance --resume"), std::string::npos) << err;
+  EXPECT_FALSE(results::read_invariance_json(out / "invariance.json").complete);
+
+  fs::remove(blocked);
+  fs::copy_file(kept, blocked);
+  const CliResult resumed = run_cli(command(out) + " --resume", dir.path());
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(resumed.err.find("[1/2]"), std::string::npos) << "the first set must not run again:\n" << resumed.err;
+  const fs::path whole = dir.path() / "whole";
+  ASSERT_EQ(run_cli(command(whole), dir.path()).status, 0);
+  const auto comparable = [](const fs::path& file) {
+    nlohmann::json j = nlohmann::json::parse(testing::read_text(file));
+    for (const char* key : {"created_utc", "command", "machine"}) j.erase(key);
+    for (auto& run : j["runs"]) run.erase("timing");
+    return j.dump(1);
+  };
+  EXPECT_EQ(comparable(out / "invariance.json"), comparable(whole / "invariance.json"));
+  EXPECT_EQ(testing::read_text(out / "invariance.csv"), testing::read_text(whole / "invariance.csv"));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "vprbench/cli/commands.h"
+#include "vprbench/cli/run_flags.h"
 #include "vprbench/core/error.h"
 #include "vprbench/dataset/variations/make_variations.h"
 
@@ -100,9 +101,7 @@ void add_make_dataset_command(CLI::App& app, std::vector<std::pair<CLI::App*, Ac
       ->capture_default_str();
   sub->add_option("--name", args->name, "the set's name (default: <source>-variations)");
   sub->add_flag("--force", args->force, "replace the set an earlier make-dataset wrote in --out");
-  sub->add_option("--threads", args->threads, "worker threads (0 = all cores)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  add_threads_flag(sub, args->threads);
   actions.emplace_back(sub, [args] {
     const auto start = std::chrono::steady_clock::now();
     MakeVariationsOptions options = args->defaults;

@@ -2,7 +2,7 @@
 #include <cstdio>
 
 #include "vprbench/cli/commands.h"
-#include "vprbench/cli/image_flags.h"
+#include "vprbench/cli/run_flags.h"
 #include "vprbench/pipeline/sweep.h"
 #include "vprbench/pipeline/sweep_console.h"
 
@@ -12,13 +12,12 @@ void add_sweep_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>&
   auto* sub = app.add_subcommand(
       "sweep", "Run one technique once per value of a spec parameter (e.g. hog cell=8,16,32): accuracy, size, time");
   struct Args {
-    std::string dataset, technique, protocol = "standard", out;
+    std::string dataset, technique;
     std::vector<std::string> params;
-    bool save_scores = false, no_report = false, resume = false, append = false;
-    int threads = 0;
-    ImageReadOptions images;  // --allow-damaged-images, --max-image-pixels
+    bool save_scores = false;
   };
   auto args = std::make_shared<Args>();
+  auto run = std::make_shared<RunFlags>();
   sub->add_option("--dataset", args->dataset, "dataset folder in the VPR-Bench template")->required();
   sub->add_option("--technique", args->technique,
                   "base technique spec; its other parameters as usual, e.g. hog or cohog:et=0.5")
@@ -27,34 +26,19 @@ void add_sweep_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>&
                   "NAME=V1,V2,...: the parameter to sweep (see `vprbench techniques`); repeat it to step further "
                   "parameters in lockstep, e.g. --param cell=8,16 --param block=16,32")
       ->required();
-  sub->add_option("--protocol", args->protocol, "metric definitions: standard (corrected) or vprbench (the original's)")
-      ->capture_default_str();
   sub->add_flag("--save-scores", args->save_scores, "also write scores/<dataset>/<run>.npy (Q x R float32)");
-  sub->add_flag("--no-report", args->no_report, "do not write report.html");
-  sub->add_option("--threads", args->threads, "worker threads (0 = all cores)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  auto* resume =
-      sub->add_flag("--resume", args->resume, "finish an interrupted sweep in --out: run only the values not done yet");
-  auto* append = sub->add_flag("--append", args->append, "add values to the complete sweep in --out");
-  resume->excludes(append);
-  sub->add_option("--out", args->out, "output folder")->required();
-  add_image_read_flags(sub, args->images);
-  actions.emplace_back(sub, [args] {
+  add_run_flags(sub, run, kProtocolFlag | kThreadsFlag | kImageFlags | kResumeFlag | kAppendFlag | kNoReportFlag,
+                "sweep (sweep.json, sweep.csv and the evaluation of each value)");
+  actions.emplace_back(sub, [args, run] {
     SweepOptions options;
     options.technique = args->technique;
     for (const auto& p : args->params) options.parameters.push_back(analysis::parse_sweep_parameter(p));
     EvaluateOptions& eval = options.eval;
+    run->apply(eval);
     eval.datasets.emplace_back(args->dataset);
-    eval.metrics.protocol = parse_protocol(args->protocol);
     eval.save_scores = args->save_scores;
-    eval.write_report = !args->no_report;
-    eval.threads = args->threads;
-    eval.mode = args->resume ? OutputMode::kResume : args->append ? OutputMode::kAppend : OutputMode::kNew;
-    eval.out = args->out;
     eval.command_line = invoked_command_line();
     eval.show_progress = true;
-    eval.images = args->images;
     const results::SweepDocument doc = run_sweep(options);
     std::printf("%s", pipeline::sweep_table(doc).c_str());
     std::printf("sweep: %s\n", (eval.out / "sweep.json").c_str());

@@ -3,6 +3,8 @@
 // only the new one; the report has the sweep's section; bad parameters fail before any run.
 #include <fstream>
 
+#include <signal.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -56,7 +58,8 @@ TEST(SweepCommand, HogCellSweepResumeAndAppend) {
   EXPECT_EQ(sweep.points[1].run, "hog cell=32");
   EXPECT_EQ(sweep.points[1].bytes, kBytesCell32);
   for (const auto& p : sweep.points) {
-    EXPECT_TRUE(p.auc_pr && *p.auc_pr >= 0 && *p.auc_pr <= 1);
+    ASSERT_EQ(p.metrics.size(), 2u);  // AUC-PR, R@1
+    EXPECT_TRUE(p.metrics[0] && *p.metrics[0] >= 0 && *p.metrics[0] <= 1);
     EXPECT_TRUE(p.encode_s && *p.encode_s > 0);
     EXPECT_TRUE(p.match_s && *p.match_s > 0);
   }
@@ -65,7 +68,7 @@ TEST(SweepCommand, HogCellSweepResumeAndAppend) {
   ASSERT_EQ(results["runs"].size(), 2u);
   EXPECT_EQ(results["runs"][1]["technique"]["name"], "hog cell=32");
   EXPECT_NE(results["runs"][1]["technique"]["spec"].get<std::string>().find("cell=32"), std::string::npos);
-  EXPECT_EQ(sweep.points[1].auc_pr, results["runs"][1]["metrics"]["auc_pr"].get<double>());
+  EXPECT_EQ(sweep.points[1].metrics[0], results["runs"][1]["metrics"]["auc_pr"].get<double>());
   const auto csv = results::read_sweep_csv(out / "sweep.csv");
   ASSERT_EQ(csv.points.size(), 2u);
   EXPECT_EQ(csv.points[1].bytes, kBytesCell32);
@@ -120,6 +123,55 @@ TEST(SweepCommand, HogCellSweepResumeAndAppend) {
             std::string::npos)
       << other.err;
   EXPECT_EQ(read_json(out / "results.json")["runs"].size(), 3u);
+}
+
+// SIGTERM during the sweep's second value (CoHOG on corridor takes about a second a value here) records the first
+// (results.json complete: false) and exits 143; --resume runs only what is missing and gives what an uninterrupted
+// sweep gives (times and provenance left out).
+TEST(SweepCommand, InterruptedSweepRecordsWhatCompletedAndResumes) {
+  VPRBENCH_REQUIRE_SHARED(corridor, "datasets/corridor");
+  testing::TempDir dir;
+  const auto command = [&](const fs::path& to) {
+    return "sweep --dataset " + corridor.string() + " --technique cohog --param et=0.3,0.4,0.5,0.6 --bootstrap 0 " +
+           "--no-report --out " + to.string();
+  };
+  const fs::path out = dir.path() / "out";
+  const pid_t pid = testing::spawn_cli(command(out), dir.path() / "interrupted.err");
+  const int status = testing::interrupt_when(
+      pid, [&] { return fs::exists(out / "results.json") && read_json(out / "results.json")["runs"].size() == 1; },
+      SIGTERM);
+  const std::string err = testing::read_text(dir.path() / "interrupted.err");
+  ASSERT_EQ(status, 128 + SIGTERM) << err;
+  const auto partial = read_json(out / "results.json");
+  EXPECT_FALSE(partial["complete"].get<bool>());
+  EXPECT_FALSE(fs::exists(out / "sweep.json"));
+
+  const auto resumed = run_cli(command(out) + " --resume", dir.path());
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(count_of(resumed.err, " x cohog et=0.3:"), 0u) << resumed.err;  // not run again
+  const fs::path whole = dir.path() / "whole";
+  ASSERT_EQ(run_cli(command(whole), dir.path()).status, 0);
+  // What depends on when and how fast the runs were made is left out; every other byte is the same.
+  const auto comparable = [](nlohmann::json j) {
+    for (const char* key : {"created_utc", "command", "machine"}) j.erase(key);
+    for (auto& entry : j.contains("runs") ? j["runs"] : j["points"]) {
+      entry.erase("timing");
+      for (const char* key : {"encode_s_per_image", "match_s_per_pair"}) entry.erase(key);
+      if (entry.contains("metrics"))
+        for (const char* key : {"pcu", "rmf", "tmf"}) entry["metrics"].erase(key);  // from the times
+    }
+    return j.dump(1);
+  };
+  EXPECT_EQ(comparable(read_json(out / "results.json")), comparable(read_json(whole / "results.json")));
+  EXPECT_EQ(comparable(read_json(out / "sweep.json")), comparable(read_json(whole / "sweep.json")));
+  std::size_t csvs = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(whole / "per_query")) {
+    if (!entry.is_regular_file()) continue;
+    ++csvs;
+    EXPECT_EQ(testing::read_text(out / fs::relative(entry.path(), whole)), testing::read_text(entry.path()))
+        << entry.path();
+  }
+  EXPECT_EQ(csvs, 4u);
 }
 
 TEST(SweepCommand, BadParametersFailBeforeAnyRun) {

@@ -4,7 +4,7 @@
 #include <cstdlib>
 
 #include "vprbench/cli/commands.h"
-#include "vprbench/cli/image_flags.h"
+#include "vprbench/cli/run_flags.h"
 #include "vprbench/pipeline/timing.h"
 
 namespace vprbench::cli {
@@ -26,14 +26,13 @@ void add_timing_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>
       "timing", "Retrieval time against map size, measured: t_R(Z) of one query against Z refs, beside t_e + Z t_m");
   struct Args {
     std::vector<std::string> techniques, map_sizes{"100", "1000", "10000", "100000", "1000000"};
-    std::string dataset, dtype, protocol = "standard", out;
+    std::string dataset, dtype;
     std::size_t dims = 0, block_mb = 1024, max_queries = 20, max_refs = 1000;
     int repeats = 5;
     double budget_s = 30;
-    bool force = false, no_report = false;
-    ImageReadOptions images;  // --allow-damaged-images, --max-image-pixels
   };
   auto args = std::make_shared<Args>();
+  auto run = std::make_shared<RunFlags>();
   sub->add_option("--technique", args->techniques,
                   "technique spec (repeatable): an image technique (hog, cnn:model=...), or a precomputed one timed "
                   "as a plain dot product of --dims/--dtype");
@@ -69,14 +68,11 @@ void add_timing_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>
   sub->add_option("--max-refs", args->max_refs, "reference images encoded as real descriptors")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  sub->add_option("--protocol", args->protocol, "standard or vprbench (the scores a few techniques give)")
-      ->capture_default_str();
-  sub->add_option("--out", args->out, "output folder (may already hold an eval's results)")->required();
-  sub->add_flag("--force", args->force, "replace an earlier timing.json and timing.csv in --out");
-  sub->add_flag("--no-report", args->no_report, "do not rebuild report.html");
-  add_image_read_flags(sub, args->images);
-  actions.emplace_back(sub, [args, dims] {
+  add_run_flags(sub, run, kProtocolFlag | kImageFlags | kResumeFlag | kForceFlag | kNoReportFlag,
+                "timing measurement (timing.json, timing.csv; the folder may hold an eval's results)");
+  actions.emplace_back(sub, [args, run, dims] {
     TimingCommandOptions options;
+    run->apply(options);
     options.techniques = args->techniques;
     options.dataset = args->dataset;
     options.map_sizes.clear();
@@ -90,13 +86,8 @@ void add_timing_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>
     options.block_mb = args->block_mb;
     options.max_queries = args->max_queries;
     options.max_refs = args->max_refs;
-    options.protocol = args->protocol;
-    options.out = args->out;
-    options.force = args->force;
-    options.write_report = !args->no_report;
     options.command_line = invoked_command_line();
     options.show_progress = true;
-    options.images = args->images;
     const TimingSummary summary = run_timing(options);
     std::printf("\n%zu techniques timed; results in %s and %s\n", summary.runs, summary.timing_json.c_str(),
                 summary.timing_csv.c_str());

@@ -2,6 +2,8 @@
 // it runs in a second), the record it leaves, an earlier timing.json refused without --force, and bad input.
 #include <fstream>
 
+#include <signal.h>
+
 #include <gtest/gtest.h>
 
 #include "vprbench/results/timing_csv.h"
@@ -81,6 +83,51 @@ TEST(TimingCommand, RefusesBadInputWithOneLine) {
   expect("--technique precomputed:" + (dir.path() / "x.npy").string(), 1, "give --dims and --dtype");
   expect("", 1, "give at least one --technique, or --dims with --dtype");
   EXPECT_FALSE(fs::exists(dir.path() / "out" / "timing.json"));
+}
+
+// SIGTERM while the second technique is timed records the first (complete: false) and exits 143; --resume then
+// times only the second, and the record holds what an uninterrupted one holds, the measured times left out.
+TEST(TimingCommand, InterruptedTimingRecordsWhatCompletedAndResumes) {
+  testing::TempDir dir;
+  // Two precomputed techniques timed as plain dot products of 1024 floats against a map of a million: each takes
+  // seconds, streaming 4 GB per repeat through a 64 MiB block, so the signal lands while the second is timed.
+  const auto command = [&](const fs::path& to) {
+    return "timing --technique precomputed:" + (dir.path() / "a.npy").string() +
+           ",name=A --technique precomputed:" + (dir.path() / "b.npy").string() +
+           ",name=B --dims 1024 --dtype float32 --map-sizes 1000,1000000 --repeats 5 --block-mb 64 --no-report --out " +
+           to.string();
+  };
+  const auto out = dir.path() / "out";
+  const pid_t pid = testing::spawn_cli(command(out), dir.path() / "interrupted.err");
+  const int status = testing::interrupt_when(
+      pid,
+      [&] {
+        return fs::exists(out / "timing.json") && results::read_timing_json(out / "timing.json").runs.size() == 1;
+      },
+      SIGTERM);
+  const std::string err = testing::read_text(dir.path() / "interrupted.err");
+  ASSERT_EQ(status, 128 + SIGTERM) << err;
+  EXPECT_NE(err.find("timing --resume"), std::string::npos) << err;
+  const auto partial = results::read_timing_json(out / "timing.json");
+  EXPECT_FALSE(partial.complete);
+  ASSERT_EQ(partial.runs.size(), 1u);
+
+  const auto resumed = run_cli(command(out) + " --resume", dir.path());
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(resumed.err.find("[1/2]"), std::string::npos) << "A must not be timed again:\n" << resumed.err;
+  const auto whole_dir = dir.path() / "whole";
+  ASSERT_EQ(run_cli(command(whole_dir), dir.path()).status, 0);
+  const auto facts = [](const results::TimingDocument& doc) {
+    std::string out = doc.complete ? "complete" : "incomplete";
+    for (const auto& run : doc.runs) {
+      out += "\n" + run.technique + " " + run.spec + " " + std::to_string(run.dims) + " " + run.dtype + ":";
+      for (const auto& p : run.points)
+        out += " " + std::to_string(p.z) + "/" + std::to_string(p.distinct) + "/" + std::to_string(p.real);
+    }
+    return out;
+  };
+  EXPECT_EQ(facts(results::read_timing_json(out / "timing.json")),
+            facts(results::read_timing_json(whole_dir / "timing.json")));
 }
 
 }  // namespace

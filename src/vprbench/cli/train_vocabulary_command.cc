@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "vprbench/cli/commands.h"
+#include "vprbench/cli/run_flags.h"
 #include "vprbench/core/error.h"
 #include "vprbench/technique/densevlad/train_vocabulary.h"
 
@@ -34,7 +35,7 @@ void add_train_vocabulary_command(CLI::App& app, std::vector<std::pair<CLI::App*
   sub->add_option("--seed", o.seed, "random seed (descriptor sampling, k-means++)")->capture_default_str();
   sub->add_option("--sizes", args->sizes, "SIFT bin sizes in px, '/'-separated")->capture_default_str();
   sub->add_option("--step", o.sift.step, "dense grid step in px")->capture_default_str();
-  sub->add_option("--threads", o.threads, "worker threads (0 = all cores)")->capture_default_str();
+  add_threads_flag(sub, o.threads);
   sub->add_flag("--no-progress", args->no_progress, "no progress lines on stderr");
   actions.emplace_back(sub, [args] {
     auto options = args->options;

@@ -114,9 +114,13 @@ Dataset load_loose_gmberton(const std::filesystem::path& root, const DatasetLoad
                      ? db.parent_path().filename().string()
                      : db.filename().string() + "+" + q.filename().string();
   dataset.load_options = options;
-  dataset.layout = "gmberton";
+  const DatasetLayout& layout = dataset_layout_named("gmberton");
+  dataset.layout = layout.name;
+  check_ground_truth_flags(layout, options, options.database_dir);
   try {
     load_gmberton_folders(options.database_dir, options.queries_dir, options, dataset);
+    dataset.ground_truth_notes.back() += "; read from the loose folders --database " + options.database_dir.string() +
+                                         " --queries " + options.queries_dir.string();
   } catch (const fs::filesystem_error& e) {
     throw Error((e.path1().empty() ? options.database_dir : e.path1()).string() + ": " + describe_file_error(e.code()));
   }
@@ -142,6 +146,7 @@ Dataset load_dataset(const std::filesystem::path& dir, const DatasetLoadOptions&
     const DatasetLayout& layout =
         options.format.empty() ? detect_dataset_layout(dir) : dataset_layout_named(options.format);
     dataset.layout = layout.name;
+    check_ground_truth_flags(layout, options, dir);
     layout.load(dir, options, dataset);
   } catch (const fs::filesystem_error& e) {
     // The throwing std::filesystem calls of the layouts and readers (a symbolic-link loop where a file
@@ -149,6 +154,14 @@ Dataset load_dataset(const std::filesystem::path& dir, const DatasetLoadOptions&
     throw Error((e.path1().empty() ? dir : e.path1()).string() + ": " + describe_file_error(e.code()));
   }
   return dataset;
+}
+
+std::string settle_map_size(Dataset& dataset, std::size_t num_refs) {
+  if (dataset.num_refs != 0) return {};
+  DatasetLoadOptions options = dataset.load_options;
+  options.num_refs_hint = num_refs;
+  dataset = load_dataset(dataset.root, options);
+  return ground_truth_cleaning_warning(dataset.ground_truth_report, dataset.num_refs);
 }
 
 }  // namespace vprbench

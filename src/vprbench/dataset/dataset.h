@@ -51,6 +51,10 @@ struct Dataset {
   // has them (dataset/image_position.h). nullopt for the layouts without coordinates (template, frame-aligned).
   std::optional<DatasetPositions> positions;
 
+  // How the layout built the ground truth, where it did not just read a file ("ground truth built by the
+  // gmberton layout: refs within 25 m ..."): recorded in results.json's notes of every run on the dataset.
+  std::vector<std::string> ground_truth_notes;
+
   std::string layout;               // the layout that read it (dataset/dataset_layouts.h)
   DatasetLoadOptions load_options;  // as given, so that a reload reads it the same way
 
@@ -62,6 +66,12 @@ struct Dataset {
 // vprbench::Error (one line naming the file and the problem) when the folder, a ground-truth file or an image name is
 // wrong, or when no layout fits.
 Dataset load_dataset(const std::filesystem::path& dir, const DatasetLoadOptions& options = {});
+
+// A dataset of ground truth alone learns its map size from the first technique's scores: reloads `dataset`
+// with that size as its hint, so that out-of-range ground-truth refs are dropped (and counted) against it.
+// Returns the cleaning warning to show (ground_truth_cleaning_warning), or "" when there is none. Nothing when
+// dataset.num_refs is already known.
+std::string settle_map_size(Dataset& dataset, std::size_t num_refs);
 
 // The folder that stands for loose --database/--queries folders: their parent when they share one, else the
 // deepest folder holding both. load_dataset names the dataset after it when the parent is shared, else

@@ -1,5 +1,7 @@
 #include "vprbench/dataset/dataset_layouts.h"
 
+#include <algorithm>
+
 #include "vprbench/core/error.h"
 #include "vprbench/dataset/formats/entries.h"
 
@@ -40,6 +42,47 @@ const DatasetLayout& dataset_layout_named(const std::string& name) {
     known += (known.empty() ? "" : ", ") + layout.name;
   }
   throw Error("--format: no dataset layout named \"" + name + "\" (known: " + known + ")");
+}
+
+const char* ground_truth_flag_name(GroundTruthFlag flag) {
+  switch (flag) {
+    case GroundTruthFlag::kPositiveRadius:
+      return "--positive-radius";
+    case GroundTruthFlag::kSoftRadius:
+      return "--soft-radius";
+    case GroundTruthFlag::kSoftTolerance:
+      return "--soft-tolerance";
+    case GroundTruthFlag::kFrameTolerance:
+      return "--frame-tolerance";
+    case GroundTruthFlag::kHeadingThreshold:
+      return "--heading-threshold";
+    case GroundTruthFlag::kMslsSubset:
+      return "--msls-subset";
+  }
+  return "?";
+}
+
+std::vector<GroundTruthFlag> ground_truth_flags_set(const DatasetLoadOptions& options) {
+  std::vector<GroundTruthFlag> set;
+  if (options.positive_radius_m) set.push_back(GroundTruthFlag::kPositiveRadius);
+  if (options.soft_radius_m) set.push_back(GroundTruthFlag::kSoftRadius);
+  if (options.soft_tolerance_frames) set.push_back(GroundTruthFlag::kSoftTolerance);
+  if (options.frame_tolerance) set.push_back(GroundTruthFlag::kFrameTolerance);
+  if (options.heading_threshold_deg) set.push_back(GroundTruthFlag::kHeadingThreshold);
+  if (!options.msls_subset.empty()) set.push_back(GroundTruthFlag::kMslsSubset);
+  return set;
+}
+
+void check_ground_truth_flags(const DatasetLayout& layout, const DatasetLoadOptions& options,
+                              const std::filesystem::path& dir) {
+  for (const GroundTruthFlag flag : ground_truth_flags_set(options)) {
+    if (std::find(layout.flags.begin(), layout.flags.end(), flag) != layout.flags.end()) continue;
+    std::string takes;
+    for (const GroundTruthFlag honoured : layout.flags)
+      takes.append(takes.empty() ? "" : ", ").append(ground_truth_flag_name(honoured));
+    throw Error(dir.string() + ": " + ground_truth_flag_name(flag) + " does not apply to the " + layout.name +
+                " layout (" + (takes.empty() ? "it takes no ground-truth flag" : "it takes " + takes) + ")");
+  }
 }
 
 std::filesystem::path load_dataset_ground_truth(Dataset& dataset) {

@@ -11,6 +11,24 @@
 // the one whose detector accepts the folder (docs/datasets.md, "Adding a dataset format").
 namespace vprbench {
 
+// The ground-truth flags of a dataset (cli/dataset_flags.h, DatasetLoadOptions) that a layout may honour.
+// load_dataset refuses a flag that is set but not in the chosen layout's list, naming the flag and the layout,
+// so that no flag is ever silently ignored.
+enum class GroundTruthFlag {
+  kPositiveRadius,    // --positive-radius
+  kSoftRadius,        // --soft-radius
+  kSoftTolerance,     // --soft-tolerance
+  kFrameTolerance,    // --frame-tolerance
+  kHeadingThreshold,  // --heading-threshold
+  kMslsSubset,        // --msls-subset
+};
+
+// "--positive-radius", ...
+const char* ground_truth_flag_name(GroundTruthFlag flag);
+
+// The flags `options` sets, in the order of the enum.
+std::vector<GroundTruthFlag> ground_truth_flags_set(const DatasetLoadOptions& options);
+
 struct DatasetLayout {
   std::string name;         // e.g. "vprbench-template"
   std::string description;  // one line for `vprbench formats`
@@ -19,7 +37,10 @@ struct DatasetLayout {
   std::function<bool(const std::filesystem::path& dir)> detect;
   // Fills `dataset` (name and root already set) from `dir`, as given on the command line so that errors
   // name the paths the user typed. Throws vprbench::Error naming the file and the problem.
+  // The layout builds its ground truth with every flag of this list that is set, and records how in
+  // dataset.ground_truth_notes.
   std::function<void(const std::filesystem::path& dir, const DatasetLoadOptions& options, Dataset& dataset)> load;
+  std::vector<GroundTruthFlag> flags;  // what it honours; any other flag set is refused before `load` runs
 };
 
 // All layouts, in the order they are tried.
@@ -32,6 +53,11 @@ const DatasetLayout& detect_dataset_layout(const std::filesystem::path& dir);
 
 // The layout of that name (--format); throws vprbench::Error naming every layout when there is none.
 const DatasetLayout& dataset_layout_named(const std::string& name);
+
+// Throws vprbench::Error "<dir>: --soft-radius does not apply to the frame-aligned layout (it takes
+// --frame-tolerance, --soft-tolerance)" for the first flag set in `options` that `layout` does not honour.
+void check_ground_truth_flags(const DatasetLayout& layout, const DatasetLoadOptions& options,
+                              const std::filesystem::path& dir);
 
 // For loaders: reads the ground-truth file of dataset.root for dataset.num_refs into `dataset` (ground
 // truth, report, num_queries) and returns the file it read.

@@ -13,7 +13,7 @@ namespace vprbench {
 namespace {
 
 const ImageTechnique& encode_image_technique(const Technique& technique, const std::string& spec) {
-  const auto* image = dynamic_cast<const ImageTechnique*>(&technique);
+  const ImageTechnique* image = technique.image_technique();
   if (!image) throw Error("--technique " + spec + ": not an image technique; only those have descriptors to encode");
   return *image;
 }

@@ -5,22 +5,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <mutex>
 #include <optional>
 #include <set>
 
-#include <unistd.h>
-
 #include "vprbench/core/error.h"
 #include "vprbench/core/phase_log.h"
-#include "vprbench/core/version.h"
 #include "vprbench/io/atomic_file.h"
 #include "vprbench/io/npy.h"
 #include "vprbench/pipeline/console_report.h"
 #include "vprbench/pipeline/evaluate_one.h"
-#include "vprbench/pipeline/interrupt_watch.h"
-#include "vprbench/pipeline/output_folder.h"
 #include "vprbench/pipeline/prepare.h"
+#include "vprbench/pipeline/record_folder.h"
 #include "vprbench/report/html_report.h"
 #include "vprbench/results/auc_pr_pivot_csv.h"
 #include "vprbench/results/per_query_csv.h"
@@ -96,15 +91,11 @@ std::vector<Slot> plan(pipeline::Prepared& prepared, const std::optional<Results
   return slots;
 }
 
-// Everything an interruption needs to write the folder as it stands: guarded by `mutex`, which is also held
-// for every write of the output folder, so a signal never lands in the middle of one.
+// What an interruption needs to write the folder as it stands; touched only under the RecordFolder's lock.
 struct RunState {
-  std::mutex mutex;
   ResultsDocument document;  // header; runs are rebuilt from the slots on every write
   std::vector<Slot> slots;
   const Slot* current = nullptr;
-  bool finished = false;
-  std::string interrupted;  // the line said when an interruption was recorded (exit_on_interrupt false)
 
   ResultsDocument snapshot() const {
     ResultsDocument doc = document;
@@ -140,88 +131,72 @@ std::string free_stem(const std::vector<Slot>& slots, const std::string& stem) {
 }  // namespace
 
 EvaluateSummary evaluate(const EvaluateOptions& options) {
+  options.check();
   pipeline::Prepared prepared = pipeline::prepare(options);
-  pipeline::OutputFolder folder(options.out, options.mode, options.command_line);
+  RunState state;  // before the folder, whose signal watch reads it until the folder is gone
+  pipeline::RecordFolder folder(options.out, options.command_line);
   const auto results_file = options.out / "results.json";
-  const std::string protocol = protocol_name(options.metrics.protocol);
-  if (folder.earlier() && folder.earlier()->protocol != protocol)
-    throw Error(results_file.string() + ": made with --protocol " + folder.earlier()->protocol + ", not " + protocol);
+  pipeline::RecordFiles files;
+  files.what = "an evaluation";
+  files.main = "results.json";
+  files.whole_folder = true;
+  files.is_complete = [](const std::filesystem::path& file) { return results::read_results_json(file).complete; };
+  std::optional<ResultsDocument> earlier;
+  if (folder.claim(files, options.mode, options.force)) {
+    earlier = results::read_results_json(results_file);
+    results::check_same_protocol(*earlier, options.protocol, results_file);
+  }
+  MetricsOptions metrics = options.metrics;
+  metrics.protocol = options.protocol;
 
-  RunState state;
-  state.document.vprbench_version = kVersion;
-  state.document.created_utc = results::utc_timestamp();
-  state.document.command = options.command_line;
-  state.document.machine = results::machine_to_json();
-  state.document.protocol = protocol;
-  state.slots = plan(prepared, folder.earlier(), options.mode, results_file);
+  static_cast<results::Provenance&>(state.document) = results::provenance_now(options.command_line, options.protocol);
+  state.slots = plan(prepared, earlier, options.mode, results_file);
 
-  pipeline::InterruptWatch watch([&](int signal) {
-    std::lock_guard lock(state.mutex);
-    if (!state.finished) {
-      ResultsDocument doc = state.snapshot();
-      doc.complete = false;
-      doc.interrupted =
-          results::Interruption{state.current && state.current->dataset ? state.current->dataset->name : "",
-                                state.current && state.current->technique ? state.current->technique->name : "",
-                                pipeline::signal_name(signal)};
-      try {
+  folder.watch(
+      [&](const char* signal) {
+        ResultsDocument doc = state.snapshot();
+        doc.complete = false;
+        doc.interrupted = results::Interruption{
+            state.current && state.current->dataset ? state.current->dataset->name : "",
+            state.current && state.current->technique ? state.current->technique->name : "", signal};
         results::write_results_json(results_file, doc);
         write_summaries(options, doc);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "vprbench: error while recording the interruption: %s\n", e.what());
-      }
-      remove_temporary_files(options.out);
-      std::string line = std::string(pipeline::signal_name(signal)) + ": stopped";
-      if (!doc.interrupted->technique.empty())
-        line.append(" during ").append(doc.interrupted->technique).append(" on ").append(doc.interrupted->dataset);
-      line.append("; the ").append(std::to_string(doc.runs.size())).append(" finished runs are in ");
-      line.append(results_file.string()).append(" (complete: false); ");
-      line.append(options.exit_on_interrupt ? "`vprbench eval --resume` with the same options finishes it"
-                                            : "the same call with resume=True finishes it");
-      if (options.exit_on_interrupt) std::fprintf(stderr, "vprbench: %s\n", line.c_str());
-      state.interrupted = line;
-      state.finished = true;  // nothing more is written
-    }
-    std::fflush(stderr);
-    if (options.exit_on_interrupt) _exit(128 + signal);
-  });
-  // Without exit_on_interrupt the loop stops at the first check after the watcher has recorded the folder.
-  const auto stop_if_interrupted = [&state] {
-    if (!state.interrupted.empty()) throw pipeline::RunInterrupted(state.interrupted);
-  };
+        std::string line = std::string(signal) + ": stopped";
+        if (!doc.interrupted->technique.empty())
+          line.append(" during ").append(doc.interrupted->technique).append(" on ").append(doc.interrupted->dataset);
+        line.append("; the ").append(std::to_string(doc.runs.size())).append(" finished runs are in ");
+        line.append(results_file.string()).append(" (complete: false); ");
+        return line + pipeline::resume_hint("eval", options.exit_on_interrupt);
+      },
+      options.exit_on_interrupt);
 
   RunContext context;
   context.threads = options.threads;
   context.show_progress = options.show_progress;
   context.images = options.images;
-  context.protocol = options.metrics.protocol;
+  context.protocol = options.protocol;
   context.cache_dir = options.cache_dir;
-  const std::size_t top_k = options.top_k ? options.top_k : pipeline::ranking_depth(options.metrics);
+  const std::size_t top_k = options.top_k ? options.top_k : pipeline::ranking_depth(metrics);
 
   std::size_t index = 0;
   const std::size_t total = state.slots.size();
   for (auto& slot : state.slots) {
     ++index;
     if (slot.record) continue;
-    {
-      std::lock_guard lock(state.mutex);
-      stop_if_interrupted();
+    std::string stem;
+    folder.write([&] {
       state.current = &slot;
-    }
+      stem = free_stem(state.slots, slot.dataset->file_stem + "/" + slot.technique->file_stem);
+    });
     auto& dataset = *slot.dataset;
     auto& technique = *slot.technique;
     const auto start = std::chrono::steady_clock::now();
-    std::string stem;
-    {
-      std::lock_guard lock(state.mutex);
-      stem = free_stem(state.slots, dataset.file_stem + "/" + technique.file_stem);
-    }
     pipeline::EvaluateOneOptions one;
     one.search = options.search;
     // The scores go into the .npy block by block as the search makes them (a memory-mapped file).
     if (options.save_scores) one.save_scores_npy = options.out / ("scores/" + stem + ".npy");
     pipeline::EvaluatedRun run = pipeline::evaluate_one(dataset.dataset, *technique.technique, technique.spec_as_given,
-                                                        context, options.metrics, top_k, one);
+                                                        context, metrics, top_k, one);
     RunRecord& record = run.record;
     record.dataset.name = dataset.name;
     record.technique.name = technique.name;
@@ -232,41 +207,41 @@ EvaluateSummary evaluate(const EvaluateOptions& options) {
                    technique.name.c_str(), dataset.name.c_str(), record.metrics.num_non_finite_queries,
                    record.metrics.num_nan_scores, record.metrics.num_infinite_scores);
 
-    std::lock_guard lock(state.mutex);
-    stop_if_interrupted();
-    record.per_query_csv = "per_query/" + stem + ".csv";
-    results::write_per_query_csv(options.out / record.per_query_csv,
-                                 results::per_query_rows(run.rankings, dataset.dataset.ground_truth, top_k));
-    if (options.save_scores) record.scores_npy = "scores/" + stem + ".npy";
-    slot.record = std::move(record);
-    state.current = nullptr;
-    // Keep what is finished on disk at every step: a later failure loses nothing already computed.
-    results::write_results_json(results_file, state.snapshot());
+    folder.write([&] {
+      record.per_query_csv = "per_query/" + stem + ".csv";
+      results::write_per_query_csv(options.out / record.per_query_csv,
+                                   results::per_query_rows(run.rankings, dataset.dataset.ground_truth, top_k));
+      if (options.save_scores) record.scores_npy = "scores/" + stem + ".npy";
+      slot.record = std::move(record);
+      state.current = nullptr;
+      // Keep what is finished on disk at every step: a later failure loses nothing already computed.
+      results::write_results_json(results_file, state.snapshot());
+    });
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::fprintf(stderr, "%s\n", pipeline::run_line(*slot.record, index, total, seconds).c_str());
   }
 
-  std::lock_guard lock(state.mutex);
-  stop_if_interrupted();
-  ResultsDocument doc = state.snapshot();
-  fill_pcu(doc);
-  if (options.statistics.enabled()) {
-    const PhaseTimer phase("statistics");
-    analysis::StatisticsOptions statistics = options.statistics;
-    statistics.threads = options.threads;
-    if (options.show_progress)
-      std::fprintf(stderr, "statistics: bootstrapping %zu runs (%zu replicates each) and comparing them in pairs\n",
-                   doc.runs.size(), statistics.replicates);
-    for (const auto& note : analysis::compute_statistics(doc, options.out, statistics))
-      std::fprintf(stderr, "vprbench: warning: %s\n", note.c_str());
-  }
-  doc.complete = true;
-  {
-    const PhaseTimer phase("results.json");
-    results::write_results_json(results_file, doc);
-  }
-  write_summaries(options, doc);
-  state.finished = true;
+  ResultsDocument doc;
+  folder.write_last([&] {
+    doc = state.snapshot();
+    fill_pcu(doc);
+    if (options.statistics.enabled()) {
+      const PhaseTimer phase("statistics");
+      analysis::StatisticsOptions statistics = options.statistics;
+      statistics.threads = options.threads;
+      if (options.show_progress)
+        std::fprintf(stderr, "statistics: bootstrapping %zu runs (%zu replicates each) and comparing them in pairs\n",
+                     doc.runs.size(), statistics.replicates);
+      for (const auto& note : analysis::compute_statistics(doc, options.out, statistics))
+        std::fprintf(stderr, "vprbench: warning: %s\n", note.c_str());
+    }
+    doc.complete = true;
+    {
+      const PhaseTimer phase("results.json");
+      results::write_results_json(results_file, doc);
+    }
+    write_summaries(options, doc);
+  });
   std::fprintf(stderr, "\n%s", pipeline::final_table(doc).c_str());
   return {results_file, doc.runs.size()};
 }

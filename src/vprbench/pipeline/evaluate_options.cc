@@ -12,11 +12,9 @@ void EvaluateOptions::check() const {
                 std::to_string(techniques.size()) + " techniques");
   for (const auto& name : technique_names)
     if (name.empty()) throw Error("eval: an empty technique name");
-  if (out.empty()) throw Error("eval: give an output folder with --out");
   for (int n : metrics.recall_at)
     if (n < 1) throw Error("eval: --recall-at values must be positive integers, got " + std::to_string(n));
-  if (threads < 0)
-    throw Error("eval: --threads must be 0 (all cores) or a positive number, got " + std::to_string(threads));
+  RunOptions::check("eval");
   statistics.check();
   if (!search.exact() && save_scores)
     throw Error("eval: --search " + search.text() + " returns the top K only; --save-scores needs --search exact");
@@ -24,7 +22,6 @@ void EvaluateOptions::check() const {
     throw Error("eval: --search " + search.text() +
                 ": give --bootstrap 0 (the bootstrap resamples mAP, which needs every ground-truth rank; a Faiss "
                 "search knows those within the top K only)");
-  if (images.max_pixels == 0) throw Error("eval: --max-image-pixels must be a positive number of pixels, got 0");
 }
 
 }  // namespace vprbench

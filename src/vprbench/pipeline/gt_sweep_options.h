@@ -4,29 +4,25 @@
 #include <string>
 #include <vector>
 
+#include "vprbench/analysis/gt_sweep.h"
 #include "vprbench/dataset/dataset.h"
-#include "vprbench/io/image_io.h"
+#include "vprbench/pipeline/run_options.h"
+#include "vprbench/results/metric_table.h"
 
 namespace vprbench {
 
-struct GtSweepCommandOptions {
+struct GtSweepCommandOptions : RunOptions {
   std::filesystem::path dataset;
   DatasetLoadOptions dataset_options;   // --format, --soft-radius, --database/--queries, ... (cli/dataset_flags.h)
   std::vector<std::string> techniques;  // spec strings
-  std::string tolerance = "0..5";       // analysis::parse_tolerances
-  std::string centre = "diagonal";      // "diagonal" | "given"
-  bool swap = false;                    // also the references as queries, ground truth inverted
-  std::string protocol = "standard";    // core/protocol.h
-  int threads = 0;                      // 0 = all cores
-  std::filesystem::path out;
-  bool force = false;        // replace an earlier gt_sweep.json / gt_sweep.csv in `out`
-  bool write_report = true;  // OUTDIR/report.html with the sweep's section
-  bool show_progress = false;
-  ImageReadOptions images;   // --max-image-pixels, --allow-damaged-images
-  std::string command_line;  // recorded as "command"
+  std::vector<int> tolerances{0, 1, 2, 3, 4, 5};  // --tolerance, as analysis::parse_tolerances reads it
+  analysis::GtCentre centre = analysis::GtCentre::kDiagonal;
+  bool swap = false;  // also the references as queries, ground truth inverted
+  // --rank-by: the metric the techniques are ranked by at each ground truth (any key of the metric table).
+  results::MetricRef rank_by = results::MetricRef::of(results::MetricId::kAucPr);
 
   // Throws vprbench::Error naming the first bad option (no technique, no dataset, a dataset folder that is not
-  // there, a bad tolerance list, centre or protocol, a bad thread count or pixel cap).
+  // there, no tolerance, a bad thread count or pixel cap).
   void check() const;
 };
 

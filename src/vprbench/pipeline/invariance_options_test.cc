@@ -44,11 +44,8 @@ TEST_F(InvarianceOptionsCheck, EachBadOptionIsNamed) {
   o.out.clear();
   expect_error(o, "give an output folder with --out");
   o = good();
-  o.protocol = "paper";
-  expect_error(o, "invariance: --protocol: unknown protocol 'paper'");
-  o = good();
   o.threads = -1;
-  expect_error(o, "--threads must be 0 (all cores) or a positive number, got -1");
+  expect_error(o, "invariance: --threads must be 0 (all cores) or a positive count, got -1");
   o = good();
   o.images.max_pixels = 0;
   expect_error(o, "--max-image-pixels must be a positive number");

@@ -24,9 +24,8 @@ void assign_names(std::vector<Item>& items, const std::vector<std::string>& raw_
 
 }  // namespace
 
-Prepared prepare(const EvaluateOptions& options) {
-  options.check();
-  Prepared prepared;
+std::vector<PreparedTechnique> prepare_techniques(const PrepareOptions& options) {
+  std::vector<PreparedTechnique> techniques;
   std::vector<std::string> raw_names;
   for (std::size_t i = 0; i < options.techniques.size(); ++i) {
     const std::string& spec = options.techniques[i];
@@ -34,9 +33,15 @@ Prepared prepare(const EvaluateOptions& options) {
     t.technique = options.technique_factory ? options.technique_factory(spec) : create_technique(spec);
     t.spec_as_given = spec;
     raw_names.push_back(options.technique_names.empty() ? t.technique->name() : options.technique_names[i]);
-    prepared.techniques.push_back(std::move(t));
+    techniques.push_back(std::move(t));
   }
-  assign_names(prepared.techniques, raw_names);
+  assign_names(techniques, raw_names);
+  return techniques;
+}
+
+Prepared prepare(const PrepareOptions& options) {
+  Prepared prepared;
+  prepared.techniques = prepare_techniques(options);
 
   std::vector<std::string> raw_dataset_names;
   for (const auto& dir : options.datasets) {

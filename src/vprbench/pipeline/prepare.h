@@ -30,6 +30,9 @@ struct Prepared {
 };
 
 // Throws vprbench::Error (one line naming the file or spec) on anything that cannot be evaluated.
-Prepared prepare(const EvaluateOptions& options);
+Prepared prepare(const PrepareOptions& options);
+
+// The techniques alone (what prepare() builds first), for commands whose inputs are not datasets (invariance).
+std::vector<PreparedTechnique> prepare_techniques(const PrepareOptions& options);
 
 }  // namespace vprbench::pipeline

@@ -10,6 +10,7 @@
 #include "vprbench/search/stream_search.h"
 #include "vprbench/technique/precomputed.h"
 #include "vprbench/technique/registry.h"
+#include "vprbench/testing/technique_scores.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench {
@@ -52,8 +53,8 @@ TEST(StreamSearchCorridor, TenPrecomputedMatricesInBlocksGiveTheSameRankingsAndM
   for (const auto& entry : std::filesystem::directory_iterator(precomputed)) {
     if (!std::filesystem::exists(entry.path() / "similarity.npy")) continue;
     ++matrices;
-    const TechniqueOutput output =
-        load_precomputed({(entry.path() / "similarity.npy").string(), false, ""}, "corridor");
+    const auto output =
+        testing::load_precomputed_whole({(entry.path() / "similarity.npy").string(), false, ""}, "corridor");
     for (const Protocol protocol : {Protocol::kStandard, Protocol::kVprBench}) {
       MetricsOptions options;
       options.protocol = protocol;
@@ -78,9 +79,9 @@ TEST(StreamSearchCorridor, HogStreamedOnBlocksOfRefsEqualsItsWholeMatrix) {
   VPRBENCH_REQUIRE_SHARED(corridor, "datasets/corridor");
   const Dataset dataset = load_dataset(corridor);
   auto hog = create_technique("hog");
-  TechniqueOutput streamed = hog->evaluate_streamed(dataset, RunContext{});
+  TechniqueOutput streamed = hog->evaluate(dataset, RunContext{});
   ASSERT_TRUE(streamed.scorer);
-  // The whole matrix as evaluate() makes it: one block of everything, i.e. match_all on the whole map.
+  // The whole matrix: one block of everything, i.e. match_all on the whole map.
   ScoreMatrix whole_scores(dataset.num_queries, dataset.num_refs);
   streamed.scorer->score_block(0, whole_scores.rows, 0, whole_scores.cols, whole_scores.values.data(),
                                whole_scores.cols);

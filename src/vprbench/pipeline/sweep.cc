@@ -5,7 +5,6 @@
 
 #include "vprbench/analysis/sweep.h"
 #include "vprbench/core/error.h"
-#include "vprbench/core/version.h"
 #include "vprbench/pipeline/evaluate.h"
 #include "vprbench/report/html_report.h"
 #include "vprbench/results/provenance.h"
@@ -71,15 +70,11 @@ results::SweepDocument run_sweep(const SweepOptions& options) {
     for (const auto& run : run_results.runs)
       if (run.technique.name == plan.steps.front().name) dataset = run.dataset.name;
   results::SweepDocument doc;
-  doc.vprbench_version = kVersion;
-  doc.created_utc = results::utc_timestamp();
-  doc.command = options.eval.command_line;
-  doc.machine = results::machine_to_json();
-  doc.protocol = run_results.protocol;
+  static_cast<results::Provenance&>(doc) = results::provenance_now(options.eval.command_line, options.eval.protocol);
   doc.dataset = dataset;
   doc.technique = plan.base_spec;
   doc.parameters = plan.parameters;
-  doc.points = analysis::sweep_points(run_results, dataset, refs, summary.results_json.string());
+  doc.points = analysis::sweep_points(run_results, dataset, refs, summary.results_json.string(), doc.metrics);
   results::write_sweep_json(doc, sweep_file);
   results::write_sweep_csv(doc, options.eval.out / "sweep.csv");
   if (options.eval.write_report) (void)write_report_files(options.eval.out);

@@ -6,7 +6,9 @@
 #include <memory>
 #include <numeric>
 
-#include "vprbench/analysis/plain_dot_technique.h"
+#include <opencv2/core/version.hpp>
+
+#include "vprbench/analysis/dot_product_match.h"
 #include "vprbench/analysis/retrieval_timing.h"
 #include "vprbench/core/error.h"
 #include "vprbench/core/file_names.h"
@@ -16,15 +18,14 @@
 #include "vprbench/core/text_table.h"
 #include "vprbench/core/version.h"
 #include "vprbench/dataset/dataset.h"
-#include "vprbench/pipeline/output_folder.h"
+#include "vprbench/pipeline/record_folder.h"
 #include "vprbench/pipeline/timing_machine.h"
 #include "vprbench/report/html_report.h"
 #include "vprbench/results/provenance.h"
 #include "vprbench/results/timing_csv.h"
 #include "vprbench/results/timing_json.h"
-#include "vprbench/technique/cnn/cnn_technique.h"
+#include "vprbench/technique/cnn/dnn_backends.h"
 #include "vprbench/technique/registry.h"
-#include "vprbench/technique/spec.h"
 
 namespace vprbench {
 
@@ -46,26 +47,16 @@ const char* const kTimingMethod =
 
 // One technique to time, built before anything is written.
 struct TimingTechnique {
-  std::unique_ptr<ImageTechnique> owned;  // a PlainDotTechnique, or the built technique itself
-  std::unique_ptr<Technique> built;
-  const ImageTechnique* image = nullptr;
+  std::unique_ptr<Technique> built;                // the technique of a spec, timed as encode + match_one
+  const ImageTechnique* image = nullptr;           // its encode + match
+  std::unique_ptr<analysis::DotProductMatch> dot;  // or a plain dot product (--dims/--dtype), no encoder
   std::string name, spec, backend;
-  bool synthetic_only = false;  // a --dims/--dtype dot technique
 };
 
-std::string timing_spec_with_backend(const std::string& canonical, const std::string& backend,
-                                     const std::string& target) {
-  TechniqueSpec spec = parse_technique_spec(canonical);
-  spec.params["backend"] = backend;
-  spec.params["target"] = target;
-  std::string text = spec.name;
-  char sep = ':';
-  for (const auto& [key, value] : spec.params) {
-    text += sep;
-    text.append(key).append("=").append(value);
-    sep = ',';
-  }
-  return text;
+bool has_other_dnn_backend() {
+  const auto pairs = cnn::dnn_backend_targets();
+  return std::any_of(pairs.begin(), pairs.end(),
+                     [](const auto& pair) { return !cnn::is_cpu_default(pair.first, pair.second); });
 }
 
 std::vector<TimingTechnique> build_timing_techniques(const TimingCommandOptions& options,
@@ -73,18 +64,14 @@ std::vector<TimingTechnique> build_timing_techniques(const TimingCommandOptions&
   std::vector<TimingTechnique> out;
   const auto add_dot = [&](const std::string& name, const std::string& spec) {
     TimingTechnique t;
-    auto dot = std::make_unique<analysis::PlainDotTechnique>(*options.dims, options.dtype);
-    t.name = name.empty() ? dot->name() : name;
-    t.spec = spec.empty() ? dot->spec() : spec + " (timed as a plain dot product, " + dot->spec() + ")";
-    t.image = dot.get();
-    t.owned = std::move(dot);
-    t.synthetic_only = true;
+    t.dot = std::make_unique<analysis::DotProductMatch>(*options.dims, options.dtype);
+    t.name = name.empty() ? t.dot->name() : name;
+    t.spec = spec.empty() ? t.dot->spec() : spec + " (timed as a plain dot product, " + t.dot->spec() + ")";
     out.push_back(std::move(t));
   };
-  const auto backends = pipeline::dnn_backend_targets();
   for (const auto& spec_text : options.techniques) {
     std::unique_ptr<Technique> technique = create_technique(spec_text);
-    auto* image = dynamic_cast<ImageTechnique*>(technique.get());
+    const ImageTechnique* image = technique->image_technique();
     if (!image) {
       if (!options.dims)
         throw Error("timing: technique '" + spec_text +
@@ -96,34 +83,31 @@ std::vector<TimingTechnique> build_timing_techniques(const TimingCommandOptions&
     if (options.dataset.empty())
       throw Error("timing: technique '" + spec_text +
                   "' encodes images: give --dataset (a folder with query/ and ref/ images) for its real descriptors");
-    auto* cnn = dynamic_cast<cnn::CnnTechnique*>(image);
     TimingTechnique t;
     t.name = technique->name();
     t.spec = technique->spec();
     t.image = image;
-    if (cnn) t.backend = cnn->pipeline().network.backend + "/" + cnn->pipeline().network.target;
+    t.backend = technique->backend();
+    // Every other backend the technique can run on (a network's DNN backends), side by side.
+    const std::vector<TechniqueVariant> variants = technique->backend_variants();
     t.built = std::move(technique);
     out.push_back(std::move(t));
-    // Every other DNN backend/target the build offers, side by side, unless the spec chose one.
-    if (!cnn || spec_text.find("backend=") != std::string::npos || spec_text.find("target=") != std::string::npos)
-      continue;
-    bool other = false;
-    for (const auto& [backend, target] : backends) {
-      if (target == "cpu" && (backend == "opencv" || backend == "default")) continue;
-      other = true;
+    const TimingTechnique& first = out.back();
+    if (!first.backend.empty() && variants.empty() && !has_other_dnn_backend())
+      notes.push_back(first.name + ": this OpenCV build (" + CV_VERSION +
+                      ") offers no DNN backend other than its CPU one, so it is timed on the CPU only");
+    const std::string base_name = first.name;
+    for (const auto& variant : variants) {
       TimingTechnique v;
-      v.built = create_technique(timing_spec_with_backend(out.back().spec, backend, target));
-      v.image = dynamic_cast<ImageTechnique*>(v.built.get());
-      v.name = out.back().name + "@" + backend + "/" + target;
+      v.built = create_technique(variant.spec);
+      v.image = v.built->image_technique();
+      v.name = base_name + "@" + variant.backend;
       v.spec = v.built->spec();
-      v.backend = backend + "/" + target;
+      v.backend = variant.backend;
       out.push_back(std::move(v));
     }
-    if (!other)
-      notes.push_back(out.back().name + ": this OpenCV build (" + CV_VERSION +
-                      ") offers no DNN backend other than its CPU one, so it is timed on the CPU only");
   }
-  if (options.dims && std::none_of(out.begin(), out.end(), [](const auto& t) { return t.synthetic_only; }))
+  if (options.dims && std::none_of(out.begin(), out.end(), [](const auto& t) { return t.dot != nullptr; }))
     add_dot("", "");
   std::vector<std::string> names;
   for (const auto& t : out) names.push_back(t.name);
@@ -182,7 +166,7 @@ void TimingCommandOptions::check() const {
     throw Error("timing: --dims must be between 1 and 16777216, got " + std::to_string(*dims));
   if (!dtype.empty() && dtype != "float32" && dtype != "float64")
     throw Error("timing: --dtype must be float32 or float64, got '" + dtype + "'");
-  if (out.empty()) throw Error("timing: give an output folder with --out");
+  RunOptions::check("timing");
   if (map_sizes.empty()) throw Error("timing: --map-sizes: give at least one map size");
   for (std::size_t i = 0; i < map_sizes.size(); ++i) {
     if (map_sizes[i] < 1) throw Error("timing: --map-sizes: each must be at least 1, got 0");
@@ -195,11 +179,6 @@ void TimingCommandOptions::check() const {
   if (repeats < 1) throw Error("timing: --repeats must be at least 1, got " + std::to_string(repeats));
   if (block_mb < 1 || block_mb > 8192) throw Error("timing: --block-mb must be between 1 and 8192");
   if (max_queries < 1 || max_refs < 1) throw Error("timing: --max-queries and --max-refs must be at least 1");
-  try {
-    (void)parse_protocol(protocol);
-  } catch (const Error& e) {
-    throw Error(std::string("timing: ") + e.what());
-  }
   if (!dataset.empty()) {
     std::error_code ec;
     if (!fs::is_directory(dataset, ec)) throw Error(dataset.string() + ": no such dataset folder (--dataset)");
@@ -208,27 +187,12 @@ void TimingCommandOptions::check() const {
 
 TimingSummary run_timing(const TimingCommandOptions& options) {
   options.check();
-  const Protocol protocol = parse_protocol(options.protocol);
   std::vector<std::string> backend_notes;
   std::vector<TimingTechnique> techniques = build_timing_techniques(options, backend_notes);
   std::optional<Dataset> dataset;
   if (!options.dataset.empty()) {
     dataset = load_dataset(options.dataset);
     if (!dataset->has_images()) throw Error(options.dataset.string() + ": --dataset has no query/ and ref/ images");
-  }
-
-  pipeline::OutputFolder folder(options.out, OutputMode::kBeside, options.command_line);
-  const fs::path json_file = options.out / "timing.json";
-  const fs::path csv_file = options.out / "timing.csv";
-  for (const auto& file : {json_file, csv_file}) {
-    if (!fs::exists(file)) continue;
-    if (!options.force)
-      throw Error(file.string() +
-                  ": a timing measurement is already there; use --force to replace it, or choose "
-                  "another --out");
-    std::error_code ec;
-    fs::remove(file, ec);
-    if (ec) throw Error(file.string() + ": cannot remove the earlier file (" + ec.message() + ")");
   }
 
   results::TimingDocument document;
@@ -239,33 +203,72 @@ TimingSummary run_timing(const TimingCommandOptions& options) {
   document.dataset = dataset ? dataset->name : "";
   document.method = kTimingMethod;
 
+  pipeline::RecordFolder folder(options.out, options.command_line);
+  const fs::path json_file = options.out / "timing.json";
+  const fs::path csv_file = options.out / "timing.csv";
+  pipeline::RecordFiles files;
+  files.what = "a timing measurement";
+  files.main = "timing.json";
+  files.beside = {"timing.csv"};
+  files.is_complete = [](const fs::path& file) { return results::read_timing_json(file).complete; };
+  if (options.mode == OutputMode::kAppend) throw Error("timing: --append is not supported; run a new measurement");
+  if (folder.claim(files, options.mode, options.force)) {
+    const results::TimingDocument earlier = results::read_timing_json(json_file);
+    for (std::size_t i = 0; i < earlier.runs.size(); ++i)
+      if (i >= techniques.size() || earlier.runs[i].technique != techniques[i].name)
+        throw Error(json_file.string() + ": run " + std::to_string(i + 1) + " there times " +
+                    earlier.runs[i].technique +
+                    ", which this command does not time there; resume with the command "
+                    "that made it: " +
+                    earlier.command);
+    document.runs = earlier.runs;
+  }
+  folder.watch(
+      [&](const char* signal) {
+        document.complete = false;
+        write_timing_record(document, json_file, csv_file);
+        return std::string(signal) + ": stopped; the " + std::to_string(document.runs.size()) +
+               " finished techniques are in " + json_file.string() + " (complete: false); " +
+               pipeline::resume_hint("timing", options.exit_on_interrupt);
+      },
+      options.exit_on_interrupt);
+
   analysis::RetrievalTimingOptions timing;
   timing.map_sizes = options.map_sizes;
   timing.repeats = options.repeats;
   timing.min_repeats = std::min(3, options.repeats);
   timing.budget_s_per_size = options.budget_s_per_size;
   timing.block_bytes = options.block_mb * 1024 * 1024;
-  timing.protocol = protocol;
   timing.show_progress = options.show_progress;
 
   std::vector<cv::Mat> query_images, ref_images;
-  if (dataset && std::any_of(techniques.begin(), techniques.end(), [](const auto& t) { return !t.synthetic_only; })) {
+  if (dataset && std::any_of(techniques.begin(), techniques.end(), [](const auto& t) { return t.dot == nullptr; })) {
     query_images = timing_decode_all(timing_spread_paths(dataset->query_images, options.max_queries), options.images);
     ref_images = timing_decode_all(timing_spread_paths(dataset->ref_images, options.max_refs), options.images);
   }
   const ProgressStyle style = ProgressStyle::for_stderr(options.show_progress);
-  for (std::size_t i = 0; i < techniques.size(); ++i) {
+  for (std::size_t i = document.runs.size(); i < techniques.size(); ++i) {
     const TimingTechnique& t = techniques[i];
     const auto start = TimingPipelineClock::now();
     analysis::RetrievalTimingInput input;
-    input.technique = t.image;
+    if (t.dot) {
+      input.match = [&t](const Descriptor& q, const std::vector<Descriptor>& refs, double* row) {
+        t.dot->match_one(q, refs, row);
+      };
+    } else {
+      const Protocol protocol = options.protocol;
+      input.match = [&t, protocol](const Descriptor& q, const std::vector<Descriptor>& refs, double* row) {
+        t.image->match_one(q, refs, row, protocol);
+      };
+      input.encode = [&t](const cv::Mat& image) { return t.image->encode(image); };
+      input.describe = [&t](const Descriptor& d) { return t.image->describe(d); };
+    }
     input.name = t.name;
     input.spec = t.spec;
     input.backend = t.backend;
-    if (t.synthetic_only) {
-      auto* dot = dynamic_cast<const analysis::PlainDotTechnique*>(t.image);
-      input.synthetic_dims = dot->dims();
-      input.synthetic_depth = dot->depth();
+    if (t.dot) {
+      input.synthetic_dims = t.dot->dims();
+      input.synthetic_depth = t.dot->depth();
       const std::vector<Descriptor> probe =
           analysis::build_block(input, 8, std::size_t{1} << 30, timing.seed + 1000);  // synthetic queries
       input.queries = probe;
@@ -286,14 +289,19 @@ TimingSummary run_timing(const TimingCommandOptions& options) {
     results::TimingRun run = analysis::time_retrieval(input, timing);
     for (const auto& note : backend_notes)
       if (note.rfind(t.name + ":", 0) == 0) run.notes.push_back(note);
-    document.runs.push_back(std::move(run));
-    write_timing_record(document, json_file, csv_file);
+    folder.write([&] {
+      document.runs.push_back(std::move(run));
+      // Keep what is finished on disk at every step: a later failure loses nothing already computed.
+      write_timing_record(document, json_file, csv_file);
+    });
     const double seconds = std::chrono::duration<double>(TimingPipelineClock::now() - start).count();
     std::fprintf(stderr, "[%zu/%zu] %s timed in %.1f s\n", i + 1, techniques.size(), t.name.c_str(), seconds);
   }
-  document.machine.load_after = pipeline::load_average_text();
-  document.complete = true;
-  write_timing_record(document, json_file, csv_file);
+  folder.write_last([&] {
+    document.machine.load_after = pipeline::load_average_text();
+    document.complete = true;
+    write_timing_record(document, json_file, csv_file);
+  });
 
   // The table on stdout: Z, measured median (min..max), model, ratio, per technique.
   for (const auto& run : document.runs) {

@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "vprbench/io/image_io.h"
+#include "vprbench/pipeline/run_options.h"
 
 namespace vprbench {
 
-struct TimingCommandOptions {
+struct TimingCommandOptions : RunOptions {
   std::vector<std::string> techniques;  // specs: image techniques, or precomputed ones timed by --dims/--dtype
   std::filesystem::path dataset;        // query/ and ref/ images for the real descriptors; empty = none
   std::vector<std::size_t> map_sizes{100, 1000, 10000, 100000, 1000000};
@@ -23,13 +23,6 @@ struct TimingCommandOptions {
   std::size_t block_mb = 1024;   // the streamed block's bound (MiB)
   std::size_t max_queries = 20;  // query images encoded for t_e and t_m
   std::size_t max_refs = 1000;   // reference images encoded as real descriptors
-  std::string protocol = "standard";
-  std::filesystem::path out;
-  bool force = false;
-  bool write_report = true;
-  bool show_progress = false;
-  ImageReadOptions images;
-  std::string command_line;
 
   // Throws vprbench::Error naming the first bad option.
   void check() const;

@@ -5,13 +5,12 @@
 
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <sstream>
 
 #include <opencv2/core/version.hpp>
-#include <opencv2/dnn.hpp>
 
 #include "vprbench/results/provenance.h"
+#include "vprbench/technique/cnn/dnn_backends.h"
 
 namespace vprbench::pipeline {
 
@@ -50,29 +49,6 @@ std::string timing_cache_text() {
   return "unknown (neither sysfs nor /proc/cpuinfo says)";
 }
 
-std::string timing_backend_name(int backend) {
-  static const std::map<int, std::string> names = {
-      {cv::dnn::DNN_BACKEND_DEFAULT, "default"}, {cv::dnn::DNN_BACKEND_OPENCV, "opencv"},
-      {cv::dnn::DNN_BACKEND_HALIDE, "halide"},   {cv::dnn::DNN_BACKEND_INFERENCE_ENGINE, "inference_engine"},
-      {cv::dnn::DNN_BACKEND_VKCOM, "vkcom"},     {cv::dnn::DNN_BACKEND_CUDA, "cuda"},
-      {cv::dnn::DNN_BACKEND_WEBNN, "webnn"}};
-  const auto it = names.find(backend);
-  return it == names.end() ? "backend-" + std::to_string(backend) : it->second;
-}
-
-std::string timing_target_name(int target) {
-  static const std::map<int, std::string> names = {{cv::dnn::DNN_TARGET_CPU, "cpu"},
-                                                   {cv::dnn::DNN_TARGET_OPENCL, "opencl"},
-                                                   {cv::dnn::DNN_TARGET_OPENCL_FP16, "opencl_fp16"},
-                                                   {cv::dnn::DNN_TARGET_MYRIAD, "myriad"},
-                                                   {cv::dnn::DNN_TARGET_VULKAN, "vulkan"},
-                                                   {cv::dnn::DNN_TARGET_FPGA, "fpga"},
-                                                   {cv::dnn::DNN_TARGET_CUDA, "cuda"},
-                                                   {cv::dnn::DNN_TARGET_CUDA_FP16, "cuda_fp16"}};
-  const auto it = names.find(target);
-  return it == names.end() ? "target-" + std::to_string(target) : it->second;
-}
-
 // The shared object that defines `symbol` (dladdr), or "" when unknown.
 std::string timing_library_of(const void* symbol) {
   Dl_info info{};
@@ -94,13 +70,6 @@ std::string load_average_text() {
   return a + " " + b + " " + c;
 }
 
-std::vector<std::pair<std::string, std::string>> dnn_backend_targets() {
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& [backend, target] : cv::dnn::getAvailableBackends())
-    out.emplace_back(timing_backend_name(backend), timing_target_name(target));
-  return out;
-}
-
 results::TimingMachine probe_timing_machine() {
   results::TimingMachine m;
   const nlohmann::json general = results::machine_to_json();
@@ -118,9 +87,9 @@ results::TimingMachine probe_timing_machine() {
   m.blas_threads = openblas_get_num_threads();
   m.opencv_version = CV_VERSION;
   m.dnn_cpu_only = true;
-  for (const auto& [backend, target] : dnn_backend_targets()) {
+  for (const auto& [backend, target] : cnn::dnn_backend_targets()) {
     m.dnn_backends.push_back(backend + "/" + target);
-    if (!(target == "cpu" && (backend == "opencv" || backend == "default"))) m.dnn_cpu_only = false;
+    if (!cnn::is_cpu_default(backend, target)) m.dnn_cpu_only = false;
   }
   m.load_before = load_average_text();
   return m;

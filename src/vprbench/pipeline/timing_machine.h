@@ -13,8 +13,5 @@ namespace vprbench::pipeline {
 results::TimingMachine probe_timing_machine();
 // /proc/loadavg's first three fields ("1.52 1.20 0.98"), or "unknown".
 std::string load_average_text();
-// "opencv/cpu", "opencv/opencl", "cuda/cuda_fp16", ...: the DNN backend/target pairs this OpenCV build offers,
-// with the spec names of technique/cnn (`backend=`, `target=`).
-std::vector<std::pair<std::string, std::string>> dnn_backend_targets();
 
 }  // namespace vprbench::pipeline

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "vprbench/report/html_text.h"
+#include "vprbench/results/metric_table.h"
 
 namespace vprbench::report {
 
@@ -82,7 +83,7 @@ std::string comparison_matrices_html(const results::ResultsDocument& data, const
   for (const auto& a : names) {
     h += "<tr><th scope=\"row\">" + html_escape(a) + "</th>";
     for (const auto& b : names) {
-      const auto test = a == b ? std::nullopt : s->find(a, b, "auc_pr");
+      const auto test = a == b ? std::nullopt : s->find(a, b, results::metric_column(results::MetricId::kAucPr).key);
       if (!test) {
         h += "<td class=\"diag\"></td>";
         continue;

@@ -44,29 +44,37 @@ std::string gt_sweep_explanation(const GtSweepDocument& d) {
     h += " The swapped orientation uses the references as queries and the queries as the map: the scores "
          "transposed and the ground truth inverted (reference r's set is the queries whose set holds r), then the "
          "same construction.";
-  h += "</p>\n<p>Rank stability: Kendall's τ<sub>b</sub> between the techniques' AUC-PR at each ground truth and "
-       "at the given one (1: same order, −1: reversed; undefined for fewer than two techniques or when all tie), "
-       "and the technique with the highest AUC-PR, with whether it differs from the tolerance before and from the "
-       "given ground truth. The best value of each column is <b>bold</b> on green.</p>\n";
+  const std::string label = html_escape(results::column_of(d.rank_by).label);
+  h += "</p>\n<p>Rank stability (by " + label + ", --rank-by): Kendall's τ<sub>b</sub> between the techniques' " +
+       label +
+       " at each ground truth and at the given one (1: same order, −1: reversed; undefined for fewer than two "
+       "techniques or when all tie), and the best technique by " +
+       label +
+       ", with whether it differs from the tolerance before and from the given ground truth. The best value of each "
+       "column is <b>bold</b> on green.</p>\n";
   return h;
 }
 
 // A technique × ground-truth table of one metric, the best of each column bold (ties all bold).
-std::string gt_sweep_metric_table(const GtSweepDocument& d, const GtSweepOrientation& o, const std::string& label,
-                                  MetricValue results::GtSweepScores::*field) {
-  std::string h = "<div class=\"tablebox\">\n<table class=\"leaderboard\"><caption>" + html_escape(label) +
+std::string gt_sweep_metric_table(const GtSweepDocument& d, const GtSweepOrientation& o, std::size_t m) {
+  const results::MetricColumn column = results::column_of(d.metrics.at(m));
+  const bool higher = column.direction == results::Direction::kHigherIsBetter;
+  const auto value = [&](const results::GtSweepScores& s) { return m < s.values.size() ? s.values[m] : MetricValue{}; };
+  std::string h = "<div class=\"tablebox\">\n<table class=\"leaderboard\"><caption>" + html_escape(column.label) +
                   "</caption>\n<thead><tr><th>Technique</th>";
   std::vector<std::optional<double>> best(o.levels.size());
   for (std::size_t i = 0; i < o.levels.size(); ++i) {
     h += "<th>" + html_escape(gt_sweep_level_header(o.levels[i])) + "</th>";
-    for (const auto& s : o.levels[i].scores)
-      if ((s.*field).value && (!best[i] || *(s.*field).value > *best[i])) best[i] = (s.*field).value;
+    for (const auto& s : o.levels[i].scores) {
+      const auto v = value(s).value;
+      if (v && (!best[i] || (higher ? *v > *best[i] : *v < *best[i]))) best[i] = v;
+    }
   }
   h += "</tr></thead>\n<tbody>\n";
   for (std::size_t t = 0; t < d.techniques.size(); ++t) {
     h += "<tr><th>" + html_escape(d.techniques[t].name) + "</th>";
     for (std::size_t i = 0; i < o.levels.size(); ++i) {
-      const MetricValue& v = o.levels[i].scores[t].*field;
+      const MetricValue v = value(o.levels[i].scores[t]);
       if (!v.value) {
         h += "<td class=\"missing\" title=\"" + html_escape(v.undefined_reason) + "\">—</td>";
       } else if (best[i] && *v.value == *best[i]) {
@@ -80,17 +88,19 @@ std::string gt_sweep_metric_table(const GtSweepDocument& d, const GtSweepOrienta
   return h + "</tbody></table></div>\n";
 }
 
-std::string gt_sweep_stability_html(const GtSweepOrientation& o) {
+std::string gt_sweep_stability_html(const GtSweepDocument& d, const GtSweepOrientation& o) {
+  const std::string label = html_escape(results::short_label(d.rank_by));
   std::string h =
       "<div class=\"tablebox\">\n<table class=\"info\"><caption>Rank stability</caption>\n<thead><tr>"
       "<th>Ground truth</th><th>GT pairs</th><th>True negatives</th><th>Kendall τ<sub>b</sub> vs given</th>"
-      "<th>Top technique (AUC-PR)</th><th>Changed vs previous</th><th>Changed vs given</th></tr></thead>\n<tbody>\n";
+      "<th>Top technique (" +
+      label + ")</th><th>Changed vs previous</th><th>Changed vs given</th></tr></thead>\n<tbody>\n";
   for (std::size_t i = 0; i < o.levels.size(); ++i) {
     const auto& level = o.levels[i];
     const auto& s = level.stability;
     std::string top;
     for (std::size_t j = 0; j < s.top.size(); ++j) top += (j ? " = " : "") + html_escape(s.top[j]);
-    if (top.empty()) top = "— (no AUC-PR defined)";
+    if (top.empty()) top = "— (no " + label + " defined)";
     const std::string tau =
         s.tau_b.value ? fixed_text(*s.tau_b.value, 3)
                       : "undefined <span class=\"notes\">(" + html_escape(s.tau_b.undefined_reason) + ")</span>";
@@ -130,20 +140,24 @@ std::string gt_sweep_provenance_html(const GtSweepDocument& d) {
 
 plots::Figure gt_sweep_figure(const GtSweepDocument& d) {
   plots::Figure fig;
-  fig.title = d.dataset_name + ": AUC-PR against the ground-truth tolerance (centre " + d.centre + ")";
+  const std::size_t rank = d.rank_by_index();
+  const std::string label = results::column_of(d.rank_by).label;
+  fig.title = d.dataset_name + ": " + label + " against the ground-truth tolerance (centre " + d.centre + ")";
   for (const auto& o : d.orientations) {
     plots::Panel panel;
     // Short, so that two panels' titles do not run into each other.
     panel.title = o.name == "swapped" ? "Swapped: references as queries" : "Original: queries against the map";
     panel.x = {"Tolerance k (frames)", std::nullopt, std::nullopt, false};
-    panel.y = {"AUC-PR", 0.0, 1.02, false};
+    panel.y = {label, 0.0, 1.02, false};
     for (std::size_t t = 0; t < d.techniques.size(); ++t) {
       plots::Series s{d.techniques[t].name, {}, {}, static_cast<int>(t), plots::LineStyle::kSolid};
       s.markers = true;
       for (const auto& level : o.levels) {
-        if (!level.tolerance || t >= level.scores.size() || !level.scores[t].auc_pr.value) continue;
+        if (!level.tolerance || t >= level.scores.size() || rank >= level.scores[t].values.size() ||
+            !level.scores[t].values[rank].value)
+          continue;
         s.x.push_back(*level.tolerance);
-        s.y.push_back(*level.scores[t].auc_pr.value);
+        s.y.push_back(*level.scores[t].values[rank].value);
       }
       panel.series.push_back(std::move(s));
     }
@@ -181,18 +195,23 @@ PageSection build_gt_sweep_section(const GtSweepDocument& d, const std::filesyst
 
   std::string& h = out.body_html;
   h = "<h2 id=\"gt-sweep\">Ground-truth sweep</h2>\n" + gt_sweep_explanation(d);
-  std::string caption = "AUC-PR of every technique at each tolerance k";
+  const std::string label = results::column_of(d.rank_by).label;
+  std::string caption = label + " of every technique at each tolerance k";
   if (d.orientations.size() > 1) caption += ", left the original orientation, right the swapped one";
   caption += "; the given ground truth's values are in the tables below. (SVG: figures/" +
              html_escape(svg.filename().string()) + ")";
-  h += inline_png_figure_html(png, "AUC-PR against the ground-truth tolerance", caption);
+  h += inline_png_figure_html(png, label + " against the ground-truth tolerance", caption);
+  // The ranking metric's table, then RecallRate@1's (the others are in the files).
+  std::vector<std::size_t> shown{d.rank_by_index()};
+  if (const std::size_t r1 = results::index_of(d.metrics, results::MetricRef::recall_at(1));
+      r1 < d.metrics.size() && r1 != shown.front())
+    shown.push_back(r1);
   for (const auto& o : d.orientations) {
     h += "<h3 id=\"gt-sweep-" + html_escape(o.name) + "\">" + html_escape(gt_sweep_orientation_title(o)) + "</h3>\n";
-    h += gt_sweep_metric_table(d, o, "AUC-PR", &results::GtSweepScores::auc_pr);
-    h += gt_sweep_metric_table(d, o, "RecallRate@1", &results::GtSweepScores::recall_at_1);
-    h += gt_sweep_stability_html(o);
+    for (const std::size_t m : shown) h += gt_sweep_metric_table(d, o, m);
+    h += gt_sweep_stability_html(d, o);
   }
-  h += "<p>Every value, R@5 and extended precision included: gt_sweep.csv and gt_sweep.json.</p>\n";
+  h += "<p>Every value of every metric the sweep recorded: gt_sweep.csv and gt_sweep.json.</p>\n";
   out.provenance_html = gt_sweep_provenance_html(d);
   return out;
 }

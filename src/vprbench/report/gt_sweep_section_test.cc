@@ -38,8 +38,9 @@ results::GtSweepDocument gt_sweep_sample() {
       if (i) level.tolerance = i - 1;
       for (int t = 0; t < 2; ++t) {
         results::GtSweepScores s;
-        s.auc_pr = o == 1 && i == 2 && t == 1 ? MetricValue::undefined("no positives") : MetricValue::of(auc[o][i][t]);
-        s.recall_at_1 = MetricValue::of(0.5);
+        // AUC-PR, R@1, R@5, EP: the document's default metrics.
+        s.values = {o == 1 && i == 2 && t == 1 ? MetricValue::undefined("no positives") : MetricValue::of(auc[o][i][t]),
+                    MetricValue::of(0.5), MetricValue::of(0.75), MetricValue::of(0.25)};
         level.scores.push_back(s);
       }
       level.stability.tau_b =

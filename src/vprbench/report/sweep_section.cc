@@ -28,22 +28,27 @@ plots::Figure param_sweep_figure(const SweepDocument& d) {
   panel.x = {"Descriptor size (bytes per image, log scale)", std::nullopt, std::nullopt, true};
   panel.y = {"Accuracy", 0.0, 1.0, false};
   panel.y2 = plots::Axis{"t_m (ms per query-reference pair)", 0.0, std::nullopt, false};
-  plots::Series auc{"AUC-PR", {}, {}, 0}, r1{"RecallRate@1", {}, {}, 1, plots::LineStyle::kDashed},
-      tm{"t_m (right axis)", {}, {}, 2, plots::LineStyle::kDotted};
-  for (auto* s : {&auc, &r1, &tm}) s->markers = true;
-  tm.secondary = true;
+  // One series per metric of the sweep (solid, dashed, ...), then t_m on the right axis.
+  std::vector<plots::Series> series;
+  const plots::LineStyle styles[] = {plots::LineStyle::kSolid, plots::LineStyle::kDashed};
+  for (std::size_t m = 0; m < d.metrics.size(); ++m)
+    series.push_back({results::column_of(d.metrics[m]).label, {}, {}, static_cast<int>(m), styles[m % 2]});
+  series.push_back({"t_m (right axis)", {}, {}, static_cast<int>(d.metrics.size()), plots::LineStyle::kDotted});
+  for (auto& s : series) s.markers = true;
+  series.back().secondary = true;
   for (const auto& p : d.points) {
     const double bytes = p.bytes ? static_cast<double>(*p.bytes) : std::nan("");
-    auc.x.push_back(bytes);
-    auc.y.push_back(p.auc_pr.value_or(std::nan("")));
-    auc.point_labels.push_back(d.parameter() + "=" + p.values.front());
-    r1.x.push_back(bytes);
-    r1.y.push_back(p.recall_at_1.value_or(std::nan("")));
-    tm.x.push_back(bytes);
-    tm.y.push_back(p.match_s ? *p.match_s * 1e3 : std::nan(""));
+    for (std::size_t m = 0; m < d.metrics.size(); ++m) {
+      series[m].x.push_back(bytes);
+      series[m].y.push_back(m < p.metrics.size() ? p.metrics[m].value_or(std::nan("")) : std::nan(""));
+    }
+    if (!series.empty()) series.front().point_labels.push_back(d.parameter() + "=" + p.values.front());
+    series.back().x.push_back(bytes);
+    series.back().y.push_back(p.match_s ? *p.match_s * 1e3 : std::nan(""));
   }
   // A line joins the points in size order, so that it reads left to right.
-  for (auto* s : {&auc, &r1, &tm}) {
+  for (auto& each : series) {
+    plots::Series* s = &each;
     std::vector<std::size_t> order(s->x.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s->x[a] < s->x[b]; });
@@ -55,7 +60,7 @@ plots::Figure param_sweep_figure(const SweepDocument& d) {
     }
     *s = std::move(sorted);
   }
-  panel.series = {auc, r1, tm};
+  panel.series = std::move(series);
   fig.panels.push_back(std::move(panel));
   return fig;
 }
@@ -63,17 +68,19 @@ plots::Figure param_sweep_figure(const SweepDocument& d) {
 std::string param_sweep_table_html(const SweepDocument& d) {
   std::string h = "<div class=\"tablebox\">\n<table class=\"info\"><caption>Sweep of " +
                   html_escape(d.parameter_label()) + " of " + html_escape(d.technique) + "</caption>\n<thead><tr><th>" +
-                  html_escape(d.parameter_label()) +
-                  "</th><th>Run</th><th>AUC-PR</th><th>R@1</th><th>Bytes</th><th>Dims</th><th>Dtype</th>"
-                  "<th>t_e (ms)</th><th>t_m (ms)</th></tr></thead>\n<tbody>\n";
-  for (const auto& p : d.points)
+                  html_escape(d.parameter_label()) + "</th><th>Run</th>";
+  for (const auto& m : d.metrics) h += "<th>" + html_escape(results::short_label(m)) + "</th>";
+  h += "<th>Bytes</th><th>Dims</th><th>Dtype</th><th>t_e (ms)</th><th>t_m (ms)</th></tr></thead>\n<tbody>\n";
+  for (const auto& p : d.points) {
     h += "<tr><th>" + html_escape(SweepDocument::value_label(p)) + "</th><td class=\"mono\" title=\"" +
-         html_escape(p.spec) + "\">" + html_escape(p.run) + "</td><td>" + param_sweep_cell_score(p.auc_pr) +
-         "</td><td>" + param_sweep_cell_score(p.recall_at_1) + "</td><td>" +
-         (p.bytes ? std::to_string(*p.bytes) : "—") + "</td><td>" + (p.dims ? std::to_string(*p.dims) : "—") +
+         html_escape(p.spec) + "\">" + html_escape(p.run) + "</td>";
+    for (std::size_t m = 0; m < d.metrics.size(); ++m)
+      h += "<td>" + param_sweep_cell_score(m < p.metrics.size() ? p.metrics[m] : std::nullopt) + "</td>";
+    h += "<td>" + (p.bytes ? std::to_string(*p.bytes) : "—") + "</td><td>" + (p.dims ? std::to_string(*p.dims) : "—") +
          "</td><td>" + html_escape(p.dtype.empty() ? "—" : p.dtype) + "</td><td>" +
          html_escape(param_sweep_cell_ms(p.encode_s)) + "</td><td>" + html_escape(param_sweep_cell_ms(p.match_s)) +
          "</td></tr>\n";
+  }
   return h + "</tbody></table></div>\n";
 }
 

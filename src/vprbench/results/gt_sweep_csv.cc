@@ -1,5 +1,7 @@
 #include "vprbench/results/gt_sweep_csv.h"
 
+#include "vprbench/results/metric_table.h"
+
 #include <fstream>
 #include <sstream>
 
@@ -17,15 +19,20 @@ std::string gt_sweep_csv_metric(const MetricValue& v) { return v.value ? exact_n
 
 }  // namespace
 
-const std::vector<std::string>& gt_sweep_csv_columns() {
-  static const std::vector<std::string> columns{"orientation", "tolerance",   "technique",         "auc_pr",
-                                                "recall_at_1", "recall_at_5", "extended_precision"};
+std::optional<double> GtSweepCsvRow::value(const MetricRef& metric) const {
+  const std::size_t i = index_of(metrics, metric);
+  return i < values.size() ? values[i] : std::nullopt;
+}
+
+std::vector<std::string> gt_sweep_csv_columns(const GtSweepDocument& document) {
+  std::vector<std::string> columns{"orientation", "tolerance", "technique"};
+  for (const auto& m : document.metrics) columns.push_back(column_of(m).key);
   return columns;
 }
 
 void write_gt_sweep_csv(const GtSweepDocument& document, const std::filesystem::path& file) {
   std::string out;
-  const auto& columns = gt_sweep_csv_columns();
+  const auto columns = gt_sweep_csv_columns(document);
   for (std::size_t i = 0; i < columns.size(); ++i) out.append(i ? "," : "").append(columns[i]);
   out += '\n';
   for (const auto& o : document.orientations)
@@ -34,9 +41,9 @@ void write_gt_sweep_csv(const GtSweepDocument& document, const std::filesystem::
         const auto& s = level.scores[t];
         out.append(csv_cell(o.name)).append(",").append(level.tolerance_text()).append(",");
         out.append(csv_cell(document.techniques[t].name)).append(",");
-        out.append(gt_sweep_csv_metric(s.auc_pr)).append(",").append(gt_sweep_csv_metric(s.recall_at_1)).append(",");
-        out.append(gt_sweep_csv_metric(s.recall_at_5)).append(",");
-        out.append(gt_sweep_csv_metric(s.extended_precision)).append("\n");
+        for (std::size_t m = 0; m < document.metrics.size(); ++m)
+          out.append(m ? "," : "").append(gt_sweep_csv_metric(m < s.values.size() ? s.values[m] : MetricValue{}));
+        out += '\n';
       }
   write_file_atomically(file, out);
 }
@@ -47,7 +54,8 @@ std::vector<GtSweepCsvRow> read_gt_sweep_csv(const std::filesystem::path& file) 
   const auto fail = [&](std::size_t line, const std::string& what) {
     throw Error(file.string() + ": line " + std::to_string(line) + ": " + what);
   };
-  const auto& columns = gt_sweep_csv_columns();
+  std::vector<std::string> columns{"orientation", "tolerance", "technique"};
+  std::vector<MetricRef> metrics;
   std::vector<GtSweepCsvRow> rows;
   std::string line;
   std::size_t number = 0;
@@ -56,15 +64,27 @@ std::vector<GtSweepCsvRow> read_gt_sweep_csv(const std::filesystem::path& file) 
     if (trim_field(line).empty()) continue;
     const auto cells = split_csv_line(line);
     if (!cells) fail(number, "a quoted cell is not closed");
-    if (cells->size() != columns.size())
-      fail(number, std::to_string(cells->size()) + " cells, expected " + std::to_string(columns.size()));
     if (number == 1) {
+      if (cells->size() < 4)
+        fail(number, std::to_string(cells->size()) +
+                         " cells, expected at least 4 (orientation, tolerance, technique, then the metric keys)");
       for (std::size_t i = 0; i < columns.size(); ++i)
         if (trim_field((*cells)[i]) != columns[i])
           fail(number,
                "header cell " + std::to_string(i + 1) + " is \"" + (*cells)[i] + "\", expected \"" + columns[i] + "\"");
+      for (std::size_t i = columns.size(); i < cells->size(); ++i) {
+        try {
+          metrics.push_back(
+              metric_ref_of_key(std::string(trim_field((*cells)[i])), "header cell " + std::to_string(i + 1)));
+        } catch (const Error& e) {
+          fail(number, e.what());
+        }
+        columns.push_back(std::string(trim_field((*cells)[i])));
+      }
       continue;
     }
+    if (cells->size() != columns.size())
+      fail(number, std::to_string(cells->size()) + " cells, expected " + std::to_string(columns.size()));
     GtSweepCsvRow row;
     row.orientation = (*cells)[0];
     if (row.orientation != "original" && row.orientation != "swapped")
@@ -76,13 +96,14 @@ std::vector<GtSweepCsvRow> read_gt_sweep_csv(const std::filesystem::path& file) 
     }
     row.technique = (*cells)[2];
     if (row.technique.empty()) fail(number, "empty technique name");
-    std::optional<double>* metrics[] = {&row.auc_pr, &row.recall_at_1, &row.recall_at_5, &row.extended_precision};
-    for (std::size_t i = 0; i < 4; ++i) {
+    row.metrics = metrics;
+    for (std::size_t i = 0; i < metrics.size(); ++i) {
       const std::string& cell = (*cells)[3 + i];
+      row.values.emplace_back();
       if (cell.empty()) continue;
       const auto v = parse_number(cell);
       if (!v) fail(number, columns[3 + i] + " \"" + cell + "\" is not a number");
-      *metrics[i] = *v;
+      row.values.back() = *v;
     }
     rows.push_back(std::move(row));
   }

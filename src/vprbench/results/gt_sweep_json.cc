@@ -21,21 +21,6 @@ const char* const kGtSweepFormat = "vprbench-gt-sweep";
 constexpr int kGtSweepVersion = 1;
 const char* const kGtSweepTauKey = "kendall_tau_b";
 
-// The four metrics of an entry, keyed as in the metric table (results.json spells them the same).
-struct GtSweepField {
-  std::string key;
-  MetricValue GtSweepScores::*field;
-};
-
-const std::vector<GtSweepField>& gt_sweep_fields() {
-  static const std::vector<GtSweepField> fields{
-      {metric_column(MetricId::kAucPr).key, &GtSweepScores::auc_pr},
-      {recall_at_column(1).key, &GtSweepScores::recall_at_1},
-      {recall_at_column(5).key, &GtSweepScores::recall_at_5},
-      {metric_column(MetricId::kExtendedPrecision).key, &GtSweepScores::extended_precision}};
-  return fields;
-}
-
 // ---- writing ----
 
 // value -> number; undefined (or not finite) -> null, and its reason into `undefined`.
@@ -48,12 +33,15 @@ void gt_sweep_put_metric(json& out, json& undefined, const std::string& key, con
   undefined[key] = v.value ? std::string("not a finite number") : v.undefined_reason;
 }
 
-json gt_sweep_level_to_json(const GtSweepLevel& level, const std::vector<TechniqueFacts>& techniques) {
+// An entry's metrics are keyed as in the metric table (results.json spells them the same).
+json gt_sweep_level_to_json(const GtSweepLevel& level, const GtSweepDocument& d) {
   json entries = json::array();
   for (std::size_t t = 0; t < level.scores.size(); ++t) {
-    json e = {{"name", t < techniques.size() ? techniques[t].name : std::string()}};
+    json e = {{"name", t < d.techniques.size() ? d.techniques[t].name : std::string()}};
     json undefined = json::object();
-    for (const auto& f : gt_sweep_fields()) gt_sweep_put_metric(e, undefined, f.key, level.scores[t].*f.field);
+    for (std::size_t m = 0; m < d.metrics.size(); ++m)
+      gt_sweep_put_metric(e, undefined, column_of(d.metrics[m]).key,
+                          m < level.scores[t].values.size() ? level.scores[t].values[m] : MetricValue{});
     e["undefined"] = std::move(undefined);
     entries.push_back(std::move(e));
   }
@@ -72,39 +60,41 @@ json gt_sweep_level_to_json(const GtSweepLevel& level, const std::vector<Techniq
 }
 
 json gt_sweep_to_json(const GtSweepDocument& d) {
+  json metric_keys = json::array();
+  for (const auto& m : d.metrics) metric_keys.push_back(column_of(m).key);
   json techniques = json::array();
   for (const auto& t : d.techniques) techniques.push_back({{"name", t.name}, {"spec", t.spec}});
   json orientations = json::array();
   for (const auto& o : d.orientations) {
     json levels = json::array();
-    for (const auto& l : o.levels) levels.push_back(gt_sweep_level_to_json(l, d.techniques));
+    for (const auto& l : o.levels) levels.push_back(gt_sweep_level_to_json(l, d));
     orientations.push_back(
         {{"name", o.name}, {"queries", o.num_queries}, {"refs", o.num_refs}, {"levels", std::move(levels)}});
   }
-  return {{"format", kGtSweepFormat},
-          {"version", kGtSweepVersion},
-          {"vprbench_version", d.vprbench_version},
-          {"created_utc", d.created_utc},
-          {"command", d.command},
-          {"machine", d.machine},
-          {"protocol", d.protocol},
-          {"dataset",
-           {{"name", d.dataset_name},
-            {"path", d.dataset_path},
-            {"ground_truth_file", d.ground_truth_file},
-            {"queries", d.num_queries},
-            {"refs", d.num_refs}}},
-          {"centre", d.centre},
-          {"tolerances", d.tolerances},
-          {"swap", d.swap},
-          {"techniques", std::move(techniques)},
-          {"orientations", std::move(orientations)}};
+  json out = {{"format", kGtSweepFormat},
+              {"version", kGtSweepVersion},
+              {"dataset",
+               {{"name", d.dataset_name},
+                {"path", d.dataset_path},
+                {"ground_truth_file", d.ground_truth_file},
+                {"queries", d.num_queries},
+                {"refs", d.num_refs}}},
+              {"centre", d.centre},
+              {"tolerances", d.tolerances},
+              {"swap", d.swap},
+              {"complete", d.complete},
+              {"metrics", metric_keys},
+              {"rank_by", column_of(d.rank_by).key},
+              {"techniques", std::move(techniques)},
+              {"orientations", std::move(orientations)}};
+  provenance_to_json(d, out);
+  return out;
 }
 
 // ---- reading ----
 
 // Every key the writer writes is required. Errors name the file and the JSON path of the problem:
-// "file: orientations[0].levels[2].techniques[1].auc_pr: expected a number or null".
+// "file: orientations[0].levels[2].techniques[1].<metric key>: expected a number or null".
 struct GtSweepReader : StrictJsonReader {
   using StrictJsonReader::StrictJsonReader;
   // A number, or null with its reason in `undefined` (an object beside it).
@@ -123,7 +113,8 @@ struct GtSweepReader : StrictJsonReader {
 };
 
 GtSweepLevel gt_sweep_read_level(const GtSweepReader& r, const json& l, const std::string& where,
-                                 const std::vector<TechniqueFacts>& techniques) {
+                                 const GtSweepDocument& d) {
+  const std::vector<TechniqueFacts>& techniques = d.techniques;
   GtSweepLevel out;
   const json& tolerance = r.at(l, "tolerance", where);
   if (!tolerance.is_null()) {
@@ -145,7 +136,7 @@ GtSweepLevel gt_sweep_read_level(const GtSweepReader& r, const json& l, const st
              "\"" + name + "\" is not technique " + std::to_string(t) + " (\"" + techniques[t].name + "\")");
     const json& undefined = r.object(entries[t], "undefined", at);
     GtSweepScores s;
-    for (const auto& f : gt_sweep_fields()) s.*f.field = r.metric(entries[t], undefined, f.key, at);
+    for (const auto& m : d.metrics) s.values.push_back(r.metric(entries[t], undefined, column_of(m).key, at));
     out.scores.push_back(std::move(s));
   }
   const std::string sw = where + ".stability";
@@ -169,13 +160,7 @@ GtSweepDocument gt_sweep_from_json(const json& root, const std::string& source) 
   const GtSweepReader r{source};
   r.expect_format(root, kGtSweepFormat, kGtSweepVersion);
   GtSweepDocument out;
-  out.vprbench_version = r.string(root, "vprbench_version", "");
-  out.created_utc = r.string(root, "created_utc", "");
-  out.command = r.string(root, "command", "");
-  out.machine = r.object(root, "machine", "");
-  out.protocol = r.string(root, "protocol", "");
-  if (out.protocol != "standard" && out.protocol != "vprbench")
-    r.fail("protocol", "\"" + out.protocol + "\" is not \"standard\" or \"vprbench\"");
+  static_cast<Provenance&>(out) = provenance_from_json(r, root);
   const json& dataset = r.object(root, "dataset", "");
   out.dataset_name = r.string(dataset, "name", "dataset");
   out.dataset_path = r.string(dataset, "path", "dataset");
@@ -196,6 +181,23 @@ GtSweepDocument gt_sweep_from_json(const json& root, const std::string& source) 
       r.fail(GtSweepReader::indexed("tolerances", i), std::to_string(out.tolerances.back()) + " appears twice");
   }
   out.swap = r.boolean(root, "swap", "");
+  // Sweeps written before interrupted sweeps were recorded have no "complete": they were written whole.
+  out.complete = root.contains("complete") ? r.boolean(root, "complete", "") : true;
+  // The metrics kept and the one ranked by; a sweep written before they were listed holds the default four, ranked
+  // by AUC-PR.
+  const auto key_of = [&](const std::string& key, const std::string& where) {
+    try {
+      return metric_ref_of_key(key, where);
+    } catch (const Error& e) {
+      r.fail(where, std::string(e.what()).substr(where.size() + 2));
+    }
+  };
+  if (root.contains("metrics")) {
+    out.metrics.clear();
+    for (const auto& key : r.strings(root, "metrics", "")) out.metrics.push_back(key_of(key, "metrics"));
+  }
+  if (root.contains("rank_by")) out.rank_by = key_of(r.string(root, "rank_by", ""), "rank_by");
+  if (out.rank_by_index() == out.metrics.size()) r.fail("rank_by", "is not one of \"metrics\"");
   const json& techniques = r.array(root, "techniques", "");
   std::set<std::string> names;
   for (std::size_t i = 0; i < techniques.size(); ++i) {
@@ -208,7 +210,9 @@ GtSweepDocument gt_sweep_from_json(const json& root, const std::string& source) 
   const json& orientations = r.array(root, "orientations", "");
   const std::vector<std::string> expected =
       out.swap ? std::vector<std::string>{"original", "swapped"} : std::vector<std::string>{"original"};
-  if (orientations.size() != expected.size())
+  // An interrupted sweep that finished no technique has no orientations yet.
+  const bool none_yet = !out.complete && out.techniques.empty() && orientations.empty();
+  if (orientations.size() != expected.size() && !none_yet)
     r.fail("orientations", "holds " + std::to_string(orientations.size()) + " entries; \"swap\": " +
                                (out.swap ? "true" : "false") + " means " + std::to_string(expected.size()));
   for (std::size_t i = 0; i < orientations.size(); ++i) {
@@ -224,7 +228,7 @@ GtSweepDocument gt_sweep_from_json(const json& root, const std::string& source) 
                                  std::to_string(out.tolerances.size()) + " tolerances");
     for (std::size_t j = 0; j < levels.size(); ++j) {
       const std::string lat = GtSweepReader::indexed(at + ".levels", j);
-      o.levels.push_back(gt_sweep_read_level(r, levels[j], lat, out.techniques));
+      o.levels.push_back(gt_sweep_read_level(r, levels[j], lat, out));
       const std::optional<int> want = j == 0 ? std::nullopt : std::optional<int>(out.tolerances[j - 1]);
       if (o.levels.back().tolerance != want)
         r.fail(lat + ".tolerance",

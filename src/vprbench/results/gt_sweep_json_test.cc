@@ -16,8 +16,8 @@ using testing::error_of;
 using testing::TempDir;
 
 GtSweepScores scores_of(double auc, double r1, double r5, std::optional<double> ep) {
-  return {MetricValue::of(auc), MetricValue::of(r1), MetricValue::of(r5),
-          ep ? MetricValue::of(*ep) : MetricValue::undefined("no true negatives")};
+  return {{MetricValue::of(auc), MetricValue::of(r1), MetricValue::of(r5),
+           ep ? MetricValue::of(*ep) : MetricValue::undefined("no true negatives")}};
 }
 
 GtSweepDocument sample_document() {
@@ -97,10 +97,9 @@ TEST(GtSweepJson, RoundTripKeepsEveryField) {
       EXPECT_EQ(a.gt_pairs, b.gt_pairs);
       EXPECT_EQ(a.true_negatives, b.true_negatives);
       for (std::size_t t = 0; t < 2; ++t) {
-        expect_same_value(a.scores[t].auc_pr, b.scores[t].auc_pr);
-        expect_same_value(a.scores[t].recall_at_1, b.scores[t].recall_at_1);
-        expect_same_value(a.scores[t].recall_at_5, b.scores[t].recall_at_5);
-        expect_same_value(a.scores[t].extended_precision, b.scores[t].extended_precision);
+        ASSERT_EQ(a.scores[t].values.size(), b.scores[t].values.size());
+        for (std::size_t m = 0; m < a.scores[t].values.size(); ++m)
+          expect_same_value(a.scores[t].values[m], b.scores[t].values[m]);
       }
       expect_same_value(a.stability.tau_b, b.stability.tau_b);
       EXPECT_EQ(a.stability.top, b.stability.top);
@@ -179,10 +178,9 @@ TEST(GtSweepCsv, TidyRowsRoundTrip) {
         EXPECT_EQ(rows[i].orientation, o.name);
         EXPECT_EQ(rows[i].tolerance, level.tolerance);
         EXPECT_EQ(rows[i].technique, d.techniques[t].name);
-        EXPECT_EQ(rows[i].auc_pr, level.scores[t].auc_pr.value);
-        EXPECT_EQ(rows[i].recall_at_1, level.scores[t].recall_at_1.value);
-        EXPECT_EQ(rows[i].recall_at_5, level.scores[t].recall_at_5.value);
-        EXPECT_EQ(rows[i].extended_precision, level.scores[t].extended_precision.value);
+        ASSERT_EQ(rows[i].metrics, d.metrics);
+        for (std::size_t m = 0; m < d.metrics.size(); ++m)
+          EXPECT_EQ(rows[i].values.at(m), level.scores[t].values[m].value);
       }
 }
 
@@ -195,7 +193,9 @@ TEST(GtSweepCsv, ReaderNamesTheLine) {
   EXPECT_EQ(error_of([&] { read_gt_sweep_csv(file); }),
             file.string() + ": line 2: tolerance \"-1\" is not given or 0..1000000");
   testing::write_text(file, "orientation,tolerance,technique\n");
-  EXPECT_EQ(error_of([&] { read_gt_sweep_csv(file); }), file.string() + ": line 1: 3 cells, expected 7");
+  EXPECT_EQ(error_of([&] { read_gt_sweep_csv(file); }),
+            file.string() +
+                ": line 1: 3 cells, expected at least 4 (orientation, tolerance, technique, then the metric keys)");
 }
 
 }  // namespace

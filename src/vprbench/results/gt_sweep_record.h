@@ -15,18 +15,22 @@
 #include "vprbench/metrics/metrics.h"
 #include "vprbench/results/run_record.h"
 
+#include "vprbench/results/metric_table.h"
+#include "vprbench/results/provenance.h"
+
 namespace vprbench::results {
 
-// The four numbers the sweep reports for one technique against one ground truth (metric_table.h keys:
-// auc_pr, recall_at_1, recall_at_5, extended_precision).
+// What the sweep reports for one technique against one ground truth: one value per metric of
+// GtSweepDocument::metrics, in that order.
 struct GtSweepScores {
-  MetricValue auc_pr, recall_at_1, recall_at_5, extended_precision;
+  std::vector<MetricValue> values;
 };
 
-// Kendall's tau-b and the top technique at one ground truth, against the orientation's given ground truth.
+// Kendall's tau-b and the top technique at one ground truth, against the orientation's given ground truth, both by
+// the metric GtSweepDocument::rank_by.
 struct GtSweepStability {
   MetricValue tau_b;             // undefined (with the reason) for < 2 techniques, an undefined AUC-PR, all tied
-  std::vector<std::string> top;  // the technique(s) with the highest AUC-PR (several on a tie); empty: none defined
+  std::vector<std::string> top;  // the technique(s) best by rank_by (several on a tie); empty: none defined
   bool top_changed_vs_previous = false;  // vs the tolerance listed before (false for the given GT and the first k)
   bool top_changed_vs_given = false;     // vs the given ground truth (false for the given GT itself)
 };
@@ -50,18 +54,24 @@ struct GtSweepOrientation {
   std::vector<GtSweepLevel> levels;  // the given ground truth first, then each tolerance in sweep order
 };
 
-struct GtSweepDocument {
-  std::string vprbench_version, created_utc, command, protocol;
-  nlohmann::json machine = nlohmann::json::object();
+struct GtSweepDocument : Provenance {
+  // false while techniques are still being added (or when the sweep was interrupted: --resume finishes it); the
+  // levels' stability is filled only once it is true.
+  bool complete = false;
   std::string dataset_name, dataset_path, ground_truth_file;
   std::size_t num_queries = 0, num_refs = 0;  // of the dataset as given
   std::string centre;                         // "diagonal" | "given"
   std::vector<int> tolerances;                // in sweep order
   bool swap = false;
+  // The metrics each level holds per technique, and the one the techniques are ranked by (one of them).
+  std::vector<MetricRef> metrics{MetricRef::of(MetricId::kAucPr), MetricRef::recall_at(1), MetricRef::recall_at(5),
+                                 MetricRef::of(MetricId::kExtendedPrecision)};
+  MetricRef rank_by = MetricRef::of(MetricId::kAucPr);
   std::vector<TechniqueFacts> techniques;        // display names unique in the document
   std::vector<GtSweepOrientation> orientations;  // "original", then "swapped" with --swap
 
   const GtSweepOrientation* find(const std::string& orientation) const;  // nullptr when absent
+  std::size_t rank_by_index() const { return index_of(metrics, rank_by); }
 };
 
 }  // namespace vprbench::results

@@ -73,16 +73,13 @@ json to_json(const InvarianceDocument& d) {
   for (const auto& s : d.sets) sets.push_back(set_to_json(s));
   json runs = json::array();
   for (const auto& r : d.runs) runs.push_back(run_to_json(r));
-  return {{"format", kFormat},
-          {"version", kVersion},
-          {"vprbench_version", d.vprbench_version},
-          {"created_utc", d.created_utc},
-          {"command", d.command},
-          {"machine", d.machine},
-          {"protocol", d.protocol},
-          {"complete", d.complete},
-          {"sets", std::move(sets)},
-          {"runs", std::move(runs)}};
+  json out = {{"format", kFormat},
+              {"version", kVersion},
+              {"complete", d.complete},
+              {"sets", std::move(sets)},
+              {"runs", std::move(runs)}};
+  provenance_to_json(d, out);
+  return out;
 }
 
 // ---- reading ----
@@ -191,13 +188,7 @@ InvarianceDocument from_json(const json& root, const std::string& source) {
   r.expect_format(root, kFormat, kVersion);
 
   InvarianceDocument out;
-  out.vprbench_version = r.string(root, "vprbench_version", "");
-  out.created_utc = r.string(root, "created_utc", "");
-  out.command = r.string(root, "command", "");
-  out.protocol = r.string(root, "protocol", "");
-  if (out.protocol != "standard" && out.protocol != "vprbench")
-    r.fail("protocol", "\"" + out.protocol + "\" is not \"standard\" or \"vprbench\"");
-  out.machine = r.object(root, "machine", "");
+  static_cast<Provenance&>(out) = provenance_from_json(r, root);
   out.complete = r.boolean(root, "complete", "");
 
   const json& sets = r.array(root, "sets", "");

@@ -13,6 +13,8 @@
 #include "vprbench/core/timing.h"
 #include "vprbench/results/run_record.h"
 
+#include "vprbench/results/provenance.h"
+
 namespace vprbench::results {
 
 // One step of one axis, as one technique scored it.
@@ -56,9 +58,7 @@ struct InvarianceRun {
   const InvarianceAxisResult* find_axis(const std::string& axis) const;  // nullptr when the run has none
 };
 
-struct InvarianceDocument {
-  std::string vprbench_version, created_utc, command, protocol;
-  nlohmann::json machine = nlohmann::json::object();
+struct InvarianceDocument : Provenance {
   bool complete = false;
   std::vector<VariationSetFacts> sets;
   std::vector<InvarianceRun> runs;

@@ -1,6 +1,9 @@
 #include "vprbench/results/metric_table.h"
 
+#include <algorithm>
 #include <stdexcept>
+
+#include "vprbench/core/error.h"
 
 namespace vprbench::results {
 
@@ -136,6 +139,31 @@ const std::vector<MetricColumn>& leaderboard_columns() {
                                                     metric_column(MetricId::kMatchTime),
                                                     metric_column(MetricId::kDescriptorBytes)};
   return columns;
+}
+
+MetricColumn column_of(const MetricRef& ref) {
+  return ref.recall_n > 0 ? recall_at_column(ref.recall_n) : metric_column(ref.id);
+}
+
+std::string short_label(const MetricRef& ref) {
+  return ref.recall_n > 0 ? "R@" + std::to_string(ref.recall_n) : metric_column(ref.id).label;
+}
+
+MetricRef metric_ref_of_key(const std::string& key, const std::string& what) {
+  std::string known;
+  for (std::size_t i = 0; i < table().size(); ++i) {
+    if (table()[i].key == key) return MetricRef::of(static_cast<MetricId>(i));
+    known.append(known.empty() ? "" : ", ").append(table()[i].key);
+  }
+  const std::string prefix = recall_at_column(1).key.substr(0, recall_at_column(1).key.size() - 1);  // "recall_at_"
+  if (key.rfind(prefix, 0) == 0 && key.size() > prefix.size() && key.size() - prefix.size() <= 6 &&
+      key.find_first_not_of("0123456789", prefix.size()) == std::string::npos && key[prefix.size()] != '0')
+    return MetricRef::recall_at(std::stoi(key.substr(prefix.size())));
+  throw Error(what + ": no metric '" + key + "' (known: " + known + ", " + prefix + "N)");
+}
+
+std::size_t index_of(const std::vector<MetricRef>& refs, const MetricRef& ref) {
+  return static_cast<std::size_t>(std::find(refs.begin(), refs.end(), ref) - refs.begin());
 }
 
 }  // namespace vprbench::results

@@ -64,4 +64,28 @@ const std::string& recall_at_n_key();
 // The columns of the report's leaderboard, in order.
 const std::vector<MetricColumn>& leaderboard_columns();
 
+// A column of the table by identity, RecallRate@N included: what a record that keeps a chosen list of metrics
+// holds (sweep.json's points, gt_sweep.json's levels, with their values aligned to the list), and what
+// `--rank-by` names.
+struct MetricRef {
+  MetricId id = MetricId::kAucPr;
+  int recall_n = 0;  // > 0: RecallRate@N (`id` is then not used)
+
+  static MetricRef of(MetricId id) { return {id, 0}; }
+  static MetricRef recall_at(int n) { return {MetricId::kAucPr, n}; }
+  bool operator==(const MetricRef& other) const {
+    return recall_n == other.recall_n && (recall_n > 0 || id == other.id);
+  }
+};
+
+// The row of `ref` (recall_at_column(n) for RecallRate@N).
+MetricColumn column_of(const MetricRef& ref);
+// The label of a narrow table column: "R@5" for RecallRate@5, else the row's label.
+std::string short_label(const MetricRef& ref);
+// The ref of a key of the table: any stored or derived key, or recall_at_N for N >= 1. Throws vprbench::Error
+// "<what>: no metric 'x' (known: auc_pr, ..., recall_at_N)".
+MetricRef metric_ref_of_key(const std::string& key, const std::string& what);
+// The position of `ref` in `refs`, or refs.size() when it is not there.
+std::size_t index_of(const std::vector<MetricRef>& refs, const MetricRef& ref);
+
 }  // namespace vprbench::results

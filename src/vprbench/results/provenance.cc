@@ -8,6 +8,10 @@
 #include <sys/utsname.h>
 #include <unistd.h>
 
+#include "vprbench/core/error.h"
+#include "vprbench/core/version.h"
+#include "vprbench/results/json_reader.h"
+
 namespace vprbench::results {
 
 nlohmann::json machine_to_json() {
@@ -34,6 +38,41 @@ std::string utc_timestamp() {
   char text[32];
   std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
   return text;
+}
+
+Provenance provenance_now(const std::string& command, Protocol protocol) {
+  Provenance p;
+  p.vprbench_version = kVersion;
+  p.created_utc = utc_timestamp();
+  p.command = command;
+  p.machine = machine_to_json();
+  p.protocol = protocol_name(protocol);
+  return p;
+}
+
+void provenance_to_json(const Provenance& p, nlohmann::json& out) {
+  out["vprbench_version"] = p.vprbench_version;
+  out["created_utc"] = p.created_utc;
+  out["command"] = p.command;
+  out["machine"] = p.machine;
+  out["protocol"] = p.protocol;
+}
+
+Provenance provenance_from_json(const StrictJsonReader& r, const nlohmann::json& root) {
+  Provenance out;
+  out.vprbench_version = r.string(root, "vprbench_version", "");
+  out.created_utc = r.string(root, "created_utc", "");
+  out.command = r.string(root, "command", "");
+  out.protocol = r.string(root, "protocol", "");
+  if (out.protocol != "standard" && out.protocol != "vprbench")
+    r.fail("protocol", "\"" + out.protocol + "\" is not \"standard\" or \"vprbench\"");
+  out.machine = r.object(root, "machine", "");
+  return out;
+}
+
+void check_same_protocol(const Provenance& earlier, Protocol protocol, const std::filesystem::path& file) {
+  if (earlier.protocol != protocol_name(protocol))
+    throw Error(file.string() + ": made with --protocol " + earlier.protocol + ", not " + protocol_name(protocol));
 }
 
 }  // namespace vprbench::results

@@ -372,13 +372,8 @@ json run_to_json(const RunRecord& run) {
 json to_json(const ResultsDocument& document) {
   json runs = json::array();
   for (const auto& run : document.runs) runs.push_back(run_to_json(run));
-  json out = {{"vprbench_version", document.vprbench_version},
-              {"created_utc", document.created_utc},
-              {"command", document.command},
-              {"machine", document.machine},
-              {"protocol", document.protocol},
-              {"complete", document.complete},
-              {"runs", std::move(runs)}};
+  json out = {{"complete", document.complete}, {"runs", std::move(runs)}};
+  provenance_to_json(document, out);
   if (document.interrupted)
     out["interrupted"] = {{"dataset", document.interrupted->dataset},
                           {"technique", document.interrupted->technique},

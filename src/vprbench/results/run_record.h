@@ -12,7 +12,9 @@
 
 #include "vprbench/core/timing.h"
 #include "vprbench/metrics/metrics.h"
+#include "vprbench/results/provenance.h"
 #include "vprbench/results/statistics_record.h"
+#include "vprbench/search/searcher.h"
 
 namespace vprbench::results {
 
@@ -35,15 +37,7 @@ struct TechniqueFacts {
 
 // How each query's best refs were found (--search, docs/search.md). results.json writes it only for a Faiss
 // search; a run without it was searched exactly.
-struct SearchRecord {
-  std::string backend = "exact";                                // "exact" | "faiss"
-  std::string factory;                                          // the Faiss index_factory string
-  std::vector<std::pair<std::string, std::string>> parameters;  // search-time parameters (nprobe, efSearch), as given
-  std::string metric;                                           // "inner product"
-  std::optional<double> train_s, add_s, search_s;               // the index's phases
-  std::size_t top_k = 0;  // refs Faiss returned per query: a ground-truth rank beyond it is unknown
-  bool exact() const { return backend == "exact"; }
-};
+using SearchRecord = SearchFacts;  // how the search was made (search/searcher.h)
 
 struct RunRecord {
   DatasetFacts dataset;
@@ -68,11 +62,9 @@ struct Interruption {
   std::string dataset, technique, signal;
 };
 
-struct ResultsDocument {
-  std::string vprbench_version, created_utc, command, protocol;
-  nlohmann::json machine = nlohmann::json::object();  // free-form: hostname, cpu, cores, os
-  bool complete = false;                              // false while runs are still being added, or when a run failed
-  std::optional<Interruption> interrupted;            // set when a signal stopped the evaluation
+struct ResultsDocument : Provenance {
+  bool complete = false;                    // false while runs are still being added, or when a run failed
+  std::optional<Interruption> interrupted;  // set when a signal stopped the evaluation
   std::vector<RunRecord> runs;
   // Intervals' settings and the paired tests between techniques; absent when statistics are off (--bootstrap 0)
   // or not yet computed (they come after the last run, like PCU).

@@ -10,7 +10,7 @@
 
 namespace vprbench::results {
 
-// {"auc_pr": {"lower": x, "upper": y, "replicates": n}, ...}
+// {"<metric key>": {"lower": x, "upper": y, "replicates": n}, ...}
 nlohmann::json intervals_to_json(const MetricIntervals& intervals);
 MetricIntervals intervals_from_json(const nlohmann::json& value, const std::string& source, const std::string& where);
 

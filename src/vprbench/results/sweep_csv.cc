@@ -8,14 +8,22 @@
 #include "vprbench/io/atomic_file.h"
 #include "vprbench/io/csv_cells.h"
 #include "vprbench/io/text_fields.h"
+#include "vprbench/results/metric_table.h"
 
 namespace vprbench::results {
 
 namespace {
 
-const std::vector<std::string> kParamSweepCsvTail{
-    "auc_pr",           "recall_at_1",        "descriptor_bytes", "descriptor_dims",
-    "descriptor_dtype", "encode_s_per_image", "match_s_per_pair", "spec"};
+// After run, the parameters and the metrics (by their table keys): the descriptor and timing columns.
+const std::vector<std::string>& param_sweep_csv_tail() {
+  static const std::vector<std::string> tail{metric_column(MetricId::kDescriptorBytes).key,
+                                             "descriptor_dims",
+                                             "descriptor_dtype",
+                                             "encode_s_per_image",
+                                             "match_s_per_pair",
+                                             "spec"};
+  return tail;
+}
 
 std::string param_sweep_number_cell(const std::optional<double>& v) {
   return v ? exact_number_text(*v) : std::string();
@@ -29,13 +37,14 @@ std::string param_sweep_count_cell(const std::optional<std::size_t>& v) {
 void write_sweep_csv(const SweepDocument& document, const std::filesystem::path& file) {
   std::string out = "run";
   for (const auto& p : document.parameters) out.append(",").append(csv_cell(p));
-  for (const auto& c : kParamSweepCsvTail) out.append(",").append(c);
+  for (const auto& m : document.metrics) out.append(",").append(column_of(m).key);
+  for (const auto& c : param_sweep_csv_tail()) out.append(",").append(c);
   out += '\n';
   for (const auto& p : document.points) {
     out.append(csv_cell(p.run));
     for (const auto& v : p.values) out.append(",").append(csv_cell(v));
-    out.append(",").append(param_sweep_number_cell(p.auc_pr));
-    out.append(",").append(param_sweep_number_cell(p.recall_at_1));
+    for (std::size_t i = 0; i < document.metrics.size(); ++i)
+      out.append(",").append(param_sweep_number_cell(i < p.metrics.size() ? p.metrics[i] : std::nullopt));
     out.append(",").append(param_sweep_count_cell(p.bytes));
     out.append(",").append(param_sweep_count_cell(p.dims));
     out.append(",").append(csv_cell(p.dtype));
@@ -63,14 +72,27 @@ SweepCsv read_sweep_csv(const std::filesystem::path& file) {
     if (!cells) throw bad("a quoted cell is not closed");
     const auto& f = *cells;
     if (width == 0) {
-      // The header: run, the parameters, then the fixed tail.
-      if (f.size() < kParamSweepCsvTail.size() + 2 || f.front() != "run" ||
-          !std::equal(kParamSweepCsvTail.begin(), kParamSweepCsvTail.end(),
-                      f.end() - static_cast<long>(kParamSweepCsvTail.size())))
-        throw bad(
-            "expected the header run,<parameters...>,auc_pr,recall_at_1,descriptor_bytes,descriptor_dims,"
-            "descriptor_dtype,encode_s_per_image,match_s_per_pair,spec");
-      out.parameters.assign(f.begin() + 1, f.end() - static_cast<long>(kParamSweepCsvTail.size()));
+      // The header: run, the parameters, the metrics (keys of the metric table), then the fixed tail.
+      const auto& tail = param_sweep_csv_tail();
+      std::string expected = "run,<parameters...>,<metric keys...>";
+      for (const auto& c : tail) expected.append(",").append(c);
+      if (f.size() < tail.size() + 2 || f.front() != "run" ||
+          !std::equal(tail.begin(), tail.end(), f.end() - static_cast<long>(tail.size())))
+        throw bad("expected the header " + expected);
+      const std::vector<std::string> middle(f.begin() + 1, f.end() - static_cast<long>(tail.size()));
+      std::size_t first_metric = middle.size();
+      while (first_metric > 0) {
+        try {
+          (void)metric_ref_of_key(middle[first_metric - 1], "");
+        } catch (const Error&) {
+          break;
+        }
+        --first_metric;
+      }
+      out.parameters.assign(middle.begin(), middle.begin() + static_cast<long>(first_metric));
+      for (std::size_t i = first_metric; i < middle.size(); ++i)
+        out.metrics.push_back(metric_ref_of_key(middle[i], ""));
+      if (out.parameters.empty()) throw bad("expected the header " + expected + " (no parameter column)");
       width = f.size();
       continue;
     }
@@ -92,8 +114,7 @@ SweepCsv read_sweep_csv(const std::filesystem::path& file) {
     p.run = f[at++];
     if (p.run.empty()) throw bad("empty run name");
     for (std::size_t i = 0; i < out.parameters.size(); ++i) p.values.push_back(f[at++]);
-    p.auc_pr = number_at(at++);
-    p.recall_at_1 = number_at(at++);
+    for (std::size_t i = 0; i < out.metrics.size(); ++i) p.metrics.push_back(number_at(at++));
     p.bytes = count_at(at++);
     p.dims = count_at(at++);
     p.dtype = f[at++];

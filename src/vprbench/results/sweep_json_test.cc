@@ -29,8 +29,7 @@ SweepDocument sample_sweep() {
   a.values = {"8", "16"};
   a.run = "hog cell=8 block=16";
   a.spec = "hog:size=512,block=16,stride=8,cell=8,bins=9";
-  a.auc_pr = 0.1;
-  a.recall_at_1 = 1.0 / 3;
+  a.metrics = {0.1, 1.0 / 3};  // AUC-PR, R@1: the sweep's default metrics
   a.dims = 142884;
   a.bytes = 571536;
   a.dtype = "float32";
@@ -39,7 +38,7 @@ SweepDocument sample_sweep() {
   SweepPoint b = a;
   b.values = {"16", "32"};
   b.run = "hog, \"quoted\"";  // a comma and quotes survive the CSV
-  b.auc_pr.reset();           // undefined
+  b.metrics[0].reset();       // AUC-PR undefined
   b.bytes.reset();
   b.dims.reset();
   b.dtype.clear();
@@ -52,8 +51,7 @@ void expect_same_point(const SweepPoint& x, const SweepPoint& y) {
   EXPECT_EQ(x.values, y.values);
   EXPECT_EQ(x.run, y.run);
   EXPECT_EQ(x.spec, y.spec);
-  EXPECT_EQ(x.auc_pr, y.auc_pr);
-  EXPECT_EQ(x.recall_at_1, y.recall_at_1);
+  EXPECT_EQ(x.metrics, y.metrics);
   EXPECT_EQ(x.dims, y.dims);
   EXPECT_EQ(x.bytes, y.bytes);
   EXPECT_EQ(x.dtype, y.dtype);
@@ -74,6 +72,7 @@ TEST(SweepJson, RoundTripsEveryField) {
   EXPECT_EQ(r.dataset, d.dataset);
   EXPECT_EQ(r.technique, d.technique);
   EXPECT_EQ(r.parameters, d.parameters);
+  EXPECT_EQ(r.metrics, d.metrics);
   ASSERT_EQ(r.points.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) expect_same_point(r.points[i], d.points[i]);
   EXPECT_EQ(r.parameter(), "cell");
@@ -93,6 +92,7 @@ TEST(SweepJson, CsvRoundTripsEveryPoint) {
             "match_s_per_pair,spec");
   const SweepCsv r = read_sweep_csv(dir.path() / "sweep.csv");
   EXPECT_EQ(r.parameters, d.parameters);
+  EXPECT_EQ(r.metrics, d.metrics);
   ASSERT_EQ(r.points.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) expect_same_point(r.points[i], d.points[i]);
 }

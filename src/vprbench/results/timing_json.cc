@@ -10,6 +10,7 @@
 #include "vprbench/io/atomic_file.h"
 #include "vprbench/results/json_reader.h"
 #include "vprbench/results/json_values.h"
+#include "vprbench/results/metric_table.h"
 
 namespace vprbench::results {
 
@@ -49,8 +50,8 @@ json timing_run_json(const TimingRun& r) {
           {"backend", r.backend},
           {"dims", r.dims},
           {"dtype", r.dtype},
-          {"descriptor_bytes", r.descriptor_bytes},
-          {"encode_s", json_number(r.encode_s)},
+          {metric_column(MetricId::kDescriptorBytes).key, r.descriptor_bytes},
+          {metric_column(MetricId::kEncodeTime).key, json_number(r.encode_s)},
           {"match_s_per_pair", json_number(r.match_s_per_pair)},
           {"encode_method", r.encode_method},
           {"match_method", r.match_method},
@@ -140,8 +141,8 @@ TimingRun read_timing_run(const TimingReader& r, const json& run, const std::str
   out.backend = r.string(run, "backend", where);
   out.dims = r.count(run, "dims", where);
   out.dtype = r.string(run, "dtype", where);
-  out.descriptor_bytes = r.count(run, "descriptor_bytes", where);
-  out.encode_s = r.optional_number(run, "encode_s", where);
+  out.descriptor_bytes = r.count(run, metric_column(MetricId::kDescriptorBytes).key, where);
+  out.encode_s = r.optional_number(run, metric_column(MetricId::kEncodeTime).key, where);
   out.match_s_per_pair = r.number(run, "match_s_per_pair", where);
   out.encode_method = r.string(run, "encode_method", where);
   out.match_method = r.string(run, "match_method", where);

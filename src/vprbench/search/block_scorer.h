@@ -43,6 +43,9 @@ class BlockScorer {
   // averaged over queries. Taken from the search's own rows where its kernel timed every query's whole row, else
   // timed now. Nothing for a scorer that does not measure it. Called after the search.
   virtual std::optional<MatchTimeMeasurement> match_s_per_pair_after_search() { return std::nullopt; }
+  // The dense descriptors behind the scores, for a search that builds an index on them (Faiss); null for every
+  // scorer that has none (image techniques' own matching, a matrix).
+  virtual const class DenseScorer* dense() const { return nullptr; }
   // The query and ref block sizes this scorer works best with (0 = no preference).
   virtual std::size_t preferred_ref_block() const { return 0; }
   // Seconds spent in the scoring kernel itself so far (GEMM, match_all), for the phase times.
@@ -55,16 +58,23 @@ class BlockScorer {
 // A score matrix already in memory, handed out in blocks.
 class MatrixScorer : public BlockScorer {
  public:
-  explicit MatrixScorer(const ScoreMatrix& scores) : scores_(scores) {}
-  std::size_t num_queries() const override { return scores_.rows; }
-  std::size_t num_refs() const override { return scores_.cols; }
+  // Hands out `scores`, which must outlive the scorer.
+  explicit MatrixScorer(const ScoreMatrix& scores) : scores_(&scores) {}
+  // Holds the matrix itself (a technique's output: precomputed scores read whole).
+  explicit MatrixScorer(ScoreMatrix&& scores) : owned_(std::move(scores)), scores_(&*owned_) {}
+  MatrixScorer(const MatrixScorer&) = delete;
+  MatrixScorer& operator=(const MatrixScorer&) = delete;
+  std::size_t num_queries() const override { return scores_->rows; }
+  std::size_t num_refs() const override { return scores_->cols; }
   void score_block(std::size_t q0, std::size_t q1, std::size_t r0, std::size_t r1, double* out,
                    std::size_t ld) override;
   void score_pairs(std::size_t q, const std::vector<int>& refs, double* out) const override;
   bool pair_scores_exact() const override { return true; }
+  const ScoreMatrix& matrix() const { return *scores_; }
 
  private:
-  const ScoreMatrix& scores_;
+  std::optional<ScoreMatrix> owned_;
+  const ScoreMatrix* scores_;
 };
 
 }  // namespace vprbench

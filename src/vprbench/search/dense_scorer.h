@@ -41,6 +41,7 @@ class DenseScorer : public BlockScorer {
   // The L1 kernel is one function for blocks and pairs alike; sgemm rounds a block differently from a lone pair.
   bool pair_scores_exact() const override { return !is_inner_product(similarity_); }
 
+  const DenseScorer* dense() const override { return this; }
   DenseSimilarity similarity() const { return similarity_; }
   // The descriptors as scored (normalised for cosine), for an index (Faiss) built on them.
   const DenseMatrix& queries() const { return queries_; }

@@ -61,8 +61,8 @@ std::string depth_name(int depth);
 // Mean over the timed queries of (time of match_one against the whole map) / R, each query on one thread: on
 // the calling thread, or with threads > 1 that many queries at once, one per thread (the queries are timed in
 // rounds, and the stopping rule is looked at after each).
-double time_match_one(const ImageTechnique& technique, const std::vector<Descriptor>& queries,
-                      const std::vector<Descriptor>& refs, Protocol protocol, double budget_s, std::size_t min_queries,
+double time_match_one(const MatchOne& match, const std::vector<Descriptor>& queries,
+                      const std::vector<Descriptor>& refs, double budget_s, std::size_t min_queries,
                       const std::function<Descriptor(std::size_t)>& query_at, int threads = 1) {
   const auto workers = static_cast<std::size_t>(std::max(1, threads));
   std::vector<std::vector<double>> rows(workers, std::vector<double>(refs.size()));
@@ -76,7 +76,7 @@ double time_match_one(const ImageTechnique& technique, const std::vector<Descrip
     const auto time_one = [&](std::size_t k) {
       const Descriptor query = query_at(order[next + k]);
       const auto t0 = Clock::now();
-      technique.match_one(query, refs, rows[k].data(), protocol);
+      match(query, refs, rows[k].data());
       per_pair[k] = seconds_since(t0) / static_cast<double>(refs.size());
     };
     if (round == 1)
@@ -134,7 +134,16 @@ void ImageTechnique::match_all_timing_rows(const std::vector<Descriptor>& querie
   match_all(queries, refs, out, threads, protocol, progress);
 }
 
-DescriptorInfo ImageTechnique::describe(const Descriptor& descriptor) const {
+double measure_match_s_per_pair(const ImageTechnique& technique, const std::vector<Descriptor>& queries,
+                                const std::vector<Descriptor>& refs, Protocol protocol) {
+  return measure_match_s_per_pair([&](const Descriptor& query, const std::vector<Descriptor>& to,
+                                      double* row) { technique.match_one(query, to, row, protocol); },
+                                  technique.name(), queries, refs);
+}
+
+DescriptorInfo ImageTechnique::describe(const Descriptor& descriptor) const { return describe_descriptor(descriptor); }
+
+DescriptorInfo describe_descriptor(const Descriptor& descriptor) {
   DescriptorInfo info;
   info.dims = descriptor.values.total() * static_cast<std::size_t>(descriptor.values.channels());
   info.bytes = descriptor.values.total() * descriptor.values.elemSize();
@@ -151,20 +160,14 @@ Descriptor ImageTechnique::to_float64(const Descriptor&) const { return {}; }
 
 std::optional<DenseSimilarity> ImageTechnique::dense_similarity(Protocol) const { return std::nullopt; }
 
-double measure_match_s_per_pair(const ImageTechnique& technique, const std::vector<Descriptor>& queries,
-                                const std::vector<Descriptor>& refs, Protocol protocol) {
-  if (queries.empty() || refs.empty()) throw Error(technique.name() + ": t_m needs at least one query and one ref");
-  return time_match_one(technique, queries, refs, protocol, kMatchTimingBudgetS, kMatchTimingMinQueries,
+double measure_match_s_per_pair(const MatchOne& match, const std::string& name, const std::vector<Descriptor>& queries,
+                                const std::vector<Descriptor>& refs) {
+  if (queries.empty() || refs.empty()) throw Error(name + ": t_m needs at least one query and one ref");
+  return time_match_one(match, queries, refs, kMatchTimingBudgetS, kMatchTimingMinQueries,
                         [&](std::size_t q) { return queries[q]; });
 }
 
 TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContext& context) {
-  TechniqueOutput output = evaluate_streamed(dataset, context);
-  materialise_scores(output);
-  return output;
-}
-
-TechniqueOutput ImageTechnique::evaluate_streamed(const Dataset& dataset, const RunContext& context) {
   if (!dataset.has_images())
     throw Error(dataset.root.string() + ": technique '" + name() + "' needs the query/ and ref/ images, found none");
   const int threads = resolve_threads(context.threads);
@@ -182,9 +185,13 @@ TechniqueOutput ImageTechnique::evaluate_streamed(const Dataset& dataset, const 
   output.descriptor = describe(queries.front());
   output.scorer = make_image_scorer(*this, queries, refs, threads, context.protocol);
   output.match_time_after_search = output.scorer->measures_match_time();
+  // The match that t_m times: this technique's own, under the run's protocol.
+  const MatchOne match = [&](const Descriptor& query, const std::vector<Descriptor>& to, double* row) {
+    match_one(query, to, row, context.protocol);
+  };
   {
     const auto time_float32 = [&] {
-      return time_match_one(*this, queries, refs, context.protocol, kMatchTimingBudgetS, kMatchTimingMinQueries,
+      return time_match_one(match, queries, refs, kMatchTimingBudgetS, kMatchTimingMinQueries,
                             [&](std::size_t q) { return queries[q]; });
     };
     std::vector<Descriptor> refs64;
@@ -195,7 +202,7 @@ TechniqueOutput ImageTechnique::evaluate_streamed(const Dataset& dataset, const 
     }
     const auto time_float64 = [&](int at_once) {
       return time_match_one(
-          *this, queries, refs64, context.protocol, kMatchTimingBudgetFloat64S, kMatchTimingMinQueriesFloat64,
+          match, queries, refs64, kMatchTimingBudgetFloat64S, kMatchTimingMinQueriesFloat64,
           [&](std::size_t q) { return to_float64(queries[q]); }, at_once);
     };
     ScopedLibraryThreads single(1, 1);

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -76,15 +77,26 @@ class ImageTechnique : public Technique {
   virtual Descriptor to_float64(const Descriptor& descriptor) const;
 
   // Encodes and hands the descriptors over as a scorer (image_scorer.h); evaluate() also matches them all.
-  TechniqueOutput evaluate_streamed(const Dataset& dataset, const RunContext& context) override;
   TechniqueOutput evaluate(const Dataset& dataset, const RunContext& context) override;
+  const ImageTechnique* image_technique() const override { return this; }
 };
 
-// t_m exactly as `evaluate` measures it (one query against all of `refs` with match_one on the calling thread,
+// One query against every ref of `refs` into out_row[0..R-1]: what t_m times. An ImageTechnique's match_one under
+// a protocol, or another matching of descriptors (`vprbench timing`'s plain dot product of --dims/--dtype).
+using MatchOne = std::function<void(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row)>;
+
+// t_m exactly as `evaluate` measures it (one query against all of `refs` with `match` on the calling thread,
 // divided by R; the mean over queries in a spread order until a 0.2 s budget is spent, at least 3). For
 // `vprbench timing`, which puts it beside the measured retrieval time. Call with the libraries single-threaded
-// (ScopedLibraryThreads(1, 1)), as evaluate does.
+// (ScopedLibraryThreads(1, 1)), as evaluate does. `name` names the technique in errors.
+double measure_match_s_per_pair(const MatchOne& match, const std::string& name, const std::vector<Descriptor>& queries,
+                                const std::vector<Descriptor>& refs);
+
+// The same for an ImageTechnique's own match_one under `protocol`.
 double measure_match_s_per_pair(const ImageTechnique& technique, const std::vector<Descriptor>& queries,
                                 const std::vector<Descriptor>& refs, Protocol protocol);
+
+// What ImageTechnique::describe says of any descriptor: its values' count, bytes and type, and weights if any.
+DescriptorInfo describe_descriptor(const Descriptor& descriptor);
 
 }  // namespace vprbench

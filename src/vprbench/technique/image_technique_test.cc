@@ -11,6 +11,7 @@
 
 #include "vprbench/core/error.h"
 #include "vprbench/technique/image_scorer.h"
+#include "vprbench/testing/technique_scores.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench {
@@ -82,7 +83,7 @@ TEST(ImageTechnique, EvaluateScoresEveryPairAndTimesThePaperWay) {
   MeanBlue64 technique;
   RunContext context;
   context.threads = 2;
-  const TechniqueOutput out = technique.evaluate(dataset, context);
+  const auto out = testing::evaluate_whole(technique, dataset, context);
   ASSERT_EQ(out.scores.rows, 3u);
   ASSERT_EQ(out.scores.cols, 4u);
   EXPECT_EQ(out.scores.at(0, 0), -10.0);

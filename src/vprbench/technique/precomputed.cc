@@ -41,8 +41,10 @@ TechniqueOutput load_vprbench_array(const NpyArray& array, const fs::path& file)
     throw Error(file.string() + ": item 3 (all scores) is not a 2-d numeric array");
   const NpyArray& all = *scores_value->array;
   TechniqueOutput output;
-  output.scores = ScoreMatrix(all.shape[0], all.shape[1]);
-  output.scores.values = all.to_doubles();
+  ScoreMatrix scores(all.shape[0], all.shape[1]);
+  scores.values = all.to_doubles();
+  output.scorer = std::make_shared<MatrixScorer>(std::move(scores));
+  output.scores_precomputed = true;
 
   const auto& query_indices = array.objects[0];
   if (query_indices && query_indices->type == PyValue::Type::kArray && query_indices->array &&
@@ -68,10 +70,12 @@ TechniqueOutput load_matrix_array(const NpyArray& array, const std::string& name
     throw Error(name + ": expected a 2-d numeric (Q, R) score matrix, got dtype '" + array.descr + "' with " +
                 std::to_string(array.shape.size()) + " dimensions");
   TechniqueOutput output;
-  output.scores = ScoreMatrix(array.shape[0], array.shape[1]);
-  output.scores.values = array.to_doubles();
+  ScoreMatrix scores(array.shape[0], array.shape[1]);
+  scores.values = array.to_doubles();
   if (distance)
-    for (double& v : output.scores.values) v = -v;
+    for (double& v : scores.values) v = -v;
+  output.scorer = std::make_shared<MatrixScorer>(std::move(scores));
+  output.scores_precomputed = true;
   output.timing.source = "unknown (plain score matrix)";
   return output;
 }
@@ -176,12 +180,6 @@ TechniqueOutput load_npz(const fs::path& file, bool distance) {
 }  // namespace
 
 TechniqueOutput load_precomputed(const PrecomputedOptions& options, const std::string& dataset_name) {
-  TechniqueOutput output = load_precomputed_streamed(options, dataset_name);
-  materialise_scores(output);
-  return output;
-}
-
-TechniqueOutput load_precomputed_streamed(const PrecomputedOptions& options, const std::string& dataset_name) {
   const fs::path path = resolve(options.path, dataset_name);
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(path.string() + ": precomputed data not found");
@@ -222,17 +220,10 @@ std::string PrecomputedTechnique::spec() const {
   return spec;
 }
 
-TechniqueOutput PrecomputedTechnique::evaluate(const Dataset& dataset, const RunContext& context) {
-  TechniqueOutput output = evaluate_streamed(dataset, context);
-  materialise_scores(output);
-  return output;
-}
-
-TechniqueOutput PrecomputedTechnique::evaluate_streamed(const Dataset& dataset, const RunContext&) {
-  TechniqueOutput output = load_precomputed_streamed(options_, dataset.name);
+TechniqueOutput PrecomputedTechnique::evaluate(const Dataset& dataset, const RunContext&) {
+  TechniqueOutput output = load_precomputed(options_, dataset.name);
   const auto resolved = resolve(options_.path, dataset.name);
-  const std::size_t rows = output.scorer ? output.scorer->num_queries() : output.scores.rows;
-  const std::size_t cols = output.scorer ? output.scorer->num_refs() : output.scores.cols;
+  const std::size_t rows = output.scorer->num_queries(), cols = output.scorer->num_refs();
   if (rows != dataset.num_queries || (dataset.num_refs != 0 && cols != dataset.num_refs))
     throw Error(resolved + ": scores are " + std::to_string(rows) + " x " + std::to_string(cols) +
                 " (queries x refs) but dataset '" + dataset.name + "' has " + std::to_string(dataset.num_queries) +

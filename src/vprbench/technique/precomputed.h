@@ -28,9 +28,8 @@ class PrecomputedTechnique : public Technique {
   std::string name() const override;
   std::string spec() const override;
   bool needs_images() const override { return false; }
+  // Descriptor files come as a scorer (cosine by sgemm in blocks); score matrices as a MatrixScorer over them.
   TechniqueOutput evaluate(const Dataset& dataset, const RunContext& context) override;
-  // Descriptor files come as a scorer (cosine by sgemm in blocks); score matrices whole.
-  TechniqueOutput evaluate_streamed(const Dataset& dataset, const RunContext& context) override;
 
  private:
   PrecomputedOptions options_;
@@ -39,7 +38,5 @@ class PrecomputedTechnique : public Technique {
 // Loads a precomputed source for a dataset of the given name (resolving {dataset}). Scores are checked
 // only for their own consistency here; the caller checks them against the dataset's sizes.
 TechniqueOutput load_precomputed(const PrecomputedOptions& options, const std::string& dataset_name);
-// The same, descriptors left as a scorer (TechniqueOutput::scorer) for a streamed search.
-TechniqueOutput load_precomputed_streamed(const PrecomputedOptions& options, const std::string& dataset_name);
 
 }  // namespace vprbench

@@ -11,6 +11,7 @@
 #include "vprbench/io/npy.h"
 #include "vprbench/technique/registry.h"
 #include "vprbench/testing/npz_writer.h"
+#include "vprbench/testing/technique_scores.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench {
@@ -24,7 +25,7 @@ TEST(Precomputed, DescriptorPairIsMatchedByCosine) {
   const double refs[] = {1, 1, 0, -3, 0, 0};  // (3, 2) float64; the last row is zero
   write_npy(dir.path() / "query.npy", queries, {2, 2});
   write_npy(dir.path() / "ref.npy", refs, {3, 2});
-  const auto output = load_precomputed({dir.path().string(), false, ""}, "any");
+  const auto output = testing::load_precomputed_whole({dir.path().string(), false, ""}, "any");
   ASSERT_EQ(output.scores.rows, 2u);
   ASSERT_EQ(output.scores.cols, 3u);
   // Matched in float32 (sgemm, docs/search.md): equal to the float64 cosine to float rounding.
@@ -43,7 +44,7 @@ TEST(Precomputed, DistanceMatrixIsNegated) {
   testing::TempDir dir;
   const double distances[] = {0.5, 2.0, 3.0, 0.25};
   write_npy(dir.path() / "d.npy", distances, {2, 2});
-  const auto output = load_precomputed({(dir.path() / "d.npy").string(), true, ""}, "x");
+  const auto output = testing::load_precomputed_whole({(dir.path() / "d.npy").string(), true, ""}, "x");
   EXPECT_EQ(output.scores.at(0, 0), -0.5);
   EXPECT_EQ(output.scores.at(1, 1), -0.25);
 }
@@ -59,7 +60,7 @@ TEST(Precomputed, DatasetPlaceholderAndSpecParsing) {
   dataset.name = "gardens";
   dataset.num_queries = 2;
   dataset.num_refs = 2;
-  const auto output = technique->evaluate(dataset, {});
+  const auto output = testing::evaluate_whole(*technique, dataset);
   EXPECT_EQ(output.scores.at(1, 1), 1.0);
   dataset.num_refs = 3;
   EXPECT_THROW(technique->evaluate(dataset, {}), Error);
@@ -103,7 +104,7 @@ TEST(Precomputed, NpzBundleOfFloat16DescriptorsMatchesTheFolderForm) {
   const std::uint16_t refs_f2[] = {0x3c00, 0x3c00, 0, 0xc200};
   write_npy(dir.path() / "folder" / "query.npy", queries, {3, 2});
   write_npy(dir.path() / "folder" / "ref.npy", refs, {2, 2});
-  const auto folder = load_precomputed({(dir.path() / "folder").string(), false, ""}, "any");
+  const auto folder = testing::load_precomputed_whole({(dir.path() / "folder").string(), false, ""}, "any");
   const std::vector<std::pair<std::string, std::string>> bundles[] = {
       {{"query.npy", testing::npy_file_bytes("<f2", {3, 2}, queries_f2, sizeof(queries_f2))},
        {"ref.npy", testing::npy_file_bytes("<f2", {2, 2}, refs_f2, sizeof(refs_f2))}},
@@ -114,7 +115,7 @@ TEST(Precomputed, NpzBundleOfFloat16DescriptorsMatchesTheFolderForm) {
       SCOPED_TRACE(members[0].first + (compressed ? " deflated" : " stored"));
       const fs::path file = dir.path() / "bundle.npz";
       testing::write_npz(file, members, compressed);
-      const auto npz = load_precomputed({file.string(), false, ""}, "any");
+      const auto npz = testing::load_precomputed_whole({file.string(), false, ""}, "any");
       EXPECT_EQ(npz.scores.rows, 3u);
       EXPECT_EQ(npz.scores.cols, 2u);
       EXPECT_EQ(npz.scores.values, folder.scores.values);
@@ -127,7 +128,7 @@ TEST(Precomputed, NpzBundleOfFloat16DescriptorsMatchesTheFolderForm) {
   // Neither pair nor a similarity matrix: the error lists what the bundle holds.
   testing::write_npz(dir.path() / "other.npz", {bundles[0][0]}, false);
   try {
-    load_precomputed({(dir.path() / "other.npz").string(), false, ""}, "any");
+    testing::load_precomputed_whole({(dir.path() / "other.npz").string(), false, ""}, "any");
     FAIL() << "expected an error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("other.npz: .npz holds 'query'; expected"), std::string::npos) << e.what();
@@ -136,7 +137,8 @@ TEST(Precomputed, NpzBundleOfFloat16DescriptorsMatchesTheFolderForm) {
   testing::write_npz(dir.path() / "sim.npz",
                      {{"similarity.npy", testing::npy_file_bytes("<f8", {2, 2}, similarity, sizeof(similarity))}},
                      true);
-  EXPECT_EQ(load_precomputed({(dir.path() / "sim.npz").string(), true, ""}, "any").scores.at(1, 0), -3.0);
+  EXPECT_EQ(testing::load_precomputed_whole({(dir.path() / "sim.npz").string(), true, ""}, "any").scores.at(1, 0),
+            -3.0);
 }
 
 // A PyTorch user's bundle: `.half()` descriptors saved with np.savez_compressed, read as numpy wrote them.
@@ -161,7 +163,7 @@ TEST(Precomputed, NumpyWrittenNpzOfHalfDescriptors) {
   const std::vector<double> expected = read_npy(dir.path() / "expected.npy").to_doubles();
   for (const char* name : {"bundle.npz", "plain.npz"}) {
     SCOPED_TRACE(name);
-    const auto output = load_precomputed({(dir.path() / name).string(), false, ""}, "any");
+    const auto output = testing::load_precomputed_whole({(dir.path() / name).string(), false, ""}, "any");
     ASSERT_EQ(output.scores.values.size(), expected.size());
     // float32 sgemm against numpy's float64 product: float rounding.
     for (std::size_t i = 0; i < expected.size(); ++i) EXPECT_NEAR(output.scores.values[i], expected[i], 1e-6) << i;
@@ -171,7 +173,7 @@ TEST(Precomputed, NumpyWrittenNpzOfHalfDescriptors) {
 TEST(Precomputed, MissingFolderContentIsAClearError) {
   testing::TempDir dir;
   try {
-    load_precomputed({dir.path().string(), false, ""}, "x");
+    testing::load_precomputed_whole({dir.path().string(), false, ""}, "x");
     FAIL() << "expected an error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find(dir.path().string()), std::string::npos);
@@ -183,7 +185,7 @@ TEST(Precomputed, AllTenVprBenchCorridorFilesLoad) {
   std::size_t count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(root)) {
     SCOPED_TRACE(entry.path().string());
-    const auto output = load_precomputed({entry.path().string(), false, ""}, "corridor");
+    const auto output = testing::load_precomputed_whole({entry.path().string(), false, ""}, "corridor");
     const NpyArray plain = read_npy(entry.path() / "similarity.npy", false);
     EXPECT_EQ(output.scores.values, plain.to_doubles());
     EXPECT_TRUE(output.timing.encode_s_per_image.has_value());

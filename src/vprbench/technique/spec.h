@@ -26,6 +26,8 @@ class SpecParams {
   double get_double(const std::string& key, double fallback, const std::string& help);
   std::string get_string(const std::string& key, const std::string& fallback, const std::string& help);
   bool get_bool(const std::string& key, bool fallback, const std::string& help);
+  // Whether the spec gave `key` (rather than leaving it to its default).
+  bool given(const std::string& key) const { return given_.count(key) != 0; }
   // Throws vprbench::Error if a parameter was given that no get_* asked for.
   void reject_unknown() const;
   // `name:key=value,...` with every parameter asked for, in the order asked, defaults included.

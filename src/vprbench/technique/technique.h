@@ -19,11 +19,13 @@
 namespace vprbench {
 
 // Everything a technique produces on one dataset.
-// The scores come one of two ways: a `scorer` that the pipeline streams in blocks (image techniques, descriptor
-// files: no Q x R matrix is ever held, docs/search.md), or, where a file held the whole matrix, `scores`.
+// The scores come as a `scorer` that the pipeline streams in blocks (image techniques, descriptor files: no Q x R
+// matrix is ever held, docs/search.md); a file that held the whole matrix is a MatrixScorer over it.
 struct TechniqueOutput {
-  ScoreMatrix scores;                   // Q x R similarities, higher = better (when `scorer` is null)
-  std::shared_ptr<BlockScorer> scorer;  // scores on demand, in blocks (when set, `scores` is empty)
+  std::shared_ptr<BlockScorer> scorer;  // Q x R similarities, higher = better, in blocks on demand
+  // The scorer hands out scores read whole from a file (precomputed): nothing is matched here, so the search
+  // times nothing and shows no progress, and the file's own timing stands.
+  bool scores_precomputed = false;
   // The scorer's kernel time over Q x R is the matching time per pair (descriptor files: nothing else timed it).
   bool match_time_from_scorer = false;
   // The scorer gives t_m after the search (BlockScorer::match_s_per_pair_after_search): finish_match_timing.
@@ -37,10 +39,6 @@ struct TechniqueOutput {
 // how, appended to timing.source. Nothing otherwise.
 void finish_match_timing(TechniqueOutput& output);
 
-// Fills output.scores from output.scorer (one block of every query x every ref) and drops the scorer; adds the
-// time it took to timing.match_wall_s. Nothing when there is no scorer.
-void materialise_scores(TechniqueOutput& output);
-
 // Run-wide settings a technique may use.
 struct RunContext {
   int threads = 0;                          // 0 = all cores
@@ -49,6 +47,15 @@ struct RunContext {
   Protocol protocol = Protocol::kStandard;  // some techniques score differently under vprbench (e.g. L1)
   // --cache DIR: descriptors reused from and written to this cache (technique/descriptor_cache.h); empty = none.
   std::filesystem::path cache_dir;
+};
+
+class ImageTechnique;
+
+// Another way to run the same technique, for `vprbench timing` to time side by side: e.g. a network on another
+// DNN backend.
+struct TechniqueVariant {
+  std::string spec;     // the spec that builds it ("cnn:...,backend=cuda,target=cuda")
+  std::string backend;  // what differs, as "backend/target"
 };
 
 // One VPR technique. Built-in image techniques derive from ImageTechnique (image_technique.h), which
@@ -63,13 +70,17 @@ class Technique {
   virtual std::string spec() const = 0;
   // True when the technique needs the dataset's images (false for precomputed scores).
   virtual bool needs_images() const { return true; }
-  // Scores every query of `dataset` against every reference: the full matrix in `scores`.
+  // Scores every query of `dataset` against every reference: a scorer for the pipeline's search to stream in
+  // blocks (no Q x R matrix is made unless the technique read one whole), with its timing.
   virtual TechniqueOutput evaluate(const Dataset& dataset, const RunContext& context) = 0;
-  // The same, but the scores may come as a `scorer` for the pipeline to stream in blocks (no Q x R matrix):
-  // what `vprbench eval` calls. Default: evaluate().
-  virtual TechniqueOutput evaluate_streamed(const Dataset& dataset, const RunContext& context) {
-    return evaluate(dataset, context);
-  }
+  // The technique as encode + match (ImageTechnique), for the commands that run those steps themselves
+  // (invariance, timing, encode); null for one that does not work from images (precomputed scores).
+  virtual const ImageTechnique* image_technique() const { return nullptr; }
+  // The DNN backend its network runs on ("opencv/cpu"); "" for a technique without one.
+  virtual std::string backend() const { return {}; }
+  // The same technique on every other backend this build offers (none by default, and none when its spec chose
+  // a backend).
+  virtual std::vector<TechniqueVariant> backend_variants() const { return {}; }
 };
 
 }  // namespace vprbench

@@ -4,9 +4,12 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <thread>
 #include <vector>
 
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -38,6 +41,37 @@ CliResult run_cli_with_stdout(const std::string& args, const fs::path& scratch) 
     return text.str();
   };
   return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(err), slurp(out)};
+}
+
+pid_t spawn_cli(const std::string& args, const fs::path& err) {
+  const std::string command = "exec " + vprbench_binary() + " " + args + " 2> " + err.string() + " > /dev/null";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  return pid;
+}
+
+int interrupt_when(pid_t pid, const std::function<bool()>& ready, int signal) {
+  int status = 0;
+  for (int i = 0; i < 1200; ++i) {
+    if (::waitpid(pid, &status, WNOHANG) == pid) return -2;
+    bool now = false;
+    try {
+      now = ready();
+    } catch (const std::exception&) {  // a file read while it is being replaced
+    }
+    if (now) {
+      ::kill(pid, signal);
+      if (::waitpid(pid, &status, 0) != pid) return -1;
+      return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, &status, 0);
+  return -1;
 }
 
 void write_text(const fs::path& file, const std::string& text) {

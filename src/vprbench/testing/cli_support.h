@@ -3,7 +3,10 @@
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <string>
+
+#include <sys/types.h>
 
 namespace vprbench::testing {
 
@@ -18,6 +21,15 @@ CliResult run_cli(const std::string& args, const std::filesystem::path& scratch)
 
 // The same, keeping stdout too (through a second file in `scratch`).
 CliResult run_cli_with_stdout(const std::string& args, const std::filesystem::path& scratch);
+
+// Starts `vprbench ARGS` (shell syntax, as run_cli takes it) in the background, stdout discarded, stderr into
+// `err`; returns its PID (the vprbench process itself).
+pid_t spawn_cli(const std::string& args, const std::filesystem::path& err);
+
+// Sends `signal` to `pid` once `ready()` holds (asked every 50 ms, for at most 60 s) and waits for it to end.
+// Returns its exit status; -1 when it was not ready in time (it is then killed) or did not exit normally, and -2
+// when it had already ended before it was ready.
+int interrupt_when(pid_t pid, const std::function<bool()>& ready, int signal);
 
 void write_text(const std::filesystem::path& file, const std::string& text);
 // The whole file as text ("" when it cannot be read).

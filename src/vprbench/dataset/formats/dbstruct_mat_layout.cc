@@ -95,10 +95,8 @@ void load_dbstruct_mat(const fs::path& dir, const DatasetLoadOptions& options, D
       out[i].utm_east = points[i].east, out[i].utm_north = points[i].north;
     return out;
   };
-  DatasetLoadOptions geo = options;
-  geo.heading_threshold_deg.reset();  // no headings in a dbStruct
   fill_geo_ground_truth(dataset, DatasetPositions{dbstruct_positions(db.utm_q), dbstruct_positions(db.utm_db)}, *radius,
-                        geo, file.string());
+                        options, "");
   dataset.ground_truth_report = {};
   dataset.ground_truth_report.file = file;
 }
@@ -113,7 +111,9 @@ DatasetLayout dbstruct_mat_layout() {
           "in UTM (--positive-radius overrides)",
           "one <name>.mat holding dbStruct, images optional under database/ (or DIR) and queries/ (or "
           "queries_real/, or DIR)",
-          has_dbstruct_mat, load_dbstruct_mat};
+          has_dbstruct_mat,
+          load_dbstruct_mat,
+          kGeoGroundTruthFlags};
 }
 
 }  // namespace vprbench

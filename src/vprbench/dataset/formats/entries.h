@@ -24,10 +24,18 @@ inline constexpr double kGeoDefaultPositiveRadiusM = 25.0;  // VPR-methods-evalu
 void check_soft_radius(double soft_radius_m, double positive_radius_m);
 // For every geo-tagged layout (geo_ground_truth.cc): the ground truth of `positions` (refs within
 // `positive_radius_m` in UTM, and within --heading-threshold when given), its soft band (--soft-radius; refs
-// beyond the positives but within that radius), and the positions kept on `dataset`. --soft-tolerance is refused,
-// naming `what` (the folder or file).
+// beyond the positives but within that radius), the positions kept on `dataset`, and the note saying how it was
+// built (dataset.ground_truth_notes). `source` says where the positions come from ("from the image names"); empty
+// for the layouts whose positives a file defines by its own radius (dbStruct, MSLS), which note only a soft band.
 void fill_geo_ground_truth(Dataset& dataset, DatasetPositions positions, double positive_radius_m,
-                           const DatasetLoadOptions& options, const std::string& what);
+                           const DatasetLoadOptions& options, const std::string& source);
+// Every layout whose queries and refs are indexed frames (the VPR-Bench template, ground truth alone,
+// frame-aligned traversals): --soft-tolerance K makes the refs r with |r - q| <= K that are not positives of
+// query q soft, and notes it. Nothing without the flag, or while the map size is unknown (0).
+void fill_soft_tolerance(Dataset& dataset, const DatasetLoadOptions& options);
+// The flags every geo-tagged layout honours.
+inline const std::vector<GroundTruthFlag> kGeoGroundTruthFlags = {GroundTruthFlag::kPositiveRadius,
+                                                                  GroundTruthFlag::kSoftRadius};
 // DIR/database.csv and DIR/queries.csv: a GPS CSV set, whose database/ and queries/ folders are not then read
 // as gmberton's or as frame-aligned traversals.
 bool has_gps_csv_files(const std::filesystem::path& dir);

@@ -63,17 +63,14 @@ void load_frame_aligned(const fs::path& dir, const DatasetLoadOptions& options, 
                 folders->queries.string() + " has " + std::to_string(dataset.query_images.size()));
   const std::size_t n = dataset.ref_images.size(), k = *options.frame_tolerance;
   dataset.ground_truth.refs = frame_window_refs(n, k);
-  if (options.soft_tolerance_frames) {
-    if (*options.soft_tolerance_frames <= k)
-      throw Error("--soft-tolerance: " + std::to_string(*options.soft_tolerance_frames) +
-                  " frames must be more than --frame-tolerance (" + std::to_string(k) + ")");
-    dataset.ground_truth.soft_refs =
-        refs_beyond(frame_window_refs(n, *options.soft_tolerance_frames), dataset.ground_truth.refs);
-  }
-  if (options.soft_radius_m)
-    throw Error("--soft-radius: " + dir.string() + " is a frame-aligned set: use --soft-tolerance FRAMES");
+  if (options.soft_tolerance_frames && *options.soft_tolerance_frames <= k)
+    throw Error("--soft-tolerance: " + std::to_string(*options.soft_tolerance_frames) +
+                " frames must be more than --frame-tolerance (" + std::to_string(k) + ")");
   dataset.num_refs = n;
   dataset.num_queries = n;
+  dataset.ground_truth_notes.push_back("ground truth built by the frame-aligned layout: query i matches refs i-" +
+                                       std::to_string(k) + "..i+" + std::to_string(k));
+  fill_soft_tolerance(dataset, options);
 }
 
 bool looks_frame_aligned(const fs::path& dir) { return frame_folders_of(dir).has_value(); }
@@ -85,7 +82,9 @@ DatasetLayout frame_aligned_layout() {
           "two traversals of equally many frames (Nordland-style): query i matches refs i-K..i+K (--frame-tolerance "
           "K)",
           "database/ and queries/ (names not starting with '@'), or ref/ and query/ without a ground-truth file",
-          looks_frame_aligned, load_frame_aligned};
+          looks_frame_aligned,
+          load_frame_aligned,
+          {GroundTruthFlag::kFrameTolerance, GroundTruthFlag::kSoftTolerance}};
 }
 
 }  // namespace vprbench

@@ -14,9 +14,7 @@ void check_soft_radius(double soft_radius_m, double positive_radius_m) {
 }
 
 void fill_geo_ground_truth(Dataset& dataset, DatasetPositions positions, double positive_radius_m,
-                           const DatasetLoadOptions& options, const std::string& what) {
-  if (options.soft_tolerance_frames)
-    throw Error("--soft-tolerance: " + what + " is a geo-tagged set: use --soft-radius METRES");
+                           const DatasetLoadOptions& options, const std::string& source) {
   const auto refs = planar_points_of(positions.refs);
   const auto queries = planar_points_of(positions.queries);
   dataset.ground_truth.refs = refs_within_radius(refs, queries, positive_radius_m, options.heading_threshold_deg);
@@ -28,6 +26,30 @@ void fill_geo_ground_truth(Dataset& dataset, DatasetPositions positions, double 
                     dataset.ground_truth.refs);
   }
   dataset.positions = std::move(positions);
+  if (!source.empty()) {
+    std::string note = "ground truth built by the " + dataset.layout + " layout: refs within " +
+                       number_text(positive_radius_m) + " m of the query in UTM (" + source + ")";
+    if (options.heading_threshold_deg)
+      note += ", heading within " + number_text(*options.heading_threshold_deg) + " degrees";
+    if (options.soft_radius_m) note += "; soft ground truth within " + number_text(*options.soft_radius_m) + " m";
+    dataset.ground_truth_notes.push_back(std::move(note));
+  } else if (options.soft_radius_m) {
+    dataset.ground_truth_notes.push_back("soft ground truth (" + dataset.layout +
+                                         "): refs beyond the positives but within " +
+                                         number_text(*options.soft_radius_m) + " m of the query count neither way");
+  }
+}
+
+void fill_soft_tolerance(Dataset& dataset, const DatasetLoadOptions& options) {
+  if (!options.soft_tolerance_frames || dataset.num_refs == 0) return;
+  const std::size_t k = *options.soft_tolerance_frames, refs = dataset.num_refs;
+  std::vector<std::vector<int>> window(dataset.ground_truth.refs.size());
+  for (std::size_t q = 0; q < window.size(); ++q)
+    for (std::size_t r = q > k ? q - k : 0; r < refs && r <= q + k; ++r) window[q].push_back(static_cast<int>(r));
+  dataset.ground_truth.soft_refs = refs_beyond(window, dataset.ground_truth.refs);
+  dataset.ground_truth_notes.push_back("soft ground truth within " + std::to_string(k) +
+                                       " frames (--soft-tolerance): refs r with |r - q| <= " + std::to_string(k) +
+                                       " that are not positives of query q count neither way");
 }
 
 }  // namespace vprbench

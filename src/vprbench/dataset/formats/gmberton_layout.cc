@@ -40,11 +40,10 @@ void load_gmberton_folders(const fs::path& database_dir, const fs::path& queries
   dataset.ref_images = list_images_like_vpr_methods_evaluation(database_dir);
   dataset.query_images = list_images_like_vpr_methods_evaluation(queries_dir);
   DatasetPositions positions{gmberton_positions_of(dataset.query_images), gmberton_positions_of(dataset.ref_images)};
-  // Names carry a heading field, but gmberton's own code ignores it: --heading-threshold is the GPS CSV's.
-  DatasetLoadOptions geo = options;
-  geo.heading_threshold_deg.reset();
+  // Names carry a heading field, but gmberton's own code ignores it: --heading-threshold is the GPS CSV's, and
+  // the layout's flags refuse it here.
   fill_geo_ground_truth(dataset, std::move(positions), options.positive_radius_m.value_or(kGeoDefaultPositiveRadiusM),
-                        geo, database_dir.parent_path().string() + " (gmberton)");
+                        options, "from the image names");
   dataset.num_refs = dataset.ref_images.size();
   dataset.num_queries = dataset.query_images.size();
 }
@@ -54,7 +53,9 @@ DatasetLayout gmberton_layout() {
           "gmberton's VPR-methods-evaluation sets: UTM in the image names, positives within --positive-radius "
           "(25 m)",
           "database/ and queries/ with images named @utm_east@utm_north@...@.jpg (or <folder>_images_paths.txt)",
-          looks_like_gmberton, load_gmberton};
+          looks_like_gmberton,
+          load_gmberton,
+          kGeoGroundTruthFlags};
 }
 
 }  // namespace vprbench

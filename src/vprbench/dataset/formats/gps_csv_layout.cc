@@ -88,7 +88,7 @@ void load_gps_csv(const fs::path& dir, const DatasetLoadOptions& options, Datase
   }
   fill_geo_ground_truth(dataset, DatasetPositions{std::move(queries.points), std::move(refs.points)},
                         options.positive_radius_m.value_or(kGeoDefaultPositiveRadiusM), options,
-                        dir.string() + " (GPS CSV)");
+                        "GPS projected with GeographicLib");
   dataset.ref_images = std::move(refs.images);
   dataset.query_images = std::move(queries.images);
   dataset.num_refs = dataset.ref_images.size();
@@ -106,7 +106,9 @@ DatasetLayout gps_csv_layout() {
           "GPS positions per image, projected to UTM (GeographicLib): positives within --positive-radius (25 m), "
           "optionally --heading-threshold",
           "database.csv and queries.csv (name,lat,lon[,heading]) with the images in database/ and queries/",
-          has_gps_csv_files, load_gps_csv};
+          has_gps_csv_files,
+          load_gps_csv,
+          {GroundTruthFlag::kPositiveRadius, GroundTruthFlag::kSoftRadius, GroundTruthFlag::kHeadingThreshold}};
 }
 
 }  // namespace vprbench

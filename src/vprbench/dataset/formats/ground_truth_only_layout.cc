@@ -18,6 +18,7 @@ bool is_ground_truth_alone(const fs::path& dir) {
 void load_ground_truth_alone(const fs::path&, const DatasetLoadOptions& options, Dataset& dataset) {
   dataset.num_refs = options.num_refs_hint;
   load_dataset_ground_truth(dataset);
+  fill_soft_tolerance(dataset, options);
 }
 
 }  // namespace
@@ -26,7 +27,9 @@ DatasetLayout ground_truth_only_layout() {
   return {"ground-truth-only",
           "ground truth alone, for precomputed techniques: the number of refs comes from their scores",
           "a ground-truth file (" + ground_truth_file_names_phrase() + ") and no query/ or ref/ folder",
-          is_ground_truth_alone, load_ground_truth_alone};
+          is_ground_truth_alone,
+          load_ground_truth_alone,
+          {GroundTruthFlag::kSoftTolerance}};
 }
 
 }  // namespace vprbench

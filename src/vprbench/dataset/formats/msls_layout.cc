@@ -230,10 +230,9 @@ void load_msls(const fs::path& dir, const DatasetLoadOptions& options, Dataset& 
   }
   dataset.num_refs = db.size();
   dataset.num_queries = queries.size();
-  DatasetLoadOptions geo = options;
-  geo.heading_threshold_deg.reset();  // mapillary_sls's positives are by distance alone
-  fill_geo_ground_truth(dataset, std::move(positions), options.positive_radius_m.value_or(kMslsPositiveRadiusM), geo,
-                        dir.string() + " (MSLS)");
+  // mapillary_sls's positives are by distance alone: the layout's flags refuse --heading-threshold.
+  fill_geo_ground_truth(dataset, std::move(positions), options.positive_radius_m.value_or(kMslsPositiveRadiusM),
+                        options, "");
   dataset.ground_truth_report = {};
   dataset.ground_truth_report.file = q_csv;
 }
@@ -246,7 +245,9 @@ DatasetLayout msls_layout() {
           "--msls-subset night|day|sideways|forward|backward",
           "database/postprocessed.csv and query/postprocessed.csv (train_val/<city>), images optional under "
           "{database,query}/images/<key>.jpg",
-          has_msls_csv, load_msls};
+          has_msls_csv,
+          load_msls,
+          {GroundTruthFlag::kPositiveRadius, GroundTruthFlag::kSoftRadius, GroundTruthFlag::kMslsSubset}};
 }
 
 }  // namespace vprbench

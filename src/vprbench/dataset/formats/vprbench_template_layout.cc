@@ -22,7 +22,7 @@ bool has_an_image_folder(const fs::path& dir) {
   return query || ref;
 }
 
-void load_template(const fs::path& dir, const DatasetLoadOptions&, Dataset& dataset) {
+void load_template(const fs::path& dir, const DatasetLoadOptions& options, Dataset& dataset) {
   const auto query_dir = dir / "query";
   const auto ref_dir = dir / "ref";
   const bool has_query_dir = entry_exists(query_dir);
@@ -43,6 +43,7 @@ void load_template(const fs::path& dir, const DatasetLoadOptions&, Dataset& data
   if (dataset.query_images.size() != dataset.num_queries)
     throw Error(gt_file.string() + ": ground truth has " + std::to_string(dataset.num_queries) + " queries but " +
                 query_dir.string() + " has " + std::to_string(dataset.query_images.size()) + " images");
+  fill_soft_tolerance(dataset, options);
 }
 
 }  // namespace
@@ -50,8 +51,10 @@ void load_template(const fs::path& dir, const DatasetLoadOptions&, Dataset& data
 DatasetLayout vprbench_template_layout() {
   return {"vprbench-template",
           "VPR-Bench's template: images named by integer (any zero padding), matched to ground-truth rows by position",
-          "query/<i>.<ext> and ref/<j>.<ext> (jpg, jpeg, png, bmp) beside a ground-truth file", has_an_image_folder,
-          load_template};
+          "query/<i>.<ext> and ref/<j>.<ext> (jpg, jpeg, png, bmp) beside a ground-truth file",
+          has_an_image_folder,
+          load_template,
+          {GroundTruthFlag::kSoftTolerance}};
 }
 
 }  // namespace vprbench

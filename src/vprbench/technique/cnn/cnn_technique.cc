@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "vprbench/core/error.h"
+#include "vprbench/technique/cnn/dnn_backends.h"
 
 namespace vprbench::cnn {
 
@@ -96,8 +97,23 @@ std::optional<DenseSimilarity> CnnTechnique::dense_similarity(Protocol protocol)
   return protocol == Protocol::kVprBench ? DenseSimilarity::kL1VprBench : DenseSimilarity::kL1Standard;
 }
 
-TechniqueOutput CnnTechnique::evaluate_streamed(const Dataset& dataset, const RunContext& context) {
-  TechniqueOutput output = ImageTechnique::evaluate_streamed(dataset, context);
+std::string CnnTechnique::backend() const { return pipeline_.network.backend + "/" + pipeline_.network.target; }
+
+std::vector<TechniqueVariant> CnnTechnique::backend_variants() const {
+  if (pipeline_.network.chosen_in_spec) return {};
+  // backend= and target= end every network technique's canonical spec (finish_network_spec).
+  const std::size_t at = pipeline_.spec.rfind(",backend=");
+  if (at == std::string::npos) return {};
+  std::vector<TechniqueVariant> out;
+  for (const auto& [backend, target] : dnn_backend_targets())
+    if (!is_cpu_default(backend, target))
+      out.push_back(
+          {pipeline_.spec.substr(0, at) + ",backend=" + backend + ",target=" + target, backend + "/" + target});
+  return out;
+}
+
+TechniqueOutput CnnTechnique::evaluate(const Dataset& dataset, const RunContext& context) {
+  TechniqueOutput output = ImageTechnique::evaluate(dataset, context);
   output.timing.model_load_s = load_s_;
   return output;
 }

@@ -49,7 +49,7 @@ class CnnTechnique : public ImageTechnique {
                  Protocol protocol) const override;
   Descriptor to_float64(const Descriptor& descriptor) const override;
   // ImageTechnique's evaluate plus model_load_s (the model was read when the technique was built).
-  TechniqueOutput evaluate_streamed(const Dataset& dataset, const RunContext& context) override;
+  TechniqueOutput evaluate(const Dataset& dataset, const RunContext& context) override;
   // Dot or L1 by the search kernels (sgemm, blocked L1): one dense row per image.
   std::optional<DenseSimilarity> dense_similarity(Protocol protocol) const override;
 
@@ -58,6 +58,11 @@ class CnnTechnique : public ImageTechnique {
   cv::Mat layer_output(const cv::Mat& blob) const { return network_->forward(blob, pipeline_.output); }
   // Layer output -> final descriptor row (pooling, PCA, projection, L2). RegionVLAD overrides it.
   virtual cv::Mat describe_features(const cv::Mat& layer_output) const;
+
+  // "opencv/cpu": the backend/target the network runs on.
+  std::string backend() const override;
+  // The same spec on every other DNN backend/target this OpenCV build offers, unless the spec chose one.
+  std::vector<TechniqueVariant> backend_variants() const override;
 
   const CnnPipeline& pipeline() const { return pipeline_; }
   const Network& network() const { return *network_; }

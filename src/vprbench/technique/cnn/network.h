@@ -25,6 +25,7 @@ struct NetworkOptions {
   std::filesystem::path config;
   std::string backend = "default";  // default | opencv | cuda | vkcom | halide | inference_engine | webnn
   std::string target = "cpu";       // cpu | opencl | opencl_fp16 | cuda | cuda_fp16 | vulkan | myriad | fpga
+  bool chosen_in_spec = false;      // backend= or target= was given (not left to the defaults)
   // Caffe only: the network is cut after the last layer writing this blob, so layers the technique never
   // reads (AlexNet's 234 MB of fully connected weights) are neither allocated nor computed.
   std::string truncate_after_blob;

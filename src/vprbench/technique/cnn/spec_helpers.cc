@@ -105,6 +105,7 @@ void finish_network_spec(SpecParams& params, CnnPipeline& p) {
   p.network.backend = params.get_string("backend", "default", "OpenCV DNN backend: default, opencv, cuda, vkcom, ...");
   p.network.target =
       params.get_string("target", "cpu", "OpenCV DNN target: cpu, opencl, opencl_fp16, cuda, cuda_fp16, ...");
+  p.network.chosen_in_spec = params.given("backend") || params.given("target");
   params.reject_unknown();
   p.spec = params.canonical_spec();
 }

@@ -12,6 +12,7 @@
 #include "vprbench/search/query_ranking.h"
 #include "vprbench/technique/registry.h"
 #include "vprbench/testing/fidelity_support.h"
+#include "vprbench/testing/technique_scores.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench {
@@ -70,7 +71,7 @@ TEST(CohogFidelity, CorridorMatchesTheOriginalRunToday) {
   VPRBENCH_REQUIRE_SHARED(reference, "reference_outputs/original_today/corridor_CoHOG_similarity.npy");
   const Dataset dataset = load_dataset(dataset_dir);
   const auto technique = create_technique("cohog");
-  const TechniqueOutput out = technique->evaluate(dataset, RunContext{});
+  const auto out = testing::evaluate_whole(*technique, dataset);
   const NpyArray expected = read_npy(reference);
   ASSERT_EQ(expected.shape, (std::vector<std::size_t>{out.scores.rows, out.scores.cols}));
   const auto [max_diff, top1_equal] = testing::compare_scores(out.scores, expected.to_doubles());

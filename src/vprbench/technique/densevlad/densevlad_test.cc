@@ -12,6 +12,7 @@
 #include "vprbench/dataset/dataset.h"
 #include "vprbench/technique/densevlad/train_vocabulary.h"
 #include "vprbench/technique/registry.h"
+#include "vprbench/testing/technique_scores.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench::densevlad {
@@ -173,7 +174,7 @@ TEST(DenseVladCorridor, TrainAndEvaluate) {
   const Dataset dataset = load_dataset(corridor);
   const auto technique = create_technique("densevlad:vocabulary=" + (dir.path() / "corridor.dvlad").string());
   RunContext context;
-  const TechniqueOutput out = technique->evaluate(dataset, context);
+  const auto out = testing::evaluate_whole(*technique, dataset, context);
   ASSERT_EQ(out.scores.rows, 111u);
   ASSERT_EQ(out.scores.cols, 111u);
   std::size_t correct = 0;

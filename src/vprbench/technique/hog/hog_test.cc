@@ -14,6 +14,7 @@
 #include "vprbench/technique/registry.h"
 #include "vprbench/testing/create_as.h"
 #include "vprbench/testing/fidelity_support.h"
+#include "vprbench/testing/technique_scores.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench {
@@ -135,7 +136,7 @@ TEST(HogFidelity, CorridorMatchesTheOriginalRunToday) {
   const Dataset dataset = load_dataset(dataset_dir);
   auto hog = testing::create_as<HogTechnique>("hog");
   RunContext context;
-  const TechniqueOutput out = hog->evaluate(dataset, context);
+  const auto out = testing::evaluate_whole(*hog, dataset, context);
   const NpyArray expected = read_npy(reference);
   ASSERT_EQ(expected.shape, (std::vector<std::size_t>{out.scores.rows, out.scores.cols}));
   const auto [max_diff, top1_equal] = testing::compare_scores(out.scores, expected.to_doubles());

@@ -82,8 +82,8 @@ Descriptor TorchScriptTechnique::to_float64(const Descriptor& descriptor) const 
   return d;
 }
 
-TechniqueOutput TorchScriptTechnique::evaluate_streamed(const Dataset& dataset, const RunContext& context) {
-  TechniqueOutput output = ImageTechnique::evaluate_streamed(dataset, context);
+TechniqueOutput TorchScriptTechnique::evaluate(const Dataset& dataset, const RunContext& context) {
+  TechniqueOutput output = ImageTechnique::evaluate(dataset, context);
   output.timing.model_load_s = load_s_;
   return output;
 }

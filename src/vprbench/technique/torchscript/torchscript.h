@@ -39,7 +39,7 @@ class TorchScriptTechnique : public ImageTechnique {
                  Protocol protocol) const override;
   Descriptor to_float64(const Descriptor& descriptor) const override;
   // ImageTechnique's plus model_load_s; evaluate() reaches it too (ImageTechnique::evaluate calls it).
-  TechniqueOutput evaluate_streamed(const Dataset& dataset, const RunContext& context) override;
+  TechniqueOutput evaluate(const Dataset& dataset, const RunContext& context) override;
 
   // The steps of encode, for tests.
   cv::Mat input_blob(const cv::Mat& bgr) const { return pipeline_.preprocess.blob(bgr); }

@@ -20,6 +20,7 @@
 #include "vprbench/technique/torchscript/torch_model.h"
 #include "vprbench/technique/torchscript/torchscript.h"
 #include "vprbench/testing/create_as.h"
+#include "vprbench/testing/technique_scores.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench::torchscript {
@@ -128,7 +129,7 @@ TEST(TorchScript, SameExportThroughNormalisedOnnxInCnnMatchesTorch) {
   expect_matches_torch(*t, *m, "cnn_gem_torch.npy");
 }
 
-// eval calls evaluate_streamed: the model's load time must reach the run's timing there too, outside t_e.
+// The model's load time must reach the run's timing, outside t_e, with the scores streamed or made whole.
 TEST(TorchScript, EvaluationRecordsTheModelLoadTime) {
   VPRBENCH_REQUIRE_TORCH(m);
   const auto t = testing::create_as<TorchScriptTechnique>("torchscript:model=" + (m->dir / "cnn_gem.pt").string() +
@@ -139,7 +140,8 @@ TEST(TorchScript, EvaluationRecordsTheModelLoadTime) {
   dataset.ref_images = {m->images[2]};
   dataset.num_queries = 2;
   dataset.num_refs = 1;
-  for (const auto& output : {t->evaluate_streamed(dataset, RunContext{}), t->evaluate(dataset, RunContext{})}) {
+  for (const auto& output :
+       {t->evaluate(dataset, RunContext{}), static_cast<TechniqueOutput>(testing::evaluate_whole(*t, dataset))}) {
     ASSERT_TRUE(output.timing.model_load_s.has_value());
     EXPECT_GT(*output.timing.model_load_s, 0.0);
     ASSERT_TRUE(output.timing.encode_s_per_image.has_value());

@@ -1,12 +1,14 @@
-#include "vprbench/analysis/plain_dot_technique.h"
+#include "vprbench/analysis/dot_product_match.h"
 
 #include <cblas.h>
+
+#include <opencv2/core.hpp>
 
 #include "vprbench/core/error.h"
 
 namespace vprbench::analysis {
 
-PlainDotTechnique::PlainDotTechnique(std::size_t dims, const std::string& dtype) : dims_(dims) {
+DotProductMatch::PlainDotTechnique(std::size_t dims, const std::string& dtype) : dims_(dims) {
   if (dims == 0 || dims > (std::size_t{1} << 24))
     throw Error("--dims: must be between 1 and 16777216, got " + std::to_string(dims));
   if (dtype == "float32")
@@ -17,24 +19,19 @@ PlainDotTechnique::PlainDotTechnique(std::size_t dims, const std::string& dtype)
     throw Error("--dtype: must be float32 or float64, got '" + dtype + "'");
 }
 
-std::string PlainDotTechnique::name() const {
+std::string DotProductMatch::name() const {
   std::string out = "dot";
   out.append(std::to_string(dims_)).append(depth_ == CV_32F ? "-float32" : "-float64");
   return out;
 }
 
-std::string PlainDotTechnique::spec() const {
+std::string DotProductMatch::spec() const {
   std::string out = "dims=";
   out.append(std::to_string(dims_)).append(",dtype=").append(depth_ == CV_32F ? "float32" : "float64");
   return out;
 }
 
-Descriptor PlainDotTechnique::encode(const cv::Mat&) const {
-  throw Error(name() + ": a technique given by --dims/--dtype has no encoder");
-}
-
-void PlainDotTechnique::match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row,
-                                  Protocol) const {
+void DotProductMatch::match_one(const Descriptor& query, const std::vector<Descriptor>& refs, double* out_row) const {
   const int n = static_cast<int>(dims_);
   if (query.values.total() != dims_ || query.values.depth() != depth_)
     throw Error(name() + ": query descriptor of the wrong size or type");
