@@ -145,7 +145,7 @@ TEST(ArchitectureDoc, TheMetricEntryNamesTheFilesEveryMetricUses) {
 TEST(ArchitectureDoc, TheModuleTableIsTheLayering) {
   const std::string cmake = read_all(kRoot / "cmake/modules.cmake");
   std::map<std::string, std::set<std::string>> allowed;
-  const std::regex rule(R"(set\(VPRBENCH_ALLOWED_(\w+) "?([a-z ]*)"?\))");
+  const std::regex rule(R"re(set\(VPRBENCH_ALLOWED_(\w+) "?([a-z ]*)"?\))re");
   for (std::sregex_iterator it(cmake.begin(), cmake.end(), rule), end; it != end; ++it) {
     std::istringstream words((*it)[2].str());
     auto& set = allowed[(*it)[1]];

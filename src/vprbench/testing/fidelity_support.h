@@ -13,6 +13,7 @@
 #include "vprbench/metrics/metrics.h"
 #include "vprbench/search/query_ranking.h"
 #include "vprbench/technique/technique.h"
+#include "vprbench/testing/technique_scores.h"
 
 namespace vprbench::testing {
 
@@ -38,7 +39,7 @@ inline MatrixAgreement compare_scores(const ScoreMatrix& ours, const std::vector
 }
 
 // AUC-PR of a technique's scores on a dataset under the vprbench protocol.
-inline MetricValue vprbench_auc_pr(const TechniqueOutput& out, const Dataset& dataset) {
+inline MetricValue vprbench_auc_pr(const ScoredOutput& out, const Dataset& dataset) {
   MetricsOptions options;
   options.protocol = Protocol::kVprBench;
   const auto rankings = rank_queries(out.scores, dataset.ground_truth, 20);
