@@ -49,29 +49,29 @@ BENCHMARK(BM_CohogEncode)->Unit(benchmark::kMillisecond)->UseRealTime()->ThreadR
 // Arg kernel: 0 = the default (the shared-cell kernel where available), 1 = sgemm + row max on blocks, 2 = the
 // fused AVX-512 block kernel. "GFLOPs" counts the block formulation's FLOPs (the same work for every
 // kernel, so rates compare as speeds); "GFLOPs_done" the FLOPs the kernel actually performs.
-void select_kernel(std::int64_t arg) {
-  cohog::set_match_kernel(arg == 0   ? cohog::MatchKernel::kAuto
-                          : arg == 1 ? cohog::MatchKernel::kSgemm
-                                     : cohog::MatchKernel::kBlocks);
+// The benchmarks call the matcher with the kernel; CohogTechnique (what eval runs) always takes kAuto = kernel:0.
+cohog::MatchKernel kernel_of(std::int64_t arg) {
+  return arg == 0 ? cohog::MatchKernel::kAuto : arg == 1 ? cohog::MatchKernel::kSgemm : cohog::MatchKernel::kBlocks;
 }
 
 void BM_CohogMatchOnePerPair(benchmark::State& state) {
   const auto& set = corridor();
-  select_kernel(state.range(0));
+  const cohog::MatchKernel kernel = kernel_of(state.range(0));
   std::vector<double> row(set.refs.size());
   ScopedLibraryThreads single(1, 1);
   std::size_t q = 0;
   double flops = 0, done = 0;
   for (auto _ : state) {
-    technique().match_one(set.queries[q], set.refs, row.data(), Protocol::kStandard);
-    flops += cohog::match_flops({set.queries[q]}, set.refs);
-    done += cohog::match_flops_done({set.queries[q]}, set.refs);
+    // As CohogTechnique::match_one: the query alone against every ref.
+    const std::vector<Descriptor> one{set.queries[q]};
+    cohog::match_range(one, 0, 1, set.refs, row.data(), set.refs.size(), nullptr, kernel);
+    flops += cohog::match_flops(one, set.refs);
+    done += cohog::match_flops_done(one, set.refs, kernel);
     q = (q + 1) % set.queries.size();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * set.refs.size()));  // pairs
   state.counters["GFLOPs"] = benchmark::Counter(flops * 1e-9, benchmark::Counter::kIsRate);
   state.counters["GFLOPs_done"] = benchmark::Counter(done * 1e-9, benchmark::Counter::kIsRate);
-  cohog::set_match_kernel(cohog::MatchKernel::kAuto);
 }
 BENCHMARK(BM_CohogMatchOnePerPair)
     ->ArgName("kernel")
@@ -85,12 +85,13 @@ BENCHMARK(BM_CohogMatchOnePerPair)
 void BM_CohogMatchAll(benchmark::State& state) {
   const auto& set = corridor();
   const int threads = static_cast<int>(state.range(0));
-  select_kernel(state.range(1));
+  const cohog::MatchKernel kernel = kernel_of(state.range(1));
   ScoreMatrix out(set.queries.size(), set.refs.size());
-  for (auto _ : state) technique().match_all(set.queries, set.refs, out, threads, Protocol::kStandard, nullptr);
+  // As CohogTechnique::match_all.
+  for (auto _ : state)
+    cohog::match_all_threads(set.queries, set.refs, out.values.data(), threads, nullptr, nullptr, kernel);
   const double flops = cohog::match_flops(set.queries, set.refs);
-  const double done = cohog::match_flops_done(set.queries, set.refs);
-  cohog::set_match_kernel(cohog::MatchKernel::kAuto);
+  const double done = cohog::match_flops_done(set.queries, set.refs, kernel);
   state.counters["GFLOPs"] =
       benchmark::Counter(flops * 1e-9 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["GFLOPs_done"] =

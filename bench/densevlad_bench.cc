@@ -1,7 +1,8 @@
-// DenseVLAD encoding (t_e), before and after issue 15, in one binary so that the ratio is measured on the
-// same machine at the same moment: vlfeat's vl_dsift + whole-scale matrices (`Vlfeat`) against our
-// flat-window dense SIFT streamed in blocks into the VLAD sgemm (`Fast`). One thread (as every encode
-// worker runs), the default grid (640 x 480, bin sizes 4/6/8/10, step 2).
+// DenseVLAD encoding (t_e), the reference and the library's path in one binary so that the ratio is measured on
+// the same machine at the same moment: vlfeat's vl_dsift + whole-scale matrices + sgemm assignment (`Vlfeat`,
+// testing/densevlad_vlfeat.h) against our flat-window dense SIFT streamed in blocks into the library's VLAD
+// (`Fast`: the fused assignment kernel on AVX-512). One thread (as every encode worker runs), the default grid
+// (640 x 480, bin sizes 4/6/8/10, step 2).
 // Run: build/bench/densevlad_bench (a corridor image from shared/ when present, else a synthetic one).
 // The words are 128 descriptors of the image itself (the cost of the assignment does not depend on which
 // words they are); no whitening (its 16384 x P product is the same in both paths).
@@ -14,6 +15,7 @@
 #include "vprbench/core/parallel.h"
 #include "vprbench/io/image_io.h"
 #include "vprbench/technique/densevlad/densevlad.h"
+#include "vprbench/testing/densevlad_vlfeat.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench::bench {
@@ -52,7 +54,7 @@ void BM_DenseSiftScaleVlfeat(benchmark::State& state) {
   const cv::Mat grey = densevlad::prepare_grey_image(bench_image(), o);
   ScopedLibraryThreads single(1, 1);
   for (auto _ : state)
-    benchmark::DoNotOptimize(densevlad::dense_sift_one_scale_vlfeat(grey, static_cast<int>(state.range(0)), 10, o));
+    benchmark::DoNotOptimize(testing::dense_sift_one_scale_vlfeat(grey, static_cast<int>(state.range(0)), 10, o));
 }
 BENCHMARK(BM_DenseSiftScaleVlfeat)->Arg(4)->Arg(10)->Unit(benchmark::kMillisecond);
 
@@ -69,7 +71,7 @@ BENCHMARK(BM_DenseSiftScaleFast)->Arg(4)->Arg(10)->Unit(benchmark::kMillisecond)
 void BM_DenseVladEncodeVlfeat(benchmark::State& state) {
   const auto& model = bench_model();
   ScopedLibraryThreads single(1, 1);
-  for (auto _ : state) benchmark::DoNotOptimize(densevlad::image_vlad_vlfeat(bench_image(), model, model.sift));
+  for (auto _ : state) benchmark::DoNotOptimize(testing::image_vlad_vlfeat(bench_image(), model, model.sift));
 }
 BENCHMARK(BM_DenseVladEncodeVlfeat)->Unit(benchmark::kMillisecond);
 

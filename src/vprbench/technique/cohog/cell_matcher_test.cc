@@ -50,16 +50,10 @@ Descriptor cell_descriptor(int cells_y, int cells_x, int bins, unsigned seed, in
   return d;
 }
 
-struct KernelScope {
-  explicit KernelScope(MatchKernel k) { set_match_kernel(k); }
-  ~KernelScope() { set_match_kernel(MatchKernel::kAuto); }
-};
-
 std::vector<double> scores_with(MatchKernel kernel, const std::vector<Descriptor>& queries,
                                 const std::vector<Descriptor>& refs) {
-  const KernelScope scope(kernel);
   std::vector<double> out(queries.size() * refs.size());
-  match_all_threads(queries, refs, out.data(), 2);
+  match_all_threads(queries, refs, out.data(), 2, nullptr, nullptr, kernel);
   return out;
 }
 
@@ -72,9 +66,8 @@ TEST(CohogCellMatcher, RowsOfTheSharedCellKernelAreTimedAndOnlyThose) {
   for (unsigned s = 0; s < 5; ++s) queries.push_back(cell_descriptor(9, 11, 8, 60 + s, 0));
   for (unsigned s = 0; s < 7; ++s) refs.push_back(cell_descriptor(9, 11, 8, 70 + s, 0));
   for (const MatchKernel kernel : {MatchKernel::kAuto, MatchKernel::kBlocks}) {
-    const KernelScope scope(kernel);
     std::vector<double> out(queries.size() * refs.size()), seconds(queries.size(), -1.0);
-    match_all_threads(queries, refs, out.data(), 2, nullptr, seconds.data());
+    match_all_threads(queries, refs, out.data(), 2, nullptr, seconds.data(), kernel);
     for (const double s : seconds) {
       if (kernel == MatchKernel::kAuto)
         EXPECT_GT(s, 0.0);

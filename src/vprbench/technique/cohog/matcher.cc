@@ -4,7 +4,6 @@
 #include <immintrin.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -17,8 +16,6 @@
 
 namespace vprbench::cohog {
 namespace {
-
-std::atomic<MatchKernel> g_kernel{MatchKernel::kAuto};
 
 // Writes the seconds since `start` into *seconds (when not null) at the end of a query's row, however the row
 // ends (a blank query's early continue included).
@@ -124,7 +121,8 @@ bool cells_match(const std::vector<Descriptor>& queries, std::size_t q_begin, st
 
 template <typename T>
 void match_range_typed(const std::vector<Descriptor>& queries, std::size_t q_begin, std::size_t q_end,
-                       const std::vector<Descriptor>& refs, double* out, std::size_t out_stride, double* row_seconds) {
+                       const std::vector<Descriptor>& refs, double* out, std::size_t out_stride, double* row_seconds,
+                       MatchKernel kernel) {
   const std::size_t num_q = q_end - q_begin, num_r = refs.size();
   const int depth = queries[q_begin].values.cols;
   for (const auto& ref : refs)
@@ -177,7 +175,7 @@ void match_range_typed(const std::vector<Descriptor>& queries, std::size_t q_beg
   std::vector<double> sums(num_q * num_r, 0.0);
   const std::size_t total_rows = row_weight.size();
   {
-    if (g_kernel.load() == MatchKernel::kAuto && total_rows > 0 &&
+    if (kernel == MatchKernel::kAuto && total_rows > 0 &&
         cells_match<T>(queries, q_begin, q_end, query_blank, refs, ref_blank)) {
       // Shared-cell kernel (in T: float64 for the float64 t_m row): one query at a time against each ref, the
       // kept blocks summed in the block matcher's order.
@@ -202,7 +200,7 @@ void match_range_typed(const std::vector<Descriptor>& queries, std::size_t q_beg
       }
       return finish(sums);
     }
-    if (g_kernel.load() != MatchKernel::kSgemm && max_dot_kernel_available() && total_rows > 0) {
+    if (kernel != MatchKernel::kSgemm && max_dot_kernel_available() && total_rows > 0) {
       // Fused kernel: the batch's rows transposed once, then one pass per ref.
       const std::size_t padded = (total_rows + kRowsPerGroup - 1) / kRowsPerGroup * kRowsPerGroup;
       std::vector<T> at(padded * static_cast<std::size_t>(depth), T(0));
@@ -237,9 +235,9 @@ void match_range_typed(const std::vector<Descriptor>& queries, std::size_t q_beg
 }
 
 // Whether match_range takes the shared-cell kernel for these float32 descriptors (kAuto, every one with cells).
-bool shared_cell_kernel_matches(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs) {
-  if (g_kernel.load() != MatchKernel::kAuto || queries.empty() || refs.empty() ||
-      queries.front().values.depth() != CV_32F)
+bool shared_cell_kernel_matches(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
+                                MatchKernel kernel) {
+  if (kernel != MatchKernel::kAuto || queries.empty() || refs.empty() || queries.front().values.depth() != CV_32F)
     return false;
   std::vector<bool> query_blank(queries.size()), ref_blank(refs.size());
   for (std::size_t q = 0; q < queries.size(); ++q) query_blank[q] = is_blank(queries[q]);
@@ -255,25 +253,24 @@ std::size_t kept_blocks(const Descriptor& d) {
 
 }  // namespace
 
-void set_match_kernel(MatchKernel kernel) { g_kernel = kernel; }
-
-bool fused_kernel_in_use() { return g_kernel.load() != MatchKernel::kSgemm && max_dot_kernel_available(); }
-
 void match_range(const std::vector<Descriptor>& queries, std::size_t q_begin, std::size_t q_end,
-                 const std::vector<Descriptor>& refs, double* out, std::size_t out_stride, double* row_seconds) {
+                 const std::vector<Descriptor>& refs, double* out, std::size_t out_stride, double* row_seconds,
+                 MatchKernel kernel) {
   if (q_begin >= q_end || refs.empty()) return;
   const int depth = queries[q_begin].values.depth();
-  if (depth == CV_32F) return match_range_typed<float>(queries, q_begin, q_end, refs, out, out_stride, row_seconds);
-  if (depth == CV_64F) return match_range_typed<double>(queries, q_begin, q_end, refs, out, out_stride, row_seconds);
+  if (depth == CV_32F)
+    return match_range_typed<float>(queries, q_begin, q_end, refs, out, out_stride, row_seconds, kernel);
+  if (depth == CV_64F)
+    return match_range_typed<double>(queries, q_begin, q_end, refs, out, out_stride, row_seconds, kernel);
   throw Error("cohog: descriptor must be float32 or float64");
 }
 
 void match_all_threads(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs, double* out,
-                       int threads, Progress* progress, double* row_seconds) {
+                       int threads, Progress* progress, double* row_seconds, MatchKernel kernel) {
   // Batches of consecutive queries holding about kBatchRows kept blocks: large GEMM tiles, enough tasks
   // to keep every thread busy to the end. The shared-cell kernel matches one query at a time anyway: there a
   // task is one query, so that the threads finish within one query's time of each other.
-  const bool one_query_tasks = shared_cell_kernel_matches(queries, refs);
+  const bool one_query_tasks = shared_cell_kernel_matches(queries, refs, kernel);
   std::vector<std::size_t> starts{0};
   std::size_t rows = 0;
   for (std::size_t q = 0; q < queries.size(); ++q) {
@@ -287,7 +284,7 @@ void match_all_threads(const std::vector<Descriptor>& queries, const std::vector
   ScopedLibraryThreads single(1, 1);
   parallel_for_index(starts.size() - 1, threads, [&](std::size_t b) {
     match_range(queries, starts[b], starts[b + 1], refs, out + starts[b] * refs.size(), refs.size(),
-                row_seconds ? row_seconds + starts[b] : nullptr);
+                row_seconds ? row_seconds + starts[b] : nullptr, kernel);
     if (progress) progress->advance(starts[b + 1] - starts[b]);
   });
 }
@@ -302,9 +299,10 @@ double match_flops(const std::vector<Descriptor>& queries, const std::vector<Des
   return 2.0 * query_blocks * ref_blocks * depth;
 }
 
-double match_flops_done(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs) {
+double match_flops_done(const std::vector<Descriptor>& queries, const std::vector<Descriptor>& refs,
+                        MatchKernel kernel) {
   if (queries.empty() || refs.empty()) return 0;
-  if (!shared_cell_kernel_matches(queries, refs)) return match_flops(queries, refs);
+  if (!shared_cell_kernel_matches(queries, refs, kernel)) return match_flops(queries, refs);
   double pairs_q = 0, pairs_r = 0;
   for (const auto& q : queries) pairs_q += kept_blocks(q) > 0 ? 1 : 0;  // 0 for a blank query
   for (const auto& r : refs) pairs_r += is_blank(r) ? 0 : 1;

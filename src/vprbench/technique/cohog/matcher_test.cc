@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "vprbench/technique/cohog/max_dot_kernel.h"
 #include "vprbench/testing/cohog_formula.h"
 
 namespace vprbench::cohog {
@@ -72,21 +73,18 @@ std::vector<Descriptor> random_set(std::size_t n, int blocks, int depth, unsigne
   return out;
 }
 
-class CohogMatcherKernels : public ::testing::TestWithParam<MatchKernel> {
- protected:
-  void SetUp() override { set_match_kernel(GetParam()); }
-  void TearDown() override { set_match_kernel(MatchKernel::kAuto); }
-};
+class CohogMatcherKernels : public ::testing::TestWithParam<MatchKernel> {};
 
 TEST_P(CohogMatcherKernels, BatchedThreadsMatchTheNaiveFormula) {
-  if (GetParam() == MatchKernel::kAuto && !fused_kernel_in_use()) GTEST_SKIP() << "no AVX-512: fused kernel not used";
+  const MatchKernel kernel = GetParam();
+  if (kernel == MatchKernel::kAuto && !max_dot_kernel_available()) GTEST_SKIP() << "no AVX-512: fused kernel not used";
   // Enough kept blocks for several batches, partial row groups and partial ref tiles (270 = 22 x 12 + 6).
   const auto queries = random_set(13, 300, 32, 7, true);
   const auto refs = random_set(5, 270, 32, 8, false);
   std::vector<double> all(13 * 5), one(5);
-  match_all_threads(queries, refs, all.data(), 2);
+  match_all_threads(queries, refs, all.data(), 2, nullptr, nullptr, kernel);
   for (std::size_t q = 0; q < queries.size(); ++q) {
-    match_range(queries, q, q + 1, refs, one.data(), 5);
+    match_range(queries, q, q + 1, refs, one.data(), 5, nullptr, kernel);
     for (std::size_t r = 0; r < refs.size(); ++r) {
       const double expected = testing::cohog_formula_score(queries[q], refs[r]);
       EXPECT_NEAR(all[q * 5 + r], expected, 1e-6) << q << "," << r;
@@ -101,7 +99,7 @@ TEST_P(CohogMatcherKernels, BatchedThreadsMatchTheNaiveFormula) {
     r64.emplace_back();
     r.values.convertTo(r64.back().values, CV_64F);
   }
-  match_range(q64, 0, 1, r64, one.data(), 5);
+  match_range(q64, 0, 1, r64, one.data(), 5, nullptr, kernel);
   for (std::size_t r = 0; r < refs.size(); ++r)
     EXPECT_NEAR(one[r], testing::cohog_formula_score(queries[0], refs[r]), 1e-7);
 }

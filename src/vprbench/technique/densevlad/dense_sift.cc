@@ -3,14 +3,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <memory>
 #include <sstream>
 
 #include <opencv2/imgproc.hpp>
-
-extern "C" {
-#include <vl/dsift.h>
-}
 
 #include "vprbench/core/error.h"
 #include "vprbench/technique/densevlad/flat_dense_sift.h"
@@ -76,27 +71,10 @@ cv::Mat prepare_grey_image(const cv::Mat& image, const DenseSiftOptions& options
   return out;
 }
 
-namespace {
-
-struct DsiftDeleter {
-  void operator()(VlDsiftFilter* filter) const { vl_dsift_delete(filter); }
-};
-
-// RootSIFT: L1-normalise, then take square roots, so that the dot product of two descriptors is their
-// Hellinger kernel. SIFT values are non-negative, so no sign is needed.
-void root_sift_in_place(float* descriptor, int size) {
-  double l1 = 0;
-  for (int i = 0; i < size; ++i) l1 += descriptor[i];
-  if (l1 <= 0) return;
-  for (int i = 0; i < size; ++i) descriptor[i] = static_cast<float>(std::sqrt(descriptor[i] / l1));
-}
-
 int dense_sift_scale_offset(int bin_size, int max_bin_size) {
   // vl_phow's offset (0-based): centres of every scale coincide with those of the largest one.
   return static_cast<int>(std::floor(1.5 * (max_bin_size - bin_size)));
 }
-
-}  // namespace
 
 cv::Mat smooth_for_scale(const cv::Mat& grey, int bin_size, const DenseSiftOptions& options) {
   CV_Assert(grey.type() == CV_32F && grey.isContinuous());
@@ -174,45 +152,6 @@ cv::Mat dense_sift_one_scale(const cv::Mat& grey, int bin_size, int max_bin_size
   cv::Mat out(0, FlatDenseSift::kDims, CV_32F);
   if (!parts.empty()) cv::vconcat(parts, out);
   return out;
-}
-
-cv::Mat dense_sift_one_scale_vlfeat(const cv::Mat& grey, int bin_size, int max_bin_size,
-                                    const DenseSiftOptions& options) {
-  const cv::Mat smoothed = smooth_for_scale(grey, bin_size, options);
-
-  std::unique_ptr<VlDsiftFilter, DsiftDeleter> filter(vl_dsift_new(grey.cols, grey.rows));
-  if (!filter) throw Error("densevlad: out of memory creating the dense SIFT filter");
-  VlDsiftDescriptorGeometry geometry;
-  geometry.numBinT = 8;
-  geometry.numBinX = 4;
-  geometry.numBinY = 4;
-  geometry.binSizeX = bin_size;
-  geometry.binSizeY = bin_size;
-  vl_dsift_set_geometry(filter.get(), &geometry);
-  vl_dsift_set_steps(filter.get(), options.step, options.step);
-  const int offset = dense_sift_scale_offset(bin_size, max_bin_size);
-  vl_dsift_set_bounds(filter.get(), offset, offset, grey.cols - 1, grey.rows - 1);
-  vl_dsift_set_flat_window(filter.get(), true);
-  vl_dsift_set_window_size(filter.get(), options.window_size);
-
-  vl_dsift_process(filter.get(), smoothed.ptr<float>());
-  const int count = vl_dsift_get_keypoint_num(filter.get());
-  const int size = vl_dsift_get_descriptor_size(filter.get());
-  const VlDsiftKeypoint* keypoints = vl_dsift_get_keypoints(filter.get());
-  const float* descriptors = vl_dsift_get_descriptors(filter.get());
-
-  cv::Mat out(count, size, CV_32F);
-  int kept = 0;
-  for (int i = 0; i < count; ++i) {
-    // Flat patches have no meaningful orientation histogram; vl_phow zeroes them, we drop them so that
-    // they do not add -c_k residuals to the VLAD vector.
-    if (keypoints[i].norm < options.contrast_threshold) continue;
-    float* row = out.ptr<float>(kept++);
-    std::copy(descriptors + static_cast<std::size_t>(i) * size, descriptors + static_cast<std::size_t>(i + 1) * size,
-              row);
-    if (options.root_sift) root_sift_in_place(row, size);
-  }
-  return out.rowRange(0, kept).clone();
 }
 
 void for_each_dense_sift_scale(const cv::Mat& grey, const DenseSiftOptions& options,

@@ -32,17 +32,16 @@ std::string format_bin_sizes(const std::vector<int>& sizes);
 // An 8-bit BGR (or grey) image as the float grey image [0, 1] of options' size that the SIFT grid runs on.
 cv::Mat prepare_grey_image(const cv::Mat& image, const DenseSiftOptions& options);
 
+// The 0-based offset of a scale's first frame centre in x and y (vl_phow's): floor(1.5 (max_bin_size -
+// bin_size)), so that the frame centres of every scale coincide with those of the largest one.
+int dense_sift_scale_offset(int bin_size, int max_bin_size);
+
 // The prepared image smoothed for one SIFT bin size (vl_phow: sigma = sqrt((size / magnif)^2 - 0.25)).
 cv::Mat smooth_for_scale(const cv::Mat& grey, int bin_size, const DenseSiftOptions& options);
 
 // Extracts the descriptors of one scale of a prepared image: an N x 128 CV_32F matrix (N may be 0), with
 // our flat-window dense SIFT (flat_dense_sift.h), low-contrast frames dropped and RootSIFT applied.
 cv::Mat dense_sift_one_scale(const cv::Mat& grey, int bin_size, int max_bin_size, const DenseSiftOptions& options);
-
-// The same through vlfeat's own vl_dsift: the reference that the tests compare the fast path with, and the
-// "before" of bench/densevlad_bench.cc. About 10x slower; nothing else calls it.
-cv::Mat dense_sift_one_scale_vlfeat(const cv::Mat& grey, int bin_size, int max_bin_size,
-                                    const DenseSiftOptions& options);
 
 // Streams every scale's descriptors (as dense_sift_one_scale) in blocks of a few frame rows, `count` x 128
 // floats at `rows`, valid during the call: what VLAD needs, without holding a scale's 70k descriptors.

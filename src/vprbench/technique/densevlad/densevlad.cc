@@ -1,6 +1,5 @@
 #include "vprbench/technique/densevlad/densevlad.h"
 
-#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -16,14 +15,6 @@ cv::Mat image_vlad(const cv::Mat& bgr, const DenseVladModel& model, const DenseS
   const cv::Mat grey = prepare_grey_image(bgr, sift);
   VladAccumulator accumulator(model.centroids);
   for_each_dense_sift_block(grey, sift, [&](int, const float* rows, int count) { accumulator.add(rows, count); });
-  return normalized_vlad(accumulator, model.words());
-}
-
-cv::Mat image_vlad_vlfeat(const cv::Mat& bgr, const DenseVladModel& model, const DenseSiftOptions& sift) {
-  const cv::Mat grey = prepare_grey_image(bgr, sift);
-  VladAccumulator accumulator(model.centroids, /*fused=*/false);
-  const int largest = *std::max_element(sift.bin_sizes.begin(), sift.bin_sizes.end());
-  for (const int size : sift.bin_sizes) accumulator.add(dense_sift_one_scale_vlfeat(grey, size, largest, sift));
   return normalized_vlad(accumulator, model.words());
 }
 

@@ -14,10 +14,6 @@ namespace vprbench::densevlad {
 // residual sums intra-normalised then L2-normalised: 1 x (K*128) CV_32F. Thread-safe.
 cv::Mat image_vlad(const cv::Mat& bgr, const DenseVladModel& model, const DenseSiftOptions& sift);
 
-// The same through vlfeat's vl_dsift and whole-scale descriptor matrices: the path before issue 15, kept as
-// the reference of the tests and the "before" of bench/densevlad_bench.cc only.
-cv::Mat image_vlad_vlfeat(const cv::Mat& bgr, const DenseVladModel& model, const DenseSiftOptions& sift);
-
 // PCA-whitens (when the model has a whitening) and L2-normalises a VLAD row.
 cv::Mat whiten_and_normalize(const cv::Mat& vlad, const DenseVladModel& model);
 

@@ -12,6 +12,7 @@
 #include "vprbench/dataset/dataset.h"
 #include "vprbench/technique/densevlad/train_vocabulary.h"
 #include "vprbench/technique/registry.h"
+#include "vprbench/testing/densevlad_vlfeat.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench::densevlad {
@@ -144,7 +145,7 @@ TEST(DenseVladTechnique, ImageVladMatchesTheVlfeatPath) {
   for (const char* name : {"query/0.jpg", "query/50.jpg", "ref/100.jpg"}) {
     const cv::Mat image = cv::imread((corridor / name).string());
     const cv::Mat fast = image_vlad(image, model, model.sift);
-    const cv::Mat reference = image_vlad_vlfeat(image, model, model.sift);
+    const cv::Mat reference = testing::image_vlad_vlfeat(image, model, model.sift);
     double worst = 0;
     cv::minMaxLoc(cv::abs(fast - reference), nullptr, &worst);
     EXPECT_LT(worst, 5e-4) << name;

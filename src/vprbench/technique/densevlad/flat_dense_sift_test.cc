@@ -1,51 +1,17 @@
 #include "vprbench/technique/densevlad/flat_dense_sift.h"
 
 #include <cmath>
-#include <memory>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
 
-extern "C" {
-#include <vl/dsift.h>
-}
-
 #include "vprbench/io/image_io.h"
 #include "vprbench/technique/densevlad/dense_sift.h"
+#include "vprbench/testing/densevlad_vlfeat.h"
 #include "vprbench/testing/test_support.h"
 
 namespace vprbench::densevlad {
 namespace {
-
-// The oracle: vlfeat's own vl_dsift (flat window), an independent implementation of the same algorithm.
-struct VlDsiftResult {
-  int frames = 0;
-  std::vector<float> descriptors;
-  std::vector<float> norms;
-  std::vector<double> x, y;
-};
-
-VlDsiftResult run_vl_dsift(const cv::Mat& smoothed, int bin_size, int step, int offset) {
-  VlDsiftFilter* filter = vl_dsift_new(smoothed.cols, smoothed.rows);
-  VlDsiftDescriptorGeometry geometry{8, 4, 4, bin_size, bin_size};
-  vl_dsift_set_geometry(filter, &geometry);
-  vl_dsift_set_steps(filter, step, step);
-  vl_dsift_set_bounds(filter, offset, offset, smoothed.cols - 1, smoothed.rows - 1);
-  vl_dsift_set_flat_window(filter, true);
-  vl_dsift_set_window_size(filter, 1.5);
-  vl_dsift_process(filter, smoothed.ptr<float>());
-  VlDsiftResult out;
-  out.frames = vl_dsift_get_keypoint_num(filter);
-  const float* d = vl_dsift_get_descriptors(filter);
-  out.descriptors.assign(d, d + static_cast<std::size_t>(out.frames) * 128);
-  for (int i = 0; i < out.frames; ++i) {
-    out.norms.push_back(static_cast<float>(vl_dsift_get_keypoints(filter)[i].norm));
-    out.x.push_back(vl_dsift_get_keypoints(filter)[i].x);
-    out.y.push_back(vl_dsift_get_keypoints(filter)[i].y);
-  }
-  vl_dsift_delete(filter);
-  return out;
-}
 
 // Every frame of FlatDenseSift against vl_dsift: the same count, the grid in the same order (frame i's
 // centre is offset + step * (i mod nx, i div nx) + 1.5 bins), norms to 1e-6 and, for every frame above
@@ -57,10 +23,11 @@ void expect_same_as_vl_dsift(const cv::Mat& smoothed, int bin_size, int step, in
   SCOPED_TRACE("bin " + std::to_string(bin_size) + " step " + std::to_string(step) + " offset " +
                std::to_string(offset) + " image " + std::to_string(smoothed.cols) + "x" +
                std::to_string(smoothed.rows));
-  const VlDsiftResult oracle = run_vl_dsift(smoothed, bin_size, step, offset);
+  // The oracle: vlfeat's own vl_dsift (flat window), an independent implementation of the same algorithm.
+  const testing::VlDsiftFlat oracle(smoothed, bin_size, step, offset, 1.5);
   FlatDenseSift sift;
   sift.compute(smoothed.ptr<float>(), smoothed.cols, smoothed.rows, bin_size, step, offset, 1.5);
-  ASSERT_EQ(sift.frames(), oracle.frames);
+  ASSERT_EQ(sift.frames(), oracle.frames());
   std::vector<float> d(static_cast<std::size_t>(sift.frames()) * 128), norms(sift.frames());
   for (int r = 0; r < sift.frames_y(); ++r)
     sift.row(r, d.data() + static_cast<std::size_t>(r) * sift.frames_x() * 128,
@@ -70,13 +37,14 @@ void expect_same_as_vl_dsift(const cv::Mat& smoothed, int bin_size, int step, in
   for (int i = 0; i < sift.frames(); ++i) {
     const double cx = offset + step * (i % sift.frames_x()) + 1.5 * bin_size;
     const double cy = offset + step * (i / sift.frames_x()) + 1.5 * bin_size;
-    ASSERT_EQ(oracle.x[i], cx) << "frame " << i;
-    ASSERT_EQ(oracle.y[i], cy) << "frame " << i;
-    worst_norm = std::max(worst_norm, static_cast<double>(std::fabs(norms[i] - oracle.norms[i])));
-    if (oracle.norms[i] < min_norm) continue;
+    ASSERT_EQ(oracle.keypoint(i).x, cx) << "frame " << i;
+    ASSERT_EQ(oracle.keypoint(i).y, cy) << "frame " << i;
+    const float oracle_norm = static_cast<float>(oracle.keypoint(i).norm);
+    worst_norm = std::max(worst_norm, static_cast<double>(std::fabs(norms[i] - oracle_norm)));
+    if (oracle_norm < min_norm) continue;
     ++compared;
     for (int j = 0; j < 128; ++j)
-      worst = std::max(worst, static_cast<double>(std::fabs(d[i * 128 + j] - oracle.descriptors[i * 128 + j])));
+      worst = std::max(worst, static_cast<double>(std::fabs(d[i * 128 + j] - oracle.descriptors()[i * 128 + j])));
   }
   EXPECT_LT(worst_norm, 1e-6);
   EXPECT_LT(worst, 1e-4);
@@ -153,7 +121,7 @@ TEST(FlatDenseSift, DenseSiftOneScaleMatchesTheVlfeatPath) {
   for (const cv::Mat* image : {&grey, &synthetic})
     for (const int bin : o.bin_sizes) {
       const cv::Mat fast = dense_sift_one_scale(*image, bin, 10, o);
-      const cv::Mat reference = dense_sift_one_scale_vlfeat(*image, bin, 10, o);
+      const cv::Mat reference = testing::dense_sift_one_scale_vlfeat(*image, bin, 10, o);
       ASSERT_LE(std::abs(fast.rows - reference.rows), 2) << "bin " << bin;
       ASSERT_GT(fast.rows, 1000);
       // Pair the rows in order; a row of one side without a partner (a threshold flip) is skipped.

@@ -59,13 +59,13 @@ std::vector<int> assign_to_nearest(const cv::Mat& descriptors, const cv::Mat& ce
   return nearest;
 }
 
-VladAccumulator::VladAccumulator(const cv::Mat& centroids, bool fused)
+VladAccumulator::VladAccumulator(const cv::Mat& centroids)
     : centroids_(centroids.isContinuous() ? centroids : centroids.clone()),
       centroid_norms_(vlad_centroid_norms(centroids_)),
       sums_(cv::Mat::zeros(centroids.rows, centroids.cols, CV_64F)),
       counts_(centroids.rows, 0) {
   const int k = centroids_.rows, d = centroids_.cols;
-  fused_ = fused && k == kNearestWordWords && d == kNearestWordDims && nearest_word_kernel_available();
+  fused_ = k == kNearestWordWords && d == kNearestWordDims && nearest_word_kernel_available();
   if (!fused_) return;
   words_t_.resize(static_cast<std::size_t>(k) * d);
   half_norms_.resize(k);
@@ -94,12 +94,18 @@ void VladAccumulator::add(const float* rows, int count) {
     } else {
       vlad_assign_block(block, n, centroids_, centroid_norms_, nearest.data());
     }
-    for (int i = 0; i < n; ++i) {
-      const float* x = block + static_cast<std::size_t>(i) * d;
-      double* sum = sums_.ptr<double>(nearest[i]);
-      for (int j = 0; j < d; ++j) sum[j] += x[j];
-      ++counts_[nearest[i]];
-    }
+    add_assigned(block, n, nearest.data());
+  }
+}
+
+void VladAccumulator::add_assigned(const float* rows, int count, const int* nearest) {
+  const int d = centroids_.cols;
+  for (int i = 0; i < count; ++i) {
+    CV_DbgAssert(nearest[i] >= 0 && nearest[i] < centroids_.rows);
+    const float* x = rows + static_cast<std::size_t>(i) * d;
+    double* sum = sums_.ptr<double>(nearest[i]);
+    for (int j = 0; j < d; ++j) sum[j] += x[j];
+    ++counts_[nearest[i]];
   }
 }
 

@@ -13,12 +13,15 @@ std::vector<int> assign_to_nearest(const cv::Mat& descriptors, const cv::Mat& ce
 // descriptors assigned to it. Descriptors may arrive in several batches (one per SIFT scale).
 class VladAccumulator {
  public:
-  // K x D CV_32F. `fused`: with 128 x 128 words on an AVX-512 CPU, assign with nearest_word_kernel.h's
-  // kernel; false keeps sgemm + scan (the path before issue 15, for the bench and the tests).
-  explicit VladAccumulator(const cv::Mat& centroids, bool fused = true);
+  // K x D CV_32F. add() assigns each descriptor to its nearest word with nearest_word_kernel.h's kernel for
+  // 128 x 128 words on an AVX-512 CPU (DenseVLAD's case: no K x N distance matrix to write and scan), else
+  // as assign_to_nearest does (sgemm + scan).
+  explicit VladAccumulator(const cv::Mat& centroids);
   void add(const cv::Mat& descriptors);  // N x D CV_32F
   // `count` rows of D floats, row-major (a block straight from for_each_dense_sift_block, no copy).
   void add(const float* rows, int count);
+  // `count` rows as add's, each already assigned to word nearest[i] (from assign_to_nearest, say).
+  void add_assigned(const float* rows, int count, const int* nearest);
   // The raw K x D residual sums, as one 1 x (K*D) CV_32F row (word-major).
   cv::Mat raw() const;
   const std::vector<long>& counts() const { return counts_; }
