@@ -1,5 +1,5 @@
 #pragma once
-// Retrieval time against map size, measured (issue 11; docs/timing.md): t_R(Z) = the time to encode one query
+// Retrieval time against map size, measured (docs/timing.md): t_R(Z) = the time to encode one query
 // image, match it against Z reference descriptors with the technique's own match_one, and take the best (top-1).
 // A map of 10^6 descriptors does not fit in memory (10^6 x 4096 float32 = 16 GB), so the Z references are
 // streamed: one block of distinct descriptors, larger than the last-level cache (1 GiB by default), is matched

@@ -1,5 +1,5 @@
 #pragma once
-// The statistics of an evaluation (issue 11; docs/metrics.md, "Statistics"): a seeded bootstrap over queries
+// The statistics of an evaluation (docs/metrics.md, "Statistics"): a seeded bootstrap over queries
 // gives each run an interval for AUC-PR, accuracy, every RecallRate@N, EP, F1-max and mAP; paired tests on the
 // same queries compare every two techniques of a dataset: a paired bootstrap of each metric's difference and
 // McNemar's exact test on top-1 correctness, each with Holm-adjusted p-values over the dataset's pairs.

@@ -27,7 +27,7 @@ std::string with_replaced(std::string text, const std::string& from, const std::
 TEST(CatalogueBuiltin, ListsTheTwelveVprBenchDatasetsAndTheModernSets) {
   std::set<std::string> names;
   for (const auto& entry : builtin_catalogue()) names.insert(entry.name);
-  // The paper's Table 1 and the modern evaluation sets.
+  // The paper's Table 1 and the modern evaluation sets.
   for (const char* name : {"GardensPoint", "ESSEX3IN1", "SPEDTest", "Cross-Seasons", "Synthia", "Nordland", "Corridor",
                            "17-Places", "Living-room", "Tokyo247", "Pittsburgh", "INRIA-Holidays", "Pitts30k",
                            "Tokyo247-test", "MSLS-val", "SF-XL-test", "StLucia", "SVOX", "Nordland-test"})

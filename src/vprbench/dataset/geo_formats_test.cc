@@ -1,4 +1,4 @@
-// The field's layouts (issue 12): gmberton, frame-aligned traversals, GPS CSV, soft ground truth, and the
+// The field's layouts: gmberton, frame-aligned traversals, GPS CSV, soft ground truth, and the
 // detection that keeps them apart from each other and from the VPR-Bench template. Oracles are hand-worked.
 #include <gtest/gtest.h>
 

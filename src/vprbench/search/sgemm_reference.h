@@ -1,7 +1,7 @@
 #pragma once
 // The machine's sgemm rate measured in this process, so that a search's GEMM phase can be stated as a fraction
-// of what BLAS does here (issue 13's acceptance: "the GEMM phase at >= 70% of this machine's sgemm rate measured
-// in the same binary"). Only run when phase logging is on (VPRBENCH_PHASES): it costs about half a second.
+// of what BLAS does here: measured in the same binary (the same BLAS, threads and CPU), the two rates compare
+// like with like. Only run when phase logging is on (VPRBENCH_PHASES): it costs about half a second.
 
 namespace vprbench {
 

@@ -5,9 +5,9 @@ namespace vprbench::cohog {
 
 // A fused "GEMM + row max" kernel for CoHOG's regional matching: best[i] = max_j <a_i, b_j>, without
 // writing the m x n product anywhere. Why not sgemm + max: with depth 32 the product is as large as
-// the work, and the Debian OpenBLAS (0.3.21) does not know this CPU (an AMD EPYC with AVX-512) and runs
-// its AVX2 (Haswell) kernels; this AVX-512 kernel keeps the dot products in registers and takes the max
-// there (see bench/README.md for the rates).
+// the work, and OpenBLAS picks its kernels by CPU model, so on an AVX-512 CPU that its build does not
+// know (Debian's 0.3.21 does not know AVX-512 AMD EPYCs) it runs its AVX2 (Haswell) kernels; this kernel
+// keeps the dot products in AVX-512 registers and takes the max there (see bench/README.md for the rates).
 //
 // `at` holds the m query rows transposed: at[k * m_padded + i], m_padded a multiple of kRowsPerGroup
 // (padding columns are ignored). `b` holds the n ref rows row-major (n x depth). best has m_padded slots.
