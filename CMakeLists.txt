@@ -88,7 +88,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 # libarchive reads .npz files (zip archives of .npy, stored or deflated) for io/npz.cc.
 pkg_check_modules(LIBARCHIVE REQUIRED IMPORTED_TARGET libarchive)
-# The field's dataset formats (issue 12): libmatio reads Pittsburgh/Tokyo dbStruct .mat files (v5 and v7.3),
+# The field's dataset formats: libmatio reads Pittsburgh/Tokyo dbStruct .mat files (v5 and v7.3),
 # GeographicLib projects GPS to UTM, Faiss finds the positives within a radius; libcurl downloads the catalogue.
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)

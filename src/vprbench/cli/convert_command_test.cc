@@ -190,7 +190,7 @@ TEST_F(ConvertCommand, ForceReplacesAnEarlierConversion) {
   EXPECT_TRUE(fs::exists(out / "ground_truth_new.npy"));
 }
 
-// Issue 12, acceptance 3: a gmberton-layout set (UTM in the names) converted to the VPR-Bench template loads in
+// A gmberton-layout set (UTM in the names) converted to the VPR-Bench template loads in
 // numpy and evaluates to the same metrics. Runs once a layout named "gmberton" is in the table.
 TEST_F(ConvertCommand, GmbertonSetConvertedEvaluatesToTheSameMetrics) {
   bool has_gmberton = false;

@@ -66,7 +66,7 @@ class EvalOutput : public ::testing::Test {
   }
 };
 
-// Issue 9.1: names that collide once made file-safe get files of their own, and results.json says which.
+// names that collide once made file-safe get files of their own, and results.json says which.
 TEST_F(EvalOutput, NamesThatCollideAfterSanitisingGetTheirOwnFiles) {
   const auto r =
       run_cli(eval(technique(a, "x y") + " " + technique(b, "x_y"), "--save-scores --no-report"), dir.path());
@@ -94,7 +94,7 @@ TEST_F(EvalOutput, NamesThatCollideAfterSanitisingGetTheirOwnFiles) {
   EXPECT_NE(results2["runs"][0]["per_query_csv"], results2["runs"][1]["per_query_csv"]);
 }
 
-// Issue 9.4: a second run on a folder in use fails at once, naming the holder.
+// a second run on a folder in use fails at once, naming the holder.
 TEST_F(EvalOutput, ASecondWriterIsRefusedNamingTheHolder) {
   fs::create_directories(out);
   const int fd = ::open((out / ".vprbench.lock").c_str(), O_RDWR | O_CREAT, 0644);
@@ -116,7 +116,7 @@ TEST_F(EvalOutput, ASecondWriterIsRefusedNamingTheHolder) {
   EXPECT_EQ(run_cli(eval(technique(a, "A"), "--no-report"), dir.path()).status, 0);
 }
 
-// Issue 9.6: without --resume or --append a non-empty folder is refused; --append adds to complete results.
+// without --resume or --append a non-empty folder is refused; --append adds to complete results.
 TEST_F(EvalOutput, NonEmptyFolderNeedsResumeOrAppend) {
   ASSERT_EQ(run_cli(eval(technique(a, "A"), "--no-report"), dir.path()).status, 0);
   const auto again = run_cli(eval(technique(a, "A"), "--no-report"), dir.path());
@@ -181,7 +181,7 @@ void expect_no_temporary_files(const fs::path& folder) {
     EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
 }
 
-// Issue 9.5 and 9.6: SIGTERM / SIGINT while the second technique runs records exactly what completed, draws
+// SIGTERM / SIGINT while the second technique runs records exactly what completed, draws
 // the summary and report from it, removes temporary files and exits 143 / 130; --resume then evaluates only
 // what is missing and gives what an uninterrupted run gives.
 TEST_F(EvalOutput, InterruptedRunsRecordWhatCompletedAndResume) {
@@ -255,7 +255,7 @@ TEST_F(EvalOutput, InterruptedRunsRecordWhatCompletedAndResume) {
   }
 }
 
-// Issue 9.10 and 9.12: every run prints AUC-PR and R@1/5/10/20 and a final table; summary.csv is tidy and
+// every run prints AUC-PR and R@1/5/10/20 and a final table; summary.csv is tidy and
 // the paper's pivot is summary_auc_pr.csv; the per-query CSV holds the top-K refs and scores.
 TEST_F(EvalOutput, ConsoleSummaryAndTopK) {
   const auto r = run_cli(eval(technique(a, "A") + " " + technique(b, "B"), "--no-report --top-k 3"), dir.path());
@@ -276,7 +276,7 @@ TEST_F(EvalOutput, ConsoleSummaryAndTopK) {
   EXPECT_EQ(first, "0,1,0.90000000000000002,0,0,1 0 2,0.90000000000000002 0.10000000000000001 0.10000000000000001,1");
 }
 
-// Issue 9.11: pandas loads results.json (the header with read_json(typ="series"), one row per run with
+// pandas loads results.json (the header with read_json(typ="series"), one row per run with
 // json_normalize, RecallRate@N in increasing N) and summary.csv.
 TEST_F(EvalOutput, PandasLoadsTheResults) {
   if (std::system("/usr/bin/python3 -c 'import pandas' 2> /dev/null") != 0)
@@ -301,7 +301,7 @@ print("ok")
   EXPECT_EQ(std::system(("/usr/bin/python3 " + script.string() + " " + out.string()).c_str()), 0);
 }
 
-// Issue 9.7 (command line): usage errors exit 2 and say what is wrong.
+// usage errors exit 2 and say what is wrong.
 TEST_F(EvalOutput, UsageErrorsExitTwoAndSayWhy) {
   const auto bogus = run_cli("bogus", dir.path());
   EXPECT_EQ(bogus.status, 2);

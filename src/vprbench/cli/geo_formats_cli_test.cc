@@ -1,4 +1,4 @@
-// Issue 12, acceptance 1: a gmberton-layout set made from corridor's images with planted UTM names, evaluated
+// A gmberton-layout set made from corridor's images with planted UTM names, evaluated
 // directly by `vprbench eval --technique hog`, must give the R@1/5/10/20 that an independent computation gives:
 // /usr/bin/python3 finds and orders the images itself (sorted recursive glob, or <folder>_images_paths.txt),
 // builds the ground truth with scikit-learn's NearestNeighbors (radius 25 m) and ranks the saved scores with

@@ -1,4 +1,4 @@
-// Issue 12's rest, through the real binary: `convert --to gmberton` from a GPS CSV set and from a gmberton set
+// Through the real binary: `convert --to gmberton` from a GPS CSV set and from a gmberton set
 // (names written in gmberton's format, the converted set evaluating to the source's metrics), and `eval
 // --database DIR --queries DIR` on two loose folders. Oracles: names worked out by hand from GeographicLib's
 // Baghdad example, and metrics of the source evaluated by the same binary on the same scores.

@@ -1,4 +1,4 @@
-// The machine record of `vprbench timing`: every field the brief asks for is filled from this machine.
+// The machine record of `vprbench timing`: every field a timing result needs to be judged is filled from this machine.
 #include <regex>
 
 #include <gtest/gtest.h>
