@@ -8,7 +8,7 @@
 
 namespace vprbench::analysis {
 
-DotProductMatch::PlainDotTechnique(std::size_t dims, const std::string& dtype) : dims_(dims) {
+DotProductMatch::DotProductMatch(std::size_t dims, const std::string& dtype) : dims_(dims) {
   if (dims == 0 || dims > (std::size_t{1} << 24))
     throw Error("--dims: must be between 1 and 16777216, got " + std::to_string(dims));
   if (dtype == "float32")

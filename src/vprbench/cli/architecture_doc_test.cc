@@ -3,8 +3,8 @@
 // column against cmake/modules.cmake. Each test fails, naming the entry, when the doc and the tree disagree.
 #include <algorithm>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <regex>
 #include <set>
@@ -96,8 +96,7 @@ TEST(ArchitectureDoc, TheCommandEntryHoldsForEveryCommand) {
   const std::string commands = read_all(kRoot / "src/vprbench/cli/commands.cc");
   const auto names = matches(commands, R"(add_(\w+)_command\(app, actions\))");
   EXPECT_GE(names.size(), 20u);
-  expect_entry_holds("A command", "<name>", names,
-                     [](const std::string& name) { return "add_" + name + "_command("; });
+  expect_entry_holds("A command", "<name>", names, [](const std::string& name) { return "add_" + name + "_command("; });
   // Each file defines its command, and README.md's command table has a row for it.
   const std::string readme = read_all(kRoot / "README.md");
   for (const auto& name : names) {

@@ -50,7 +50,8 @@ TEST(LayoutFlags, SoftToleranceAppliesToATemplateFolder) {
   EXPECT_NEAR(soft["metrics"]["auc_pr"].get<double>(), 0.380668, 5e-7);
   // The run says how its ground truth was built.
   bool noted = false;
-  for (const auto& note : soft["notes"]) noted = noted || note.get<std::string>().find("--soft-tolerance") != std::string::npos;
+  for (const auto& note : soft["notes"])
+    noted = noted || note.get<std::string>().find("--soft-tolerance") != std::string::npos;
   EXPECT_TRUE(noted) << soft["notes"].dump(1);
 }
 
@@ -63,8 +64,7 @@ TEST(LayoutFlags, SoftToleranceBandOfATemplateByHand) {
   options.soft_tolerance_frames = 1;
   const Dataset d = load_dataset(dataset, options);
   EXPECT_EQ(d.layout, "vprbench-template");
-  EXPECT_EQ(d.ground_truth.soft_refs,
-            (std::vector<std::vector<int>>{{1}, {0, 2}, {1, 3}, {2, 4}, {3}}));
+  EXPECT_EQ(d.ground_truth.soft_refs, (std::vector<std::vector<int>>{{1}, {0, 2}, {1, 3}, {2, 4}, {3}}));
   ASSERT_EQ(d.ground_truth_notes.size(), 1u);
 }
 
@@ -81,21 +81,23 @@ TEST(LayoutFlags, AFlagThatDoesNotApplyIsRefusedInOneLine) {
     const CliResult r = run_cli("eval --dataset " + dataset.string() + " --technique precomputed:" + scores.string() +
                                     " --no-report --out " + out.string() + " " + flag,
                                 dir.path());
-    expect_one_line_error(r, flag.substr(0, flag.find(' ')) + " does not apply to the vprbench-template layout (it "
-                                                              "takes --soft-tolerance)");
+    expect_one_line_error(r, flag.substr(0, flag.find(' ')) +
+                                 " does not apply to the vprbench-template layout (it "
+                                 "takes --soft-tolerance)");
     EXPECT_FALSE(fs::exists(out)) << "nothing is written";
   }
   // gmberton: a geo-tagged layout takes radii, not frames, nor the GPS CSV's headings.
   const fs::path db = dir.path() / "g" / "database", q = dir.path() / "g" / "queries";
-  for (const char* e : {"400000", "400010"}) testing::write_text(db / (std::string("@") + e + ".00@5000000.00@.jpg"), "");
+  for (const char* e : {"400000", "400010"})
+    testing::write_text(db / (std::string("@") + e + ".00@5000000.00@.jpg"), "");
   testing::write_text(q / "@400001.00@5000000.00@.jpg", "");
   const fs::path g_scores = testing::write_scores(dir.path() / "g.npy", 1, 2);
   for (const std::string flag : {"--soft-tolerance 2", "--heading-threshold 30"}) {
     SCOPED_TRACE(flag);
-    const CliResult r = run_cli("eval --dataset " + (dir.path() / "g").string() + " --technique precomputed:" +
-                                    g_scores.string() + " --no-report --out " + (dir.path() / "gout").string() + " " +
-                                    flag,
-                                dir.path());
+    const CliResult r =
+        run_cli("eval --dataset " + (dir.path() / "g").string() + " --technique precomputed:" + g_scores.string() +
+                    " --no-report --out " + (dir.path() / "gout").string() + " " + flag,
+                dir.path());
     expect_one_line_error(r, flag.substr(0, flag.find(' ')) +
                                  " does not apply to the gmberton layout (it takes --positive-radius, --soft-radius)");
   }

@@ -12,14 +12,14 @@ namespace vprbench::cli {
 
 // Which of the run flags a command takes.
 enum RunFlag : unsigned {
-  kProtocolFlag = 1u << 0,   // --protocol
-  kThreadsFlag = 1u << 1,    // --threads
-  kImageFlags = 1u << 2,     // --allow-damaged-images, --max-image-pixels
-  kCacheFlag = 1u << 3,      // --cache
-  kResumeFlag = 1u << 4,     // --resume
-  kAppendFlag = 1u << 5,     // --append
-  kForceFlag = 1u << 6,      // --force
-  kNoReportFlag = 1u << 7,   // --no-report
+  kProtocolFlag = 1u << 0,  // --protocol
+  kThreadsFlag = 1u << 1,   // --threads
+  kImageFlags = 1u << 2,    // --allow-damaged-images, --max-image-pixels
+  kCacheFlag = 1u << 3,     // --cache
+  kResumeFlag = 1u << 4,    // --resume
+  kAppendFlag = 1u << 5,    // --append
+  kForceFlag = 1u << 6,     // --force
+  kNoReportFlag = 1u << 7,  // --no-report
 };
 
 struct RunFlags {

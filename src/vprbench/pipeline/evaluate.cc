@@ -137,7 +137,9 @@ EvaluateSummary evaluate(const EvaluateOptions& options) {
   pipeline::RecordFolder folder(options.out, options.command_line);
   const auto results_file = options.out / "results.json";
   pipeline::RecordFiles files;
+  files.command = "eval";
   files.what = "an evaluation";
+  files.appendable = true;
   files.main = "results.json";
   files.whole_folder = true;
   files.is_complete = [](const std::filesystem::path& file) { return results::read_results_json(file).complete; };

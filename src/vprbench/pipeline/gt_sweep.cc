@@ -90,11 +90,11 @@ GtSweepSummary run_gt_sweep(const GtSweepCommandOptions& options) {
   const fs::path json_file = options.out / "gt_sweep.json";
   const fs::path csv_file = options.out / "gt_sweep.csv";
   pipeline::RecordFiles files;
+  files.command = "gt-sweep";
   files.what = "a ground-truth sweep";
   files.main = "gt_sweep.json";
   files.beside = {"gt_sweep.csv"};
   files.is_complete = [](const fs::path& file) { return results::read_gt_sweep_json(file).complete; };
-  if (options.mode == OutputMode::kAppend) throw Error("gt-sweep: --append is not supported; run a new sweep");
   if (folder.claim(files, options.mode, options.force)) {
     results::GtSweepDocument earlier = results::read_gt_sweep_json(json_file);
     check_resumable(earlier, document, prepared, json_file);
@@ -107,13 +107,12 @@ GtSweepSummary run_gt_sweep(const GtSweepCommandOptions& options) {
     results::write_gt_sweep_json(document, json_file);
     results::write_gt_sweep_csv(document, csv_file);
   };
-  folder.watch(
-      [&](const char* signal) {
+  folder.watch_record(
+      files,
+      [&] {
         document.complete = false;
         write_record();
-        return std::string(signal) + ": stopped; the sweep of the " + std::to_string(document.techniques.size()) +
-               " finished techniques is in " + json_file.string() + " (complete: false); " +
-               pipeline::resume_hint("gt-sweep", options.exit_on_interrupt);
+        return "the sweeps of the " + std::to_string(document.techniques.size()) + " finished techniques";
       },
       options.exit_on_interrupt);
 

@@ -78,11 +78,11 @@ InvarianceSummary run_invariance(const InvarianceCommandOptions& options) {
   const fs::path json_file = options.out / "invariance.json";
   const fs::path csv_file = options.out / "invariance.csv";
   pipeline::RecordFiles files;
+  files.command = "invariance";
   files.what = "an invariance analysis";
   files.main = "invariance.json";
   files.beside = {"invariance.csv"};
   files.is_complete = [](const fs::path& file) { return results::read_invariance_json(file).complete; };
-  if (options.mode == OutputMode::kAppend) throw Error("invariance: --append is not supported; run a new analysis");
   if (folder.claim(files, options.mode, options.force)) {
     const results::InvarianceDocument earlier = results::read_invariance_json(json_file);
     results::check_same_protocol(earlier, options.protocol, json_file);
@@ -99,13 +99,12 @@ InvarianceSummary run_invariance(const InvarianceCommandOptions& options) {
     results::write_invariance_json(document, json_file);
     results::write_invariance_csv(document, csv_file);
   };
-  folder.watch(
-      [&](const char* signal) {
+  folder.watch_record(
+      files,
+      [&] {
         document.complete = false;
         write_record();
-        return std::string(signal) + ": stopped; the " + std::to_string(document.runs.size()) +
-               " finished runs are in " + json_file.string() + " (complete: false); " +
-               pipeline::resume_hint("invariance", options.exit_on_interrupt);
+        return "the " + std::to_string(document.runs.size()) + " finished runs";
       },
       options.exit_on_interrupt);
 

@@ -68,6 +68,9 @@ RecordFolder::~RecordFolder() {
 
 bool RecordFolder::claim(const RecordFiles& files, OutputMode mode, bool force) {
   const fs::path main = dir_ / files.main;
+  if (mode == OutputMode::kAppend && !files.appendable)
+    throw Error(files.command +
+                ": --append is not supported; --resume finishes an interrupted run, --force replaces one");
   switch (mode) {
     case OutputMode::kNew: {
       std::vector<fs::path> all{main};
@@ -108,6 +111,19 @@ void RecordFolder::watch(std::function<std::string(const char*)> record_interrup
   record_interruption_ = std::move(record_interruption);
   exit_on_interrupt_ = exit_on_interrupt;
   watch_.emplace([this](int signal) { on_signal(signal); });
+}
+
+void RecordFolder::watch_record(const RecordFiles& files, std::function<std::string()> write_incomplete,
+                                bool exit_on_interrupt) {
+  const fs::path main = dir_ / files.main;
+  watch(
+      [main, command = files.command, write_incomplete = std::move(write_incomplete),
+       exit_on_interrupt](const char* signal) {
+        const std::string held = write_incomplete();
+        return std::string(signal) + ": stopped; " + held + " are in " + main.string() + " (complete: false); " +
+               resume_hint(command, exit_on_interrupt);
+      },
+      exit_on_interrupt);
 }
 
 void RecordFolder::on_signal(int signal) {

@@ -19,11 +19,13 @@ namespace vprbench::pipeline {
 
 // The files a command keeps in the folder.
 struct RecordFiles {
+  std::string command;                        // "gt-sweep", for messages
   std::string what;                           // "a ground-truth sweep", for messages
   std::filesystem::path main;                 // the record read back by --resume and --append: gt_sweep.json
   std::vector<std::filesystem::path> beside;  // written with it: gt_sweep.csv
   // eval: a new record needs the folder empty (it writes per_query/, scores/, figures/ besides).
   bool whole_folder = false;
+  bool appendable = false;  // --append adds units to a complete record (eval, sweep); otherwise it is refused
   // Whether the main file says "complete": true (it throws vprbench::Error naming the file when unreadable).
   std::function<bool(const std::filesystem::path&)> is_complete;
 };
@@ -49,6 +51,10 @@ class RecordFolder {
   // as it stands and returns the line to say), then the process exits with 128 + signal (exit_on_interrupt), or
   // the next write() or stop_if_interrupted() throws RunInterrupted with that line.
   void watch(std::function<std::string(const char* signal)> record_interruption, bool exit_on_interrupt);
+  // watch() for a record that is one document with a "complete" flag: `write_incomplete()` writes it as it stands
+  // with "complete": false and says what it holds ("the 2 finished runs"), and the line names the file and how to
+  // resume.
+  void watch_record(const RecordFiles& files, std::function<std::string()> write_incomplete, bool exit_on_interrupt);
   // Runs `write` under the lock that every write of the folder holds, so a signal never lands mid-write; throws
   // RunInterrupted first when an interruption was recorded.
   void write(const std::function<void()>& write);

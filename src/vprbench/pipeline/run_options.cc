@@ -13,8 +13,7 @@ void RunOptions::check(const std::string& command) const {
   if (out.empty()) throw Error(command + ": give an output folder with --out");
   if (threads < 0)
     throw Error(command + ": --threads must be 0 (all cores) or a positive count, got " + std::to_string(threads));
-  if (images.max_pixels == 0)
-    throw Error(command + ": --max-image-pixels must be a positive number of pixels, got 0");
+  if (images.max_pixels == 0) throw Error(command + ": --max-image-pixels must be a positive number of pixels, got 0");
   if (force && mode != OutputMode::kNew) throw Error(command + ": --force replaces a record; it cannot be resumed");
 }
 

@@ -207,11 +207,11 @@ TimingSummary run_timing(const TimingCommandOptions& options) {
   const fs::path json_file = options.out / "timing.json";
   const fs::path csv_file = options.out / "timing.csv";
   pipeline::RecordFiles files;
+  files.command = "timing";
   files.what = "a timing measurement";
   files.main = "timing.json";
   files.beside = {"timing.csv"};
   files.is_complete = [](const fs::path& file) { return results::read_timing_json(file).complete; };
-  if (options.mode == OutputMode::kAppend) throw Error("timing: --append is not supported; run a new measurement");
   if (folder.claim(files, options.mode, options.force)) {
     const results::TimingDocument earlier = results::read_timing_json(json_file);
     for (std::size_t i = 0; i < earlier.runs.size(); ++i)
@@ -223,13 +223,12 @@ TimingSummary run_timing(const TimingCommandOptions& options) {
                     earlier.command);
     document.runs = earlier.runs;
   }
-  folder.watch(
-      [&](const char* signal) {
+  folder.watch_record(
+      files,
+      [&] {
         document.complete = false;
         write_timing_record(document, json_file, csv_file);
-        return std::string(signal) + ": stopped; the " + std::to_string(document.runs.size()) +
-               " finished techniques are in " + json_file.string() + " (complete: false); " +
-               pipeline::resume_hint("timing", options.exit_on_interrupt);
+        return "the timings of the " + std::to_string(document.runs.size()) + " finished techniques";
       },
       options.exit_on_interrupt);
 

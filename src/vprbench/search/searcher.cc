@@ -89,8 +89,7 @@ class FaissSearcher : public Searcher {
                   "' scores image pairs with its own matching, not by the dot product of one dense descriptor per "
                   "image that a Faiss index holds (those are cnn, torchscript and precomputed descriptors); use "
                   "--search exact");
-    if (request.on_block)
-      throw Error("--search " + text() + " returns the top K only; the scores need --search exact");
+    if (request.on_block) throw Error("--search " + text() + " returns the top K only; the scores need --search exact");
     if (!ground_truth.soft_refs.empty())
       throw Error("--search " + text() + ": dataset '" + request.dataset +
                   "' has soft ground truth, whose refs the exact search ranks last; a Faiss index would return them: "

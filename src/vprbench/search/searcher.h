@@ -44,8 +44,8 @@ struct SearchRequest {
 struct SearchOutcome {
   std::vector<QueryRanking> rankings;
   SearchFacts facts;
-  double wall_s = 0;    // the whole search
-  double kernel_s = 0;  // in the scorer's kernel (exact: every pair scored; 0 for an index)
+  double wall_s = 0;              // the whole search
+  double kernel_s = 0;            // in the scorer's kernel (exact: every pair scored; 0 for an index)
   bool scored_every_pair = true;  // false for an index: no t_m comes from it
 };
 

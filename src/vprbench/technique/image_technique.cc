@@ -61,7 +61,7 @@ std::string depth_name(int depth);
 // Mean over the timed queries of (time of match_one against the whole map) / R, each query on one thread: on
 // the calling thread, or with threads > 1 that many queries at once, one per thread (the queries are timed in
 // rounds, and the stopping rule is looked at after each).
-double time_match_one(const MatchOne& match, const std::vector<Descriptor>& queries,
+double time_match_one(const MatchOne& match, const std::string& name, const std::vector<Descriptor>& queries,
                       const std::vector<Descriptor>& refs, double budget_s, std::size_t min_queries,
                       const std::function<Descriptor(std::size_t)>& query_at, int threads = 1) {
   const auto workers = static_cast<std::size_t>(std::max(1, threads));
@@ -97,9 +97,8 @@ double time_match_one(const MatchOne& match, const std::vector<Descriptor>& quer
       if (standard_error <= kMatchTimingRelativeError * mean) break;
     }
   }
-  log_phase(technique.name() + " t_m sampling (" + depth_name(refs.front().values.depth()) + ", " +
-                std::to_string(timed) + " queries" + (workers > 1 ? ", " + std::to_string(workers) + " at once" : "") +
-                ")",
+  log_phase(name + " t_m sampling (" + depth_name(refs.front().values.depth()) + ", " + std::to_string(timed) +
+                " queries" + (workers > 1 ? ", " + std::to_string(workers) + " at once" : "") + ")",
             seconds_since(start));
   return mean;
 }
@@ -163,7 +162,7 @@ std::optional<DenseSimilarity> ImageTechnique::dense_similarity(Protocol) const 
 double measure_match_s_per_pair(const MatchOne& match, const std::string& name, const std::vector<Descriptor>& queries,
                                 const std::vector<Descriptor>& refs) {
   if (queries.empty() || refs.empty()) throw Error(name + ": t_m needs at least one query and one ref");
-  return time_match_one(match, queries, refs, kMatchTimingBudgetS, kMatchTimingMinQueries,
+  return time_match_one(match, name, queries, refs, kMatchTimingBudgetS, kMatchTimingMinQueries,
                         [&](std::size_t q) { return queries[q]; });
 }
 
@@ -191,7 +190,7 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
   };
   {
     const auto time_float32 = [&] {
-      return time_match_one(match, queries, refs, kMatchTimingBudgetS, kMatchTimingMinQueries,
+      return time_match_one(match, name(), queries, refs, kMatchTimingBudgetS, kMatchTimingMinQueries,
                             [&](std::size_t q) { return queries[q]; });
     };
     std::vector<Descriptor> refs64;
@@ -202,7 +201,7 @@ TechniqueOutput ImageTechnique::evaluate(const Dataset& dataset, const RunContex
     }
     const auto time_float64 = [&](int at_once) {
       return time_match_one(
-          match, queries, refs64, kMatchTimingBudgetFloat64S, kMatchTimingMinQueriesFloat64,
+          match, name(), queries, refs64, kMatchTimingBudgetFloat64S, kMatchTimingMinQueriesFloat64,
           [&](std::size_t q) { return to_float64(queries[q]); }, at_once);
     };
     ScopedLibraryThreads single(1, 1);
