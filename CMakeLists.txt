@@ -168,11 +168,14 @@ vprbench_module(search LIBS ${BLAS_LIBRARIES} Threads::Threads faiss)
 vprbench_module(metrics)
 vprbench_module(technique LIBS ${VPRBENCH_OPENCV_LIBS} vl ${BLAS_LIBRARIES})
 # ONNX graphs as PyTorch writes them are normalised before OpenCV reads them (technique/cnn/onnx_normalise.cc,
-# with libonnx's protobuf classes and shape inference). Its headers and definitions go to that file alone.
+# with libonnx's protobuf classes and shape inference; onnx_fold.cc and onnx_constants.cc fold constants). Its
+# headers and definitions go to these files alone.
 find_package(Protobuf REQUIRED)
 find_package(ONNX CONFIG REQUIRED)
-set(VPRBENCH_ONNX_SOURCE ${CMAKE_SOURCE_DIR}/src/vprbench/technique/cnn/onnx_normalise.cc)
-set_source_files_properties(${VPRBENCH_ONNX_SOURCE} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
+set(VPRBENCH_ONNX_SOURCES ${CMAKE_SOURCE_DIR}/src/vprbench/technique/cnn/onnx_normalise.cc
+                          ${CMAKE_SOURCE_DIR}/src/vprbench/technique/cnn/onnx_fold.cc
+                          ${CMAKE_SOURCE_DIR}/src/vprbench/technique/cnn/onnx_constants.cc)
+set_source_files_properties(${VPRBENCH_ONNX_SOURCES} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
                             COMPILE_DEFINITIONS "ONNX_NAMESPACE=onnx;ONNX_ML=1")
 # CoHOG's gradient rows reproduce OpenCV's rounding step by step: the compiler must not fuse a multiply and an add
 # that OpenCV rounds apart (the fused ones are written as fused multiply-add intrinsics).
