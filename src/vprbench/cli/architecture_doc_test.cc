@@ -94,15 +94,18 @@ std::vector<std::string> matches(const std::string& text, const std::string& pat
 
 TEST(ArchitectureDoc, TheCommandEntryHoldsForEveryCommand) {
   const std::string commands = read_all(kRoot / "src/vprbench/cli/commands.cc");
-  const auto names = matches(commands, R"(add_(\w+)_command\(app, actions\))");
+  const auto names = matches(commands, R"(add_(\w+)_command\(app, actions\(\)\))");
   EXPECT_GE(names.size(), 20u);
   expect_entry_holds("A command", "<name>", names, [](const std::string& name) { return "add_" + name + "_command("; });
   // Each file defines its command, and README.md's command table has a row for it.
   const std::string readme = read_all(kRoot / "README.md");
   for (const auto& name : names) {
     const std::string source = read_all(kRoot / "src/vprbench/cli" / (name + "_command.cc"));
-    for (const auto& sub : matches(source, R"rx(add_subcommand\(\s*"([a-z0-9-]+)")rx"))
-      EXPECT_NE(readme.find("| `vprbench " + sub), std::string::npos) << "README.md has no row for vprbench " << sub;
+    // The file's first subcommand is the command itself (make-dataset's own subcommands come after it).
+    const auto subs = matches(source, R"rx(add_subcommand\(\s*"([a-z0-9-]+)")rx");
+    ASSERT_FALSE(subs.empty()) << name;
+    EXPECT_NE(readme.find("| `vprbench " + subs.front()), std::string::npos)
+        << "README.md has no row for vprbench " << subs.front();
   }
 }
 

@@ -208,10 +208,10 @@ TEST(GeoFormatsCli, SoftRefThatWouldBeAWrongTop1IsExcluded) {
   // Frames 0 and 4 have one neighbour, the others two: 8 pairs moved.
   EXPECT_NE(soft.second.find("soft ground truth: 8 query-ref pairs"), std::string::npos) << soft.second;
   // results.json says how the ground truth was built.
-  EXPECT_NE(soft.second.find("ground truth built by the frame-aligned layout: query i matches refs i-0..i+0; soft "
-                             "ground truth within 1 frames"),
+  EXPECT_NE(soft.second.find("ground truth built by the frame-aligned layout: query i matches refs i-0..i+0"),
             std::string::npos)
       << soft.second;
+  EXPECT_NE(soft.second.find("soft ground truth within 1 frames (--soft-tolerance)"), std::string::npos) << soft.second;
   // Without --frame-tolerance: one line naming it.
   const auto bad = testing::run_cli("eval --dataset " + set.string() + " --technique 'precomputed:" + scores.string() +
                                         ",name=P' --no-report --out " + (dir.path() / "bad").string(),

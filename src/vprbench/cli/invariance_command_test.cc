@@ -8,7 +8,6 @@
 #include <fstream>
 
 #include <signal.h>
-#include <sys/stat.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -333,10 +332,14 @@ TEST_F(InvarianceCommand, EarlierAnalysisNeedsForce) {
 // analyses only the second and writes what an uninterrupted analysis writes (times and provenance left out).
 TEST_F(InvarianceCommand, InterruptedAnalysisRecordsWhatCompletedAndResumes) {
   const fs::path one = make_layout_set(dir.path() / "one"), two = make_layout_set(dir.path() / "two");
-  // One image of the second set is a FIFO, so the analysis waits there, mid-run, until it is signalled.
-  const fs::path blocked = two / "B" / "ev_4.png", kept = dir.path() / "ev_4.png";
-  fs::rename(blocked, kept);
-  ASSERT_EQ(::mkfifo(blocked.c_str(), 0644), 0);
+  // The second set's images are 20 times larger a side (decoding them takes about a second), so the signal, sent
+  // once the first run is recorded, lands while the second is analysed.
+  for (const auto& entry : fs::recursive_directory_iterator(two)) {
+    if (entry.path().extension() != ".png") continue;
+    cv::Mat large;
+    cv::resize(cv::imread(entry.path().string()), large, cv::Size(kWidth * 20, kHeight * 20), 0, 0, cv::INTER_CUBIC);
+    ASSERT_TRUE(cv::imwrite(entry.path().string(), large));
+  }
   const auto command = [&](const fs::path& to) {
     return "invariance --dataset " + one.string() + " --dataset " + two.string() +
            " --technique hog --no-report --out " + to.string();
@@ -354,8 +357,6 @@ TEST_F(InvarianceCommand, InterruptedAnalysisRecordsWhatCompletedAndResumes) {
   EXPECT_NE(err.find("invariance --resume"), std::string::npos) << err;
   EXPECT_FALSE(results::read_invariance_json(out / "invariance.json").complete);
 
-  fs::remove(blocked);
-  fs::copy_file(kept, blocked);
   const CliResult resumed = run_cli(command(out) + " --resume", dir.path());
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   EXPECT_EQ(resumed.err.find("[1/2]"), std::string::npos) << "the first set must not run again:\n" << resumed.err;

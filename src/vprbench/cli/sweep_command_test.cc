@@ -132,8 +132,8 @@ TEST(SweepCommand, InterruptedSweepRecordsWhatCompletedAndResumes) {
   VPRBENCH_REQUIRE_SHARED(corridor, "datasets/corridor");
   testing::TempDir dir;
   const auto command = [&](const fs::path& to) {
-    return "sweep --dataset " + corridor.string() + " --technique cohog --param et=0.3,0.4,0.5,0.6 --bootstrap 0 " +
-           "--no-report --out " + to.string();
+    return "sweep --dataset " + corridor.string() + " --technique cohog --param et=0.3,0.4,0.5,0.6 --no-report --out " +
+           to.string();
   };
   const fs::path out = dir.path() / "out";
   const pid_t pid = testing::spawn_cli(command(out), dir.path() / "interrupted.err");

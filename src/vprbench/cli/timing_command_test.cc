@@ -120,9 +120,16 @@ TEST(TimingCommand, InterruptedTimingRecordsWhatCompletedAndResumes) {
   const auto facts = [](const results::TimingDocument& doc) {
     std::string out = doc.complete ? "complete" : "incomplete";
     for (const auto& run : doc.runs) {
-      out += "\n" + run.technique + " " + run.spec + " " + std::to_string(run.dims) + " " + run.dtype + ":";
+      // Appended piece by piece: GCC 12 gives a false -Wstringop-overflow on "literal" + std::string temporaries.
+      out.append("\n").append(run.technique).append(" ").append(run.spec).append(" ");
+      out.append(std::to_string(run.dims)).append(" ").append(run.dtype).append(":");
       for (const auto& p : run.points)
-        out += " " + std::to_string(p.z) + "/" + std::to_string(p.distinct) + "/" + std::to_string(p.real);
+        out.append(" ")
+            .append(std::to_string(p.z))
+            .append("/")
+            .append(std::to_string(p.distinct))
+            .append("/")
+            .append(std::to_string(p.real));
     }
     return out;
   };

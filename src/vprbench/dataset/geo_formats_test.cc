@@ -213,8 +213,9 @@ TEST(LayoutDetection, TemplateWithGroundTruthStaysTheTemplate) {
   testing::make_dataset(dir.path() / "set", 3);
   EXPECT_EQ(load_dataset(dir.path() / "set").layout, "vprbench-template");
   DatasetLoadOptions options;
-  options.frame_tolerance = 1;  // given but not needed: the ground-truth file decides
-  EXPECT_EQ(load_dataset(dir.path() / "set", options).layout, "vprbench-template");
+  options.frame_tolerance = 1;  // the ground-truth file decides: the flag does not apply, and is refused
+  EXPECT_TRUE(geo_contains(error_of([&] { load_dataset(dir.path() / "set", options); }),
+                           "--frame-tolerance does not apply to the vprbench-template layout"));
   options.format = "frame-aligned";  // forced
   EXPECT_EQ(load_dataset(dir.path() / "set", options).layout, "frame-aligned");
 }

@@ -1,6 +1,7 @@
 #include "vprbench/pipeline/evaluate_options.h"
 
 #include "vprbench/core/error.h"
+#include "vprbench/core/protocol.h"
 
 namespace vprbench {
 
@@ -15,6 +16,11 @@ void EvaluateOptions::check() const {
   for (int n : metrics.recall_at)
     if (n < 1) throw Error("eval: --recall-at values must be positive integers, got " + std::to_string(n));
   RunOptions::check("eval");
+  // One protocol per run: the metrics' copy is set from the run's, so one set apart would be silently ignored.
+  if (metrics.protocol != Protocol::kStandard && metrics.protocol != protocol)
+    throw Error(std::string("eval: the metrics' protocol is ") + protocol_name(metrics.protocol) +
+                " but the run's is " + protocol_name(protocol) +
+                " (set EvaluateOptions::protocol, which the metrics follow)");
   statistics.check();
   if (!search.exact() && save_scores)
     throw Error("eval: --search " + search.text() + " returns the top K only; --save-scores needs --search exact");

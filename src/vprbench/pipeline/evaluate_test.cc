@@ -59,7 +59,7 @@ TEST(PlaceMatching, ReproducesVprBenchCorridorMetricsExactly) {
   options.datasets = {corridor};
   for (const auto& row : expected)
     options.techniques.push_back("precomputed:" + (precomputed / "corridor" / row.at("method")).string());
-  options.metrics.protocol = Protocol::kVprBench;
+  options.protocol = Protocol::kVprBench;
   options.out = out.path();
   options.write_report = false;
   evaluate(options);

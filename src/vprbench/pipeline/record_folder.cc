@@ -73,6 +73,10 @@ bool RecordFolder::claim(const RecordFiles& files, OutputMode mode, bool force) 
                 ": --append is not supported; --resume finishes an interrupted run, --force replaces one");
   switch (mode) {
     case OutputMode::kNew: {
+      if (files.whole_folder && has_entries_besides_lock(dir_) && !force)
+        throw Error(dir_.string() +
+                    ": output folder is not empty; use --resume to finish an interrupted run there, --append to add "
+                    "techniques or datasets to its results, or choose another --out");
       std::vector<fs::path> all{main};
       for (const auto& b : files.beside) all.push_back(dir_ / b);
       for (const auto& file : all) {
@@ -86,10 +90,6 @@ bool RecordFolder::claim(const RecordFiles& files, OutputMode mode, bool force) 
         fs::remove(file, ec);
         if (ec) throw Error(file.string() + ": cannot remove the earlier file (" + ec.message() + ")");
       }
-      if (files.whole_folder && has_entries_besides_lock(dir_))
-        throw Error(dir_.string() +
-                    ": output folder is not empty; use --resume to finish an interrupted run there, --append to add "
-                    "techniques or datasets to its results, or choose another --out");
       return false;
     }
     case OutputMode::kResume:

@@ -110,11 +110,11 @@ TEST(ImageTechnique, EvaluatePassesTheProtocolToEveryMatch) {
   MeanBlue64 technique;
   RunContext context;
   context.protocol = Protocol::kVprBench;
-  technique.evaluate(dataset, context);
+  (void)testing::evaluate_whole(technique, dataset, context);
   EXPECT_GE(technique.match_ones.load(), 5);  // 2 for the matrix, 2 for t_m, at least 1 for the float64 t_m
   EXPECT_EQ(technique.vprbench_matches.load(), technique.match_ones.load());
   MeanBlue64 standard;
-  standard.evaluate(dataset, RunContext{});
+  (void)testing::evaluate_whole(standard, dataset);
   EXPECT_EQ(standard.vprbench_matches.load(), 0);
 }
 
@@ -141,7 +141,7 @@ TEST(ImageTechnique, RowsTheMatchingTimesAreTheFloat32TmAndNothingElseIsTimed) {
   testing::TempDir dir;
   const Dataset dataset = write_dataset(dir, {10, 50, 90}, {0, 50, 100, 90});
   MeanBlueTimingRows technique(true);
-  const TechniqueOutput out = technique.evaluate(dataset, RunContext{});
+  const auto out = testing::evaluate_whole(technique, dataset);
   EXPECT_EQ(technique.match_ones.load(), 3);  // the matrix's rows only
   ASSERT_TRUE(out.timing.match_s_per_pair);
   EXPECT_DOUBLE_EQ(*out.timing.match_s_per_pair, 0.25 / 4);
@@ -154,7 +154,7 @@ TEST(ImageTechnique, UntimedRowsAreTimedApartAfterTheSearch) {
   testing::TempDir dir;
   const Dataset dataset = write_dataset(dir, {10, 50, 90}, {0, 50, 100, 90});
   MeanBlueTimingRows technique(false);
-  const TechniqueOutput out = technique.evaluate(dataset, RunContext{});
+  const auto out = testing::evaluate_whole(technique, dataset);
   EXPECT_GE(technique.match_ones.load(), 3 + 3);  // the matrix, then at least 3 queries timed
   ASSERT_TRUE(out.timing.match_s_per_pair);
   EXPECT_GT(*out.timing.match_s_per_pair, 0.0);
@@ -182,7 +182,7 @@ TEST(ImageTechnique, NoFloat64VariantLeavesThatTimingEmpty) {
   class NoFloat64 : public MeanBlue {
     Descriptor to_float64(const Descriptor&) const override { return {}; }
   } technique;
-  const TechniqueOutput out = technique.evaluate(dataset, RunContext{});
+  const auto out = testing::evaluate_whole(technique, dataset);
   EXPECT_FALSE(out.timing.match_s_per_pair_float64);
   EXPECT_TRUE(out.timing.match_s_per_pair);
 }
@@ -193,7 +193,7 @@ TEST(ImageTechnique, UnreadableImageIsOneErrorNamingTheFile) {
   std::ofstream(dataset.query_images[1]) << "not a png";
   MeanBlue technique;
   try {
-    technique.evaluate(dataset, RunContext{});
+    (void)testing::evaluate_whole(technique, dataset);
     FAIL() << "expected an error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("1.png"), std::string::npos) << e.what();
