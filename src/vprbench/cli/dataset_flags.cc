@@ -84,7 +84,8 @@ void add_dataset_flags(CLI::App* sub, const std::shared_ptr<DatasetFlags>& flags
                       "frame-aligned traversals: query i's positives are references i-k..i+k");
   flags->soft_tolerance_option = sub->add_option(
       "--soft-tolerance", flags->soft_tolerance,
-      "soft ground truth of a frame-aligned traversal: references within this wider tolerance count neither way");
+      "soft ground truth of a frame-indexed dataset (VPR-Bench template, frame-aligned): references r with |r - q| "
+      "<= K that are not positives of query q count neither way");
   flags->heading_option =
       sub->add_option("--heading-threshold", flags->heading_threshold,
                       "GPS CSV with headings: a positive must also face within this many degrees of the query");

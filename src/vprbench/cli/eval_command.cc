@@ -54,9 +54,9 @@ void add_eval_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>& 
       ->capture_default_str();
   sub->add_option("--top-k", args->top_k,
                   "best refs per query saved in the per-query CSV (default: the largest RecallRate@N)");
-  add_run_flags(sub, run,
-                kProtocolFlag | kThreadsFlag | kImageFlags | kCacheFlag | kResumeFlag | kAppendFlag | kNoReportFlag,
-                "evaluation (results.json, per_query/, summaries, report)");
+  add_run_flags(
+      sub, run, kProtocolFlag | kThreadsFlag | kImageFlags | kCacheFlag | kResumeFlag | kAppendFlag | kNoReportFlag,
+      "evaluation", "results.json, per_query/, summaries, report; new or empty unless resumed or appended to");
   auto statistics = std::make_shared<StatisticsFlags>();
   add_statistics_flags(sub, statistics);
   auto dataset_flags = std::make_shared<DatasetFlags>();

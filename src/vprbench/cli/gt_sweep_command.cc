@@ -58,7 +58,7 @@ void add_gt_sweep_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action
   sub->add_flag("--swap", args->swap,
                 "also sweep with queries and references swapped (scores transposed, ground truth inverted)");
   add_run_flags(sub, run, kProtocolFlag | kThreadsFlag | kImageFlags | kResumeFlag | kForceFlag | kNoReportFlag,
-                "ground-truth sweep (gt_sweep.json, gt_sweep.csv; the folder may hold an eval's results)");
+                "ground-truth sweep", "gt_sweep.json, gt_sweep.csv; it may hold an eval's results");
   auto dataset_flags = std::make_shared<DatasetFlags>();
   add_dataset_flags(sub, dataset_flags, dataset_option);
   actions.emplace_back(sub, [args, run, dataset_flags] {

@@ -27,7 +27,7 @@ void add_invariance_command(CLI::App& app, std::vector<std::pair<CLI::App*, Acti
       ->required();
   add_run_flags(sub, run,
                 kProtocolFlag | kThreadsFlag | kImageFlags | kCacheFlag | kResumeFlag | kForceFlag | kNoReportFlag,
-                "invariance analysis (invariance.json, invariance.csv; the folder may hold an eval's results)");
+                "invariance analysis", "invariance.json, invariance.csv; it may hold an eval's results");
   actions.emplace_back(sub, [args, run] {
     InvarianceCommandOptions options;
     run->apply(options);

@@ -48,8 +48,9 @@ CLI::Option* add_protocol_flag(CLI::App* sub, std::string& protocol) {
       ->capture_default_str();
 }
 
-void add_run_flags(CLI::App* sub, const std::shared_ptr<RunFlags>& flags, unsigned which, const std::string& record) {
-  sub->add_option("--out", flags->out, "output folder, for " + record)->required();
+void add_run_flags(CLI::App* sub, const std::shared_ptr<RunFlags>& flags, unsigned which, const std::string& record,
+                   const std::string& files) {
+  sub->add_option("--out", flags->out, "output folder of the " + record + " (" + files + ")")->required();
   if (which & kProtocolFlag) add_protocol_flag(sub, flags->protocol);
   if (which & kThreadsFlag) add_threads_flag(sub, flags->threads);
   if (which & kImageFlags) add_image_read_flags(sub, flags->images);
@@ -60,13 +61,13 @@ void add_run_flags(CLI::App* sub, const std::shared_ptr<RunFlags>& flags, unsign
   CLI::Option* resume = nullptr;
   if (which & kResumeFlag)
     resume = sub->add_flag("--resume", flags->resume,
-                           "finish the interrupted " + record + " in --out: only what is missing is done");
+                           "finish an interrupted " + record + " in --out: only what is missing is done");
   if (which & kAppendFlag) {
     auto* append = sub->add_flag("--append", flags->append, "add to the complete " + record + " in --out");
     if (resume) resume->excludes(append);
   }
   if (which & kForceFlag) {
-    auto* force = sub->add_flag("--force", flags->force, "replace the earlier " + record + " in --out");
+    auto* force = sub->add_flag("--force", flags->force, "replace an earlier " + record + " in --out");
     if (resume) resume->excludes(force);
   }
   if (which & kNoReportFlag) sub->add_flag("--no-report", flags->no_report, "do not write report.html");

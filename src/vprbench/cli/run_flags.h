@@ -33,9 +33,10 @@ struct RunFlags {
   void apply(RunOptions& options) const;
 };
 
-// Adds `which` flags and the required --out to `sub`, bound to `flags` (which must outlive the parse).
-// `record` names what the command writes, e.g. "a ground-truth sweep (gt_sweep.json, gt_sweep.csv)".
-void add_run_flags(CLI::App* sub, const std::shared_ptr<RunFlags>& flags, unsigned which, const std::string& record);
+// Adds `which` flags and the required --out to `sub`, bound to `flags` (which must outlive the parse). `record`
+// names what the command writes ("ground-truth sweep") and `files` its files ("gt_sweep.json, gt_sweep.csv").
+void add_run_flags(CLI::App* sub, const std::shared_ptr<RunFlags>& flags, unsigned which, const std::string& record,
+                   const std::string& files);
 
 // --threads and --protocol for the commands that take them without the rest of the run flags (demo, encode,
 // make-dataset, train-vocabulary): the same help text and check as add_run_flags'.

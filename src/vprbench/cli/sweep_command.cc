@@ -28,7 +28,7 @@ void add_sweep_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>&
       ->required();
   sub->add_flag("--save-scores", args->save_scores, "also write scores/<dataset>/<run>.npy (Q x R float32)");
   add_run_flags(sub, run, kProtocolFlag | kThreadsFlag | kImageFlags | kResumeFlag | kAppendFlag | kNoReportFlag,
-                "sweep (sweep.json, sweep.csv and the evaluation of each value)");
+                "sweep", "sweep.json, sweep.csv and the evaluation of each value");
   actions.emplace_back(sub, [args, run] {
     SweepOptions options;
     options.technique = args->technique;

@@ -68,8 +68,8 @@ void add_timing_command(CLI::App& app, std::vector<std::pair<CLI::App*, Action>>
   sub->add_option("--max-refs", args->max_refs, "reference images encoded as real descriptors")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  add_run_flags(sub, run, kProtocolFlag | kImageFlags | kResumeFlag | kForceFlag | kNoReportFlag,
-                "timing measurement (timing.json, timing.csv; the folder may hold an eval's results)");
+  add_run_flags(sub, run, kProtocolFlag | kImageFlags | kResumeFlag | kForceFlag | kNoReportFlag, "timing measurement",
+                "timing.json, timing.csv; it may hold an eval's results");
   actions.emplace_back(sub, [args, run, dims] {
     TimingCommandOptions options;
     run->apply(options);
