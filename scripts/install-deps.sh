@@ -9,7 +9,7 @@ set -euo pipefail
 build_packages=(build-essential cmake ninja-build pkg-config libopencv-dev libopenblas-dev libvlfeat-dev
   libcli11-dev nlohmann-json3-dev libarchive-dev libmatio-dev libgeographiclib-dev libfaiss-dev libcurl4-openssl-dev libgtest-dev libgmock-dev libbenchmark-dev libplplot-dev plplot-driver-cairo libmimalloc-dev
   pybind11-dev python3-dev python3-numpy libonnx-dev libprotobuf-dev libtorch-dev libjpeg62-turbo-dev libpng-dev)
-test_packages=(python3-pytest python3-pil python3-torch python3-torchvision python3-onnx python3-opencv python3-scipy python3-h5py python3-sklearn python3-skimage clang-14 libclang-rt-14-dev clang-format-14
+test_packages=(python3-pytest python3-pandas python3-pil python3-torch python3-torchvision python3-onnx python3-opencv python3-scipy python3-h5py python3-sklearn python3-skimage clang-14 libclang-rt-14-dev clang-format-14
   slurm-wlm munge)
 
 wanted=("${build_packages[@]}")
