@@ -19,6 +19,13 @@ std::string milliseconds_cell(const std::optional<double>& seconds) {
   return text;
 }
 
+std::string seconds_cell(double s) {
+  if (!(s >= 0)) return "—";
+  if (s >= 1) return fixed_text(s, 3) + " s";
+  if (s >= 1e-3) return fixed_text(s * 1e3, 3) + " ms";
+  return fixed_text(s * 1e6, 2) + " µs";
+}
+
 std::vector<std::string> metric_headers(const std::vector<results::MetricRef>& metrics) {
   std::vector<std::string> out;
   for (const auto& m : metrics) out.push_back(results::short_label(m));

@@ -19,6 +19,9 @@ std::string score_cell(const MetricValue& value, int decimals = 3);
 // Seconds shown in milliseconds with 4 significant digits ("250", "0.002"), "—" for none.
 std::string milliseconds_cell(const std::optional<double>& seconds);
 
+// Seconds in the unit that reads best: "1.234 s", "12.345 ms", "4.56 µs"; "—" for a negative or NaN value.
+std::string seconds_cell(double seconds);
+
 // The narrow labels of `metrics`, and one run's values of them through the metric table.
 std::vector<std::string> metric_headers(const std::vector<results::MetricRef>& metrics);
 std::vector<std::string> metric_cells(const results::RunRecord& run, const std::vector<results::MetricRef>& metrics,

@@ -18,6 +18,7 @@
 #include "vprbench/core/text_table.h"
 #include "vprbench/core/version.h"
 #include "vprbench/dataset/dataset.h"
+#include "vprbench/pipeline/console_cells.h"
 #include "vprbench/pipeline/record_folder.h"
 #include "vprbench/pipeline/timing_machine.h"
 #include "vprbench/report/html_report.h"
@@ -147,13 +148,6 @@ std::vector<Descriptor> timing_encode_timed(const ImageTechnique& technique, con
 void write_timing_record(const results::TimingDocument& document, const fs::path& json_file, const fs::path& csv_file) {
   results::write_timing_json(document, json_file);
   results::write_timing_csv(document, csv_file);
-}
-
-std::string timing_seconds_cell(double s) {
-  if (!(s >= 0)) return "—";
-  if (s >= 1) return fixed_text(s, 3) + " s";
-  if (s >= 1e-3) return fixed_text(s * 1e3, 3) + " ms";
-  return fixed_text(s * 1e6, 2) + " µs";
 }
 
 }  // namespace
@@ -306,14 +300,15 @@ TimingSummary run_timing(const TimingCommandOptions& options) {
   for (const auto& run : document.runs) {
     std::printf("\n%s (%s, %zu x %s, t_e %s, t_m %s per pair)\n", run.technique.c_str(),
                 run.backend.empty() ? "no network" : run.backend.c_str(), run.dims, run.dtype.c_str(),
-                run.encode_s ? timing_seconds_cell(*run.encode_s).c_str() : "none",
-                timing_seconds_cell(run.match_s_per_pair).c_str());
+                run.encode_s ? pipeline::seconds_cell(*run.encode_s).c_str() : "none",
+                pipeline::seconds_cell(run.match_s_per_pair).c_str());
     std::vector<std::vector<std::string>> rows{{"Z", "measured t_R (median)", "min", "max", "repeats",
                                                 "model t_e + Z t_m", "measured / model", "CPU (median)"}};
     for (const auto& p : run.points)
-      rows.push_back({std::to_string(p.z), timing_seconds_cell(p.median_s), timing_seconds_cell(p.min_s),
-                      timing_seconds_cell(p.max_s), std::to_string(p.samples_s.size()), timing_seconds_cell(p.model_s),
-                      fixed_text(p.ratio, 3), timing_seconds_cell(p.cpu_median_s)});
+      rows.push_back({std::to_string(p.z), pipeline::seconds_cell(p.median_s), pipeline::seconds_cell(p.min_s),
+                      pipeline::seconds_cell(p.max_s), std::to_string(p.samples_s.size()),
+                      pipeline::seconds_cell(p.model_s), fixed_text(p.ratio, 3),
+                      pipeline::seconds_cell(p.cpu_median_s)});
     std::printf("%s", text_table(rows, "  ").c_str());
   }
   std::printf("\nmachine: %s, %u cores, BLAS %s (core %s), OpenCV %s, DNN %s; load %s -> %s\n",
