@@ -245,7 +245,10 @@ std::vector<std::string> compute_statistics(results::ResultsDocument& document, 
     for (const auto& t : stats_of_dataset.mcnemar) p.push_back(t.p_value);
     const std::vector<double> adjusted = stats::holm_adjust(p);
     for (std::size_t k = 0; k < adjusted.size(); ++k) stats_of_dataset.mcnemar[k].p_holm = adjusted[k];
-    if (usable.size() < 2) notes.push_back("statistics: " + dataset + " has one technique: intervals, no pairs");
+    // A dataset of one technique has no pairs to test, which needs no saying; one whose others were left out does.
+    if (usable.size() < 2 && runs.size() >= 2)
+      notes.push_back("statistics: " + dataset + ": only " + std::to_string(usable.size()) + " of " +
+                      std::to_string(runs.size()) + " techniques could be bootstrapped: intervals, no pairs");
     record.datasets.push_back(std::move(stats_of_dataset));
   }
   document.statistics = std::move(record);

@@ -141,6 +141,39 @@ TEST_F(EvalOutput, NonEmptyFolderNeedsResumeOrAppend) {
   EXPECT_NE(clash.err.find("was made with spec"), std::string::npos) << clash.err;
 }
 
+// An --append that names a technique the folder already holds does not run it again, and says so in one line;
+// the new technique beside it is run.
+TEST_F(EvalOutput, AppendOfATechniqueAlreadyThereSaysItIsNotRunAgain) {
+  ASSERT_EQ(run_cli(eval(technique(a, "A"), "--no-report"), dir.path()).status, 0);
+  const auto appended = run_cli(eval(technique(a, "A") + " " + technique(b, "B"), "--no-report --append"), dir.path());
+  ASSERT_EQ(appended.status, 0) << appended.err;
+  EXPECT_NE(appended.err.find("vprbench: note: 'A' on 'ds' is already in " + (out / "results.json").string() +
+                              " (spec precomputed:" + a.string() + ",name=A); not run again"),
+            std::string::npos)
+      << appended.err;
+  EXPECT_EQ(read_json(out / "results.json")["runs"].size(), 2u);
+}
+
+// One technique on a dataset has no pairs to test: the statistics say nothing about it (no warning), and its
+// intervals are there.
+TEST_F(EvalOutput, OneTechniqueGivesIntervalsAndNoWarning) {
+  const auto r = run_cli(eval(technique(a, "A"), "--no-report --bootstrap 50"), dir.path());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+  EXPECT_FALSE(read_json(out / "results.json")["runs"][0]["intervals"].empty());
+}
+
+// A negative thread count is refused in words a user reads, not as CLI11's range dump.
+TEST_F(EvalOutput, NegativeThreadsAreRefusedInWords) {
+  for (const char* command : {"eval", "sweep", "gt-sweep", "invariance", "demo"}) {
+    SCOPED_TRACE(command);
+    const auto r = run_cli(std::string(command) + " --threads -3", dir.path());
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("--threads: must be 0 (all cores) or a positive count, got '-3'"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("1.797"), std::string::npos) << r.err;
+  }
+}
+
 // Starts `vprbench ARGS...` in the background with stderr to `err`; returns its PID.
 pid_t spawn_cli(const std::vector<std::string>& args, const fs::path& err) {
   std::vector<std::string> all{testing::vprbench_binary()};

@@ -78,6 +78,11 @@ std::vector<Slot> plan(pipeline::Prepared& prepared, const std::optional<Results
                     done.technique.spec + "', not '" + t.technique->spec() + "' (give the new one another name=)");
       used[static_cast<std::size_t>(i)] = true;
       if (mode == OutputMode::kResume) slots.push_back({&d, &t, done});
+      // An append of what the folder already holds is not run again, and says so (it is not an error: the command
+      // may add other pairs besides).
+      if (mode == OutputMode::kAppend)
+        std::fprintf(stderr, "vprbench: note: '%s' on '%s' is already in %s (spec %s); not run again\n", t.name.c_str(),
+                     d.name.c_str(), results_file.string().c_str(), done.technique.spec.c_str());
     }
   }
   if (mode == OutputMode::kResume)
