@@ -299,7 +299,8 @@ void fill_rank_stability(results::GtSweepOrientation& orientation, const std::ve
     s.tau_b = gt_sweep_tau(levels.front(), levels[i], names, rank, column.label);
     s.top = gt_sweep_top(levels[i], names, rank, higher);
     s.top_changed_vs_given = i > 0 && s.top != levels.front().stability.top;
-    s.top_changed_vs_previous = i > 1 && s.top != levels[i - 1].stability.top;
+    s.top_changed_vs_previous =
+        i > 1 ? std::optional<bool>(s.top != levels[i - 1].stability.top) : std::optional<bool>();
   }
 }
 

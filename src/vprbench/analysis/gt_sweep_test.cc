@@ -198,7 +198,8 @@ TEST(GtSweepStability, KendallTauAndTopTechniqueByHand) {
   EXPECT_EQ(L[3].stability.top, (std::vector<std::string>{"A", "B"}));
   EXPECT_EQ(L[4].stability.top, (std::vector<std::string>{"A", "B", "C"}));
   const bool vs_given[] = {false, false, true, true, true};
-  const bool vs_previous[] = {false, false, true, true, true};
+  // Undefined for the given ground truth and the first tolerance: neither has a tolerance before it.
+  const std::optional<bool> vs_previous[] = {std::nullopt, std::nullopt, true, true, true};
   for (std::size_t i = 0; i < 5; ++i) {
     EXPECT_EQ(L[i].stability.top_changed_vs_given, vs_given[i]) << i;
     EXPECT_EQ(L[i].stability.top_changed_vs_previous, vs_previous[i]) << i;
@@ -208,9 +209,9 @@ TEST(GtSweepStability, KendallTauAndTopTechniqueByHand) {
 TEST(GtSweepStability, ChangesBackAreSeenAgainstThePreviousTolerance) {
   auto o = orientation_of({{0.9, 0.5}, {0.9, 0.5}, {0.4, 0.5}, {0.6, 0.5}});
   fill_rank_stability(o, {"A", "B"}, 0, kAucPr);
-  EXPECT_FALSE(o.levels[1].stability.top_changed_vs_previous);  // the first tolerance has no previous
-  EXPECT_TRUE(o.levels[2].stability.top_changed_vs_previous);
-  EXPECT_TRUE(o.levels[3].stability.top_changed_vs_previous);
+  EXPECT_EQ(o.levels[1].stability.top_changed_vs_previous, std::nullopt);  // the first tolerance has no previous
+  EXPECT_EQ(o.levels[2].stability.top_changed_vs_previous, true);
+  EXPECT_EQ(o.levels[3].stability.top_changed_vs_previous, true);
   EXPECT_FALSE(o.levels[3].stability.top_changed_vs_given);
 }
 

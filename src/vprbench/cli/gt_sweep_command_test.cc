@@ -56,6 +56,13 @@ TEST(GtSweepCommand, SmallDatasetWritesJsonCsvAndReport) {
   EXPECT_NE(doc.techniques[0].name, doc.techniques[1].name);  // made unique, like an eval's
   EXPECT_EQ(doc.num_refs, 6u);                                // learnt from the scores
   EXPECT_NE(doc.command.find("gt-sweep"), std::string::npos);
+  // The first tolerance has none before it: "changed vs previous" is null there (and for the given ground truth),
+  // a boolean from the second on.
+  const auto raw = nlohmann::json::parse(testing::read_text(out / "gt_sweep.json"));
+  const auto& levels = raw["orientations"][0]["levels"];
+  EXPECT_TRUE(levels[0]["stability"]["top_changed_vs_previous"].is_null()) << levels[0].dump();
+  EXPECT_TRUE(levels[1]["stability"]["top_changed_vs_previous"].is_null()) << levels[1].dump();
+  EXPECT_TRUE(levels[2]["stability"]["top_changed_vs_previous"].is_boolean()) << levels[2].dump();
   // The scores' diagonal is every query's best: R@1 is 1 at every tolerance, in both orientations.
   for (const auto& o : doc.orientations)
     for (const auto& level : o.levels) EXPECT_EQ(level.scores[0].values.at(1).value, 1.0) << o.name;

@@ -60,7 +60,10 @@ std::string gt_sweep_stability_table(const results::GtSweepDocument& d, const re
     const auto& level = o.levels[i];
     const auto& s = level.stability;
     rows.push_back({level.tolerance_text(), std::to_string(level.gt_pairs), gt_sweep_tau_text(s.tau_b),
-                    gt_sweep_top_text(s.top, label), i > 1 ? (s.top_changed_vs_previous ? "yes" : "no") : "—",
+                    gt_sweep_top_text(s.top, label),
+                    !s.top_changed_vs_previous   ? "—"
+                    : *s.top_changed_vs_previous ? "yes"
+                                                 : "no",
                     i > 0 ? (s.top_changed_vs_given ? "yes" : "no") : "—"});
   }
   std::string out = "Rank stability, ";

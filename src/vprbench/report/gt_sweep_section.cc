@@ -104,12 +104,13 @@ std::string gt_sweep_stability_html(const GtSweepDocument& d, const GtSweepOrien
     const std::string tau =
         s.tau_b.value ? fixed_text(*s.tau_b.value, 3)
                       : "undefined <span class=\"notes\">(" + html_escape(s.tau_b.undefined_reason) + ")</span>";
-    const auto flag = [](bool shown, bool changed) {
-      return !shown ? std::string("—") : changed ? std::string("<b>yes</b>") : std::string("no");
+    const auto flag = [](std::optional<bool> changed) {
+      return !changed ? std::string("—") : *changed ? std::string("<b>yes</b>") : std::string("no");
     };
     h += "<tr><th>" + html_escape(gt_sweep_level_header(level)) + "</th><td>" + std::to_string(level.gt_pairs) +
          "</td><td>" + std::to_string(level.true_negatives) + "</td><td>" + tau + "</td><td>" + top + "</td><td>" +
-         flag(i > 1, s.top_changed_vs_previous) + "</td><td>" + flag(i > 0, s.top_changed_vs_given) + "</td></tr>\n";
+         flag(s.top_changed_vs_previous) + "</td><td>" +
+         flag(i > 0 ? std::optional<bool>(s.top_changed_vs_given) : std::nullopt) + "</td></tr>\n";
   }
   return h + "</tbody></table></div>\n";
 }

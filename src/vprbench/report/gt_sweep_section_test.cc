@@ -47,7 +47,7 @@ results::GtSweepDocument gt_sweep_sample() {
           i == 1 ? MetricValue::undefined("every technique has the same AUC-PR at tolerance 0") : MetricValue::of(1);
       level.stability.top = {i == 2 && o == 0 ? "B" : "A<1>"};
       level.stability.top_changed_vs_given = i == 2 && o == 0;
-      level.stability.top_changed_vs_previous = i == 2 && o == 0;
+      if (i > 1) level.stability.top_changed_vs_previous = i == 2 && o == 0;
       orientation.levels.push_back(std::move(level));
     }
     d.orientations.push_back(std::move(orientation));

@@ -50,7 +50,8 @@ json gt_sweep_level_to_json(const GtSweepLevel& level, const GtSweepDocument& d)
   gt_sweep_put_metric(stability, tau_undefined, kGtSweepTauKey, level.stability.tau_b);
   stability["undefined"] = std::move(tau_undefined);
   stability["top"] = level.stability.top;
-  stability["top_changed_vs_previous"] = level.stability.top_changed_vs_previous;
+  stability["top_changed_vs_previous"] =
+      level.stability.top_changed_vs_previous ? json(*level.stability.top_changed_vs_previous) : json(nullptr);
   stability["top_changed_vs_given"] = level.stability.top_changed_vs_given;
   return {{"tolerance", level.tolerance ? json(*level.tolerance) : json(nullptr)},
           {"gt_pairs", level.gt_pairs},
@@ -151,7 +152,9 @@ GtSweepLevel gt_sweep_read_level(const GtSweepReader& r, const json& l, const st
     if (!known) r.fail(GtSweepReader::indexed(sw + ".top", i), "\"" + name + "\" is not one of \"techniques\"");
     out.stability.top.push_back(name);
   }
-  out.stability.top_changed_vs_previous = r.boolean(stability, "top_changed_vs_previous", sw);
+  // null: no tolerance before this one (sweeps written before it was null say false there)
+  if (!r.at(stability, "top_changed_vs_previous", sw).is_null())
+    out.stability.top_changed_vs_previous = r.boolean(stability, "top_changed_vs_previous", sw);
   out.stability.top_changed_vs_given = r.boolean(stability, "top_changed_vs_given", sw);
   return out;
 }

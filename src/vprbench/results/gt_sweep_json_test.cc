@@ -48,7 +48,7 @@ GtSweepDocument sample_document() {
           k && *k == 2 ? MetricValue::undefined("every technique has the same AUC-PR") : MetricValue::of(-1.0 / 3);
       level.stability.top = {"Net, \"VLAD\""};
       level.stability.top_changed_vs_given = k && *k == 2;
-      level.stability.top_changed_vs_previous = k && *k == 2;
+      if (k && *k > 0) level.stability.top_changed_vs_previous = *k == 2;
       o.levels.push_back(std::move(level));
     }
     d.orientations.push_back(std::move(o));

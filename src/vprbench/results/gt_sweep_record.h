@@ -31,8 +31,9 @@ struct GtSweepScores {
 struct GtSweepStability {
   MetricValue tau_b;             // undefined (with the reason) for < 2 techniques, an undefined AUC-PR, all tied
   std::vector<std::string> top;  // the technique(s) best by rank_by (several on a tie); empty: none defined
-  bool top_changed_vs_previous = false;  // vs the tolerance listed before (false for the given GT and the first k)
-  bool top_changed_vs_given = false;     // vs the given ground truth (false for the given GT itself)
+  // vs the tolerance listed before; undefined (null in gt_sweep.json) for the given GT and the first k, which have none
+  std::optional<bool> top_changed_vs_previous;
+  bool top_changed_vs_given = false;  // vs the given ground truth (false for the given GT itself)
 };
 
 // One ground truth of the sweep: the dataset's own (tolerance empty) or the one built at tolerance k.
