@@ -147,12 +147,9 @@ EvaluateSummary evaluate(const EvaluateOptions& options) {
   files.appendable = true;
   files.main = "results.json";
   files.whole_folder = true;
-  files.is_complete = [](const std::filesystem::path& file) { return results::read_results_json(file).complete; };
-  std::optional<ResultsDocument> earlier;
-  if (folder.claim(files, options.mode, options.force)) {
-    earlier = results::read_results_json(results_file);
-    results::check_same_protocol(*earlier, options.protocol, results_file);
-  }
+  const std::optional<ResultsDocument> earlier =
+      folder.claim_record(files, options.mode, options.force, &results::read_results_json);
+  if (earlier) results::check_same_protocol(*earlier, options.protocol, results_file);
   MetricsOptions metrics = options.metrics;
   metrics.protocol = options.protocol;
 

@@ -112,7 +112,7 @@ EvaluatedRun evaluate_one(Dataset& dataset, Technique& technique, const std::str
   if (npy) npy->commit();
   if (!output.scores_precomputed) {
     output.timing.match_wall_s = searched.wall_s;
-    if (!searched.scored_every_pair) {
+    if (!searcher->every_rank_known()) {
       if (output.match_time_from_scorer && rows != 0) output.timing.match_s_per_pair.reset();  // no Q x R pairs
     } else {
       if (output.match_time_from_scorer && rows * cols != 0)

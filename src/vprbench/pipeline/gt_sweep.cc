@@ -26,9 +26,9 @@ namespace fs = std::filesystem;
 namespace {
 
 // A resumed sweep continues the one in the folder: the same dataset, settings and first techniques.
-void check_resumable(const results::GtSweepDocument& earlier, const results::GtSweepDocument& wanted,
+void check_resumable(const results::GtSweepDocument& earlier, const results::GtSweepDocument& wanted, Protocol protocol,
                      const pipeline::Prepared& prepared, const fs::path& file) {
-  results::check_same_protocol(earlier, parse_protocol(wanted.protocol), file);
+  results::check_same_protocol(earlier, protocol, file);
   const auto differs = [&](const std::string& what, const std::string& had, const std::string& now) {
     throw Error(file.string() + ": the sweep there was made with " + what + " " + had + ", not " + now +
                 "; resume with the command that made it: " + earlier.command);
@@ -94,12 +94,10 @@ GtSweepSummary run_gt_sweep(const GtSweepCommandOptions& options) {
   files.what = "a ground-truth sweep";
   files.main = "gt_sweep.json";
   files.beside = {"gt_sweep.csv"};
-  files.is_complete = [](const fs::path& file) { return results::read_gt_sweep_json(file).complete; };
-  if (folder.claim(files, options.mode, options.force)) {
-    results::GtSweepDocument earlier = results::read_gt_sweep_json(json_file);
-    check_resumable(earlier, document, prepared, json_file);
+  if (auto earlier = folder.claim_record(files, options.mode, options.force, &results::read_gt_sweep_json)) {
+    check_resumable(*earlier, document, options.protocol, prepared, json_file);
     const results::Provenance now = document;
-    document = std::move(earlier);
+    document = std::move(*earlier);
     static_cast<results::Provenance&>(document) = now;
   }
   const std::size_t done = document.techniques.size();

@@ -82,18 +82,16 @@ InvarianceSummary run_invariance(const InvarianceCommandOptions& options) {
   files.what = "an invariance analysis";
   files.main = "invariance.json";
   files.beside = {"invariance.csv"};
-  files.is_complete = [](const fs::path& file) { return results::read_invariance_json(file).complete; };
-  if (folder.claim(files, options.mode, options.force)) {
-    const results::InvarianceDocument earlier = results::read_invariance_json(json_file);
-    results::check_same_protocol(earlier, options.protocol, json_file);
-    bool same_sets = earlier.sets.size() == document.sets.size();
-    for (std::size_t i = 0; same_sets && i < earlier.sets.size(); ++i)
-      same_sets = earlier.sets[i].name == document.sets[i].name;
+  if (const auto earlier = folder.claim_record(files, options.mode, options.force, &results::read_invariance_json)) {
+    results::check_same_protocol(*earlier, options.protocol, json_file);
+    bool same_sets = earlier->sets.size() == document.sets.size();
+    for (std::size_t i = 0; same_sets && i < earlier->sets.size(); ++i)
+      same_sets = earlier->sets[i].name == document.sets[i].name;
     if (!same_sets)
       throw Error(json_file.string() +
                   ": the analysis there was made of other variation sets; resume with the command that made it: " +
-                  earlier.command);
-    document.runs = earlier.runs;
+                  earlier->command);
+    document.runs = earlier->runs;
   }
   const auto write_record = [&] {
     results::write_invariance_json(document, json_file);

@@ -153,11 +153,6 @@ void RecordFolder::write(const std::function<void()>& write) {
   write();
 }
 
-void RecordFolder::stop_if_interrupted() {
-  std::lock_guard lock(mutex_);
-  if (!interrupted_.empty()) throw RunInterrupted(interrupted_);
-}
-
 void RecordFolder::write_last(const std::function<void()>& write) {
   std::lock_guard lock(mutex_);
   if (!interrupted_.empty()) throw RunInterrupted(interrupted_);

@@ -26,7 +26,8 @@ struct RecordFiles {
   // eval: a new record needs the folder empty (it writes per_query/, scores/, figures/ besides).
   bool whole_folder = false;
   bool appendable = false;  // --append adds units to a complete record (eval, sweep); otherwise it is refused
-  // Whether the main file says "complete": true (it throws vprbench::Error naming the file when unreadable).
+  // Whether the main file says "complete": true (it throws vprbench::Error naming the file when unreadable); set by
+  // claim_record from the record's reader.
   std::function<bool(const std::filesystem::path&)> is_complete;
 };
 
@@ -46,10 +47,23 @@ class RecordFolder {
   // Throws vprbench::Error naming the file and what to do. Returns true when an earlier record is to be
   // continued (kResume, kAppend).
   bool claim(const RecordFiles& files, OutputMode mode, bool force);
+  // claim() for a record that is one document with a "complete" field, read by `read`: returns the earlier document
+  // when one is continued (--resume, --append), read once, and nothing for a new record.
+  template <class Document>
+  std::optional<Document> claim_record(RecordFiles files, OutputMode mode, bool force,
+                                       Document (*read)(const std::filesystem::path&)) {
+    std::optional<Document> earlier;
+    files.is_complete = [&earlier, read](const std::filesystem::path& file) {
+      earlier = read(file);
+      return earlier->complete;
+    };
+    if (!claim(files, mode, force)) return std::nullopt;
+    return earlier;
+  }
 
   // From now on a SIGINT/SIGTERM runs `record_interruption(signal name)` under the write lock (it writes the record
   // as it stands and returns the line to say), then the process exits with 128 + signal (exit_on_interrupt), or
-  // the next write() or stop_if_interrupted() throws RunInterrupted with that line.
+  // the next write() throws RunInterrupted with that line.
   void watch(std::function<std::string(const char* signal)> record_interruption, bool exit_on_interrupt);
   // watch() for a record that is one document with a "complete" flag: `write_incomplete()` writes it as it stands
   // with "complete": false and says what it holds ("the 2 finished runs"), and the line names the file and how to
@@ -58,7 +72,6 @@ class RecordFolder {
   // Runs `write` under the lock that every write of the folder holds, so a signal never lands mid-write; throws
   // RunInterrupted first when an interruption was recorded.
   void write(const std::function<void()>& write);
-  void stop_if_interrupted();
   // write(), after which the record is complete: a signal from now on records nothing.
   void write_last(const std::function<void()>& write);
 

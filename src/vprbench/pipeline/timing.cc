@@ -54,12 +54,6 @@ struct TimingTechnique {
   std::string name, spec, backend;
 };
 
-bool has_other_dnn_backend() {
-  const auto pairs = cnn::dnn_backend_targets();
-  return std::any_of(pairs.begin(), pairs.end(),
-                     [](const auto& pair) { return !cnn::is_cpu_default(pair.first, pair.second); });
-}
-
 std::vector<TimingTechnique> build_timing_techniques(const TimingCommandOptions& options,
                                                      std::vector<std::string>& notes) {
   std::vector<TimingTechnique> out;
@@ -94,7 +88,7 @@ std::vector<TimingTechnique> build_timing_techniques(const TimingCommandOptions&
     t.built = std::move(technique);
     out.push_back(std::move(t));
     const TimingTechnique& first = out.back();
-    if (!first.backend.empty() && variants.empty() && !has_other_dnn_backend())
+    if (!first.backend.empty() && variants.empty() && !cnn::offers_other_than_cpu())
       notes.push_back(first.name + ": this OpenCV build (" + CV_VERSION +
                       ") offers no DNN backend other than its CPU one, so it is timed on the CPU only");
     const std::string base_name = first.name;
@@ -205,17 +199,15 @@ TimingSummary run_timing(const TimingCommandOptions& options) {
   files.what = "a timing measurement";
   files.main = "timing.json";
   files.beside = {"timing.csv"};
-  files.is_complete = [](const fs::path& file) { return results::read_timing_json(file).complete; };
-  if (folder.claim(files, options.mode, options.force)) {
-    const results::TimingDocument earlier = results::read_timing_json(json_file);
-    for (std::size_t i = 0; i < earlier.runs.size(); ++i)
-      if (i >= techniques.size() || earlier.runs[i].technique != techniques[i].name)
+  if (const auto earlier = folder.claim_record(files, options.mode, options.force, &results::read_timing_json)) {
+    for (std::size_t i = 0; i < earlier->runs.size(); ++i)
+      if (i >= techniques.size() || earlier->runs[i].technique != techniques[i].name)
         throw Error(json_file.string() + ": run " + std::to_string(i + 1) + " there times " +
-                    earlier.runs[i].technique +
+                    earlier->runs[i].technique +
                     ", which this command does not time there; resume with the command "
                     "that made it: " +
-                    earlier.command);
-    document.runs = earlier.runs;
+                    earlier->command);
+    document.runs = earlier->runs;
   }
   folder.watch_record(
       files,

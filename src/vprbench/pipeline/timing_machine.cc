@@ -86,11 +86,8 @@ results::TimingMachine probe_timing_machine() {
   m.blas_config = openblas_get_config() ? openblas_get_config() : "unknown";
   m.blas_threads = openblas_get_num_threads();
   m.opencv_version = CV_VERSION;
-  m.dnn_cpu_only = true;
-  for (const auto& [backend, target] : cnn::dnn_backend_targets()) {
-    m.dnn_backends.push_back(backend + "/" + target);
-    if (!cnn::is_cpu_default(backend, target)) m.dnn_cpu_only = false;
-  }
+  for (const auto& [backend, target] : cnn::dnn_backend_targets()) m.dnn_backends.push_back(backend + "/" + target);
+  m.dnn_cpu_only = !cnn::offers_other_than_cpu();
   m.load_before = load_average_text();
   return m;
 }

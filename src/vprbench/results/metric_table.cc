@@ -109,6 +109,9 @@ const std::vector<MetricColumn>& stored_metrics() {
 
 const MetricColumn& metric_column(MetricId id) { return table().at(static_cast<std::size_t>(id)); }
 
+// RecallRate@N's key is this and N (recall_at_5 for N = 5).
+const char* const kRecallAtPrefix = "recall_at_";
+
 const std::string& recall_at_n_key() {
   static const std::string key = "recall_at_n";
   return key;
@@ -117,7 +120,7 @@ const std::string& recall_at_n_key() {
 MetricColumn recall_at_column(int n) {
   const std::string text = std::to_string(n);
   MetricColumn c;
-  c.key = "recall_at_" + text;
+  c.key = kRecallAtPrefix + text;
   c.label = "RecallRate@" + text;
   c.description = "Fraction of queries with a correct reference among the " + text + " best-scoring references.";
   c.get = [n, text](const RunRecord& r) {
@@ -155,7 +158,7 @@ MetricRef metric_ref_of_key(const std::string& key, const std::string& what) {
     if (table()[i].key == key) return MetricRef::of(static_cast<MetricId>(i));
     known.append(known.empty() ? "" : ", ").append(table()[i].key);
   }
-  const std::string prefix = recall_at_column(1).key.substr(0, recall_at_column(1).key.size() - 1);  // "recall_at_"
+  const std::string prefix = kRecallAtPrefix;
   if (key.rfind(prefix, 0) == 0 && key.size() > prefix.size() && key.size() - prefix.size() <= 6 &&
       key.find_first_not_of("0123456789", prefix.size()) == std::string::npos && key[prefix.size()] != '0')
     return MetricRef::recall_at(std::stoi(key.substr(prefix.size())));

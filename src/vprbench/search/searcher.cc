@@ -98,7 +98,6 @@ class FaissSearcher : public Searcher {
     FaissSearchResult found = faiss_search(*dense, ground_truth, request.keep, backend_, request.threads);
     SearchOutcome out;
     out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    out.scored_every_pair = false;
     out.facts.backend = "faiss";
     out.facts.factory = backend_.faiss_factory;
     out.facts.parameters = backend_.parameters;

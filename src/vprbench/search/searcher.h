@@ -44,9 +44,8 @@ struct SearchRequest {
 struct SearchOutcome {
   std::vector<QueryRanking> rankings;
   SearchFacts facts;
-  double wall_s = 0;              // the whole search
-  double kernel_s = 0;            // in the scorer's kernel (exact: every pair scored; 0 for an index)
-  bool scored_every_pair = true;  // false for an index: no t_m comes from it
+  double wall_s = 0;    // the whole search
+  double kernel_s = 0;  // in the scorer's kernel (exact: every pair scored; 0 for an index)
 };
 
 class Searcher {
@@ -54,7 +53,8 @@ class Searcher {
   virtual ~Searcher() = default;
   // What --search takes: "exact", "faiss:IVF1024,Flat;nprobe=16".
   virtual std::string text() const = 0;
-  // True when every ground-truth rank is known (mAP computable, scores available block by block).
+  // True when every ground-truth rank is known: every pair was scored (mAP computable, scores available block by
+  // block, t_m from the kernel's time); false for an index.
   virtual bool every_rank_known() const = 0;
   // Ranks every query of `scorer`. Throws vprbench::Error with one line where the backend cannot serve the
   // scorer or the ground truth (an index needs dense descriptors, and cannot rank soft refs last).

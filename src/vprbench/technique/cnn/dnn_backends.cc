@@ -40,4 +40,10 @@ bool is_cpu_default(const std::string& backend, const std::string& target) {
   return target == "cpu" && (backend == "opencv" || backend == "default");
 }
 
+bool offers_other_than_cpu() {
+  for (const auto& [backend, target] : dnn_backend_targets())
+    if (!is_cpu_default(backend, target)) return true;
+  return false;
+}
+
 }  // namespace vprbench::cnn

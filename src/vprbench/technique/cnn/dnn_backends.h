@@ -17,4 +17,7 @@ std::vector<std::pair<std::string, std::string>> dnn_backend_targets();
 // Whether a pair is OpenCV's own CPU path (what `backend=default,target=cpu` runs).
 bool is_cpu_default(const std::string& backend, const std::string& target);
 
+// Whether this build offers any backend/target other than OpenCV's CPU one.
+bool offers_other_than_cpu();
+
 }  // namespace vprbench::cnn
